@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(Leme VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(LEME_WARNINGS_AS_ERRORS "Treat warnings in project code as errors" ON)
+option(LEME_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+# Warnings for project targets only (third-party headers come in as SYSTEM includes).
+add_library(leme_warnings INTERFACE)
+target_compile_options(leme_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wnon-virtual-dtor
+  -Wno-missing-field-initializers  # designated initialisers leave defaulted members out on purpose
+  -Wold-style-cast -Woverloaded-virtual -Wnull-dereference
+  $<$<BOOL:${LEME_WARNINGS_AS_ERRORS}>:-Werror>)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+
+enable_testing()
+
+add_subdirectory(kernel)
+add_subdirectory(models)
+add_subdirectory(app)
+add_subdirectory(tests)
+if(LEME_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,23 @@
+# The simulator kernel: Qt-free C++20 (+ Eigen for the vector and quaternion field types).
+add_library(leme_kernel STATIC
+  calendar.cpp
+  csv_recorder.cpp
+  event_manager.cpp
+  field.cpp
+  field_type.cpp
+  journal.cpp
+  literal.cpp
+  logger.cpp
+  model.cpp
+  model_registry.cpp
+  path_glob.cpp
+  publisher.cpp
+  scenario_loader.cpp
+  scenario_parser.cpp
+  scheduler.cpp
+  sim_time.cpp
+  simulator.cpp
+  time_keeper.cpp
+)
+target_include_directories(leme_kernel PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(leme_kernel PUBLIC Eigen3::Eigen Threads::Threads PRIVATE leme_warnings)

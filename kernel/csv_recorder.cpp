@@ -1,0 +1,51 @@
+#include "kernel/csv_recorder.h"
+
+namespace leme {
+
+CsvRecorder::CsvRecorder(std::vector<const Field*> fields, Nanoseconds every)
+    : fields_(std::move(fields)), every_(every) {}
+
+bool CsvRecorder::open(const std::string& path) {
+    out_.open(path, std::ios::trunc);
+    if (!out_) return false;
+    out_ << header(fields_) << '\n';
+    return out_.good();
+}
+
+std::string CsvRecorder::header(const std::vector<const Field*>& fields) {
+    std::string text = "time";
+    for (const Field* f : fields) {
+        if (f->count() == 1) {
+            text += "," + f->path();
+        } else {
+            for (std::size_t i = 0; i < f->count(); ++i) {
+                text += "," + f->path() + "[" + std::to_string(i) + "]";
+            }
+        }
+    }
+    return text;
+}
+
+std::string CsvRecorder::row(Nanoseconds time, const std::vector<const Field*>& fields) {
+    std::string text = formatSeconds(time);
+    for (const Field* f : fields) {
+        for (std::size_t i = 0; i < f->count(); ++i) {
+            text += ",";
+            // Booleans as 0/1 so every column plots as a number.
+            text += f->elementKind() == ElementKind::Bool ? (f->elementAsDouble(i) != 0 ? "1" : "0")
+                                                         : f->elementText(i);
+        }
+    }
+    return text;
+}
+
+void CsvRecorder::record(Nanoseconds time) {
+    if (every_ > 0) {
+        if (!first_ && time < nextDue_) return;
+        nextDue_ = (time / every_ + 1) * every_;
+    }
+    first_ = false;
+    out_ << row(time, fields_) << '\n';
+}
+
+}  // namespace leme

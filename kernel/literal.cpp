@@ -1,0 +1,87 @@
+#include "kernel/literal.h"
+
+#include <array>
+#include <cctype>
+#include <charconv>
+
+namespace leme {
+
+namespace {
+
+bool isTokenChar(char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+' ||
+           c == '_';
+}
+
+std::size_t skipSpaces(std::string_view text, std::size_t i) {
+    while (i < text.size() && (text[i] == ' ' || text[i] == '\t')) ++i;
+    return i;
+}
+
+}  // namespace
+
+std::string Literal::toText() const {
+    if (!isList) return items.empty() ? std::string() : items.front();
+    std::string text = "[";
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        if (i) text += ",";
+        text += items[i];
+    }
+    return text + "]";
+}
+
+std::optional<Literal> parseLiteral(std::string_view text, LiteralError* error) {
+    auto fail = [&](std::size_t at, std::string why) -> std::optional<Literal> {
+        if (error) *error = {at, std::move(why)};
+        return std::nullopt;
+    };
+    auto readToken = [&](std::size_t& i, std::string& out) {
+        const std::size_t start = i;
+        while (i < text.size() && isTokenChar(text[i])) ++i;
+        out.assign(text.substr(start, i - start));
+        return i > start;
+    };
+
+    Literal literal;
+    std::size_t i = skipSpaces(text, 0);
+    if (i == text.size()) return fail(i, "missing value");
+    if (text[i] == '[') {
+        literal.isList = true;
+        i = skipSpaces(text, i + 1);
+        if (i < text.size() && text[i] == ']') {
+            ++i;
+        } else {
+            while (true) {
+                std::string item;
+                if (!readToken(i, item)) return fail(i, "expected a number in the list");
+                literal.items.push_back(item);
+                i = skipSpaces(text, i);
+                if (i < text.size() && text[i] == ',') {
+                    i = skipSpaces(text, i + 1);
+                    continue;
+                }
+                if (i < text.size() && text[i] == ']') {
+                    ++i;
+                    break;
+                }
+                return fail(i, "expected ',' or ']' in the list");
+            }
+        }
+    } else {
+        std::string item;
+        if (!readToken(i, item)) return fail(i, "expected a value");
+        literal.items.push_back(item);
+    }
+    i = skipSpaces(text, i);
+    if (i != text.size()) return fail(i, "unexpected text after the value");
+    return literal;
+}
+
+std::string formatDouble(double value) {
+    std::array<char, 32> buffer{};
+    auto [end, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+    (void)ec;  // 32 characters always hold the shortest round-trip form of a double
+    return std::string(buffer.data(), end);
+}
+
+}  // namespace leme

@@ -1,0 +1,43 @@
+#pragma once
+// What a model uses in Publish to expose its variables as fields and its operations as entry
+// points. The kernel keeps a typed view onto the model's own memory; the model reads and writes
+// its variables directly, with no lookup on the hot path.
+
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string>
+
+#include "kernel/field_type.h"
+
+namespace leme {
+
+class Model;
+
+class Publisher {
+public:
+    explicit Publisher(Model& model) : model_(model) {}
+
+    void field(const std::string& name, bool& value, FieldMeta meta);
+    void field(const std::string& name, std::int32_t& value, FieldMeta meta);
+    void field(const std::string& name, std::int64_t& value, FieldMeta meta);
+    void field(const std::string& name, double& value, FieldMeta meta);
+    void field(const std::string& name, Eigen::Vector3d& value, FieldMeta meta);
+    // Stored x, y, z, w, as Eigen keeps its coefficients.
+    void field(const std::string& name, Eigen::Quaterniond& value, FieldMeta meta);
+    void array(const std::string& name, std::span<double> values, FieldMeta meta);
+    // meta.enumNames names the values 0..n-1.
+    void enumeration(const std::string& name, std::int32_t& value, FieldMeta meta);
+
+    void entryPoint(const std::string& name, std::function<void()> body,
+                    std::string description);
+
+private:
+    void add(const std::string& name, FieldType type, std::size_t count, void* data,
+             FieldMeta meta);
+    Model& model_;
+};
+
+}  // namespace leme

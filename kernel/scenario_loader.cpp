@@ -1,0 +1,231 @@
+#include "kernel/scenario_loader.h"
+
+#include <filesystem>
+#include <map>
+
+#include "kernel/model_registry.h"
+#include "kernel/scenario_parser.h"
+
+namespace leme {
+
+namespace {
+
+using Kind = ScenarioStatement::Kind;
+
+// The default epoch when a scenario names none: J2000.0 (2000-01-01T12:00:00 TT is 11:58:55.816
+// UTC; the round UTC noon is what users type).
+constexpr const char* kDefaultEpoch = "2000-01-01T12:00:00Z";
+
+class Builder {
+public:
+    Builder(const ParsedScenario& parsed, const ModelRegistry& registry,
+            const ScenarioOptions& options, std::vector<std::string>& errors)
+        : parsed_(parsed), registry_(registry), options_(options), errors_(errors) {}
+
+    std::unique_ptr<Simulator> build() {
+        sim_ = std::make_unique<Simulator>();
+        // Each phase reports all its errors; a phase with errors stops the build.
+        if (!phaseTime() || !phaseModels() || !phaseParameters()) return nullptr;
+        sim_->configure();
+        if (!phaseLinks()) return nullptr;
+        sim_->connect();
+        if (!phaseSchedule()) return nullptr;
+        sim_->initialise();
+        if (!phaseForcings()) return nullptr;
+        return std::move(sim_);
+    }
+
+private:
+    void error(const SourceLocation& where, const std::string& message) {
+        errors_.push_back(formatError(where, message));
+    }
+    static std::string at(const SourceLocation& where) {
+        return where.file + ":" + std::to_string(where.line);
+    }
+
+    bool phaseTime() {
+        const std::size_t before = errors_.size();
+        TaiNanoseconds epoch = *parseUtc(kDefaultEpoch);
+        std::optional<TaiNanoseconds> missionStart;
+        for (const auto& st : parsed_.statements) {
+            if (st.kind != Kind::Epoch && st.kind != Kind::MissionStart) continue;
+            auto value = parseUtc(st.tokens[0].text);
+            if (!value) {
+                error(st.tokens[0].where, "bad UTC time \"" + st.tokens[0].text +
+                                              "\" (expected like 2014-03-20T12:00:00Z)");
+                continue;
+            }
+            (st.kind == Kind::Epoch ? epoch : missionStart.emplace()) = *value;
+        }
+        if (options_.epoch) epoch = *options_.epoch;
+        sim_->timeKeeper().setEpoch(epoch);
+        sim_->timeKeeper().setMissionStart(missionStart.value_or(epoch));
+        return errors_.size() == before;
+    }
+
+    bool phaseModels() {
+        const std::size_t before = errors_.size();
+        std::map<std::string, SourceLocation> declared;
+        for (const auto& st : parsed_.statements) {
+            if (st.kind != Kind::Model) continue;
+            const Token& name = st.tokens[0];
+            const Token& type = st.tokens[1];
+            if (auto it = declared.find(name.text); it != declared.end()) {
+                error(name.where, "duplicate instance " + name.text + " (first declared at " +
+                                      at(it->second) + ")");
+                continue;
+            }
+            if (name.text.find_first_of("./[] ") != std::string::npos) {
+                error(name.where, "instance name " + name.text + " may not contain . / [ ]");
+                continue;
+            }
+            auto model = registry_.create(type.text, name.text);
+            if (!model) {
+                std::string known;
+                for (const auto& n : registry_.typeNames()) known += (known.empty() ? "" : ", ") + n;
+                error(type.where, "unknown model type " + type.text + " (known: " + known + ")");
+                continue;
+            }
+            try {
+                sim_->addModel(std::move(model));
+                declared[name.text] = name.where;
+            } catch (const std::exception& e) {
+                error(type.where, std::string("model failed to publish: ") + e.what());
+            }
+        }
+        return errors_.size() == before;
+    }
+
+    // Parameters and initial values: in file order, so a later set (a variant) wins.
+    bool phaseParameters() {
+        const std::size_t before = errors_.size();
+        for (const auto& st : parsed_.statements) {
+            if (st.kind != Kind::Set && st.kind != Kind::Force) continue;
+            const Token& path = st.tokens[0];
+            auto address = parseFieldAddress(path.text);
+            Field* field = address ? sim_->findField(address->path) : nullptr;
+            if (!field) {
+                error(path.where, "unknown field " + (address ? address->path : path.text));
+                continue;
+            }
+            if (st.kind == Kind::Force) {
+                if (Result r = field->check(st.value, address->element); !r) {
+                    error(st.valueWhere, r.message);
+                }
+                continue;  // applied after Initialise
+            }
+            if (Result r = field->set(st.value, address->element); !r) error(st.valueWhere, r.message);
+        }
+        return errors_.size() == before;
+    }
+
+    bool phaseLinks() {
+        const std::size_t before = errors_.size();
+        for (const auto& st : parsed_.statements) {
+            if (st.kind == Kind::Link) {
+                const Token& src = st.tokens[0];
+                const Token& dst = st.tokens[1];
+                if (!sim_->findField(src.text)) {
+                    error(src.where, "unknown field " + src.text);
+                } else if (!sim_->findField(dst.text)) {
+                    error(dst.where, "unknown field " + dst.text);
+                } else if (Result r = sim_->addLink(src.text, dst.text); !r) {
+                    error(st.where, r.message);
+                }
+            } else if (st.kind == Kind::Unlink) {
+                if (Result r = sim_->removeLinkTo(st.tokens[0].text); !r) {
+                    error(st.tokens[0].where, r.message);
+                }
+            }
+        }
+        return errors_.size() == before;
+    }
+
+    bool phaseSchedule() {
+        const std::size_t before = errors_.size();
+        std::map<std::string, SourceLocation> taskDeclared;
+        for (const auto& st : parsed_.statements) {
+            if (st.kind == Kind::Task) {
+                const Token& name = st.tokens[0];
+                if (auto it = taskDeclared.find(name.text); it != taskDeclared.end()) {
+                    error(name.where, "duplicate task " + name.text + " (first declared at " +
+                                          at(it->second) + ")");
+                    continue;
+                }
+                std::vector<EntryPoint*> entries;
+                bool ok = true;
+                for (std::size_t i = 1; i < st.tokens.size(); ++i) {
+                    EntryPoint* ep = sim_->findEntryPoint(st.tokens[i].text);
+                    if (!ep) {
+                        error(st.tokens[i].where, "unknown entry point " + st.tokens[i].text);
+                        ok = false;
+                    }
+                    entries.push_back(ep);
+                }
+                if (entries.empty()) {
+                    error(name.where, "task " + name.text + " has no entry points");
+                    ok = false;
+                }
+                taskDeclared[name.text] = name.where;
+                if (ok) sim_->scheduler().addTask(name.text, std::move(entries));
+            } else if (st.kind == Kind::Schedule) {
+                const Token& task = st.tokens[0];
+                Task* found = sim_->scheduler().findTask(task.text);
+                if (!found) {
+                    if (!taskDeclared.count(task.text)) {
+                        error(task.where, "unknown task " + task.text);
+                    }
+                    continue;
+                }
+                sim_->scheduler().schedule(*found, st.offset, st.period, st.repeat);
+            }
+        }
+        return errors_.size() == before;
+    }
+
+    bool phaseForcings() {
+        const std::size_t before = errors_.size();
+        for (const auto& st : parsed_.statements) {
+            if (st.kind != Kind::Force) continue;
+            auto address = parseFieldAddress(st.tokens[0].text);
+            Field* field = sim_->findField(address->path);
+            if (Result r = field->force(st.value, address->element); !r) {
+                error(st.valueWhere, r.message);
+            }
+        }
+        return errors_.size() == before;
+    }
+
+    const ParsedScenario& parsed_;
+    const ModelRegistry& registry_;
+    const ScenarioOptions& options_;
+    std::vector<std::string>& errors_;
+    std::unique_ptr<Simulator> sim_;
+};
+
+}  // namespace
+
+std::string scenarioMainFile(const std::string& folderOrFile) {
+    namespace fs = std::filesystem;
+    if (fs::is_directory(folderOrFile)) return (fs::path(folderOrFile) / "scenario.leme").string();
+    return folderOrFile;
+}
+
+LoadedScenario loadScenario(const std::string& folderOrFile, const ModelRegistry& registry,
+                            const ScenarioOptions& options) {
+    LoadedScenario result;
+    result.mainFile = scenarioMainFile(folderOrFile);
+    ParsedScenario parsed;
+    if (!parseScenarioFile(result.mainFile, parsed, result.errors)) return result;
+    result.files = parsed.files;
+    try {
+        result.simulator = Builder(parsed, registry, options, result.errors).build();
+    } catch (const std::exception& e) {
+        result.errors.push_back(result.mainFile + ": error: " + e.what());
+        result.simulator.reset();
+    }
+    if (!result.errors.empty()) result.simulator.reset();
+    return result;
+}
+
+}  // namespace leme

@@ -1,0 +1,65 @@
+#pragma once
+// Simulation-time events (SMP2 IScheduler): each event runs a task, an ordered list of entry
+// points, first at a time, then every period, a number of times or for ever. Events due at the
+// same time run in the order they were scheduled, so results never depend on heap order.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kernel/entry_point.h"
+#include "kernel/result.h"
+#include "kernel/sim_time.h"
+
+namespace leme {
+
+struct Task {
+    std::string name;
+    std::vector<EntryPoint*> entryPoints;
+};
+
+using EventId = std::int64_t;
+
+struct ScheduledEvent {
+    EventId id = 0;
+    Task* task = nullptr;
+    Nanoseconds nextTime = 0;
+    Nanoseconds period = 0;
+    std::int64_t repeat = -1;  // runs left after the next one; -1 = for ever (SMP2's repeat)
+};
+
+class Scheduler {
+public:
+    Task& addTask(std::string name, std::vector<EntryPoint*> entryPoints);
+    Task* findTask(const std::string& name);
+    const std::vector<std::unique_ptr<Task>>& tasks() const { return tasks_; }
+
+    // First run at `firstTime`; `repeat` further runs every `period` (-1: for ever).
+    // A repeating event needs a positive period.
+    EventId schedule(Task& task, Nanoseconds firstTime, Nanoseconds period, std::int64_t repeat);
+    bool remove(EventId id);
+    Result reschedule(EventId id, Nanoseconds nextTime, Nanoseconds period);
+    const ScheduledEvent* find(EventId id) const;
+
+    std::optional<Nanoseconds> nextTime() const;
+    // Runs every event due at `time`, each entry point after its model's inputs are prepared,
+    // and queues the next occurrences. Returns the number of entry points dispatched.
+    std::size_t runInstant(Nanoseconds time);
+    std::uint64_t dispatchCount() const { return dispatches_; }
+    std::vector<ScheduledEvent> pending() const;
+
+    // Runs one entry point as the scheduler would.
+    static void dispatch(EntryPoint& entryPoint);
+
+private:
+    void pushHeap(const ScheduledEvent& event);
+    std::vector<std::unique_ptr<Task>> tasks_;
+    std::vector<ScheduledEvent> heap_;  // min-heap on (nextTime, id)
+    std::vector<ScheduledEvent> dueNow_;
+    EventId nextId_ = 1;
+    std::uint64_t dispatches_ = 0;
+};
+
+}  // namespace leme

@@ -1,0 +1,426 @@
+#include "kernel/simulator.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <thread>
+
+#include "kernel/path_glob.h"
+
+namespace leme {
+
+namespace {
+constexpr auto kOverrunTolerance = std::chrono::milliseconds(1);
+constexpr auto kCatchUpLimit = std::chrono::milliseconds(500);
+}  // namespace
+
+const char* simulatorStateName(SimulatorState state) {
+    switch (state) {
+        case SimulatorState::Building: return "building";
+        case SimulatorState::Connecting: return "connecting";
+        case SimulatorState::Initialising: return "initialising";
+        case SimulatorState::Standby: return "standby";
+        case SimulatorState::Executing: return "executing";
+        case SimulatorState::Storing: return "storing";
+        case SimulatorState::Restoring: return "restoring";
+        case SimulatorState::Exiting: return "exiting";
+    }
+    return "building";
+}
+
+Simulator::Simulator() : events_(logger_), services_{logger_, time_, events_} {
+    logger_.setClock([this] { return time_.simulationTime(); });
+}
+
+Simulator::~Simulator() = default;
+
+SimulatorState Simulator::state() const {
+    std::lock_guard lock(queueMutex_);
+    return state_;
+}
+
+void Simulator::setState(SimulatorState next) {
+    SimulatorState previous;
+    {
+        std::lock_guard lock(queueMutex_);
+        previous = state_;
+        if (previous == next) return;
+        state_ = next;
+    }
+    auto leave = [&](SimulatorState s) -> const char* {
+        switch (s) {
+            case SimulatorState::Connecting: return events::LeaveConnecting;
+            case SimulatorState::Initialising: return events::LeaveInitialising;
+            case SimulatorState::Standby: return events::LeaveStandby;
+            case SimulatorState::Executing: return events::LeaveExecuting;
+            case SimulatorState::Storing: return events::LeaveStoring;
+            case SimulatorState::Restoring: return events::LeaveRestoring;
+            default: return nullptr;
+        }
+    };
+    auto enter = [&](SimulatorState s) -> const char* {
+        switch (s) {
+            case SimulatorState::Initialising: return events::EnterInitialising;
+            case SimulatorState::Standby: return events::EnterStandby;
+            case SimulatorState::Executing: return events::EnterExecuting;
+            case SimulatorState::Storing: return events::EnterStoring;
+            case SimulatorState::Restoring: return events::EnterRestoring;
+            case SimulatorState::Exiting: return events::EnterExiting;
+            default: return nullptr;
+        }
+    };
+    if (const char* e = leave(previous)) events_.emit(e);
+    if (const char* e = enter(next)) events_.emit(e);
+}
+
+// ---------------------------------------------------------------------------------- building
+
+Model& Simulator::addModel(std::unique_ptr<Model> model) {
+    if (state_ != SimulatorState::Building) {
+        throw std::logic_error("models can only be added while building");
+    }
+    if (modelIndex_.count(model->name())) {
+        throw std::invalid_argument("instance " + model->name() + " already exists");
+    }
+    Model& added = *model;
+    models_.push_back(std::move(model));
+    publishTree(added);
+    return added;
+}
+
+void Simulator::publishTree(Model& model) {
+    model.attach(&services_, {});
+    modelIndex_[model.path()] = &model;
+    allModels_.push_back(&model);
+    Publisher publisher(model);
+    model.publish(publisher);
+    for (const auto& field : model.fields()) {
+        fields_.push_back(field.get());
+        fieldIndex_[field->path()] = field.get();
+    }
+    for (const auto& ep : model.entryPoints()) entryIndex_[ep->path] = ep.get();
+    for (const auto& child : model.children()) publishTree(*child);
+}
+
+Field* Simulator::findField(const std::string& path) const {
+    auto it = fieldIndex_.find(path);
+    return it == fieldIndex_.end() ? nullptr : it->second;
+}
+
+EntryPoint* Simulator::findEntryPoint(const std::string& path) const {
+    auto it = entryIndex_.find(path);
+    return it == entryIndex_.end() ? nullptr : it->second;
+}
+
+Model* Simulator::findModel(const std::string& path) const {
+    auto it = modelIndex_.find(path);
+    return it == modelIndex_.end() ? nullptr : it->second;
+}
+
+std::vector<Field*> Simulator::fieldsMatching(const std::string& glob) const {
+    std::vector<Field*> out;
+    for (Field* f : fields_) {
+        if (globMatch(glob, f->path())) out.push_back(f);
+    }
+    return out;
+}
+
+void Simulator::configure() {
+    for (Model* model : allModels_) model->configure();
+    setState(SimulatorState::Connecting);
+}
+
+Result Simulator::addLink(const std::string& sourcePath, const std::string& destinationPath) {
+    Field* source = findField(sourcePath);
+    Field* destination = findField(destinationPath);
+    if (!source) return Result::failure("unknown field " + sourcePath);
+    if (!destination) return Result::failure("unknown field " + destinationPath);
+    if (source->meta().kind != FieldKind::Output) {
+        return Result::failure("link source " + sourcePath + " is an " +
+                               fieldKindName(source->meta().kind) + ", not an output");
+    }
+    if (destination->meta().kind != FieldKind::Input) {
+        return Result::failure("link destination " + destinationPath + " is an " +
+                               fieldKindName(destination->meta().kind) + ", not an input");
+    }
+    if (source->type() != destination->type() || source->count() != destination->count()) {
+        return Result::failure("cannot link " + sourcePath + " (" +
+                               fieldTypeName(source->type(), source->count()) + ") to " +
+                               destinationPath + " (" +
+                               fieldTypeName(destination->type(), destination->count()) + ")");
+    }
+    if (const FieldLink* existing = linkTo(destination)) {
+        return Result::failure(destinationPath + " is already linked from " +
+                               existing->source->path() + "; unlink it first");
+    }
+    const FieldLink link{source, destination};
+    links_.push_back(link);
+    findModel(destinationPath.substr(0, destinationPath.rfind('.')))->addIncomingLink(link);
+    return Result::success();
+}
+
+Result Simulator::removeLinkTo(const std::string& destinationPath) {
+    Field* destination = findField(destinationPath);
+    if (!destination) return Result::failure("unknown field " + destinationPath);
+    if (!linkTo(destination)) return Result::failure(destinationPath + " is not linked");
+    std::erase_if(links_, [&](const FieldLink& l) { return l.destination == destination; });
+    findModel(destinationPath.substr(0, destinationPath.rfind('.')))
+        ->removeIncomingLinkTo(destination);
+    return Result::success();
+}
+
+const FieldLink* Simulator::linkTo(const Field* destination) const {
+    for (const auto& link : links_) {
+        if (link.destination == destination) return &link;
+    }
+    return nullptr;
+}
+
+void Simulator::connect() {
+    for (Model* model : allModels_) model->connect();
+}
+
+void Simulator::initialise() {
+    setState(SimulatorState::Initialising);
+    // Inputs see their links' values before the first Initialise that reads them.
+    for (Model* model : allModels_) {
+        model->prepareInputs();
+        model->initialise();
+    }
+    setState(SimulatorState::Standby);
+}
+
+// ---------------------------------------------------------------------------------- steering
+
+Result Simulator::check(const SteeringCommand& command) const {
+    if (command.action == SteeringAction::Trigger) {
+        if (!findEntryPoint(command.target)) {
+            return Result::failure("unknown entry point " + command.target);
+        }
+        return Result::success();
+    }
+    auto address = parseFieldAddress(command.target);
+    if (!address) return Result::failure("bad field path " + command.target);
+    const Field* field = findField(address->path);
+    if (!field) return Result::failure("unknown field " + address->path);
+    if (command.action == SteeringAction::Unforce) {
+        if (address->element && (*address->element >= field->count() || field->count() == 1)) {
+            return Result::failure(field->path() + ": element [" +
+                                   std::to_string(*address->element) + "] does not exist");
+        }
+        return Result::success();
+    }
+    return field->check(command.value, address->element);
+}
+
+Result Simulator::execute(const SteeringCommand& command) {
+    if (Result r = check(command); !r) return r;
+    if (command.action == SteeringAction::Trigger) {
+        EntryPoint* ep = findEntryPoint(command.target);
+        try {
+            Scheduler::dispatch(*ep);
+        } catch (const std::exception& e) {
+            logger_.error("Simulator", "trigger " + command.target + " failed: " + e.what());
+            return Result::failure(command.target + ": " + e.what());
+        }
+    } else {
+        auto address = parseFieldAddress(command.target);
+        Field* field = findField(address->path);
+        Result r = command.action == SteeringAction::Set     ? field->set(command.value,
+                                                                          address->element)
+                   : command.action == SteeringAction::Force ? field->force(command.value,
+                                                                            address->element)
+                                                             : field->unforce(address->element);
+        if (!r) return r;
+    }
+    JournalEntry entry{effectiveTime(), command, 0};
+    logger_.info("Steering", formatJournalEntry(entry));
+    journal_.push_back(std::move(entry));
+    return Result::success();
+}
+
+void Simulator::scheduleJournal(std::vector<JournalEntry> entries) {
+    std::stable_sort(entries.begin(), entries.end(),
+                     [](const JournalEntry& a, const JournalEntry& b) { return a.time < b.time; });
+    replay_.assign(entries.begin(), entries.end());
+}
+
+std::future<Result> Simulator::post(SteeringCommand command) {
+    std::future<Result> future;
+    {
+        std::lock_guard lock(queueMutex_);
+        steeringQueue_.push_back({std::move(command), {}});
+        future = steeringQueue_.back().promise.get_future();
+    }
+    queueChanged_.notify_all();
+    return future;
+}
+
+void Simulator::post(ControlCommand command) {
+    {
+        std::lock_guard lock(queueMutex_);
+        controlQueue_.push_back(command);
+    }
+    queueChanged_.notify_all();
+}
+
+Result Simulator::applyQueued() {
+    std::deque<PendingSteering> steering;
+    std::deque<ControlCommand> control;
+    {
+        std::lock_guard lock(queueMutex_);
+        steering.swap(steeringQueue_);
+        control.swap(controlQueue_);
+    }
+    for (auto& pending : steering) pending.promise.set_value(execute(pending.command));
+    for (const ControlCommand& c : control) {
+        if (c.speed) {
+            time_.setSpeed(*c.speed);
+            anchorPace();
+            logger_.info("Simulator", "speed " + formatSpeed(*c.speed));
+            continue;
+        }
+        std::lock_guard lock(queueMutex_);
+        runRequest_ = c.request;
+    }
+    return Result::success();
+}
+
+Result Simulator::applyDueJournal(Nanoseconds instant) {
+    while (!replay_.empty() && replay_.front().time <= instant) {
+        JournalEntry entry = std::move(replay_.front());
+        replay_.pop_front();
+        if (Result r = execute(entry.command); !r) {
+            return Result::failure("journal line " + std::to_string(entry.line) + ": " +
+                                   r.message);
+        }
+    }
+    return Result::success();
+}
+
+void Simulator::addInstantObserver(std::function<void(Nanoseconds)> observer) {
+    instantObservers_.push_back(std::move(observer));
+}
+
+// -------------------------------------------------------------------------------------- loop
+
+void Simulator::anchorPace() {
+    paceWallAnchor_ = std::chrono::steady_clock::now();
+    paceSimAnchor_ = time_.simulationTime();
+}
+
+Result Simulator::executeInstant(Nanoseconds time) {
+    try {
+        scheduler_.runInstant(time);
+    } catch (const std::exception& e) {
+        logger_.error("Scheduler", std::string("at t=") + formatSeconds(time) + " s: " + e.what());
+        return Result::failure(std::string("at t=") + formatSeconds(time) + " s: " + e.what());
+    }
+    ++instants_;
+    for (const auto& observer : instantObservers_) observer(time);
+    return Result::success();
+}
+
+Result Simulator::run(std::optional<Nanoseconds> stopAt) {
+    if (state() != SimulatorState::Standby) {
+        return Result::failure(std::string("cannot run while ") + simulatorStateName(state()));
+    }
+    {
+        std::lock_guard lock(queueMutex_);
+        runRequest_ = RunRequest::Run;
+    }
+    return loop(stopAt, false);
+}
+
+Result Simulator::serve() { return loop(std::nullopt, false); }
+
+Result Simulator::step() {
+    if (state() != SimulatorState::Standby) {
+        return Result::failure(std::string("cannot step while ") + simulatorStateName(state()));
+    }
+    {
+        std::lock_guard lock(queueMutex_);
+        runRequest_ = RunRequest::Step;
+    }
+    return loop(std::nullopt, true);
+}
+
+Nanoseconds Simulator::effectiveTime() const {
+    const std::optional<Nanoseconds> next = scheduler_.nextTime();
+    return next ? std::max(*next, time_.simulationTime()) : time_.simulationTime();
+}
+
+Result Simulator::loop(std::optional<Nanoseconds> stopAt, bool returnWhenHeld) {
+    Result outcome = Result::success();
+    bool executing = false;
+    auto hold = [&] {
+        std::lock_guard lock(queueMutex_);
+        runRequest_ = RunRequest::Hold;
+    };
+    auto fail = [&](Result failure) {
+        hold();
+        if (executing) setState(SimulatorState::Standby);
+        return failure;
+    };
+    while (true) {
+        applyQueued();
+        RunRequest request;
+        {
+            std::lock_guard lock(queueMutex_);
+            request = runRequest_;
+        }
+        if (request == RunRequest::Exit) break;
+        const std::optional<Nanoseconds> next = scheduler_.nextTime();
+        if (stopAt && (!next || *next > *stopAt)) {
+            time_.setSimulationTime(std::max(time_.simulationTime(), *stopAt));
+            break;
+        }
+        if (request == RunRequest::Hold) {
+            if (executing) {
+                setState(SimulatorState::Standby);
+                executing = false;
+            }
+            if (returnWhenHeld) break;
+            std::unique_lock lock(queueMutex_);
+            queueChanged_.wait(lock, [&] {
+                return !steeringQueue_.empty() || !controlQueue_.empty();
+            });
+            continue;
+        }
+        if (!next) {
+            logger_.warning("Simulator", "nothing is scheduled; holding");
+            hold();
+            continue;
+        }
+        if (!executing) {
+            setState(SimulatorState::Executing);
+            executing = true;
+            anchorPace();
+        }
+        const Nanoseconds instant = std::max(*next, time_.simulationTime());
+        if (request == RunRequest::Run && time_.speed().mode != SpeedMode::Afap) {
+            // Sleep until the wall time of this instant; a command wakes the loop early.
+            const auto deadline =
+                paceWallAnchor_ + std::chrono::nanoseconds(static_cast<std::int64_t>(
+                                      static_cast<double>(instant - paceSimAnchor_) /
+                                      time_.speed().factor));
+            std::unique_lock lock(queueMutex_);
+            if (queueChanged_.wait_until(lock, deadline, [&] {
+                    return !steeringQueue_.empty() || !controlQueue_.empty();
+                })) {
+                continue;
+            }
+            lock.unlock();
+            const auto late = std::chrono::steady_clock::now() - deadline;
+            if (late > kOverrunTolerance) ++overruns_;
+            if (late > kCatchUpLimit) anchorPace();  // soft real time: do not race to catch up
+        }
+        if (outcome = applyDueJournal(instant); !outcome) return fail(outcome);
+        time_.setSimulationTime(instant);
+        if (outcome = executeInstant(instant); !outcome) return fail(outcome);
+        if (request == RunRequest::Step) hold();
+    }
+    if (executing) setState(SimulatorState::Standby);
+    return outcome;
+}
+
+}  // namespace leme

@@ -1,0 +1,162 @@
+#pragma once
+// The simulator (SMP2 ISimulator): owns the models and the services, drives the lifecycle, runs
+// the scheduler loop, and applies steering commands queued from any thread between scheduler
+// events, stamping each with the simulation time into the journal.
+//
+// Time semantics. The events due at time t bring the models to t; while they run, and after, the
+// clock reads t (before the first events it reads 0). A command applied between instants takes
+// effect before the next scheduled instant, and that instant's time is the command's stamp in the
+// journal. Replaying a journal applies each entry just before the events at its time, so every
+// command lands at exactly the same point in the sequence of events, live or replayed.
+
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <future>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "kernel/event_manager.h"
+#include "kernel/field_link.h"
+#include "kernel/journal.h"
+#include "kernel/logger.h"
+#include "kernel/model.h"
+#include "kernel/scheduler.h"
+#include "kernel/time_keeper.h"
+
+namespace leme {
+
+enum class SimulatorState {
+    Building,
+    Connecting,
+    Initialising,
+    Standby,
+    Executing,
+    Storing,
+    Restoring,
+    Exiting
+};
+const char* simulatorStateName(SimulatorState state);
+
+// What the loop is doing while in Standby/Executing.
+enum class RunRequest { Hold, Run, Step, Exit };
+
+struct ControlCommand {
+    RunRequest request = RunRequest::Hold;
+    std::optional<Speed> speed;  // change the pace (no change to run/hold when set alone)
+};
+
+class Simulator {
+public:
+    Simulator();
+    ~Simulator();
+    Simulator(const Simulator&) = delete;
+    Simulator& operator=(const Simulator&) = delete;
+
+    // --- Building (Publish happens in addModel, for the model and all its children) ---
+    Model& addModel(std::unique_ptr<Model> model);
+    Field* findField(const std::string& path) const;
+    EntryPoint* findEntryPoint(const std::string& path) const;
+    Model* findModel(const std::string& path) const;
+    const std::vector<Field*>& fields() const { return fields_; }  // in publication order
+    std::vector<Field*> fieldsMatching(const std::string& glob) const;
+    const std::vector<std::unique_ptr<Model>>& models() const { return models_; }
+
+    void configure();  // Building -> Connecting (models' Configure)
+    Result addLink(const std::string& sourcePath, const std::string& destinationPath);
+    Result removeLinkTo(const std::string& destinationPath);
+    const FieldLink* linkTo(const Field* destination) const;
+    void connect();     // models' Connect
+    void initialise();  // Initialising -> Standby (models' Initialise)
+
+    // --- Services ---
+    Logger& logger() { return logger_; }
+    EventManager& events() { return events_; }
+    TimeKeeper& timeKeeper() { return time_; }
+    const TimeKeeper& timeKeeper() const { return time_; }
+    Scheduler& scheduler() { return scheduler_; }
+    Nanoseconds simulationTime() const { return time_.simulationTime(); }
+    SimulatorState state() const;
+
+    // --- Steering, on the simulation thread (or before the loop runs) ---
+    // Validates and applies; journals it when applied. Never half-applies.
+    Result execute(const SteeringCommand& command);
+    // Validates without applying.
+    Result check(const SteeringCommand& command) const;
+    const std::vector<JournalEntry>& journal() const { return journal_; }
+    // Entries to apply when the clock reaches their times (replay of a recorded journal).
+    void scheduleJournal(std::vector<JournalEntry> entries);
+
+    // --- From any thread ---
+    std::future<Result> post(SteeringCommand command);
+    void post(ControlCommand command);
+
+    // --- The loop ---
+    // Runs every instant up to and including `stopAt` (the clock then reads stopAt), or, without stopAt,
+    // until an Exit request. A Hold request pauses the loop, which then waits for commands.
+    // Returns failure if an entry point threw (the simulation is then held in Standby).
+    Result run(std::optional<Nanoseconds> stopAt);
+    // Runs the events of the next scheduled time, then holds.
+    Result step();
+    // The loop for a worker thread: starts as requested by posted commands (held at first) and
+    // returns on an Exit request.
+    Result serve();
+
+    // Called with the instant's time just after the events due at that time have run.
+    void addInstantObserver(std::function<void(Nanoseconds)> observer);
+
+    std::uint64_t overruns() const { return overruns_; }
+    std::uint64_t instantsExecuted() const { return instants_; }
+
+private:
+    struct PendingSteering {
+        SteeringCommand command;
+        std::promise<Result> promise;
+    };
+
+    void publishTree(Model& model);
+    void setState(SimulatorState state);
+    Result applyQueued();
+    Result applyDueJournal(Nanoseconds instant);
+    // The stamp of a command applied now: the time of the next instant it will first affect.
+    Nanoseconds effectiveTime() const;
+    Result executeInstant(Nanoseconds time);
+    Result loop(std::optional<Nanoseconds> stopAt, bool returnWhenHeld);
+    void anchorPace();
+
+    Logger logger_;
+    EventManager events_;
+    TimeKeeper time_;
+    Scheduler scheduler_;
+    Services services_;
+    SimulatorState state_ = SimulatorState::Building;
+
+    std::vector<std::unique_ptr<Model>> models_;
+    std::map<std::string, Model*> modelIndex_;
+    std::vector<Model*> allModels_;  // parents before children, in declaration order
+    std::vector<Field*> fields_;
+    std::map<std::string, Field*> fieldIndex_;
+    std::map<std::string, EntryPoint*> entryIndex_;
+    std::vector<FieldLink> links_;
+
+    std::vector<JournalEntry> journal_;
+    std::deque<JournalEntry> replay_;
+    std::vector<std::function<void(Nanoseconds)>> instantObservers_;
+
+    mutable std::mutex queueMutex_;
+    std::condition_variable queueChanged_;
+    std::deque<PendingSteering> steeringQueue_;
+    std::deque<ControlCommand> controlQueue_;
+    RunRequest runRequest_ = RunRequest::Hold;
+
+    std::chrono::steady_clock::time_point paceWallAnchor_;
+    Nanoseconds paceSimAnchor_ = 0;
+    std::uint64_t overruns_ = 0;
+    std::uint64_t instants_ = 0;
+};
+
+}  // namespace leme

@@ -1,0 +1,47 @@
+#include "models/testing/harmonic_oscillator.h"
+
+#include <cmath>
+
+#include "kernel/time_keeper.h"
+
+namespace leme::models {
+
+void HarmonicOscillator::publish(Publisher& p) {
+    p.field("Osc_P_Stiffness", stiffness_,
+            {.unit = "N/m", .description = "spring stiffness k", .kind = FieldKind::Parameter,
+             .min = 1e-12});
+    p.field("Osc_P_Mass", mass_,
+            {.unit = "kg", .description = "mass m", .kind = FieldKind::Parameter, .min = 1e-12});
+    p.field("Osc_U_Force", force_,
+            {.unit = "N", .description = "external force, held over each step",
+             .kind = FieldKind::Input});
+    p.field("Osc_Y_Position", position_,
+            {.unit = "m", .description = "position x", .kind = FieldKind::Output, .state = true});
+    p.field("Osc_Y_Velocity", velocity_,
+            {.unit = "m/s", .description = "velocity", .kind = FieldKind::Output, .state = true});
+    p.field("Osc_Y_Energy", energy_,
+            {.unit = "J", .description = "kinetic plus spring energy", .kind = FieldKind::Output});
+    p.entryPoint("Step", [this] { step(); }, "propagate the state to the current time");
+}
+
+void HarmonicOscillator::initialise() {
+    lastTime_ = time().simulationTime();
+    energy_ = 0.5 * mass_ * velocity_ * velocity_ + 0.5 * stiffness_ * position_ * position_;
+}
+
+void HarmonicOscillator::step() {
+    const Nanoseconds now = time().simulationTime();
+    const double dt = nanosecondsToSeconds(now - lastTime_);
+    lastTime_ = now;
+    // About the equilibrium F/k the motion is a rotation at omega = sqrt(k/m).
+    const double omega = std::sqrt(stiffness_ / mass_);
+    const double equilibrium = force_ / stiffness_;
+    const double x = position_ - equilibrium;
+    const double c = std::cos(omega * dt);
+    const double s = std::sin(omega * dt);
+    position_ = equilibrium + x * c + velocity_ / omega * s;
+    velocity_ = -x * omega * s + velocity_ * c;
+    energy_ = 0.5 * mass_ * velocity_ * velocity_ + 0.5 * stiffness_ * position_ * position_;
+}
+
+}  // namespace leme::models
