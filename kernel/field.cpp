@@ -45,7 +45,8 @@ Field::Field(std::string name, std::string path, FieldType type, std::size_t cou
       meta_(std::move(meta)),
       listener_(listener),
       forcedMask_(count, 0),
-      forcedBytes_(count * elementSize_) {}
+      forcedBytes_(count * elementSize_),
+      savedBytes_(count * elementSize_) {}
 
 Result Field::convertItem(const std::string& item, std::size_t element, std::byte* out) const {
     const std::string where = element < count_ && count_ > 1
@@ -191,8 +192,15 @@ Result Field::force(const Literal& value, std::optional<std::size_t> element) {
     if (Result r = convert(value, element, bytes); !r) return r;
     const std::size_t first = element.value_or(0);
     const std::size_t n = element ? 1 : count_;
+    for (std::size_t i = first; i < first + n; ++i) {
+        // Keep the value from before the first force, to give it back on unforce.
+        if (!forcedMask_[i]) {
+            std::memcpy(savedBytes_.data() + i * elementSize_, data_ + i * elementSize_,
+                        elementSize_);
+        }
+        forcedMask_[i] = 1;
+    }
     std::memcpy(forcedBytes_.data() + first * elementSize_, bytes.data(), bytes.size());
-    for (std::size_t i = first; i < first + n; ++i) forcedMask_[i] = 1;
     if (meta_.kind != FieldKind::Output) overwriteWithForced();
     notifyForcing();
     return Result::success();
@@ -205,7 +213,16 @@ Result Field::unforce(std::optional<std::size_t> element) {
     }
     const std::size_t first = element.value_or(0);
     const std::size_t n = element ? 1 : count_;
-    for (std::size_t i = first; i < first + n; ++i) forcedMask_[i] = 0;
+    for (std::size_t i = first; i < first + n; ++i) {
+        // An input or parameter was pinned in the model's memory: unforcing gives back the value
+        // it had before, so force then unforce leaves no trace. An output's memory was never
+        // touched (the model kept computing it).
+        if (forcedMask_[i] && meta_.kind != FieldKind::Output) {
+            std::memcpy(data_ + i * elementSize_, savedBytes_.data() + i * elementSize_,
+                        elementSize_);
+        }
+        forcedMask_[i] = 0;
+    }
     notifyForcing();
     return Result::success();
 }

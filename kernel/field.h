@@ -4,7 +4,8 @@
 // Forcing follows thesis Fig 5.9. A forced output keeps the model's actual value in memory (the
 // model may go on computing it) but every reader and every link downstream sees the forced value.
 // A forced input or parameter is written into the model's memory, and written again before each
-// of the owner's entry points, so a link or the model itself cannot move it.
+// of the owner's entry points, so a link or the model itself cannot move it; unforcing gives
+// back the value it had before the force.
 
 #include <cstddef>
 #include <optional>
@@ -84,6 +85,7 @@ private:
     bool anyForced_ = false;
     std::vector<unsigned char> forcedMask_;
     std::vector<std::byte> forcedBytes_;
+    std::vector<std::byte> savedBytes_;  // inputs/parameters: the value before forcing
 };
 
 // Splits "Inst.Field[2]" into the field path and the element index.

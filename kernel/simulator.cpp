@@ -419,7 +419,16 @@ Result Simulator::loop(std::optional<Nanoseconds> stopAt, bool returnWhenHeld) {
         if (outcome = executeInstant(instant); !outcome) return fail(outcome);
         if (request == RunRequest::Step) hold();
     }
-    if (executing) setState(SimulatorState::Standby);
+    bool exiting;
+    {
+        std::lock_guard lock(queueMutex_);
+        exiting = runRequest_ == RunRequest::Exit;
+    }
+    if (exiting) {
+        setState(SimulatorState::Exiting);  // SMP2's Exit is final: the simulator runs no more
+    } else if (executing) {
+        setState(SimulatorState::Standby);
+    }
     return outcome;
 }
 

@@ -1,1 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# leme_test(NAME LABEL sources...): one GoogleTest binary, its tests registered with CTest.
+function(leme_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE leme_models leme_kernel GTest::gtest_main leme_warnings)
+  target_compile_definitions(${name} PRIVATE
+    LEME_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LEME_CLI="$<TARGET_FILE:leme-cli>")
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 30)
+endfunction()
+
+leme_test(test_kernel_values unit kernel/test_sim_time.cpp kernel/test_literal.cpp
+          kernel/test_calendar.cpp)
+leme_test(test_kernel_fields unit kernel/test_field.cpp kernel/test_forcing.cpp)
+leme_test(test_kernel_scheduler unit kernel/test_scheduler.cpp kernel/test_time_modes.cpp)
+leme_test(test_kernel_journal unit kernel/test_journal.cpp)
+leme_test(test_scenario_errors scenario scenario/test_scenario_errors.cpp)
+leme_test(test_testing_models model models/test_testing_models.cpp)
+leme_test(test_cli scenario cli/test_cli.cpp)
+add_dependencies(test_cli leme-cli)
