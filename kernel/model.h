@@ -5,6 +5,10 @@
 //   Connect    - services (logger, time keeper, event manager) are available
 //   Initialise - compute the initial state and outputs
 // A composite model owns child models; their paths are "Parent/Child".
+//
+// Time: the events scheduled at time t bring a model to t. A model that integrates advances from
+// the time it last ran to time().simulationTime(), so it stays right at any rate it is scheduled
+// at, including a rate changed while running.
 
 #include <memory>
 #include <string>
@@ -12,6 +16,7 @@
 
 #include "kernel/entry_point.h"
 #include "kernel/field.h"
+#include "kernel/persist.h"
 #include "kernel/publisher.h"
 
 namespace leme {
@@ -47,6 +52,11 @@ public:
     virtual void configure() {}
     virtual void connect() {}
     virtual void initialise() {}
+
+    // Snapshots: published state fields are saved by the kernel; a model saves here only what it
+    // keeps privately (last run time, integrator memory, random generators), in a fixed order.
+    virtual void store(StateWriter& /*writer*/) const {}
+    virtual void restore(StateReader& /*reader*/) {}
 
     // Kernel side: runs before each of this model's entry points. Copies the incoming links and
     // re-applies forced inputs and parameters (thesis Fig 5.9).

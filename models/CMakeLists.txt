@@ -9,3 +9,8 @@ add_library(leme_models STATIC
   testing/spinner.cpp
 )
 target_link_libraries(leme_models PUBLIC leme_kernel PRIVATE leme_warnings)
+
+# Each area lists its own sources.
+include(dynamics/sources.cmake)
+include(environment/sources.cmake)
+include(illumination/sources.cmake)

@@ -25,6 +25,11 @@ void registerTestingModels(ModelRegistry& registry) {
     registry.add("GainChain", factoryOf<GainChain>(), "composite: two Gain children in series");
 }
 
-void registerAllModels(ModelRegistry& registry) { registerTestingModels(registry); }
+void registerAllModels(ModelRegistry& registry) {
+    registerTestingModels(registry);
+    registerDynamicsModels(registry);
+    registerEnvironmentModels(registry);
+    registerIlluminationModels(registry);
+}
 
 }  // namespace leme::models

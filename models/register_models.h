@@ -8,6 +8,9 @@ class ModelRegistry;
 namespace leme::models {
 
 void registerTestingModels(ModelRegistry& registry);
+void registerDynamicsModels(ModelRegistry& registry);     // models/dynamics
+void registerEnvironmentModels(ModelRegistry& registry);  // models/environment
+void registerIlluminationModels(ModelRegistry& registry); // models/illumination
 void registerAllModels(ModelRegistry& registry);
 
 }  // namespace leme::models

@@ -20,3 +20,8 @@ leme_test(test_scenario_errors scenario scenario/test_scenario_errors.cpp)
 leme_test(test_testing_models model models/test_testing_models.cpp)
 leme_test(test_cli scenario cli/test_cli.cpp)
 add_dependencies(test_cli leme-cli)
+
+# Each model area registers its own tests.
+include(models/dynamics.cmake)
+include(models/environment.cmake)
+include(models/illumination.cmake)

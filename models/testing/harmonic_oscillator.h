@@ -14,6 +14,8 @@ public:
 
     void publish(Publisher& publisher) override;
     void initialise() override;
+    void store(StateWriter& writer) const override { writer.write(lastTime_); }
+    void restore(StateReader& reader) override { reader.read(lastTime_); }
     void step();  // entry point "Step": brings the state to the current simulation time
 
 private:

@@ -15,6 +15,8 @@ public:
 
     void publish(Publisher& publisher) override;
     void initialise() override;
+    void store(StateWriter& writer) const override { writer.write(lastTime_); }
+    void restore(StateReader& reader) override { reader.read(lastTime_); }
     void step();
 
 private:

@@ -54,7 +54,7 @@ std::vector<std::string> lines(const std::string& text) {
     return out;
 }
 
-const std::string kBaseline = LEME_SOURCE_DIR "/scenarios/baseline";
+const std::string kBaseline = LEME_SOURCE_DIR "/scenarios/testing";
 
 }  // namespace
 

@@ -19,7 +19,7 @@ std::unique_ptr<Simulator> loadBaseline() {
         models::registerAllModels(r);
         return r;
     }();
-    LoadedScenario loaded = loadScenario(LEME_SOURCE_DIR "/scenarios/baseline", registry);
+    LoadedScenario loaded = loadScenario(LEME_SOURCE_DIR "/scenarios/testing", registry);
     EXPECT_TRUE(loaded.errors.empty()) << loaded.errors.front();
     return std::move(loaded.simulator);
 }

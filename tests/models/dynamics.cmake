@@ -1,0 +1,1 @@
+# Tests of models/dynamics: leme_test(NAME model sources...)

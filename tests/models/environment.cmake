@@ -1,0 +1,1 @@
+# Tests of models/environment: leme_test(NAME model sources...)

@@ -1,0 +1,1 @@
+# Tests of models/illumination: leme_test(NAME model sources...)
