@@ -25,6 +25,7 @@ target_compile_options(leme_warnings INTERFACE
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
 
 enable_testing()
 

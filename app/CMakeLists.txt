@@ -1,6 +1,6 @@
 # The applications: leme-cli (headless, no Qt) now; the leme GUI joins with the workbench.
-add_library(leme_cli_options STATIC cli_options.cpp)
-target_link_libraries(leme_cli_options PUBLIC leme_kernel PRIVATE leme_warnings)
+add_library(leme_cli_commands STATIC cli_options.cpp cli_run.cpp cli_session.cpp)
+target_link_libraries(leme_cli_commands PUBLIC leme_kernel PRIVATE leme_warnings)
 
 add_executable(leme-cli leme_cli.cpp)
-target_link_libraries(leme-cli PRIVATE leme_cli_options leme_models leme_warnings)
+target_link_libraries(leme-cli PRIVATE leme_cli_commands leme_models leme_warnings)

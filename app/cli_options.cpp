@@ -1,5 +1,7 @@
 #include "app/cli_options.h"
 
+#include <algorithm>
+
 namespace leme::cli {
 
 std::string usage() {
@@ -13,7 +15,16 @@ std::string usage() {
            "                    [--journal FILE] [--record FILE.csv --fields GLOB[,GLOB...] "
            "[--every SECONDS]]\n"
            "                    [--print-final GLOB[,GLOB...]] [--write-journal FILE]\n"
-           "SCENARIO is a scenario folder (its scenario.leme) or a .leme file.\n";
+           "                    [--snapshot-at T=FILE]... [--restore FILE] "
+           "[--break 'PATH OP VALUE']...\n"
+           "                    [--session DIR] [--title TEXT]\n"
+           "  leme-cli tree     SESSION\n"
+           "  leme-cli branch   SESSION --from NODE --at T [--journal FILE] [--until T2] "
+           "[--title TEXT]\n"
+           "                    [--print-final GLOB[,GLOB...]]\n"
+           "  leme-cli export   SESSION --node NODE --fields GLOB[,GLOB...] --csv FILE\n"
+           "SCENARIO is a scenario folder (its scenario.leme) or a .leme file; SESSION a folder\n"
+           "made by run --session.\n";
 }
 
 std::vector<std::string> splitList(const std::string& text) {
@@ -40,12 +51,14 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
         o.command = "help";
         return true;
     }
-    if (o.command != "validate" && o.command != "fields" && o.command != "run") {
-        error = "unknown command \"" + o.command + "\" (expected validate, fields or run)";
+    const bool onSession = o.command == "tree" || o.command == "branch" || o.command == "export";
+    if (o.command != "validate" && o.command != "fields" && o.command != "run" && !onSession) {
+        error = "unknown command \"" + o.command +
+                "\" (expected validate, fields, run, tree, branch or export)";
         return false;
     }
     if (args.size() < 2 || args[1].rfind("--", 0) == 0) {
-        error = o.command + ": missing SCENARIO";
+        error = o.command + (onSession ? ": missing SESSION" : ": missing SCENARIO");
         return false;
     }
     o.scenario = args[1];
@@ -53,7 +66,20 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
     bool haveEvery = false;
     for (std::size_t i = 2; i < args.size(); ++i) {
         const std::string& flag = args[i];
-        if (o.command != "run") {
+        // Which command takes which option.
+        static const std::vector<std::string> runOnly = {
+            "--mode", "--epoch", "--set", "--force", "--write-journal", "--record", "--fields",
+            "--every", "--snapshot-at", "--restore", "--break", "--session"};
+        const bool forRun = o.command == "run";
+        const bool forBranch = o.command == "branch" &&
+                               (flag == "--from" || flag == "--at" || flag == "--journal" ||
+                                flag == "--until" || flag == "--title" || flag == "--print-final");
+        const bool forExport = o.command == "export" &&
+                               (flag == "--node" || flag == "--fields" || flag == "--csv");
+        const bool runFlag = std::find(runOnly.begin(), runOnly.end(), flag) != runOnly.end() ||
+                             flag == "--until" || flag == "--journal" || flag == "--print-final" ||
+                             flag == "--title";
+        if (!(forRun && runFlag) && !forBranch && !forExport) {
             error = o.command + " takes no option " + flag;
             return false;
         }
@@ -111,11 +137,46 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
             haveEvery = true;
         } else if (flag == "--print-final") {
             o.printFinal = splitList(value);
+        } else if (flag == "--snapshot-at") {
+            const auto eq = value.find('=');
+            auto time = eq == std::string::npos ? std::nullopt : parseSeconds(value.substr(0, eq));
+            if (!time || *time < 0 || eq + 1 >= value.size()) {
+                error = "--snapshot-at " + value + ": expected SECONDS=FILE";
+                return false;
+            }
+            o.snapshotsAt.push_back({*time, value.substr(eq + 1)});
+        } else if (flag == "--restore") {
+            o.restore = value;
+        } else if (flag == "--break") {
+            o.breaks.push_back(value);
+        } else if (flag == "--session") {
+            o.session = value;
+        } else if (flag == "--title") {
+            o.title = value;
+        } else if (flag == "--from" || flag == "--node") {
+            o.node = value;
+        } else if (flag == "--at") {
+            o.at = parseSeconds(value);
+            if (!o.at || *o.at < 0) {
+                error = "--at " + value + ": expected a non-negative time in seconds";
+                return false;
+            }
+        } else if (flag == "--csv") {
+            o.csv = value;
         } else {
             error = "unknown option " + flag;
             return false;
         }
     }
+    if (o.command == "branch" && (o.node.empty() || !o.at)) {
+        error = "branch needs --from NODE and --at T";
+        return false;
+    }
+    if (o.command == "export" && (o.node.empty() || o.recordFields.empty() || !o.csv)) {
+        error = "export needs --node NODE, --fields GLOB[,GLOB...] and --csv FILE";
+        return false;
+    }
+    if (o.command == "export") return true;
     if (o.record && (!haveFields || o.recordFields.empty())) {
         error = "--record needs --fields GLOB[,GLOB...]";
         return false;

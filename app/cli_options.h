@@ -6,6 +6,12 @@
 //                     [--epoch UTC] [--set PATH=VALUE]... [--force PATH=VALUE]...
 //                     [--journal FILE] [--record FILE.csv --fields GLOB[,GLOB...] [--every SECONDS]]
 //                     [--print-final GLOB[,GLOB...]] [--write-journal FILE]
+//                     [--snapshot-at T=FILE]... [--restore FILE] [--break 'PATH OP VALUE']...
+//                     [--session DIR] [--title TEXT]
+//   leme-cli tree     SESSION
+//   leme-cli branch   SESSION --from NODE --at T [--journal FILE] [--until T2] [--title TEXT]
+//                     [--print-final GLOB[,GLOB...]]
+//   leme-cli export   SESSION --node NODE --fields GLOB[,GLOB...] --csv FILE
 
 #include <optional>
 #include <string>
@@ -23,9 +29,14 @@ struct Assignment {
     std::string original;  // "PATH=VALUE" as typed, for messages
 };
 
+struct SnapshotAt {
+    Nanoseconds time = 0;
+    std::string file;
+};
+
 struct Options {
-    std::string command;  // validate, fields, run, help
-    std::string scenario;
+    std::string command;  // validate, fields, run, tree, branch, export, help
+    std::string scenario;  // or the session folder for tree, branch, export
     std::optional<Nanoseconds> until;
     Speed speed;
     std::optional<TaiNanoseconds> epoch;
@@ -37,6 +48,15 @@ struct Options {
     std::vector<std::string> recordFields;
     Nanoseconds every = 0;
     std::vector<std::string> printFinal;
+    std::vector<SnapshotAt> snapshotsAt;
+    std::optional<std::string> restore;
+    std::vector<std::string> breaks;
+    std::optional<std::string> session;
+    std::string title;
+    // branch / export
+    std::string node;
+    std::optional<Nanoseconds> at;
+    std::optional<std::string> csv;
 };
 
 // Returns false with a message on a bad command line.

@@ -1,9 +1,12 @@
 # The simulator kernel: Qt-free C++20 (+ Eigen for the vector and quaternion field types).
 add_library(leme_kernel STATIC
+  breakpoint.cpp
   calendar.cpp
   csv_recorder.cpp
   event_manager.cpp
   field.cpp
+  frame_codec.cpp
+  frame_file.cpp
   field_type.cpp
   journal.cpp
   literal.cpp
@@ -15,9 +18,15 @@ add_library(leme_kernel STATIC
   scenario_loader.cpp
   scenario_parser.cpp
   scheduler.cpp
+  session.cpp
+  session_history.cpp
+  session_recorder.cpp
   sim_time.cpp
   simulator.cpp
+  simulator_state.cpp
+  snapshot_file.cpp
+  steering_adapter.cpp
   time_keeper.cpp
 )
 target_include_directories(leme_kernel PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(leme_kernel PUBLIC Eigen3::Eigen Threads::Threads PRIVATE leme_warnings)
+target_link_libraries(leme_kernel PUBLIC Eigen3::Eigen Threads::Threads PRIVATE ZLIB::ZLIB leme_warnings)

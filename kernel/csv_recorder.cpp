@@ -1,5 +1,7 @@
 #include "kernel/csv_recorder.h"
 
+#include <cstring>
+
 namespace leme {
 
 CsvRecorder::CsvRecorder(std::vector<const Field*> fields, Nanoseconds every)
@@ -34,6 +36,46 @@ std::string CsvRecorder::row(Nanoseconds time, const std::vector<const Field*>& 
             // Booleans as 0/1 so every column plots as a number.
             text += f->elementKind() == ElementKind::Bool ? (f->elementAsDouble(i) != 0 ? "1" : "0")
                                                          : f->elementText(i);
+        }
+    }
+    return text;
+}
+
+std::string CsvRecorder::row(Nanoseconds time, const std::vector<const Field*>& fields,
+                             const std::vector<const std::byte*>& values) {
+    std::string text = formatSeconds(time);
+    for (std::size_t k = 0; k < fields.size(); ++k) {
+        const Field* f = fields[k];
+        const std::size_t size = elementSize(f->elementKind());
+        for (std::size_t i = 0; i < f->count(); ++i) {
+            const std::byte* p = values[k] + i * size;
+            text += ",";
+            switch (f->elementKind()) {
+                case ElementKind::Bool: {
+                    bool b;
+                    std::memcpy(&b, p, sizeof b);
+                    text += b ? "1" : "0";
+                    break;
+                }
+                case ElementKind::Int32: {
+                    std::int32_t v;
+                    std::memcpy(&v, p, sizeof v);
+                    text += std::to_string(v);
+                    break;
+                }
+                case ElementKind::Int64: {
+                    std::int64_t v;
+                    std::memcpy(&v, p, sizeof v);
+                    text += std::to_string(v);
+                    break;
+                }
+                case ElementKind::Double: {
+                    double v;
+                    std::memcpy(&v, p, sizeof v);
+                    text += formatDouble(v);
+                    break;
+                }
+            }
         }
     }
     return text;

@@ -23,6 +23,9 @@ public:
 
     static std::string header(const std::vector<const Field*>& fields);
     static std::string row(Nanoseconds time, const std::vector<const Field*>& fields);
+    // The same row from recorded bytes: each field's elements, laid out as in its memory.
+    static std::string row(Nanoseconds time, const std::vector<const Field*>& fields,
+                           const std::vector<const std::byte*>& values);
 
 private:
     std::vector<const Field*> fields_;

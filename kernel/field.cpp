@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <stdexcept>
 
 namespace leme {
 
@@ -246,6 +247,25 @@ void Field::overwriteWithForced() {
                         elementSize_);
         }
     }
+}
+
+void Field::storeState(StateWriter& writer) const {
+    writer.write<std::uint64_t>(byteSize());
+    for (std::size_t i = 0; i < byteSize(); ++i) writer.write(data_[i]);
+    for (unsigned char m : forcedMask_) writer.write(m);
+    for (std::byte b : forcedBytes_) writer.write(b);
+    for (std::byte b : savedBytes_) writer.write(b);
+}
+
+void Field::restoreState(StateReader& reader) {
+    if (reader.read<std::uint64_t>() != byteSize()) {
+        throw std::runtime_error("snapshot: field " + path_ + " has another size");
+    }
+    for (std::size_t i = 0; i < byteSize(); ++i) data_[i] = reader.read<std::byte>();
+    for (unsigned char& m : forcedMask_) m = reader.read<unsigned char>();
+    for (std::byte& b : forcedBytes_) b = reader.read<std::byte>();
+    for (std::byte& b : savedBytes_) b = reader.read<std::byte>();
+    notifyForcing();
 }
 
 double Field::elementAsDouble(std::size_t element) const {

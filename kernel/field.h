@@ -14,6 +14,7 @@
 
 #include "kernel/field_type.h"
 #include "kernel/literal.h"
+#include "kernel/persist.h"
 #include "kernel/result.h"
 
 namespace leme {
@@ -63,6 +64,9 @@ public:
 
     // Writes forced values over the model's memory (inputs and parameters; see the file comment).
     void overwriteWithForced();
+    // Snapshots: memory, forcing and the pre-force values, exactly.
+    void storeState(StateWriter& writer) const;
+    void restoreState(StateReader& reader);
     // Raw access for links and snapshots.
     std::byte* data() { return data_; }
     const std::byte* data() const { return data_; }

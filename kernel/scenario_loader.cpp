@@ -31,7 +31,7 @@ public:
         sim_->connect();
         if (!phaseSchedule()) return nullptr;
         sim_->initialise();
-        if (!phaseForcings()) return nullptr;
+        if (!phaseForcings() || !phaseSteering()) return nullptr;
         return std::move(sim_);
     }
 
@@ -191,6 +191,45 @@ private:
             Field* field = sim_->findField(address->path);
             if (Result r = field->force(st.value, address->element); !r) {
                 error(st.valueWhere, r.message);
+            }
+        }
+        return errors_.size() == before;
+    }
+
+    // Adapters (thesis Fig 5.11) and breakpoints.
+    bool phaseSteering() {
+        const std::size_t before = errors_.size();
+        for (const auto& st : parsed_.statements) {
+            if (st.kind == Kind::Adapter) {
+                std::vector<std::string> words;
+                for (const auto& t : st.tokens) words.push_back(t.text);
+                AdapterSpec spec;
+                std::size_t bad = 0;
+                std::string message;
+                if (!parseAdapterSpec(words, spec, bad, message)) {
+                    error(st.tokens[std::min(bad, st.tokens.size() - 1)].where, message);
+                } else if (Result r = sim_->addAdapter(spec); !r) {
+                    error(st.tokens[2].where, r.message);
+                }
+            } else if (st.kind == Kind::Breakpoint) {
+                Breakpoint breakpoint;
+                breakpoint.name = st.tokens[0].text;
+                breakpoint.requireAll = st.tokens[1].text == "all";
+                bool ok = true;
+                for (std::size_t i = 2; i < st.tokens.size(); ++i) {
+                    BreakRule rule;
+                    std::string message;
+                    if (!parseBreakRule(st.tokens[i].text, rule, message)) {
+                        error(st.tokens[i].where, message);
+                        ok = false;
+                    } else {
+                        breakpoint.rules.push_back(rule);
+                    }
+                }
+                if (!ok) continue;
+                if (Result r = sim_->breakpoints().add(breakpoint, *sim_); !r) {
+                    error(st.tokens.size() > 2 ? st.tokens[2].where : st.where, r.message);
+                }
             }
         }
         return errors_.size() == before;

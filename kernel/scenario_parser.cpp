@@ -124,6 +124,12 @@ private:
         }
         ScenarioStatement* block = &out_.statements[*blockIndex];
         const std::string blockModel = block->tokens[0].text;
+        if (block->kind == ScenarioStatement::Kind::Breakpoint) {
+            // The rule is the whole line ("Inst.Field[2] > 0").
+            const std::size_t start = line.text.find_first_not_of(" \t");
+            block->tokens.push_back({line.text.substr(start), at(line, start)});
+            return;
+        }
         if (block->kind == ScenarioStatement::Kind::Task) {
             if (t.size() != 1) {
                 error(t.size() > 1 ? t[1].where : t[0].where,
@@ -260,13 +266,31 @@ private:
                 error(keyword.where, "schedule needs a period (or repeat 0 for a single run)");
                 return;
             }
+        } else if (k == "adapter") {
+            if (t.size() < 4) {
+                expectCount(99, "adapter NAME -> FIELD [scale S] [bias B] [min A] [max B] "
+                                "[threshold T] [trigger ENTRYPOINT] [inhibited]");
+                return;
+            }
+            st.kind = Kind::Adapter;
+            st.tokens.assign(t.begin() + 1, t.end());
+        } else if (k == "breakpoint") {
+            if (t.size() < 2 || t.size() > 3 ||
+                (t.size() == 3 && t[2].text != "any" && t[2].text != "all")) {
+                error(t.size() > 2 ? t[2].where : keyword.where,
+                      "expected: breakpoint NAME [any|all], then one indented rule per line");
+                return;
+            }
+            st.kind = Kind::Breakpoint;
+            st.tokens = {t[1], t.size() == 3 ? t[2] : Token{"any", keyword.where}};
         } else {
             error(keyword.where, "unknown statement \"" + k +
                                      "\" (expected include, epoch, mission_start, model, set, "
-                                     "force, link, unlink, task or schedule)");
+                                     "force, link, unlink, task, schedule, adapter or breakpoint)");
             return;
         }
-        const bool opensBlock = st.kind == Kind::Model || st.kind == Kind::Task;
+        const bool opensBlock =
+            st.kind == Kind::Model || st.kind == Kind::Task || st.kind == Kind::Breakpoint;
         out_.statements.push_back(std::move(st));
         if (opensBlock) block = out_.statements.size() - 1;
     }

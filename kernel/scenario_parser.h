@@ -28,11 +28,25 @@ struct Token {
 };
 
 struct ScenarioStatement {
-    enum class Kind { Epoch, MissionStart, Model, Set, Force, Link, Unlink, Task, Schedule };
+    enum class Kind {
+        Epoch,
+        MissionStart,
+        Model,
+        Set,
+        Force,
+        Link,
+        Unlink,
+        Task,
+        Schedule,
+        Adapter,
+        Breakpoint
+    };
     Kind kind = Kind::Set;
     SourceLocation where;  // the keyword (or the first token of an indented parameter line)
     // Model: name, type.  Set/Force: path.  Link: source, destination.  Unlink: destination.
     // Task: name, then the entry points.  Schedule: task.  Epoch/MissionStart: the UTC text.
+    // Adapter: the words after "adapter".  Breakpoint: name, mode (any/all), then one token per
+    // rule line (its text; `where` of each token points at the rule).
     std::vector<Token> tokens;
     Literal value;  // Set/Force
     SourceLocation valueWhere;

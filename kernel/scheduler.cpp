@@ -79,6 +79,7 @@ std::optional<Nanoseconds> Scheduler::nextTime() const {
 void Scheduler::dispatch(EntryPoint& entryPoint) {
     entryPoint.owner->prepareInputs();
     entryPoint.body();
+    ++entryPoint.runs;
 }
 
 std::size_t Scheduler::runInstant(Nanoseconds time) {
@@ -112,6 +113,12 @@ std::size_t Scheduler::runInstant(Nanoseconds time) {
     }
     dispatches_ += count;
     return count;
+}
+
+void Scheduler::replacePending(const std::vector<ScheduledEvent>& events, EventId nextId) {
+    heap_ = events;
+    std::make_heap(heap_.begin(), heap_.end(), later);
+    nextId_ = nextId;
 }
 
 std::vector<ScheduledEvent> Scheduler::pending() const {

@@ -49,6 +49,9 @@ public:
     std::size_t runInstant(Nanoseconds time);
     std::uint64_t dispatchCount() const { return dispatches_; }
     std::vector<ScheduledEvent> pending() const;
+    EventId nextEventId() const { return nextId_; }
+    // Snapshots: replaces the queue (events refer to tasks of this scheduler).
+    void replacePending(const std::vector<ScheduledEvent>& events, EventId nextId);
 
     // Runs one entry point as the scheduler would.
     static void dispatch(EntryPoint& entryPoint);

@@ -192,6 +192,22 @@ void Simulator::initialise() {
 // ---------------------------------------------------------------------------------- steering
 
 Result Simulator::check(const SteeringCommand& command) const {
+    if (!command.target.empty() && command.target[0] == '@') {
+        const std::string name = command.target.substr(1);
+        for (const auto& a : adapters_) {
+            if (a->spec().name != name) continue;
+            if (command.action == SteeringAction::Trigger) {
+                return Result::failure("adapter " + command.target + " takes set or force");
+            }
+            if (command.action == SteeringAction::Unforce) {
+                return check({command.action, a->spec().target, {}});
+            }
+            const SteeringAdapter::Transfer t = a->transfer(command.value);
+            if (t.outcome == SteeringAdapter::Outcome::Refused) return Result::failure(t.message);
+            return check({command.action, a->spec().target, t.value});
+        }
+        return Result::failure("unknown adapter " + command.target);
+    }
     if (command.action == SteeringAction::Trigger) {
         if (!findEntryPoint(command.target)) {
             return Result::failure("unknown entry point " + command.target);
@@ -212,7 +228,53 @@ Result Simulator::check(const SteeringCommand& command) const {
     return field->check(command.value, address->element);
 }
 
+Result Simulator::executeThroughAdapter(const SteeringCommand& command) {
+    SteeringAdapter* adapter = findAdapter(command.target.substr(1));
+    if (!adapter) return Result::failure("unknown adapter " + command.target);
+    const AdapterSpec& spec = adapter->spec();
+    if (command.action == SteeringAction::Unforce) {
+        return execute({SteeringAction::Unforce, spec.target, {}});
+    }
+    const SteeringAdapter::Transfer t = adapter->transfer(command.value);
+    if (t.outcome == SteeringAdapter::Outcome::Refused) return Result::failure(t.message);
+    if (t.outcome == SteeringAdapter::Outcome::HeldBack) return Result::success(t.message);
+    // The journal records what reached the field (and the trigger), so a replay needs no adapter.
+    if (Result r = execute({command.action, spec.target, t.value}); !r) return r;
+    adapter->commit(t.value);
+    if (!spec.trigger.empty()) return execute({SteeringAction::Trigger, spec.trigger, {}});
+    return Result::success();
+}
+
+Result Simulator::addAdapter(const AdapterSpec& spec) {
+    if (findAdapter(spec.name)) return Result::failure("adapter @" + spec.name + " already exists");
+    auto address = parseFieldAddress(spec.target);
+    const Field* field = address ? findField(address->path) : nullptr;
+    if (!field) return Result::failure("adapter @" + spec.name + ": unknown field " + spec.target);
+    if (address->element && (*address->element >= field->count() || field->count() == 1)) {
+        return Result::failure("adapter @" + spec.name + ": " + spec.target + " has no such element");
+    }
+    if (!spec.trigger.empty() && !findEntryPoint(spec.trigger)) {
+        return Result::failure("adapter @" + spec.name + ": unknown entry point " + spec.trigger);
+    }
+    adapters_.push_back(std::make_unique<SteeringAdapter>(spec));
+    return Result::success();
+}
+
+Result Simulator::removeAdapter(const std::string& name) {
+    const auto before = adapters_.size();
+    std::erase_if(adapters_, [&](const auto& a) { return a->spec().name == name; });
+    return before == adapters_.size() ? Result::failure("no adapter @" + name) : Result::success();
+}
+
+SteeringAdapter* Simulator::findAdapter(const std::string& name) {
+    for (auto& a : adapters_) {
+        if (a->spec().name == name) return a.get();
+    }
+    return nullptr;
+}
+
 Result Simulator::execute(const SteeringCommand& command) {
+    if (!command.target.empty() && command.target[0] == '@') return executeThroughAdapter(command);
     if (Result r = check(command); !r) return r;
     if (command.action == SteeringAction::Trigger) {
         EntryPoint* ep = findEntryPoint(command.target);
@@ -255,6 +317,17 @@ std::future<Result> Simulator::post(SteeringCommand command) {
     return future;
 }
 
+std::future<Result> Simulator::post(std::function<Result(Simulator&)> task) {
+    std::future<Result> future;
+    {
+        std::lock_guard lock(queueMutex_);
+        taskQueue_.push_back({std::move(task), {}});
+        future = taskQueue_.back().promise.get_future();
+    }
+    queueChanged_.notify_all();
+    return future;
+}
+
 void Simulator::post(ControlCommand command) {
     {
         std::lock_guard lock(queueMutex_);
@@ -266,12 +339,21 @@ void Simulator::post(ControlCommand command) {
 Result Simulator::applyQueued() {
     std::deque<PendingSteering> steering;
     std::deque<ControlCommand> control;
+    std::deque<PendingTask> tasks;
     {
         std::lock_guard lock(queueMutex_);
         steering.swap(steeringQueue_);
         control.swap(controlQueue_);
+        tasks.swap(taskQueue_);
     }
     for (auto& pending : steering) pending.promise.set_value(execute(pending.command));
+    for (auto& pending : tasks) {
+        try {
+            pending.promise.set_value(pending.task(*this));
+        } catch (const std::exception& e) {
+            pending.promise.set_value(Result::failure(e.what()));
+        }
+    }
     for (const ControlCommand& c : control) {
         if (c.speed) {
             time_.setSpeed(*c.speed);
@@ -297,8 +379,13 @@ Result Simulator::applyDueJournal(Nanoseconds instant) {
     return Result::success();
 }
 
-void Simulator::addInstantObserver(std::function<void(Nanoseconds)> observer) {
+std::size_t Simulator::addInstantObserver(std::function<void(Nanoseconds)> observer) {
     instantObservers_.push_back(std::move(observer));
+    return instantObservers_.size() - 1;
+}
+
+void Simulator::removeInstantObserver(std::size_t id) {
+    if (id < instantObservers_.size()) instantObservers_[id] = nullptr;
 }
 
 // -------------------------------------------------------------------------------------- loop
@@ -316,7 +403,9 @@ Result Simulator::executeInstant(Nanoseconds time) {
         return Result::failure(std::string("at t=") + formatSeconds(time) + " s: " + e.what());
     }
     ++instants_;
-    for (const auto& observer : instantObservers_) observer(time);
+    for (const auto& observer : instantObservers_) {
+        if (observer) observer(time);
+    }
     return Result::success();
 }
 
@@ -328,7 +417,7 @@ Result Simulator::run(std::optional<Nanoseconds> stopAt) {
         std::lock_guard lock(queueMutex_);
         runRequest_ = RunRequest::Run;
     }
-    return loop(stopAt, false);
+    return loop(stopAt, true);
 }
 
 Result Simulator::serve() { return loop(std::nullopt, false); }
@@ -382,7 +471,7 @@ Result Simulator::loop(std::optional<Nanoseconds> stopAt, bool returnWhenHeld) {
             if (returnWhenHeld) break;
             std::unique_lock lock(queueMutex_);
             queueChanged_.wait(lock, [&] {
-                return !steeringQueue_.empty() || !controlQueue_.empty();
+                return !steeringQueue_.empty() || !controlQueue_.empty() || !taskQueue_.empty();
             });
             continue;
         }
@@ -405,7 +494,7 @@ Result Simulator::loop(std::optional<Nanoseconds> stopAt, bool returnWhenHeld) {
                                       time_.speed().factor));
             std::unique_lock lock(queueMutex_);
             if (queueChanged_.wait_until(lock, deadline, [&] {
-                    return !steeringQueue_.empty() || !controlQueue_.empty();
+                    return !steeringQueue_.empty() || !controlQueue_.empty() || !taskQueue_.empty();
                 })) {
                 continue;
             }
@@ -418,6 +507,15 @@ Result Simulator::loop(std::optional<Nanoseconds> stopAt, bool returnWhenHeld) {
         time_.setSimulationTime(instant);
         if (outcome = executeInstant(instant); !outcome) return fail(outcome);
         if (request == RunRequest::Step) hold();
+        if (!breakpoints_.empty()) {
+            if (auto fired = breakpoints_.evaluate()) {
+                lastBreak_ = fired;
+                lastBreakTime_ = instant;
+                logger_.event("Breakpoint", fired->name + ": " + fired->rule + " at t=" +
+                                                formatSeconds(instant) + " s");
+                hold();
+            }
+        }
     }
     bool exiting;
     {

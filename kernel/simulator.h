@@ -20,12 +20,14 @@
 #include <string>
 #include <vector>
 
+#include "kernel/breakpoint.h"
 #include "kernel/event_manager.h"
 #include "kernel/field_link.h"
 #include "kernel/journal.h"
 #include "kernel/logger.h"
 #include "kernel/model.h"
 #include "kernel/scheduler.h"
+#include "kernel/steering_adapter.h"
 #include "kernel/time_keeper.h"
 
 namespace leme {
@@ -91,14 +93,37 @@ public:
     // Entries to apply when the clock reaches their times (replay of a recorded journal).
     void scheduleJournal(std::vector<JournalEntry> entries);
 
+    // --- Steering adapters (commands address them as "@Name") ---
+    Result addAdapter(const AdapterSpec& spec);
+    Result removeAdapter(const std::string& name);
+    SteeringAdapter* findAdapter(const std::string& name);
+    const std::vector<std::unique_ptr<SteeringAdapter>>& adapters() const { return adapters_; }
+
+    // --- Breakpoints, checked after every instant ---
+    BreakpointSet& breakpoints() { return breakpoints_; }
+    // The breakpoint that held the run last, and when; cleared by clearLastBreak().
+    const std::optional<BreakpointSet::Hit>& lastBreak() const { return lastBreak_; }
+    void clearLastBreak() { lastBreak_.reset(); }
+    Nanoseconds lastBreakTime() const { return lastBreakTime_; }
+
+    // --- Snapshots (call between instants, on the simulation thread) ---
+    // A fingerprint of the scenario's structure (models, types, fields, tasks): a snapshot
+    // restores only into a simulator with the same one.
+    std::uint64_t identity() const;
+    void storeState(StateWriter& writer) const;
+    // Restores a payload made by storeState; on any error the simulation is left as it was.
+    Result restoreState(const std::byte* data, std::size_t size);
+
     // --- From any thread ---
     std::future<Result> post(SteeringCommand command);
     void post(ControlCommand command);
+    // Runs `task` on the simulation thread between instants (store, restore, breakpoints...).
+    std::future<Result> post(std::function<Result(Simulator&)> task);
 
     // --- The loop ---
-    // Runs every instant up to and including `stopAt` (the clock then reads stopAt), or, without stopAt,
-    // until an Exit request. A Hold request pauses the loop, which then waits for commands.
-    // Returns failure if an entry point threw (the simulation is then held in Standby).
+    // Runs every instant up to and including `stopAt` (the clock then reads stopAt). Returns
+    // early when held (a Hold request or a breakpoint) or on Exit. Returns failure if an entry
+    // point threw (the simulation is then held in Standby).
     Result run(std::optional<Nanoseconds> stopAt);
     // Runs the events of the next scheduled time, then holds.
     Result step();
@@ -107,7 +132,8 @@ public:
     Result serve();
 
     // Called with the instant's time just after the events due at that time have run.
-    void addInstantObserver(std::function<void(Nanoseconds)> observer);
+    std::size_t addInstantObserver(std::function<void(Nanoseconds)> observer);
+    void removeInstantObserver(std::size_t id);
 
     std::uint64_t overruns() const { return overruns_; }
     std::uint64_t instantsExecuted() const { return instants_; }
@@ -117,6 +143,12 @@ private:
         SteeringCommand command;
         std::promise<Result> promise;
     };
+    struct PendingTask {
+        std::function<Result(Simulator&)> task;
+        std::promise<Result> promise;
+    };
+    Result executeThroughAdapter(const SteeringCommand& command);
+    void applyState(StateReader& reader);
 
     void publishTree(Model& model);
     void setState(SimulatorState state);
@@ -151,6 +183,11 @@ private:
     std::condition_variable queueChanged_;
     std::deque<PendingSteering> steeringQueue_;
     std::deque<ControlCommand> controlQueue_;
+    std::deque<PendingTask> taskQueue_;
+    std::vector<std::unique_ptr<SteeringAdapter>> adapters_;
+    BreakpointSet breakpoints_;
+    std::optional<BreakpointSet::Hit> lastBreak_;
+    Nanoseconds lastBreakTime_ = 0;
     RunRequest runRequest_ = RunRequest::Hold;
 
     std::chrono::steady_clock::time_point paceWallAnchor_;

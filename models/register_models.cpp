@@ -27,9 +27,11 @@ void registerTestingModels(ModelRegistry& registry) {
 
 void registerAllModels(ModelRegistry& registry) {
     registerTestingModels(registry);
+#ifndef LEME_TESTING_MODELS_ONLY
     registerDynamicsModels(registry);
     registerEnvironmentModels(registry);
     registerIlluminationModels(registry);
+#endif
 }
 
 }  // namespace leme::models

@@ -22,6 +22,8 @@ leme_test(test_cli scenario cli/test_cli.cpp)
 add_dependencies(test_cli leme-cli)
 
 # Each model area registers its own tests.
-include(models/dynamics.cmake)
-include(models/environment.cmake)
-include(models/illumination.cmake)
+if(NOT LEME_TESTING_MODELS_ONLY)
+  include(models/dynamics.cmake)
+  include(models/environment.cmake)
+  include(models/illumination.cmake)
+endif()

@@ -1,0 +1,248 @@
+// leme-cli validate, fields and run, and the run driver that branch shares.
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "app/cli_commands.h"
+#include "kernel/csv_recorder.h"
+#include "kernel/model_registry.h"
+#include "kernel/scenario_loader.h"
+#include "kernel/session_recorder.h"
+#include "kernel/snapshot_file.h"
+
+namespace leme::cli {
+
+namespace {
+
+std::atomic<bool> interrupted{false};
+
+// Every glob must match at least one field: a typo should not silently record nothing.
+bool resolveGlobs(const Simulator& sim, const std::vector<std::string>& globs,
+                  std::vector<const Field*>& out, std::string& error) {
+    for (const auto& glob : globs) {
+        auto matched = sim.fieldsMatching(glob);
+        if (matched.empty()) {
+            error = "no field matches \"" + glob + "\"";
+            return false;
+        }
+        for (Field* f : matched) {
+            if (std::find(out.begin(), out.end(), f) == out.end()) out.push_back(f);
+        }
+    }
+    return true;
+}
+
+bool applySteering(Simulator& sim, const std::vector<Assignment>& list, SteeringAction action,
+                   const char* flag) {
+    for (const auto& a : list) {
+        LiteralError literalError;
+        auto literal = parseLiteral(a.value, &literalError);
+        if (!literal) {
+            fail(std::string(flag) + " " + a.original + ": " + literalError.message);
+            return false;
+        }
+        if (Result r = sim.execute({action, a.path, *literal}); !r) {
+            fail(std::string(flag) + " " + a.original + ": " + r.message);
+            return false;
+        }
+    }
+    return true;
+}
+
+}  // namespace
+
+int fail(const std::string& message) {
+    std::cerr << "leme-cli: " << message << '\n';
+    return kExitError;
+}
+
+std::unique_ptr<Simulator> loadForCli(const std::string& scenario,
+                                      std::optional<TaiNanoseconds> epoch,
+                                      const ModelRegistry& registry) {
+    ScenarioOptions scenarioOptions;
+    scenarioOptions.epoch = epoch;
+    LoadedScenario loaded = loadScenario(scenario, registry, scenarioOptions);
+    for (const auto& e : loaded.errors) std::cerr << e << '\n';
+    if (loaded.simulator) {
+        loaded.simulator->logger().addListener([](const LogEntry& e) {
+            if (e.level == LogLevel::Warning || e.level == LogLevel::Error) {
+                std::cerr << formatLogEntry(e) << '\n';
+            }
+        });
+    }
+    return std::move(loaded.simulator);
+}
+
+bool scheduleJournalFile(Simulator& sim, const std::string& path, std::optional<Nanoseconds> after) {
+    std::ifstream in(path);
+    if (!in) {
+        fail("--journal " + path + ": cannot open");
+        return false;
+    }
+    std::stringstream text;
+    text << in.rdbuf();
+    std::vector<JournalEntry> entries;
+    std::string error;
+    if (!parseJournal(text.str(), path, entries, error)) {
+        std::cerr << error << '\n';
+        return false;
+    }
+    for (const auto& e : entries) {
+        Result r = sim.check(e.command);
+        if (r && after && e.time <= *after) {
+            r = Result::failure("entry at " + formatSeconds(e.time) +
+                                " s is not after the branch time " + formatSeconds(*after) + " s");
+        }
+        if (!r) {
+            std::cerr << path << ":" << e.line << ":1: error: " << r.message << '\n';
+            return false;
+        }
+    }
+    sim.scheduleJournal(std::move(entries));
+    return true;
+}
+
+int commandValidate(const Options& options, const ModelRegistry& registry) {
+    auto sim = loadForCli(options.scenario, options.epoch, registry);
+    if (!sim) return kExitError;
+    std::cout << scenarioMainFile(options.scenario) << ": ok (" << sim->fields().size()
+              << " fields, " << sim->scheduler().tasks().size() << " tasks)\n";
+    return 0;
+}
+
+int commandFields(const Options& options, const ModelRegistry& registry) {
+    auto sim = loadForCli(options.scenario, options.epoch, registry);
+    if (!sim) return kExitError;
+    for (const Field* f : sim->fields()) {
+        const auto& meta = f->meta();
+        std::cout << f->path() << '\t' << fieldTypeName(f->type(), f->count()) << '\t'
+                  << (meta.unit.empty() ? "-" : meta.unit) << '\t' << fieldKindName(meta.kind)
+                  << '\t' << meta.description << '\n';
+    }
+    return 0;
+}
+
+int driveRun(Simulator& sim, const Options& options, SessionRecorder* recorder) {
+    std::unique_ptr<CsvRecorder> csv;
+    if (options.record) {
+        std::vector<const Field*> fields;
+        std::string error;
+        if (!resolveGlobs(sim, options.recordFields, fields, error)) return fail("--fields: " + error);
+        csv = std::make_unique<CsvRecorder>(fields, options.every);
+        if (!csv->open(*options.record)) return fail("--record " + *options.record + ": cannot write");
+        sim.addInstantObserver([&](Nanoseconds t) { csv->record(t); });
+    }
+    std::vector<const Field*> finalFields;
+    if (!options.printFinal.empty()) {
+        std::string error;
+        if (!resolveGlobs(sim, options.printFinal, finalFields, error)) {
+            return fail("--print-final: " + error);
+        }
+    }
+    for (std::size_t i = 0; i < options.breaks.size(); ++i) {
+        Breakpoint breakpoint;
+        breakpoint.name = "break" + std::to_string(i + 1);
+        BreakRule rule;
+        std::string error;
+        if (!parseBreakRule(options.breaks[i], rule, error)) return fail("--break: " + error);
+        breakpoint.rules.push_back(rule);
+        if (Result r = sim.breakpoints().add(breakpoint, sim); !r) {
+            return fail("--break " + options.breaks[i] + ": " + r.message);
+        }
+    }
+
+    // Ctrl-C ends the run cleanly: outputs are still written.
+    std::signal(SIGINT, [](int) { interrupted = true; });
+    sim.addInstantObserver([&](Nanoseconds) {
+        if (interrupted) sim.post(ControlCommand{RunRequest::Exit, std::nullopt});
+    });
+
+    // Run in legs: to each snapshot time, then to the end; a breakpoint ends the run.
+    std::vector<SnapshotAt> snapshots = options.snapshotsAt;
+    std::stable_sort(snapshots.begin(), snapshots.end(),
+                     [](const SnapshotAt& a, const SnapshotAt& b) { return a.time < b.time; });
+    const auto wallStart = std::chrono::steady_clock::now();
+    Result outcome = Result::success();
+    std::optional<BreakpointSet::Hit> hit;
+    auto leg = [&](std::optional<Nanoseconds> to) {
+        outcome = sim.run(to);
+        if (sim.lastBreak()) hit = sim.lastBreak();
+        return outcome.ok && !hit && sim.state() == SimulatorState::Standby;
+    };
+    bool going = true;
+    for (const SnapshotAt& s : snapshots) {
+        if (options.until && s.time > *options.until) continue;
+        if (!(going = leg(s.time))) break;
+        if (Result r = storeSnapshotFile(sim, s.file); !r) return fail("--snapshot-at: " + r.message);
+    }
+    if (going) leg(options.until);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+
+    int exitCode = 0;
+    if (csv && !csv->good()) exitCode = fail("--record " + *options.record + ": write failed");
+    if (recorder) {
+        if (Result r = recorder->finish(); !r) exitCode = fail("--session: " + r.message);
+    }
+    if (hit) {
+        std::cout << "break: " << hit->rule << " at t=" << formatSeconds(sim.lastBreakTime())
+                  << '\n';
+    }
+    for (const Field* f : finalFields) std::cout << f->path() << " = " << f->valueText() << '\n';
+    if (options.writeJournal) {
+        std::ofstream out(*options.writeJournal, std::ios::trunc);
+        out << formatJournal(sim.journal());
+        if (!out) exitCode = fail("--write-journal " + *options.writeJournal + ": cannot write");
+    }
+    const double simulated = nanosecondsToSeconds(sim.simulationTime());
+    std::fprintf(stderr,
+                 "leme-cli: %s s simulated, %llu instants, %llu entry points, %.3f s wall "
+                 "(%.0fx real time), %llu overruns\n",
+                 formatSeconds(sim.simulationTime()).c_str(),
+                 static_cast<unsigned long long>(sim.instantsExecuted()),
+                 static_cast<unsigned long long>(sim.scheduler().dispatchCount()), wall,
+                 wall > 0 ? simulated / wall : 0.0,
+                 static_cast<unsigned long long>(sim.overruns()));
+    if (!outcome) return fail(outcome.message);
+    return exitCode;
+}
+
+int commandRun(const Options& options, const ModelRegistry& registry) {
+    auto sim = loadForCli(options.scenario, options.epoch, registry);
+    if (!sim) return kExitError;
+    sim->timeKeeper().setSpeed(options.speed);
+    if (options.restore) {
+        if (Result r = restoreSnapshotFile(*sim, *options.restore); !r) {
+            return fail("--restore: " + r.message);
+        }
+    }
+    if (!applySteering(*sim, options.sets, SteeringAction::Set, "--set") ||
+        !applySteering(*sim, options.forces, SteeringAction::Force, "--force")) {
+        return kExitError;
+    }
+    if (options.journal && !scheduleJournalFile(*sim, *options.journal, std::nullopt)) {
+        return kExitError;
+    }
+    Session session;
+    std::unique_ptr<SessionRecorder> recorder;
+    if (options.session) {
+        if (Result r = Session::create(*options.session, scenarioMainFile(options.scenario),
+                                       options.epoch, sim->identity(), session);
+            !r) {
+            return fail("--session: " + r.message);
+        }
+        SessionNode root{"0", "", sim->simulationTime(), sim->simulationTime(),
+                         options.title.empty() ? "run" : options.title};
+        recorder = std::make_unique<SessionRecorder>(*sim, session, root);
+        if (Result r = recorder->start(); !r) return fail("--session: " + r.message);
+    }
+    return driveRun(*sim, options, recorder.get());
+}
+
+}  // namespace leme::cli

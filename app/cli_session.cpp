@@ -1,0 +1,152 @@
+// leme-cli tree, branch and export: working with a session's history tree.
+
+#include <cstring>
+#include <fstream>
+#include <iostream>
+
+#include "app/cli_commands.h"
+#include "kernel/csv_recorder.h"
+#include "kernel/path_glob.h"
+#include "kernel/session_history.h"
+#include "kernel/simulator.h"
+#include "kernel/session_recorder.h"
+#include "kernel/snapshot_file.h"
+
+namespace leme::cli {
+
+namespace {
+
+bool openSession(const std::string& directory, Session& session) {
+    if (Result r = Session::open(directory, session); !r) {
+        fail(r.message);
+        return false;
+    }
+    return true;
+}
+
+// The session's scenario, checked to be the one the session was recorded with.
+std::unique_ptr<Simulator> loadSessionScenario(const Session& session, const ModelRegistry& registry) {
+    auto sim = loadForCli(session.scenario(), session.epoch(), registry);
+    if (sim && sim->identity() != session.identity()) {
+        fail(session.directory() + ": the scenario " + session.scenario() +
+             " has changed since this session was recorded (models, fields or tasks differ)");
+        return nullptr;
+    }
+    return sim;
+}
+
+}  // namespace
+
+int commandTree(const Options& options) {
+    Session session;
+    if (!openSession(options.scenario, session)) return kExitError;
+    std::cout << "# node\tparent\tspan_s\ttitle\n";
+    for (const SessionNode& n : session.nodes()) {
+        std::cout << n.id << '\t' << (n.parent.empty() ? "-" : n.parent) << '\t'
+                  << formatSeconds(n.start) << "-" << formatSeconds(n.end) << '\t' << n.title
+                  << '\n';
+    }
+    return 0;
+}
+
+int commandBranch(const Options& options, const ModelRegistry& registry) {
+    Session session;
+    if (!openSession(options.scenario, session)) return kExitError;
+    const SessionNode* found = session.find(options.node);
+    if (!found) return fail(options.scenario + ": no node " + options.node);
+    const SessionNode parentNode = *found;  // a copy: adding the child reallocates the list
+    const SessionNode* parent = &parentNode;
+    const Nanoseconds at = *options.at;
+    if (at > parent->end || (!parent->parent.empty() && at < parent->start)) {
+        return fail("--at " + formatSeconds(at) + ": node " + parent->id + " spans " +
+                    formatSeconds(parent->start) + "-" + formatSeconds(parent->end) + " s");
+    }
+    auto sim = loadSessionScenario(session, registry);
+    if (!sim) return kExitError;
+
+    // Restore the keyframe at or before t, then re-run the composed journal up to t.
+    std::string keyframe;
+    Nanoseconds keyTime = 0;
+    if (Result r = session.keyframeAtOrBefore(parent->id, at, keyframe, keyTime); !r) {
+        return fail(r.message);
+    }
+    if (Result r = restoreSnapshotFile(*sim, keyframe); !r) return fail(r.message);
+    std::vector<JournalEntry> history;
+    if (Result r = session.composedJournal(parent->id, at, history); !r) return fail(r.message);
+    std::erase_if(history, [&](const JournalEntry& e) { return e.time <= keyTime; });
+    sim->scheduleJournal(history);
+    while (sim->simulationTime() < at) {
+        if (Result r = sim->run(at); !r) return fail("re-running to the branch time: " + r.message);
+        sim->clearLastBreak();
+    }
+
+    SessionNode child{session.nextChildId(parent->id), parent->id, at, at,
+                      options.title.empty() ? "branch of " + parent->id : options.title};
+    SessionRecorder recorder(*sim, session, child);
+    if (Result r = recorder.start(); !r) return fail(r.message);
+    if (options.journal && !scheduleJournalFile(*sim, *options.journal, at)) return kExitError;
+    Options run = options;
+    run.until = options.until.value_or(std::max(parent->end, at));
+    const int code = driveRun(*sim, run, &recorder);
+    if (code == 0) {
+        std::cerr << "leme-cli: node " << child.id << " branched from " << parent->id << " at t="
+                  << formatSeconds(at) << " s\n";
+    }
+    return code;
+}
+
+int commandExport(const Options& options, const ModelRegistry& registry) {
+    Session session;
+    if (!openSession(options.scenario, session)) return kExitError;
+    SessionHistory history;
+    if (Result r = history.open(session, options.node); !r) return fail(r.message);
+    auto sim = loadSessionScenario(session, registry);
+    if (!sim) return kExitError;
+
+    // Where each recorded field sits in a frame, and which of them the globs choose.
+    const auto& recorded = history.fieldPaths();
+    std::vector<std::size_t> offsets;
+    std::size_t offset = sizeof(Nanoseconds);
+    for (const auto& path : recorded) {
+        const Field* f = sim->findField(path);
+        if (!f) return fail("recorded field " + path + " is not in the scenario");
+        offsets.push_back(offset);
+        offset += f->byteSize();
+    }
+    std::vector<const Field*> chosen;
+    std::vector<std::size_t> chosenOffsets;
+    for (const auto& glob : options.recordFields) {
+        bool any = false;
+        for (std::size_t i = 0; i < recorded.size(); ++i) {
+            if (!globMatch(glob, recorded[i])) continue;
+            any = true;
+            chosen.push_back(sim->findField(recorded[i]));
+            chosenOffsets.push_back(offsets[i]);
+        }
+        if (!any) {
+            return fail("--fields: no recorded field matches \"" + glob +
+                        "\" (sessions record the state fields)");
+        }
+    }
+    std::ofstream out(*options.csv, std::ios::trunc);
+    if (!out) return fail("--csv " + *options.csv + ": cannot write");
+    out << CsvRecorder::header(chosen) << '\n';
+    std::vector<const std::byte*> values(chosen.size());
+    std::uint64_t rows = 0;
+    history.forEach([&](const std::byte* frame) {
+        Nanoseconds t;
+        std::memcpy(&t, frame, sizeof t);
+        for (std::size_t k = 0; k < chosen.size(); ++k) values[k] = frame + chosenOffsets[k];
+        out << CsvRecorder::row(t, chosen, values) << '\n';
+        ++rows;
+    });
+    if (!out) return fail("--csv " + *options.csv + ": write failed");
+    if (history.droppedBytes() > 0) {
+        std::cerr << "leme-cli: " << history.droppedBytes()
+                  << " bytes of an incomplete last chunk were skipped\n";
+    }
+    std::cerr << "leme-cli: exported " << rows << " frames of node " << options.node << '\n';
+    return 0;
+}
+
+}  // namespace leme::cli

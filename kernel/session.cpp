@@ -1,0 +1,224 @@
+#include "kernel/session.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "kernel/snapshot_file.h"
+
+namespace leme {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::byte> bytesOf(const std::string& text) {
+    const auto* p = reinterpret_cast<const std::byte*>(text.data());
+    return {p, p + text.size()};
+}
+
+std::string hex(std::uint64_t value) {
+    char buffer[20];
+    std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(value));
+    return buffer;
+}
+
+std::string readText(const fs::path& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+}  // namespace
+
+Result Session::create(const std::string& directory, const std::string& scenario,
+                       std::optional<TaiNanoseconds> epoch, std::uint64_t identity,
+                       Session& session) {
+    std::error_code ec;
+    if (fs::exists(directory) && !fs::is_empty(directory, ec)) {
+        return Result::failure(directory + ": session folder exists and is not empty");
+    }
+    fs::create_directories(fs::path(directory) / "nodes", ec);
+    if (ec) return Result::failure(directory + ": cannot create (" + ec.message() + ")");
+    session = Session{};
+    session.directory_ = directory;
+    session.scenario_ = fs::absolute(scenario).lexically_normal().string();
+    session.epoch_ = epoch;
+    session.identity_ = identity;
+    std::string text = "# Leme session\nformat 1\nscenario " + session.scenario_ + "\nidentity " +
+                       hex(identity) + "\n";
+    if (epoch) text += "epoch " + formatUtc(*epoch) + "\n";
+    if (Result r = writeFileAtomically((fs::path(directory) / "session.txt").string(), bytesOf(text));
+        !r) {
+        return r;
+    }
+    return session.saveTree();
+}
+
+Result Session::open(const std::string& directory, Session& session) {
+    session = Session{};
+    session.directory_ = directory;
+    const fs::path info = fs::path(directory) / "session.txt";
+    std::ifstream in(info);
+    if (!in) return Result::failure(directory + ": not a Leme session (no session.txt)");
+    std::string line;
+    int number = 0;
+    while (std::getline(in, line)) {
+        ++number;
+        if (line.empty() || line[0] == '#') continue;
+        const auto space = line.find(' ');
+        const std::string key = line.substr(0, space);
+        const std::string value = space == std::string::npos ? "" : line.substr(space + 1);
+        if (key == "format") {
+            if (value != "1") {
+                return Result::failure(info.string() + ":" + std::to_string(number) +
+                                       ": session format " + value + " is not one this Leme reads");
+            }
+        } else if (key == "scenario") {
+            session.scenario_ = value;
+        } else if (key == "identity") {
+            session.identity_ = std::stoull(value, nullptr, 16);
+        } else if (key == "epoch") {
+            session.epoch_ = parseUtc(value);
+        }
+    }
+    const fs::path tree = fs::path(directory) / "tree.txt";
+    std::ifstream treeIn(tree);
+    if (!treeIn) return Result::failure(directory + ": session has no tree.txt");
+    number = 0;
+    while (std::getline(treeIn, line)) {
+        ++number;
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream fields(line);
+        SessionNode node;
+        std::string parent, start, end;
+        std::getline(fields, node.id, '\t');
+        std::getline(fields, parent, '\t');
+        std::getline(fields, start, '\t');
+        std::getline(fields, end, '\t');
+        std::getline(fields, node.title);
+        auto s = parseSeconds(start), e = parseSeconds(end);
+        if (node.id.empty() || !s || !e) {
+            return Result::failure(tree.string() + ":" + std::to_string(number) +
+                                   ": expected ID<TAB>PARENT<TAB>START<TAB>END<TAB>TITLE");
+        }
+        node.parent = parent == "-" ? "" : parent;
+        node.start = *s;
+        node.end = *e;
+        session.nodes_.push_back(node);
+    }
+    return Result::success();
+}
+
+const SessionNode* Session::find(const std::string& id) const {
+    for (const auto& n : nodes_) {
+        if (n.id == id) return &n;
+    }
+    return nullptr;
+}
+
+std::string Session::nodeDirectory(const std::string& id) const {
+    return (fs::path(directory_) / "nodes" / id).string();
+}
+
+std::string Session::nextChildId(const std::string& parent) const {
+    int highest = 0;
+    const std::string prefix = parent + ".";
+    for (const auto& n : nodes_) {
+        if (n.parent == parent && n.id.rfind(prefix, 0) == 0) {
+            highest = std::max(highest, std::stoi(n.id.substr(prefix.size())));
+        }
+    }
+    return prefix + std::to_string(highest + 1);
+}
+
+Result Session::saveNode(const SessionNode& node, bool durable) {
+    auto it = std::find_if(nodes_.begin(), nodes_.end(),
+                           [&](const SessionNode& n) { return n.id == node.id; });
+    if (it == nodes_.end()) {
+        nodes_.push_back(node);
+    } else {
+        *it = node;
+    }
+    return saveTree(durable);
+}
+
+Result Session::saveTree(bool durable) const {
+    std::string text = "# node\tparent\tstart_s\tend_s\ttitle\n";
+    for (const auto& n : nodes_) {
+        text += n.id + "\t" + (n.parent.empty() ? "-" : n.parent) + "\t" + formatSeconds(n.start) +
+                "\t" + formatSeconds(n.end) + "\t" + n.title + "\n";
+    }
+    return writeFileAtomically((fs::path(directory_) / "tree.txt").string(), bytesOf(text),
+                               durable);
+}
+
+std::vector<HistorySegment> Session::history(const std::string& id, Nanoseconds upTo) const {
+    std::vector<HistorySegment> chain;
+    const SessionNode* node = find(id);
+    Nanoseconds limit = upTo;
+    while (node) {
+        const Nanoseconds from = node->parent.empty() ? -1 : node->start;
+        chain.push_back({node->id, from, limit});
+        limit = node->start;
+        node = node->parent.empty() ? nullptr : find(node->parent);
+    }
+    std::reverse(chain.begin(), chain.end());
+    // A branch before a parent's start would make an empty segment; drop those.
+    std::erase_if(chain, [](const HistorySegment& s) { return s.to <= s.from; });
+    return chain;
+}
+
+Result Session::composedJournal(const std::string& id, Nanoseconds upTo,
+                                std::vector<JournalEntry>& entries) const {
+    entries.clear();
+    for (const HistorySegment& segment : history(id, upTo)) {
+        const fs::path path = fs::path(nodeDirectory(segment.node)) / "journal.txt";
+        std::vector<JournalEntry> own;
+        std::string error;
+        if (!parseJournal(readText(path), path.string(), own, error)) return Result::failure(error);
+        for (auto& e : own) {
+            if (e.time > segment.from && e.time <= segment.to) entries.push_back(e);
+        }
+    }
+    return Result::success();
+}
+
+Result Session::keyframeAtOrBefore(const std::string& id, Nanoseconds t, std::string& path,
+                                   Nanoseconds& time) const {
+    bool found = false;
+    for (const HistorySegment& segment : history(id, t)) {
+        const fs::path folder = fs::path(nodeDirectory(segment.node)) / "keyframes";
+        std::error_code ec;
+        for (const auto& entry : fs::directory_iterator(folder, ec)) {
+            if (entry.path().extension() != ".snap") continue;
+            const auto k = parseSeconds(entry.path().stem().string());
+            if (!k || *k <= segment.from || *k > segment.to) continue;
+            if (!found || *k > time) {
+                time = *k;
+                path = entry.path().string();
+                found = true;
+            }
+        }
+    }
+    if (!found) {
+        return Result::failure("node " + id + " has no keyframe at or before t=" + formatSeconds(t));
+    }
+    return Result::success();
+}
+
+Result Session::recordedFields(const std::string& id, std::vector<std::string>& paths) const {
+    const fs::path path = fs::path(nodeDirectory(id)) / "fields.txt";
+    std::ifstream in(path);
+    if (!in) return Result::failure(path.string() + ": missing");
+    paths.clear();
+    for (std::string line; std::getline(in, line);) {
+        if (!line.empty() && line[0] != '#') paths.push_back(line);
+    }
+    return Result::success();
+}
+
+}  // namespace leme
