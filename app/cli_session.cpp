@@ -7,6 +7,7 @@
 #include "app/cli_commands.h"
 #include "kernel/csv_recorder.h"
 #include "kernel/path_glob.h"
+#include "kernel/session_branch.h"
 #include "kernel/session_history.h"
 #include "kernel/simulator.h"
 #include "kernel/session_recorder.h"
@@ -57,28 +58,9 @@ int commandBranch(const Options& options, const ModelRegistry& registry) {
     const SessionNode parentNode = *found;  // a copy: adding the child reallocates the list
     const SessionNode* parent = &parentNode;
     const Nanoseconds at = *options.at;
-    if (at > parent->end || (!parent->parent.empty() && at < parent->start)) {
-        return fail("--at " + formatSeconds(at) + ": node " + parent->id + " spans " +
-                    formatSeconds(parent->start) + "-" + formatSeconds(parent->end) + " s");
-    }
     auto sim = loadSessionScenario(session, registry);
     if (!sim) return kExitError;
-
-    // Restore the keyframe at or before t, then re-run the composed journal up to t.
-    std::string keyframe;
-    Nanoseconds keyTime = 0;
-    if (Result r = session.keyframeAtOrBefore(parent->id, at, keyframe, keyTime); !r) {
-        return fail(r.message);
-    }
-    if (Result r = restoreSnapshotFile(*sim, keyframe); !r) return fail(r.message);
-    std::vector<JournalEntry> history;
-    if (Result r = session.composedJournal(parent->id, at, history); !r) return fail(r.message);
-    std::erase_if(history, [&](const JournalEntry& e) { return e.time <= keyTime; });
-    sim->scheduleJournal(history);
-    while (sim->simulationTime() < at) {
-        if (Result r = sim->run(at); !r) return fail("re-running to the branch time: " + r.message);
-        sim->clearLastBreak();
-    }
+    if (Result r = prepareBranch(session, *parent, at, *sim); !r) return fail(r.message);
 
     SessionNode child{session.nextChildId(parent->id), parent->id, at, at,
                       options.title.empty() ? "branch of " + parent->id : options.title};

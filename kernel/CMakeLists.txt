@@ -19,6 +19,7 @@ add_library(leme_kernel STATIC
   scenario_parser.cpp
   scheduler.cpp
   session.cpp
+  session_branch.cpp
   session_history.cpp
   session_recorder.cpp
   sim_time.cpp

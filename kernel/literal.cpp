@@ -3,6 +3,7 @@
 #include <array>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 
 namespace leme {
 
@@ -78,9 +79,15 @@ std::optional<Literal> parseLiteral(std::string_view text, LiteralError* error) 
 }
 
 std::string formatDouble(double value) {
-    std::array<char, 32> buffer{};
-    auto [end, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-    (void)ec;  // 32 characters always hold the shortest round-trip form of a double
+    // Plain decimals where people expect them (7078137, 0.001), exponents for the very large
+    // and very small; always the shortest text that reads back to the same double.
+    std::array<char, 400> buffer{};
+    const double magnitude = std::abs(value);
+    const bool plain = value == 0.0 || (magnitude >= 1e-4 && magnitude < 1e15);
+    auto [end, ec] = plain ? std::to_chars(buffer.data(), buffer.data() + buffer.size(), value,
+                                           std::chars_format::fixed)
+                           : std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+    (void)ec;  // 400 characters hold any fixed form in this range
     return std::string(buffer.data(), end);
 }
 

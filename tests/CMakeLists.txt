@@ -27,3 +27,8 @@ if(NOT LEME_TESTING_MODELS_ONLY)
   include(models/environment.cmake)
   include(models/illumination.cmake)
 endif()
+
+leme_test(test_steering unit steering/test_adapters.cpp steering/test_breakpoints.cpp
+          steering/test_snapshots.cpp)
+target_link_libraries(test_steering PRIVATE ZLIB::ZLIB)
+leme_test(test_sessions scenario steering/test_sessions.cpp)

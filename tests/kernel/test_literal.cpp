@@ -32,6 +32,12 @@ TEST(Literal, DoublesRoundTripExactly) {
         EXPECT_EQ(std::stod(formatDouble(v)), v);
     }
     EXPECT_EQ(formatDouble(0.1), "0.1");
+    EXPECT_EQ(formatDouble(7078137.0), "7078137");
+    EXPECT_EQ(formatDouble(1e-3), "0.001");
+    EXPECT_EQ(formatDouble(1.5e11), "150000000000");
+    EXPECT_EQ(formatDouble(3.986004418e14), "398600441800000");
+    EXPECT_EQ(formatDouble(1e300), "1e+300");
+    EXPECT_EQ(formatDouble(2.5e-7), "2.5e-07");
 }
 
 }  // namespace leme
