@@ -11,11 +11,6 @@ add_library(leme_models STATIC
 target_link_libraries(leme_models PUBLIC leme_kernel PRIVATE leme_warnings)
 
 # Each area lists its own sources.
-option(LEME_TESTING_MODELS_ONLY "Build only the kernel's test models (temporary, while areas land)" OFF)
-if(LEME_TESTING_MODELS_ONLY)
-  target_compile_definitions(leme_models PRIVATE LEME_TESTING_MODELS_ONLY)
-else()
-  include(dynamics/sources.cmake)
-  include(environment/sources.cmake)
-  include(illumination/sources.cmake)
-endif()
+include(dynamics/sources.cmake)
+include(environment/sources.cmake)
+include(illumination/sources.cmake)

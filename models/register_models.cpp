@@ -27,11 +27,9 @@ void registerTestingModels(ModelRegistry& registry) {
 
 void registerAllModels(ModelRegistry& registry) {
     registerTestingModels(registry);
-#ifndef LEME_TESTING_MODELS_ONLY
     registerDynamicsModels(registry);
     registerEnvironmentModels(registry);
     registerIlluminationModels(registry);
-#endif
 }
 
 }  // namespace leme::models

@@ -22,11 +22,9 @@ leme_test(test_cli scenario cli/test_cli.cpp)
 add_dependencies(test_cli leme-cli)
 
 # Each model area registers its own tests.
-if(NOT LEME_TESTING_MODELS_ONLY)
-  include(models/dynamics.cmake)
-  include(models/environment.cmake)
-  include(models/illumination.cmake)
-endif()
+include(models/dynamics.cmake)
+include(models/environment.cmake)
+include(models/illumination.cmake)
 
 leme_test(test_steering unit steering/test_adapters.cpp steering/test_breakpoints.cpp
           steering/test_snapshots.cpp)

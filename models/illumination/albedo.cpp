@@ -1,0 +1,177 @@
+#include "models/illumination/albedo.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "kernel/time_keeper.h"
+#include "models/environment/precession.h"
+#include "models/environment/sidereal_time.h"
+
+namespace leme::models {
+
+namespace {
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+ReflectivityTable loadFineToms(const std::string& path) {
+    return loadTomsTable(path, kTomsFineOrder);
+}
+
+std::size_t cellsAcross(double span, double resolution) {
+    return static_cast<std::size_t>(std::max(1.0, std::round(span / resolution)));
+}
+}  // namespace
+
+void Albedo::publish(Publisher& p) {
+    p.field("Albedo_U_SunPosition_J", sunPosition_,
+            {.unit = "m",
+             .description = "Sun position from the Earth's centre, J2000",
+             .kind = FieldKind::Input});
+    p.field("Albedo_U_SCPosition_J", spacecraftPosition_,
+            {.unit = "m",
+             .description = "spacecraft position from the Earth's centre, J2000",
+             .kind = FieldKind::Input});
+    p.field("Albedo_U_SunIrradiance", sunIrradiance_,
+            {.unit = "W/m^2",
+             .description = "solar irradiance at the Earth (not eclipse-gated: the Earth is lit "
+                            "even when the spacecraft is in its shadow)",
+             .kind = FieldKind::Input,
+             .min = 0.0});
+    p.field("Albedo_P_LatResolution", latitudeResolution_,
+            {.unit = "rad",
+             .description = "cell size in latitude (rounded to divide 180 deg)",
+             .kind = FieldKind::Parameter,
+             .min = 0.25 * kDegree,
+             .max = 90.0 * kDegree});
+    p.field("Albedo_P_LonResolution", longitudeResolution_,
+            {.unit = "rad",
+             .description = "cell size in longitude (rounded to divide 360 deg)",
+             .kind = FieldKind::Parameter,
+             .min = 0.25 * kDegree,
+             .max = 180.0 * kDegree});
+    p.enumeration("Albedo_P_Table", table_,
+                  {.description = "reflectivity table: TOMS mean (+ k sigma), CERES 2018 all-sky "
+                                  "or clear-sky, or one uniform value",
+                   .kind = FieldKind::Parameter,
+                   .enumNames = {"TomsMean", "CeresAllSky", "CeresClearSky", "Uniform"}});
+    p.field("Albedo_P_SigmaFactor", sigmaFactor_,
+            {.description = "k in TOMS mean + k * standard deviation (thesis scenario 9)",
+             .kind = FieldKind::Parameter,
+             .min = -5.0,
+             .max = 5.0});
+    p.field("Albedo_P_UniformReflectivity", uniformReflectivity_,
+            {.description = "reflectivity of every cell when the table is Uniform",
+             .kind = FieldKind::Parameter,
+             .min = 0.0,
+             .max = 1.0});
+    p.field("Albedo_Y_Irradiance", irradiance_,
+            {.unit = "W/m^2",
+             .description = "sum over the lit cells seen of their irradiance",
+             .kind = FieldKind::Output});
+    p.field("Albedo_Y_Vector_J", vector_,
+            {.unit = "W/m^2",
+             .description = "J2000; sum of irradiance times the unit vector spacecraft -> cell: a "
+                            "plate of normal n that sees all those cells receives n . vector",
+             .kind = FieldKind::Output});
+    p.field("Albedo_Y_CellCount", cellCount_,
+            {.description = "cells in the grid", .kind = FieldKind::Output});
+    p.field("Albedo_Y_LitCells", litCount_,
+            {.description = "cells lit by the Sun (AlbedoMain)", .kind = FieldKind::Output});
+    p.field("Albedo_Y_SeenCells", seenCount_,
+            {.description = "lit cells seen from the spacecraft (AlbedoSC)",
+             .kind = FieldKind::Output});
+    p.entryPoint(
+        "AlbedoMain", [this] { albedoMain(); }, "mark the cells the Sun lights");
+    p.entryPoint(
+        "AlbedoSC", [this] { albedoSC(); },
+        "find the lit cells the spacecraft sees and the irradiance they send it");
+}
+
+void Albedo::configure() { ensureGrid(); }  // a bad table is reported at load time
+
+Albedo::BuiltWith Albedo::requested() const {
+    return {latitudeResolution_, longitudeResolution_, table_, sigmaFactor_, uniformReflectivity_};
+}
+
+const ReflectivityTable& Albedo::table(Table which) {
+    const std::string dir = defaultResourceDirectory() + "/albedo/";
+    auto load = [](std::optional<ReflectivityTable>& slot, auto loader,
+                   const std::string& file) -> const ReflectivityTable& {
+        if (!slot) slot = loader(file);
+        return *slot;
+    };
+    switch (which) {
+        case Table::CeresAllSky:
+            return load(ceresAllSky_, loadCeresTable, dir + "Earth_ALB_2018_CERES_All_1x1.csv");
+        case Table::CeresClearSky:
+            return load(ceresClearSky_, loadCeresTable, dir + "Earth_ALB_2018_CERES_Clear_1x1.csv");
+        default: {
+            const auto& mean =
+                load(tomsMean_, loadFineToms, dir + "earthReflectivityMean_1p25x1.dat");
+            if (sigmaFactor_ == 0.0) return mean;
+            const auto& deviation =
+                load(tomsDeviation_, loadFineToms, dir + "earthReflectivityStd_1p25x1.dat");
+            if (!tomsCombined_ || tomsCombinedFactor_ != sigmaFactor_) {
+                tomsCombined_ = combineMeanAndDeviation(mean, deviation, sigmaFactor_);
+                tomsCombinedFactor_ = sigmaFactor_;
+            }
+            return *tomsCombined_;
+        }
+    }
+}
+
+void Albedo::ensureGrid() {
+    const BuiltWith wanted = requested();
+    if (wanted == built_) return;
+    const std::size_t rows = cellsAcross(std::numbers::pi, latitudeResolution_);
+    const std::size_t columns = cellsAcross(2.0 * std::numbers::pi, longitudeResolution_);
+    const auto which = static_cast<Table>(table_);
+    if (which == Table::Uniform) {
+        const double rho = uniformReflectivity_;
+        grid_.build(rows, columns, [rho](double, double, double, double) { return rho; });
+    } else {
+        const ReflectivityTable& source = table(which);
+        grid_.build(rows, columns, [&source](double lat0, double lat1, double lon0, double lon1) {
+            return source.boxMean(lat0, lat1, lon0, lon1);
+        });
+    }
+    built_ = wanted;
+    litCurrent_ = false;
+    cellCount_ = static_cast<std::int32_t>(grid_.size());
+}
+
+Eigen::Vector3d Albedo::toEarthFixed(const Eigen::Vector3d& inertial) const {
+    return j2000ToEarthFixed_ * inertial;
+}
+
+Eigen::Vector3d Albedo::toInertial(const Eigen::Vector3d& earthFixed) const {
+    return j2000ToEarthFixed_.transpose() * earthFixed;
+}
+
+void Albedo::albedoMain() {
+    ensureGrid();
+    const double gmst = greenwichMeanSiderealTime(time().julianDateUtc());
+    const Eigen::Matrix3d ofDateToEarthFixed =
+        Eigen::AngleAxisd(-gmst, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    j2000ToEarthFixed_ = ofDateToEarthFixed * precessionJ2000ToOfDate(time().julianDateTt());
+    const double sunDistance = sunPosition_.norm();
+    if (sunDistance > 0.0) {
+        grid_.markLit(toEarthFixed(sunPosition_ / sunDistance));
+    } else {
+        grid_.markLit(Eigen::Vector3d::Zero());  // no Sun: nothing lit
+    }
+    litCurrent_ = true;
+    litCount_ = static_cast<std::int32_t>(grid_.litCount());
+}
+
+void Albedo::albedoSC() {
+    ensureGrid();
+    if (!litCurrent_) albedoMain();  // the grid was rebuilt since AlbedoMain last ran
+    const auto reflection = grid_.reflect(toEarthFixed(spacecraftPosition_), sunIrradiance_);
+    irradiance_ = reflection.irradiance;
+    vector_ = toInertial(reflection.vector);
+    seenCount_ = static_cast<std::int32_t>(reflection.seenCount);
+}
+
+}  // namespace leme::models
