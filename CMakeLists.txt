@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(LEME_WARNINGS_AS_ERRORS "Treat warnings in project code as errors" ON)
 option(LEME_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
+option(LEME_BUILD_GUI "Build the Qt libraries (widgets, views) and the leme workbench" ON)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -31,6 +32,15 @@ enable_testing()
 
 add_subdirectory(kernel)
 add_subdirectory(models)
+if(LEME_BUILD_GUI)
+  set(CMAKE_AUTOMOC ON)
+  set(CMAKE_AUTORCC ON)
+  set(CMAKE_AUTOUIC ON)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Charts Test LinguistTools
+               3DCore 3DRender 3DExtras 3DInput)
+  add_subdirectory(widgets)
+  add_subdirectory(views)
+endif()
 add_subdirectory(app)
 add_subdirectory(tests)
 if(LEME_BUILD_BENCH)

@@ -4,3 +4,7 @@ target_link_libraries(leme_cli_commands PUBLIC leme_kernel PRIVATE leme_warnings
 
 add_executable(leme-cli leme_cli.cpp)
 target_link_libraries(leme-cli PRIVATE leme_cli_commands leme_models leme_warnings)
+
+if(LEME_BUILD_GUI)
+  add_subdirectory(gui)
+endif()

@@ -1,0 +1,1 @@
+# The leme workbench executable (issue 6).

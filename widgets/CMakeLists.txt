@@ -1,0 +1,1 @@
+# Steering widgets (issue 7): a Qt library that does not include the kernel.
