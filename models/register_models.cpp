@@ -30,6 +30,7 @@ void registerAllModels(ModelRegistry& registry) {
     registerDynamicsModels(registry);
     registerEnvironmentModels(registry);
     registerIlluminationModels(registry);
+    registerObcModels(registry);
 }
 
 }  // namespace leme::models

@@ -25,6 +25,11 @@ add_dependencies(test_cli leme-cli)
 include(models/dynamics.cmake)
 include(models/environment.cmake)
 include(models/illumination.cmake)
+include(models/obc.cmake)
+if(LEME_BUILD_GUI)
+  include(widgets/widgets.cmake)
+  include(gui/gui.cmake)
+endif()
 
 leme_test(test_steering unit steering/test_adapters.cpp steering/test_breakpoints.cpp
           steering/test_snapshots.cpp)

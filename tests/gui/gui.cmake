@@ -1,0 +1,1 @@
+# GUI tests (Qt Test, under xvfb-run)

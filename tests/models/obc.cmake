@@ -1,0 +1,1 @@
+# Tests of models/obc: leme_test(NAME model sources...)
