@@ -32,5 +32,6 @@ int commandRun(const Options& options, const ModelRegistry& registry);
 int commandTree(const Options& options);
 int commandBranch(const Options& options, const ModelRegistry& registry);
 int commandExport(const Options& options, const ModelRegistry& registry);
+int commandModels(const ModelRegistry& registry);
 
 }  // namespace leme::cli

@@ -23,6 +23,7 @@ std::string usage() {
            "[--title TEXT]\n"
            "                    [--print-final GLOB[,GLOB...]]\n"
            "  leme-cli export   SESSION --node NODE --fields GLOB[,GLOB...] --csv FILE\n"
+           "  leme-cli models                     # the model reference (docs/models.md)\n"
            "SCENARIO is a scenario folder (its scenario.leme) or a .leme file; SESSION a folder\n"
            "made by run --session.\n";
 }
@@ -49,6 +50,13 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
     o.command = args[0];
     if (o.command == "help" || o.command == "--help" || o.command == "-h") {
         o.command = "help";
+        return true;
+    }
+    if (o.command == "models") {
+        if (args.size() > 1) {
+            error = "models takes no arguments";
+            return false;
+        }
         return true;
     }
     const bool onSession = o.command == "tree" || o.command == "branch" || o.command == "export";

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
         if (options.command == "fields") return cli::commandFields(options, registry);
         if (options.command == "run") return cli::commandRun(options, registry);
         if (options.command == "tree") return cli::commandTree(options);
+        if (options.command == "models") return cli::commandModels(registry);
         if (options.command == "branch") return cli::commandBranch(options, registry);
         return cli::commandExport(options, registry);
     } catch (const std::exception& e) {

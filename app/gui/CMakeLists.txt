@@ -1,1 +1,27 @@
-# The leme workbench executable (issue 6).
+# The leme workbench (issue 6): the simulation worker thread, the main window, and the executable.
+# leme_gui is a library so the GUI tests drive the same window the executable shows.
+add_library(leme_gui STATIC
+  main_window.cpp
+  screenshot_run.cpp
+  simulation_status.cpp
+  simulation_worker.cpp
+  steering_undo_command.cpp
+  translations.cpp
+)
+target_link_libraries(leme_gui PUBLIC leme_views leme_kernel leme_models Qt6::Widgets
+                      PRIVATE leme_warnings)
+
+add_executable(leme main.cpp)
+target_compile_definitions(leme PRIVATE LEME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(leme PRIVATE leme_gui leme_views leme_kernel leme_models Qt6::Widgets
+                      Qt6::Charts leme_warnings)
+
+# Every user-visible string of app/gui and views/, compiled into the executable under :/i18n.
+file(GLOB LEME_TRANSLATED_SOURCES CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/app/gui/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/*.h
+     ${PROJECT_SOURCE_DIR}/views/*.cpp ${PROJECT_SOURCE_DIR}/views/*.h)
+qt_add_translations(leme
+  TS_FILES ${PROJECT_SOURCE_DIR}/translations/leme_en.ts
+           ${PROJECT_SOURCE_DIR}/translations/leme_pt_BR.ts
+  SOURCES ${LEME_TRANSLATED_SOURCES}
+  RESOURCE_PREFIX /i18n)

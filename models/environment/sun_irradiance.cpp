@@ -22,13 +22,13 @@ void SunIrradiance::publish(Publisher& p) {
              .min = 0.0,
              .max = 1.0});
     p.field("SunIrr_P_SolarConstant", solarConstant_,
-            {.unit = "W/m2",
+            {.unit = "W/m^2",
              .description = "total solar irradiance at 1 AU",
              .kind = FieldKind::Parameter,
              .min = 0.0,
              .max = 2000.0});
     p.field("SunIrr_Y_Irradiance", irradiance_,
-            {.unit = "W/m2",
+            {.unit = "W/m^2",
              .description = "solar irradiance at the spacecraft",
              .kind = FieldKind::Output,
              .min = 0.0});

@@ -10,6 +10,9 @@
 #include <sstream>
 #include <sys/wait.h>
 
+#include <chrono>
+#include <thread>
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -193,4 +196,115 @@ TEST(Cli, UsageErrorsExit2) {
     EXPECT_EQ(cli("run " + kBaseline + " --print-final Nothing.Here").exitCode, 2);
     EXPECT_EQ(cli("validate /nonexistent/scenario").exitCode, 2);
     EXPECT_EQ(cli("--help").exitCode, 0);
+}
+
+// docs/models.md is generated from the published metadata: it must match the code.
+TEST(Cli, ModelReferenceIsUpToDate) {
+    CliResult r = cli("models");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(r.out, readFile(LEME_SOURCE_DIR "/docs/models.md"))
+        << "docs/models.md is out of date: run  leme-cli models > docs/models.md";
+    EXPECT_NE(r.out.find("`SCDyn_Y_Attitude_J` | quaternion"), std::string::npos);
+}
+
+TEST(Cli, BreakHoldsAndExitsZeroWithTheRule) {
+    CliResult r = cli("run " + kBaseline +
+                      " --until 100 --break 'Spring.Osc_Y_Position < -0.99' --print-final "
+                      "Spring.Osc_Y_Position");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    auto out = lines(r.out);
+    ASSERT_EQ(out.size(), 2u);
+    // x = cos(2t) first below -0.99 at the instant t = 1.6 (cos(3.2) = -0.998).
+    EXPECT_EQ(out[0], "break: Spring.Osc_Y_Position < -0.99 at t=1.6");
+    EXPECT_NEAR(std::stod(out[1].substr(24)), std::cos(3.2), 1e-9);
+    EXPECT_EQ(cli("run " + kBaseline + " --break 'Spring.Nope > 1'").exitCode, 2);
+    EXPECT_EQ(cli("run " + kBaseline + " --break 'Spring.Osc_Y_Position >'").exitCode, 2);
+}
+
+TEST(Cli, SnapshotAtThenRestoreContinuesTheSame) {
+    const fs::path snap = scratch() / "t5.snap";
+    CliResult straight = cli("run " + kBaseline + " --until 9 --snapshot-at 5=" + snap.string() +
+                             " --print-final '*'");
+    ASSERT_EQ(straight.exitCode, 0) << straight.err;
+    ASSERT_TRUE(fs::exists(snap));
+    CliResult resumed = cli("run " + kBaseline + " --until 9 --restore " + snap.string() +
+                            " --print-final '*'");
+    ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
+    EXPECT_EQ(straight.out, resumed.out);
+    // A damaged snapshot is refused with the reason.
+    std::string bytes = readFile(snap);
+    bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x10);
+    const fs::path bad = scratch() / "bad.snap";
+    std::ofstream(bad, std::ios::binary) << bytes;
+    CliResult refused = cli("run " + kBaseline + " --until 9 --restore " + bad.string());
+    EXPECT_EQ(refused.exitCode, 2);
+    EXPECT_NE(refused.err.find("checksum does not match"), std::string::npos) << refused.err;
+}
+
+TEST(Cli, SessionTreeBranchAndExport) {
+    const fs::path session = scratch() / "session";
+    fs::remove_all(session);
+    CliResult run = cli("run " + kBaseline + " --until 120 --session " + session.string() +
+                        " --title 'first run'");
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    const fs::path journal = scratch() / "branch.journal";
+    std::ofstream(journal) << "60.5 force Spring.Osc_U_Force 2\n";
+    CliResult branch = cli("branch " + session.string() + " --from 0 --at 60 --journal " +
+                           journal.string() + " --until 90 --title forced");
+    ASSERT_EQ(branch.exitCode, 0) << branch.err;
+    CliResult tree = cli("tree " + session.string());
+    ASSERT_EQ(tree.exitCode, 0) << tree.err;
+    EXPECT_EQ(tree.out,
+              "# node\tparent\tspan_s\ttitle\n0\t-\t0-120\tfirst run\n0.1\t0\t60-90\tforced\n");
+    const fs::path csv = scratch() / "export.csv";
+    CliResult exported = cli("export " + session.string() + " --node 0.1 --fields 'Spring.*' --csv " +
+                             csv.string());
+    ASSERT_EQ(exported.exitCode, 0) << exported.err;
+    auto rows = lines(readFile(csv));
+    ASSERT_EQ(rows.size(), 902u);  // header + 0 .. 90 s at 10 Hz
+    EXPECT_EQ(rows[0], "time,Spring.Osc_Y_Position,Spring.Osc_Y_Velocity");
+    EXPECT_EQ(rows[601].substr(0, 3), "60,");
+    // Branching outside the node, from a missing node, or on a non-session fails.
+    EXPECT_EQ(cli("branch " + session.string() + " --from 0 --at 500").exitCode, 2);
+    EXPECT_EQ(cli("branch " + session.string() + " --from 0.7 --at 5").exitCode, 2);
+    EXPECT_EQ(cli("tree " + scratch().string()).exitCode, 2);
+    EXPECT_EQ(cli("export " + session.string() + " --node 0 --fields 'Sensor.*' --csv " +
+                  csv.string())
+                  .exitCode,
+              2);  // not recorded (not state)
+}
+
+// Killed with SIGKILL in the middle of a run, the session opens again with everything up to the
+// last complete chunk; a torn chunk at the end is skipped, not fatal.
+TEST(Cli, ASessionKilledMidWriteOpensAgain) {
+    const fs::path session = scratch() / "killed";
+    fs::remove_all(session);
+    const std::string command = std::string(LEME_CLI) + " run " + kBaseline +
+                                " --until 100000 --mode accelerated:500 --session " +
+                                session.string() + " 2>/dev/null & echo $!";
+    FILE* pipe = ::popen(command.c_str(), "r");
+    char pid[32] = {};
+    ASSERT_TRUE(std::fgets(pid, sizeof pid, pipe));
+    ::pclose(pipe);
+    std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+    ASSERT_EQ(std::system(("kill -9 " + std::string(pid)).c_str()), 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+
+    // Tear the end as a write cut short would.
+    const fs::path frames = session / "nodes" / "0" / "frames.bin";
+    ASSERT_TRUE(fs::exists(frames));
+    { std::ofstream(frames, std::ios::binary | std::ios::app) << "LMCK\x05half a chunk"; }
+
+    ASSERT_EQ(cli("tree " + session.string()).exitCode, 0);
+    const fs::path csv = scratch() / "killed.csv";
+    CliResult exported = cli("export " + session.string() + " --node 0 --fields 'Spring.*' --csv " +
+                             csv.string());
+    ASSERT_EQ(exported.exitCode, 0) << exported.err;
+    EXPECT_NE(exported.err.find("incomplete last chunk were skipped"), std::string::npos);
+    auto rows = lines(readFile(csv));
+    // At 500x for 2.5 s about 1250 s were simulated; chunks hold 10 s each.
+    EXPECT_GT(rows.size(), 1000u);
+    EXPECT_EQ(rows[1].substr(0, 2), "0,");
+    // Branching from what was kept still works.
+    EXPECT_EQ(cli("branch " + session.string() + " --from 0 --at 100 --until 110").exitCode, 0);
 }

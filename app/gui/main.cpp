@@ -1,0 +1,63 @@
+// leme: the steering workbench. `leme [SCENARIO] [--screenshot FILE --after SECONDS]`.
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QTimer>
+#include <iostream>
+
+#include "app/gui/main_window.h"
+#include "app/gui/screenshot_run.h"
+#include "app/gui/translations.h"
+#include "kernel/sim_time.h"
+
+int main(int argc, char* argv[]) {
+    QApplication application(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("Leme"));
+    QApplication::setApplicationName(QStringLiteral("leme"));
+    QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+    leme::gui::installTranslations(application);
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(
+        QApplication::translate("main", "Steer a running spacecraft simulation."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument(
+        QStringLiteral("scenario"),
+        QApplication::translate("main", "Scenario folder or .leme file (default: the baseline)."));
+    const QCommandLineOption screenshot(
+        QStringLiteral("screenshot"),
+        QApplication::translate("main", "Grab the whole window to FILE and quit."),
+        QStringLiteral("FILE"));
+    const QCommandLineOption after(
+        QStringLiteral("after"),
+        QApplication::translate("main", "Simulated seconds to run (AFAP) before the screenshot."),
+        QStringLiteral("SECONDS"), QStringLiteral("0"));
+    parser.addOption(screenshot);
+    parser.addOption(after);
+    parser.process(application);
+
+    const QStringList positional = parser.positionalArguments();
+    const QString scenario = positional.isEmpty()
+                                 ? QDir(QStringLiteral(LEME_SOURCE_DIR))
+                                       .filePath(QStringLiteral("scenarios/baseline"))
+                                 : positional.front();
+    bool afterOk = false;
+    const double afterSeconds = parser.value(after).toDouble(&afterOk);
+    if (!afterOk || afterSeconds < 0) {
+        std::cerr << "leme: --after needs a number of seconds, got \""
+                  << parser.value(after).toStdString() << "\"\n";
+        return 2;
+    }
+
+    leme::gui::MainWindow window;
+    if (parser.isSet(screenshot)) {
+        window.setReportErrorsToStderr(true);
+        new leme::gui::ScreenshotRun(window, parser.value(screenshot),
+                                     leme::secondsToNanoseconds(afterSeconds));
+    }
+    window.show();
+    QTimer::singleShot(0, &window, [&window, scenario] { window.openScenario(scenario); });
+    return QApplication::exec();
+}

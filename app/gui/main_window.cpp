@@ -1,0 +1,493 @@
+#include "app/gui/main_window.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QCryptographicHash>
+#include <QDir>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPointer>
+#include <QProgressDialog>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTimer>
+#include <QToolBar>
+#include <QTreeView>
+#include <QUndoStack>
+#include <iostream>
+
+#include "app/gui/simulation_status.h"
+#include "app/gui/simulation_worker.h"
+#include "app/gui/steering_undo_command.h"
+#include "kernel/field.h"
+#include "kernel/model.h"
+#include "kernel/snapshot_file.h"
+#include "views/console_panel.h"
+#include "views/event_log_panel.h"
+#include "views/model_tree_model.h"
+#include "views/model_tree_panel.h"
+
+namespace leme::gui {
+
+namespace {
+constexpr int kMaxRecentFiles = 8;
+constexpr int kProgressAfterMs = 1000;  // progress is shown for anything taking over a second
+constexpr int kStatusMessageMs = 6000;
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+    setObjectName(QStringLiteral("LemeMainWindow"));
+    setWindowTitle(tr("Leme"));
+    worker_ = new SimulationWorker(this);
+    treeModel_ = new views::ModelTreeModel(this);
+    undo_ = new QUndoStack(this);
+
+    createActions();
+    createDocks();
+    createMenus();
+    createToolBar();
+    status_ = new SimulationStatus(this);
+    statusBar()->addPermanentWidget(status_);
+
+    connect(worker_, &SimulationWorker::loaded, this, &MainWindow::onLoaded);
+    connect(worker_, &SimulationWorker::frameReady, this, &MainWindow::onFrame);
+    connect(worker_, &SimulationWorker::logEntries, logPanel_, &views::EventLogPanel::append);
+    connect(worker_, &SimulationWorker::breakpointHit, this, &MainWindow::onBreakpoint);
+    connect(treeModel_, &views::ModelTreeModel::steeringAnswered, this,
+            [this](const SteeringCommand&, bool ok, const QString& message) {
+                showSteeringAnswer(ok, message);
+            });
+    connect(treeModel_, &views::ModelTreeModel::steeringApplied, this,
+            [this](const SteeringCommand& command, const QString& previous, bool wasForced) {
+                if (!SteeringUndoCommand::inverse(command, previous, wasForced)) return;
+                undo_->push(new SteeringUndoCommand(
+                    *worker_, command, previous, wasForced,
+                    [self = QPointer<MainWindow>(this)](const Result& result) {
+                        if (self) {
+                            self->showSteeringAnswer(result.ok,
+                                                     QString::fromStdString(result.message));
+                        }
+                    }));
+            });
+    connect(console_, &views::ConsolePanel::steeringAnswered, this,
+            [this](const SteeringCommand&, bool ok, const QString& message) {
+                showSteeringAnswer(ok, message);
+            });
+    // The state (running, held) is read from the kernel, which holds by itself on a breakpoint
+    // or after a step; the frame timer's pace is enough.
+    auto* stateTimer = new QTimer(this);
+    stateTimer->setInterval(100);
+    connect(stateTimer, &QTimer::timeout, this, &MainWindow::refreshState);
+    stateTimer->start();
+
+    resize(1280, 800);
+    defaultLayout_ = saveState();
+    QSettings settings;
+    restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+    rebuildRecentMenu();
+    refreshState();
+}
+
+MainWindow::~MainWindow() { worker_->close(); }
+
+void MainWindow::createActions() {
+    open_ = new QAction(QIcon::fromTheme(QStringLiteral("document-open")), tr("&Open scenario…"),
+                        this);
+    open_->setShortcut(QKeySequence::Open);
+    connect(open_, &QAction::triggered, this, &MainWindow::chooseScenario);
+
+    storeSnapshot_ = new QAction(QIcon::fromTheme(QStringLiteral("document-save")),
+                                 tr("&Store snapshot…"), this);
+    storeSnapshot_->setShortcut(QKeySequence::Save);
+    connect(storeSnapshot_, &QAction::triggered, this, &MainWindow::storeSnapshot);
+    restoreSnapshot_ = new QAction(QIcon::fromTheme(QStringLiteral("document-revert")),
+                                   tr("&Restore snapshot…"), this);
+    restoreSnapshot_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
+    connect(restoreSnapshot_, &QAction::triggered, this, &MainWindow::restoreSnapshot);
+
+    runHold_ = new QAction(QIcon::fromTheme(QStringLiteral("media-playback-start")), tr("&Run"),
+                           this);
+    runHold_->setShortcut(QKeySequence(Qt::Key_Space));
+    runHold_->setToolTip(tr("Run or hold the simulation (Space)"));
+    connect(runHold_, &QAction::triggered, this, &MainWindow::toggleRun);
+    step_ = new QAction(QIcon::fromTheme(QStringLiteral("media-skip-forward")), tr("S&tep"), this);
+    step_->setShortcut(QKeySequence(Qt::Key_Period));
+    step_->setToolTip(tr("Run the next scheduled instant, then hold (.)"));
+    connect(step_, &QAction::triggered, worker_, &SimulationWorker::step);
+
+    modes_ = new QActionGroup(this);
+    afap_ = modes_->addAction(tr("As fast as possible"));
+    realTime_ = modes_->addAction(tr("Real time"));
+    accelerated_ = modes_->addAction(tr("Accelerated"));
+    for (QAction* mode : modes_->actions()) {
+        mode->setCheckable(true);
+        connect(mode, &QAction::triggered, this, &MainWindow::applySpeed);
+    }
+    afap_->setChecked(true);
+    factor_ = new QDoubleSpinBox(this);
+    factor_->setRange(Speed::kMinFactor, Speed::kMaxFactor);
+    factor_->setDecimals(2);
+    factor_->setValue(10.0);
+    factor_->setPrefix(QStringLiteral("× "));
+    factor_->setToolTip(tr("Acceleration factor: simulated seconds per wall second"));
+    factor_->setKeyboardTracking(false);
+    connect(factor_, &QDoubleSpinBox::valueChanged, this, [this] {
+        if (accelerated_->isChecked()) applySpeed();
+    });
+
+    needsScenario_ = {storeSnapshot_, restoreSnapshot_, runHold_, step_};
+}
+
+void MainWindow::createDocks() {
+    treePanel_ = new views::ModelTreePanel(treeModel_, this);
+    logPanel_ = new views::EventLogPanel(this);
+    console_ = new views::ConsolePanel(this);
+    setDockNestingEnabled(true);
+    QDockWidget* tree = addPanel(treePanel_, tr("Model tree"), QStringLiteral("ModelTreeDock"),
+                                 Qt::LeftDockWidgetArea);
+    QDockWidget* log = addPanel(logPanel_, tr("Event log"), QStringLiteral("EventLogDock"),
+                                Qt::BottomDockWidgetArea);
+    QDockWidget* console = addPanel(console_, tr("Console"), QStringLiteral("ConsoleDock"),
+                                    Qt::BottomDockWidgetArea);
+    splitDockWidget(log, console, Qt::Horizontal);
+    resizeDocks({tree}, {760}, Qt::Horizontal);
+    resizeDocks({log}, {260}, Qt::Vertical);
+    // The tree is the main work area; the docks share the rest.
+    auto* centre = new QWidget(this);
+    centre->setMaximumSize(0, 0);
+    setCentralWidget(centre);
+}
+
+QDockWidget* MainWindow::addPanel(QWidget* panel, const QString& title, const QString& objectName,
+                                  Qt::DockWidgetArea area) {
+    auto* dock = new QDockWidget(title, this);
+    dock->setObjectName(objectName);
+    dock->setWidget(panel);
+    addDockWidget(area, dock);
+    return dock;
+}
+
+void MainWindow::createMenus() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(open_);
+    recentMenu_ = file->addMenu(tr("Open &recent"));
+    file->addSeparator();
+    file->addAction(storeSnapshot_);
+    file->addAction(restoreSnapshot_);
+    QAction* exportLog = file->addAction(tr("&Export log…"));
+    connect(exportLog, &QAction::triggered, logPanel_, &views::EventLogPanel::exportWithDialog);
+    file->addSeparator();
+    QAction* quit = file->addAction(tr("&Quit"));
+    quit->setShortcut(QKeySequence::Quit);
+    connect(quit, &QAction::triggered, this, &QWidget::close);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = undo_->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = undo_->createRedoAction(this, tr("&Redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+    QAction* find = edit->addAction(tr("&Find field"));
+    find->setShortcut(QKeySequence::Find);
+    connect(find, &QAction::triggered, this, [this] {
+        treePanel_->filterEdit()->setFocus();
+        treePanel_->filterEdit()->selectAll();
+    });
+
+    QMenu* simulation = menuBar()->addMenu(tr("&Simulation"));
+    simulation->addAction(runHold_);
+    simulation->addAction(step_);
+    simulation->addSeparator();
+    simulation->addActions(modes_->actions());
+
+    viewMenu_ = menuBar()->addMenu(tr("&View"));
+    for (QDockWidget* dock : findChildren<QDockWidget*>()) {
+        viewMenu_->addAction(dock->toggleViewAction());
+    }
+    viewMenu_->addSeparator();
+    QAction* resetLayout = viewMenu_->addAction(tr("Reset &layout"));
+    connect(resetLayout, &QAction::triggered, this, [this] {
+        restoreState(defaultLayout_);
+        for (QDockWidget* dock : findChildren<QDockWidget*>()) dock->show();
+    });
+    QMenu* language = viewMenu_->addMenu(tr("&Language"));
+    auto* languages = new QActionGroup(this);
+    const QString current = QSettings().value(QStringLiteral("language")).toString();
+    const std::pair<QString, QString> choices[] = {{QString(), tr("System")},
+                                                   {QStringLiteral("en"), tr("English")},
+                                                   {QStringLiteral("pt_BR"),
+                                                    tr("Português (Brasil)")}};
+    for (const auto& [code, name] : choices) {
+        QAction* choice = languages->addAction(name);
+        choice->setCheckable(true);
+        choice->setChecked(code == current);
+        connect(choice, &QAction::triggered, this, [this, code = code] { chooseLanguage(code); });
+        language->addAction(choice);
+    }
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About Leme"), this, [this] {
+        QMessageBox::about(this, tr("About Leme"),
+                           tr("<b>Leme</b> — a workbench to steer a running spacecraft "
+                              "simulation by hand, after the steering facility of Hoffmann's "
+                              "INPE thesis (2014)."));
+    });
+}
+
+void MainWindow::createToolBar() {
+    QToolBar* bar = addToolBar(tr("Simulation"));
+    bar->setObjectName(QStringLiteral("SimulationToolBar"));
+    bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    bar->addAction(open_);
+    bar->addSeparator();
+    bar->addAction(runHold_);
+    bar->addAction(step_);
+    bar->addSeparator();
+    bar->addWidget(new QLabel(tr("Pace:"), this));
+    bar->addActions(modes_->actions());
+    bar->addWidget(factor_);
+    bar->addSeparator();
+    bar->addAction(storeSnapshot_);
+    bar->addAction(restoreSnapshot_);
+}
+
+// ------------------------------------------------------------------------------- scenarios
+
+void MainWindow::chooseScenario() {
+    const QString start = QSettings().value(QStringLiteral("lastDirectory")).toString();
+    const QString file = QFileDialog::getOpenFileName(this, tr("Open scenario"), start,
+                                                      tr("Leme scenarios (*.leme)"));
+    if (file.isEmpty()) return;
+    QSettings().setValue(QStringLiteral("lastDirectory"), QFileInfo(file).absolutePath());
+    openScenario(file);
+}
+
+void MainWindow::openScenario(const QString& path) {
+    if (worker_->isReady()) saveLayout();
+    treeModel_->setSimulator(nullptr, nullptr, nullptr);
+    console_->setSender(nullptr);
+    undo_->clear();
+    logPanel_->clear();
+    status_->reset();
+    lastBreakpoint_.clear();
+    worker_->open(QFileInfo(path).absoluteFilePath());
+    setWindowTitle(tr("%1 — Leme").arg(QFileInfo(path).fileName()));
+    statusBar()->showMessage(tr("Loading %1…").arg(path));
+    delete loadProgress_;
+    loadProgress_ = new QProgressDialog(tr("Loading %1…").arg(QFileInfo(path).fileName()),
+                                        QString(), 0, 0, this);
+    loadProgress_->setWindowTitle(tr("Leme"));
+    loadProgress_->setMinimumDuration(kProgressAfterMs);
+    loadProgress_->setWindowModality(Qt::WindowModal);
+    loadProgress_->setValue(0);
+    refreshState();
+}
+
+void MainWindow::onLoaded(bool ok, const QStringList& errors) {
+    delete loadProgress_;
+    loadProgress_ = nullptr;
+    const QString path = worker_->scenario();
+    if (!ok) {
+        setWindowTitle(tr("Leme"));
+        statusBar()->showMessage(tr("Could not load %1").arg(path));
+        const QString text = errors.mid(0, 30).join(QLatin1Char('\n'));
+        if (errorsToStderr_) {
+            std::cerr << "leme: cannot load " << path.toStdString() << "\n"
+                      << text.toStdString() << '\n';
+        } else {
+            QMessageBox box(QMessageBox::Critical, tr("Open scenario"),
+                            tr("The scenario %1 could not be loaded.").arg(path), QMessageBox::Ok,
+                            this);
+            box.setDetailedText(errors.join(QLatin1Char('\n')));
+            box.setInformativeText(text);
+            box.exec();
+        }
+        refreshState();
+        Q_EMIT scenarioLoaded(false);
+        return;
+    }
+    const Simulator* sim = worker_->simulator();
+    treeModel_->setSimulator(sim, &worker_->layout(), worker_);
+    console_->setSender(worker_);
+    QStringList fieldPaths;
+    QStringList entryPaths;
+    for (const Field* f : sim->fields()) fieldPaths << QString::fromStdString(f->path());
+    std::function<void(const Model&)> collect = [&](const Model& model) {
+        for (const auto& e : model.entryPoints()) entryPaths << QString::fromStdString(e->path);
+        for (const auto& child : model.children()) collect(*child);
+    };
+    for (const auto& model : sim->models()) collect(*model);
+    console_->setCompletions(fieldPaths, entryPaths);
+    addRecent(path);
+    restoreLayout();
+    applySpeed();
+    statusBar()->showMessage(
+        tr("Loaded %1: %2 fields").arg(QFileInfo(path).fileName()).arg(sim->fields().size()),
+        kStatusMessageMs);
+    refreshState();
+    Q_EMIT scenarioLoaded(true);
+}
+
+void MainWindow::onFrame(const views::SimulationFrame& frame) {
+    treeModel_->showFrame(frame);
+    status_->showFrame(frame, worker_->epoch());
+}
+
+void MainWindow::onBreakpoint(const QString& message) {
+    lastBreakpoint_ = message;
+    statusBar()->showMessage(tr("Breakpoint: %1").arg(message));
+}
+
+void MainWindow::refreshState() {
+    const bool ready = worker_->isReady();
+    for (QAction* action : needsScenario_) action->setEnabled(ready);
+    const SimulatorState state = worker_->state();
+    const bool running = state == SimulatorState::Executing;
+    runHold_->setText(running ? tr("&Hold") : tr("&Run"));
+    runHold_->setIcon(QIcon::fromTheme(running ? QStringLiteral("media-playback-pause")
+                                               : QStringLiteral("media-playback-start")));
+    status_->showState(state, worker_->speed());
+}
+
+void MainWindow::toggleRun() {
+    if (worker_->state() == SimulatorState::Executing) {
+        worker_->hold();
+    } else {
+        worker_->run();
+    }
+    refreshState();
+}
+
+void MainWindow::applySpeed() {
+    Speed speed;
+    if (realTime_->isChecked()) {
+        speed.mode = SpeedMode::RealTime;
+    } else if (accelerated_->isChecked()) {
+        speed.mode = SpeedMode::Accelerated;
+        speed.factor = factor_->value();
+    }
+    factor_->setEnabled(accelerated_->isChecked());
+    worker_->setSpeed(speed);
+    refreshState();
+}
+
+// ------------------------------------------------------------------------------- snapshots
+
+void MainWindow::storeSnapshot() {
+    const QString file = QFileDialog::getSaveFileName(this, tr("Store snapshot"),
+                                                      QStringLiteral("snapshot.lsnap"),
+                                                      tr("Leme snapshots (*.lsnap)"));
+    if (file.isEmpty()) return;
+    const std::string path = file.toStdString();
+    runWithProgress(tr("Storing snapshot…"),
+                    [path](Simulator& sim) { return storeSnapshotFile(sim, path); },
+                    tr("Snapshot stored in %1").arg(file));
+}
+
+void MainWindow::restoreSnapshot() {
+    const QString file = QFileDialog::getOpenFileName(this, tr("Restore snapshot"), QString(),
+                                                      tr("Leme snapshots (*.lsnap);;All files (*)"));
+    if (file.isEmpty()) return;
+    const std::string path = file.toStdString();
+    runWithProgress(tr("Restoring snapshot…"),
+                    [path](Simulator& sim) { return restoreSnapshotFile(sim, path); },
+                    tr("Snapshot restored from %1").arg(file));
+}
+
+void MainWindow::runWithProgress(const QString& label, std::function<Result(Simulator&)> task,
+                                 const QString& doneMessage) {
+    auto* progress = new QProgressDialog(label, QString(), 0, 0, this);
+    progress->setMinimumDuration(kProgressAfterMs);
+    progress->setWindowModality(Qt::WindowModal);
+    progress->setValue(0);
+    QPointer<QProgressDialog> guard(progress);
+    worker_->runTask(std::move(task), [this, guard, doneMessage, label](const Result& result) {
+        delete guard.data();
+        if (result.ok) {
+            statusBar()->showMessage(doneMessage, kStatusMessageMs);
+        } else {
+            QMessageBox::warning(this, tr("Leme"), QString::fromStdString(result.message));
+        }
+    });
+}
+
+void MainWindow::showSteeringAnswer(bool ok, const QString& message) {
+    if (ok) {
+        statusBar()->showMessage(message.isEmpty() ? tr("Applied") : tr("Applied: %1").arg(message),
+                                 kStatusMessageMs);
+    } else {
+        statusBar()->showMessage(tr("Refused: %1").arg(message), kStatusMessageMs);
+    }
+}
+
+// ------------------------------------------------------------------------------- settings
+
+void MainWindow::addRecent(const QString& path) {
+    QSettings settings;
+    QStringList recent = settings.value(QStringLiteral("recentFiles")).toStringList();
+    recent.removeAll(path);
+    recent.prepend(path);
+    while (recent.size() > kMaxRecentFiles) recent.removeLast();
+    settings.setValue(QStringLiteral("recentFiles"), recent);
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+    recentMenu_->clear();
+    const QStringList recent = QSettings().value(QStringLiteral("recentFiles")).toStringList();
+    for (const QString& path : recent) {
+        recentMenu_->addAction(path, this, [this, path] { openScenario(path); });
+    }
+    recentMenu_->setEnabled(!recent.isEmpty());
+}
+
+QString MainWindow::layoutKey() const {
+    // One layout per scenario file; the path is hashed because QSettings keys treat '/' as groups.
+    const QByteArray hash = QCryptographicHash::hash(worker_->scenario().toUtf8(),
+                                                     QCryptographicHash::Sha1)
+                                .toHex()
+                                .left(16);
+    return QStringLiteral("layouts/") + QString::fromLatin1(hash);
+}
+
+void MainWindow::saveLayout() {
+    QSettings settings;
+    settings.setValue(layoutKey() + QStringLiteral("/state"), saveState());
+    settings.setValue(layoutKey() + QStringLiteral("/header"),
+                      treePanel_->view()->header()->saveState());
+}
+
+void MainWindow::restoreLayout() {
+    QSettings settings;
+    const QByteArray state = settings.value(layoutKey() + QStringLiteral("/state")).toByteArray();
+    restoreState(state.isEmpty() ? defaultLayout_ : state);
+    const QByteArray header =
+        settings.value(layoutKey() + QStringLiteral("/header")).toByteArray();
+    if (!header.isEmpty()) treePanel_->view()->header()->restoreState(header);
+}
+
+void MainWindow::chooseLanguage(const QString& language) {
+    QSettings().setValue(QStringLiteral("language"), language);
+    QMessageBox::information(this, tr("Language"),
+                             tr("The language changes the next time Leme starts."));
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    QSettings settings;
+    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    if (worker_->isReady()) saveLayout();
+    worker_->close();
+    event->accept();
+}
+
+}  // namespace leme::gui

@@ -1,0 +1,123 @@
+#pragma once
+// The workbench window (thesis 5.4.1): the model tree, the event log and the console as dockable
+// panels around the simulation worker, a toolbar and menus to open a scenario, run, hold, step,
+// choose the pace and store or restore snapshots, and a status bar with the run's vital signs.
+// The layout of the panels is kept per scenario.
+
+#include <QMainWindow>
+#include <QStringList>
+#include <functional>
+
+#include "kernel/result.h"
+#include "kernel/time_keeper.h"
+
+class QAction;
+class QActionGroup;
+class QDockWidget;
+class QDoubleSpinBox;
+class QMenu;
+class QProgressDialog;
+class QUndoStack;
+
+namespace leme {
+class Simulator;
+}
+
+namespace leme::views {
+class ConsolePanel;
+class EventLogPanel;
+class ModelTreeModel;
+class ModelTreePanel;
+struct SimulationFrame;
+}  // namespace leme::views
+
+namespace leme::gui {
+
+class SimulationStatus;
+class SimulationWorker;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    // Opens a scenario folder or .leme file; the outcome arrives as scenarioLoaded.
+    void openScenario(const QString& path);
+    // Load errors go to stderr instead of a message box (the --screenshot mode).
+    void setReportErrorsToStderr(bool toStderr) { errorsToStderr_ = toStderr; }
+
+    SimulationWorker* worker() const { return worker_; }
+    views::ModelTreeModel* treeModel() const { return treeModel_; }
+    views::ModelTreePanel* treePanel() const { return treePanel_; }
+    views::EventLogPanel* logPanel() const { return logPanel_; }
+    views::ConsolePanel* console() const { return console_; }
+    SimulationStatus* status() const { return status_; }
+    QUndoStack* undoStack() const { return undo_; }
+    QAction* runHoldAction() const { return runHold_; }
+    QAction* stepAction() const { return step_; }
+    QString lastBreakpoint() const { return lastBreakpoint_; }
+
+Q_SIGNALS:
+    void scenarioLoaded(bool ok);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
+private:
+    void createActions();
+    void createMenus();
+    void createToolBar();
+    void createDocks();
+    QDockWidget* addPanel(QWidget* panel, const QString& title, const QString& objectName,
+                          Qt::DockWidgetArea area);
+
+    void chooseScenario();
+    void onLoaded(bool ok, const QStringList& errors);
+    void onFrame(const views::SimulationFrame& frame);
+    void onBreakpoint(const QString& message);
+    void refreshState();
+    void toggleRun();
+    void applySpeed();
+    void storeSnapshot();
+    void restoreSnapshot();
+    void runWithProgress(const QString& label, std::function<Result(Simulator&)> task,
+                         const QString& doneMessage);
+    void showSteeringAnswer(bool ok, const QString& message);
+
+    void addRecent(const QString& path);
+    void rebuildRecentMenu();
+    QString layoutKey() const;
+    void saveLayout();
+    void restoreLayout();
+    void chooseLanguage(const QString& language);
+
+    SimulationWorker* worker_;
+    views::ModelTreeModel* treeModel_;
+    views::ModelTreePanel* treePanel_ = nullptr;
+    views::EventLogPanel* logPanel_ = nullptr;
+    views::ConsolePanel* console_ = nullptr;
+    SimulationStatus* status_ = nullptr;
+    QUndoStack* undo_;
+    QMenu* viewMenu_ = nullptr;
+    QMenu* recentMenu_ = nullptr;
+    QProgressDialog* loadProgress_ = nullptr;
+    QByteArray defaultLayout_;
+
+    QAction* open_ = nullptr;
+    QAction* storeSnapshot_ = nullptr;
+    QAction* restoreSnapshot_ = nullptr;
+    QAction* runHold_ = nullptr;
+    QAction* step_ = nullptr;
+    QActionGroup* modes_ = nullptr;
+    QAction* afap_ = nullptr;
+    QAction* realTime_ = nullptr;
+    QAction* accelerated_ = nullptr;
+    QDoubleSpinBox* factor_ = nullptr;
+    QList<QAction*> needsScenario_;
+
+    bool errorsToStderr_ = false;
+    QString lastBreakpoint_;
+};
+
+}  // namespace leme::gui

@@ -1,0 +1,63 @@
+#include "app/gui/screenshot_run.h"
+
+#include <QApplication>
+#include <QPixmap>
+#include <QTimer>
+#include <iostream>
+
+#include "app/gui/main_window.h"
+#include "app/gui/simulation_worker.h"
+
+namespace leme::gui {
+
+namespace {
+constexpr int kExitError = 2;
+constexpr qint64 kGiveUpMs = 10 * 60 * 1000;  // a run that cannot reach the time still ends
+constexpr int kRepaintMs = 300;
+}  // namespace
+
+ScreenshotRun::ScreenshotRun(MainWindow& window, QString file, Nanoseconds after)
+    : QObject(&window), window_(window), file_(std::move(file)), after_(after) {
+    connect(&window_, &MainWindow::scenarioLoaded, this, &ScreenshotRun::started);
+}
+
+void ScreenshotRun::started(bool ok) {
+    if (!ok) {
+        QApplication::exit(kExitError);
+        return;
+    }
+    sinceStart_.start();
+    SimulationWorker* worker = window_.worker();
+    worker->setSpeed(Speed{});
+    if (after_ > 0) worker->runUntil(after_);
+    auto* poll = new QTimer(this);
+    connect(poll, &QTimer::timeout, this, &ScreenshotRun::check);
+    poll->start(50);
+}
+
+void ScreenshotRun::check() {
+    if (grabbing_) return;
+    SimulationWorker* worker = window_.worker();
+    const bool reached = worker->frame().simulationTime >= after_ &&
+                         worker->state() != SimulatorState::Executing;
+    const bool stuck = worker->state() != SimulatorState::Executing && sinceStart_.elapsed() > 3000;
+    if (!reached && !stuck && sinceStart_.elapsed() < kGiveUpMs) return;
+    if (!reached) {
+        std::cerr << "leme: the run stopped at t=" << formatSeconds(worker->frame().simulationTime)
+                  << " s before " << formatSeconds(after_) << " s; grabbing anyway\n";
+    }
+    grabbing_ = true;
+    QTimer::singleShot(kRepaintMs, this, &ScreenshotRun::grab);
+}
+
+void ScreenshotRun::grab() {
+    const QPixmap shot = window_.grab();
+    if (!shot.save(file_)) {
+        std::cerr << "leme: cannot write " << file_.toStdString() << '\n';
+        QApplication::exit(kExitError);
+        return;
+    }
+    QApplication::exit(0);
+}
+
+}  // namespace leme::gui

@@ -1,0 +1,33 @@
+#pragma once
+// `leme SCENARIO --screenshot FILE --after SECONDS`: once the scenario is loaded, runs AFAP to the
+// first instant at or after SECONDS, lets the window repaint, grabs the whole window to FILE and
+// quits (exit 0; 2 when the scenario does not load or the file cannot be written).
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QString>
+
+#include "kernel/sim_time.h"
+
+namespace leme::gui {
+
+class MainWindow;
+
+class ScreenshotRun : public QObject {
+    Q_OBJECT
+public:
+    ScreenshotRun(MainWindow& window, QString file, Nanoseconds after);
+
+private:
+    void started(bool ok);
+    void check();
+    void grab();
+
+    MainWindow& window_;
+    QString file_;
+    Nanoseconds after_;
+    bool grabbing_ = false;
+    QElapsedTimer sinceStart_;
+};
+
+}  // namespace leme::gui

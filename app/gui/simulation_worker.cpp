@@ -1,0 +1,226 @@
+#include "app/gui/simulation_worker.h"
+
+#include <QThread>
+#include <chrono>
+
+#include "kernel/scenario_loader.h"
+#include "models/register_models.h"
+
+namespace leme::gui {
+
+namespace {
+constexpr int kFrameIntervalMs = 16;  // at most ~60 frames a second reach the GUI
+}
+
+SimulationWorker::SimulationWorker(QObject* parent) : QObject(parent) {
+    models::registerAllModels(registry_);
+    timer_.setInterval(kFrameIntervalMs);
+    timer_.setTimerType(Qt::PreciseTimer);
+    connect(&timer_, &QTimer::timeout, this, &SimulationWorker::tick);
+}
+
+SimulationWorker::~SimulationWorker() { close(); }
+
+void SimulationWorker::open(const QString& scenario) {
+    close();
+    scenario_ = scenario;
+    loading_ = true;
+    closing_ = false;
+    ++openGeneration_;
+    thread_ = QThread::create(
+        [this, scenario, generation = openGeneration_] { threadBody(scenario, generation); });
+    thread_->setObjectName(QStringLiteral("leme-simulation"));
+    thread_->start();
+}
+
+void SimulationWorker::threadBody(const QString& scenario, int generation) {
+    LoadedScenario loaded = loadScenario(scenario.toStdString(), registry_);
+    QStringList errors;
+    for (const auto& e : loaded.errors) errors << QString::fromStdString(e);
+    Simulator* sim = loaded.simulator.get();
+    if (sim) {
+        simulator_ = std::move(loaded.simulator);
+        layout_ = views::FrameLayout(sim->fields());
+        epoch_ = sim->timeKeeper().epoch();
+        speed_ = sim->timeKeeper().speed();
+        sim->addInstantObserver([this, sim](Nanoseconds time) {
+            captureFrame();
+            if (stopAt_ && time >= *stopAt_) {
+                stopAt_.reset();
+                sim->post(ControlCommand{RunRequest::Hold, std::nullopt});
+            }
+        });
+        captureFrame();  // the state at time 0, before anything runs
+    }
+    QMetaObject::invokeMethod(
+        this,
+        [this, generation, ok = sim != nullptr, errors] {
+            finishLoading(generation, ok, errors);
+        },
+        Qt::QueuedConnection);
+    if (!sim) return;
+    {
+        std::lock_guard lock(lifecycleMutex_);
+        if (closing_) return;
+        serving_ = sim;
+    }
+    if (Result r = sim->serve(); !r) sim->logger().error("Simulator", r.message);
+}
+
+void SimulationWorker::finishLoading(int generation, bool ok, const QStringList& errors) {
+    if (!loading_ || generation != openGeneration_) return;  // closed while loading
+    loading_ = false;
+    ready_ = ok;
+    lastLogSequence_ = 0;
+    if (ok) {
+        timer_.start();
+        tick();
+    }
+    Q_EMIT loaded(ok, errors);
+}
+
+void SimulationWorker::close() {
+    if (!thread_) return;
+    timer_.stop();
+    {
+        std::lock_guard lock(lifecycleMutex_);
+        closing_ = true;
+        if (serving_) serving_->post(ControlCommand{RunRequest::Exit, std::nullopt});
+    }
+    thread_->wait();
+    delete thread_;
+    thread_ = nullptr;
+    serving_ = nullptr;
+    // Whatever was still waiting for an answer is answered now, so no caller is left hanging.
+    for (auto& p : pending_) {
+        if (p.answer.valid() &&
+            p.answer.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+            if (p.reply) p.reply(p.answer.get());
+        } else if (p.reply) {
+            p.reply(Result::failure(tr("the simulation was closed").toStdString()));
+        }
+    }
+    pending_.clear();
+    const bool wasOpen = ready_ || loading_;
+    ++openGeneration_;
+    ready_ = false;
+    loading_ = false;
+    simulator_.reset();
+    layout_ = {};
+    back_ = shared_ = front_ = {};
+    fresh_ = false;
+    stopAt_.reset();
+    if (wasOpen) Q_EMIT closed();
+}
+
+SimulatorState SimulationWorker::state() const {
+    return ready_ ? simulator_->state() : SimulatorState::Building;
+}
+
+void SimulationWorker::captureFrame() {
+    layout_.capture(*simulator_, back_);
+    back_.serial = nextSerial_++;
+    std::lock_guard lock(frameMutex_);
+    std::swap(back_, shared_);
+    fresh_ = true;
+}
+
+void SimulationWorker::postCapture() {
+    // The task is queued after the command, so the frame shows what the command did.
+    if (!ready_) return;
+    (void)simulator_->post([this](Simulator&) {
+        captureFrame();
+        return Result::success();
+    });
+}
+
+void SimulationWorker::run() {
+    if (ready_) simulator_->post(ControlCommand{RunRequest::Run, std::nullopt});
+}
+
+void SimulationWorker::hold() {
+    if (ready_) simulator_->post(ControlCommand{RunRequest::Hold, std::nullopt});
+}
+
+void SimulationWorker::step() {
+    if (ready_) simulator_->post(ControlCommand{RunRequest::Step, std::nullopt});
+}
+
+void SimulationWorker::runUntil(Nanoseconds time) {
+    if (!ready_) return;
+    (void)simulator_->post([this, time](Simulator&) {
+        stopAt_ = time;
+        return Result::success();
+    });
+    run();
+}
+
+void SimulationWorker::setSpeed(const Speed& speed) {
+    speed_ = speed;
+    if (ready_) simulator_->post(ControlCommand{RunRequest::Hold, speed});
+}
+
+void SimulationWorker::send(const SteeringCommand& command, Answer answer) {
+    if (!ready_) {
+        if (answer) answer(Result::failure(tr("no scenario is open").toStdString()));
+        return;
+    }
+    pending_.push_back({simulator_->post(command), std::move(answer)});
+    postCapture();
+}
+
+void SimulationWorker::runTask(Task task, Answer answer) {
+    if (!ready_) {
+        if (answer) answer(Result::failure(tr("no scenario is open").toStdString()));
+        return;
+    }
+    pending_.push_back({simulator_->post(std::move(task)), std::move(answer)});
+    postCapture();
+}
+
+void SimulationWorker::tick() {
+    if (!ready_) return;
+    bool haveNew = false;
+    {
+        std::lock_guard lock(frameMutex_);
+        if (fresh_) {
+            std::swap(shared_, front_);
+            fresh_ = false;
+            haveNew = true;
+        }
+    }
+    if (haveNew) Q_EMIT frameReady(front_);
+    pollAnswers();
+    pollLog();
+}
+
+void SimulationWorker::pollAnswers() {
+    // Answers are taken out before replying: a reply may send another command.
+    std::vector<Pending> ready;
+    for (auto it = pending_.begin(); it != pending_.end();) {
+        if (it->answer.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+            ready.push_back(std::move(*it));
+            it = pending_.erase(it);
+        } else {
+            ++it;
+        }
+    }
+    for (auto& p : ready) {
+        const Result result = p.answer.get();
+        if (p.reply) p.reply(result);
+    }
+}
+
+void SimulationWorker::pollLog() {
+    std::vector<LogEntry> entries = simulator_->logger().entriesAfter(lastLogSequence_);
+    if (entries.empty()) return;
+    lastLogSequence_ = entries.back().sequence;
+    for (const LogEntry& e : entries) {
+        if (e.level == LogLevel::Event && e.source == "Breakpoint") {
+            Q_EMIT breakpointHit(QString::fromStdString(e.message));
+        }
+    }
+    Q_EMIT logEntries(entries);
+}
+
+}  // namespace leme::gui

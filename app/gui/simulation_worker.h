@@ -1,0 +1,115 @@
+#pragma once
+// The kernel in its own thread. The thread loads the scenario (which may take seconds) and then
+// runs Simulator::serve(); commands go in through the kernel's queue. Frames come out latest-wins:
+// an instant observer copies every field into a back buffer and swaps it with a shared one under
+// a mutex; a 16 ms timer on the GUI thread takes the newest and emits frameReady. So the GUI sees
+// at most 60 frames a second however many instants an AFAP run makes, and never waits on the
+// kernel: answers to commands are futures the same timer polls.
+
+#include <QObject>
+#include <QStringList>
+#include <QTimer>
+#include <functional>
+#include <future>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <vector>
+
+#include "kernel/logger.h"
+#include "kernel/model_registry.h"
+#include "kernel/simulator.h"
+#include "views/command_sender.h"
+#include "views/simulation_frame.h"
+
+class QThread;
+
+namespace leme::gui {
+
+class SimulationWorker : public QObject, public views::CommandSender {
+    Q_OBJECT
+public:
+    using Task = std::function<Result(Simulator&)>;
+
+    explicit SimulationWorker(QObject* parent = nullptr);
+    ~SimulationWorker() override;
+
+    // Closes what is open, then loads `scenario` in the worker thread; `loaded` tells the outcome.
+    void open(const QString& scenario);
+    // Asks the loop to exit and joins the thread.
+    void close();
+
+    bool isLoading() const { return loading_; }
+    bool isReady() const { return ready_; }
+    QString scenario() const { return scenario_; }
+    // Metadata only (fields(), models(), their names and units): values belong to the
+    // simulation thread. Null until loaded.
+    const Simulator* simulator() const { return ready_ ? simulator_.get() : nullptr; }
+    const views::FrameLayout& layout() const { return layout_; }
+    const views::SimulationFrame& frame() const { return front_; }
+    TaiNanoseconds epoch() const { return epoch_; }
+    SimulatorState state() const;
+    Speed speed() const { return speed_; }
+
+    void run();
+    void hold();
+    void step();
+    // Runs until the first instant at or after `time`, then holds.
+    void runUntil(Nanoseconds time);
+    void setSpeed(const Speed& speed);
+
+    void send(const SteeringCommand& command, Answer answer) override;
+    // Runs `task` on the simulation thread between instants; the answer comes on the GUI thread.
+    void runTask(Task task, Answer answer);
+
+Q_SIGNALS:
+    void loaded(bool ok, const QStringList& errors);
+    void frameReady(const leme::views::SimulationFrame& frame);
+    void logEntries(const std::vector<leme::LogEntry>& entries);
+    void breakpointHit(const QString& message);
+    void closed();
+
+private:
+    struct Pending {
+        std::future<Result> answer;
+        Answer reply;
+    };
+    void threadBody(const QString& scenario, int generation);
+    void finishLoading(int generation, bool ok, const QStringList& errors);
+    void captureFrame();  // on the simulation thread
+    void postCapture();
+    void tick();
+    void pollAnswers();
+    void pollLog();
+
+    ModelRegistry registry_;
+    QThread* thread_ = nullptr;
+    QTimer timer_;
+    std::unique_ptr<Simulator> simulator_;
+    views::FrameLayout layout_;
+    TaiNanoseconds epoch_ = 0;
+    QString scenario_;
+    int openGeneration_ = 0;  // a load that finishes after close() or a newer open() is dropped
+    bool loading_ = false;
+    bool ready_ = false;
+    Speed speed_;
+
+    // Closing while the thread still loads: it must not enter serve() once close() has run.
+    std::mutex lifecycleMutex_;
+    bool closing_ = false;
+    Simulator* serving_ = nullptr;
+
+    // The frames: back_ on the simulation thread, shared_ under the mutex, front_ on the GUI.
+    std::mutex frameMutex_;
+    views::SimulationFrame back_;
+    views::SimulationFrame shared_;
+    bool fresh_ = false;
+    views::SimulationFrame front_;
+    std::uint64_t nextSerial_ = 1;          // simulation thread
+    std::optional<Nanoseconds> stopAt_;     // simulation thread
+
+    std::vector<Pending> pending_;
+    std::uint64_t lastLogSequence_ = 0;
+};
+
+}  // namespace leme::gui

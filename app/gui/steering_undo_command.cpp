@@ -1,0 +1,61 @@
+#include "app/gui/steering_undo_command.h"
+
+#include "kernel/literal.h"
+
+namespace leme::gui {
+
+namespace {
+
+QString describe(const SteeringCommand& command) {
+    QString text = QString::fromLatin1(steeringActionName(command.action)) + QLatin1Char(' ') +
+                   QString::fromStdString(command.target);
+    if (command.needsValue()) text += QLatin1Char(' ') + QString::fromStdString(command.value.toText());
+    return text;
+}
+
+}  // namespace
+
+SteeringUndoCommand::SteeringUndoCommand(views::CommandSender& sender,
+                                         const SteeringCommand& command,
+                                         const QString& previousValue, bool wasForced,
+                                         views::CommandSender::Answer answer)
+    : sender_(sender),
+      command_(command),
+      inverse_(inverse(command, previousValue, wasForced)),
+      answer_(std::move(answer)) {
+    setText(describe(command));
+    if (!inverse_) setObsolete(true);
+}
+
+std::optional<SteeringCommand> SteeringUndoCommand::inverse(const SteeringCommand& command,
+                                                            const QString& previousValue,
+                                                            bool wasForced) {
+    const auto previous = parseLiteral(previousValue.toStdString());
+    switch (command.action) {
+        case SteeringAction::Set:
+            if (!previous) return std::nullopt;
+            return SteeringCommand{SteeringAction::Set, command.target, *previous};
+        case SteeringAction::Force:
+            if (!wasForced) return SteeringCommand{SteeringAction::Unforce, command.target, {}};
+            if (!previous) return std::nullopt;
+            return SteeringCommand{SteeringAction::Force, command.target, *previous};
+        case SteeringAction::Unforce:
+            if (!wasForced || !previous) return std::nullopt;
+            return SteeringCommand{SteeringAction::Force, command.target, *previous};
+        case SteeringAction::Trigger: return std::nullopt;
+    }
+    return std::nullopt;
+}
+
+void SteeringUndoCommand::undo() {
+    if (inverse_) sender_.send(*inverse_, answer_);
+    applied_ = false;
+}
+
+void SteeringUndoCommand::redo() {
+    if (applied_) return;
+    sender_.send(command_, answer_);
+    applied_ = true;
+}
+
+}  // namespace leme::gui
