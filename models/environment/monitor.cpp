@@ -1,5 +1,6 @@
 #include "models/environment/monitor.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "models/environment/astro_constants.h"

@@ -1,5 +1,6 @@
 #include "models/environment/shadow_geometry.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 

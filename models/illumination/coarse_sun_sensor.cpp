@@ -1,5 +1,6 @@
 #include "models/illumination/coarse_sun_sensor.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
