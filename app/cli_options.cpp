@@ -17,11 +17,12 @@ std::string usage() {
            "                    [--print-final GLOB[,GLOB...]] [--write-journal FILE]\n"
            "                    [--snapshot-at T=FILE]... [--restore FILE] "
            "[--break 'PATH OP VALUE']...\n"
-           "                    [--session DIR] [--title TEXT]\n"
+           "                    [--session DIR] [--title TEXT] [--note TEXT] "
+           "[--snapshot-every S=DIR]\n"
            "  leme-cli tree     SESSION\n"
            "  leme-cli branch   SESSION --from NODE --at T [--journal FILE] [--until T2] "
            "[--title TEXT]\n"
-           "                    [--print-final GLOB[,GLOB...]]\n"
+           "                    [--note TEXT] [--print-final GLOB[,GLOB...]]\n"
            "  leme-cli export   SESSION --node NODE --fields GLOB[,GLOB...] --csv FILE\n"
            "  leme-cli models                     # the model reference (docs/models.md)\n"
            "SCENARIO is a scenario folder (its scenario.leme) or a .leme file; SESSION a folder\n"
@@ -77,16 +78,17 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
         // Which command takes which option.
         static const std::vector<std::string> runOnly = {
             "--mode", "--epoch", "--set", "--force", "--write-journal", "--record", "--fields",
-            "--every", "--snapshot-at", "--restore", "--break", "--session"};
+            "--every", "--snapshot-at", "--restore", "--break", "--session", "--snapshot-every"};
         const bool forRun = o.command == "run";
         const bool forBranch = o.command == "branch" &&
                                (flag == "--from" || flag == "--at" || flag == "--journal" ||
-                                flag == "--until" || flag == "--title" || flag == "--print-final");
+                                flag == "--until" || flag == "--title" || flag == "--note" ||
+                                flag == "--print-final");
         const bool forExport = o.command == "export" &&
                                (flag == "--node" || flag == "--fields" || flag == "--csv");
         const bool runFlag = std::find(runOnly.begin(), runOnly.end(), flag) != runOnly.end() ||
                              flag == "--until" || flag == "--journal" || flag == "--print-final" ||
-                             flag == "--title";
+                             flag == "--title" || flag == "--note";
         if (!(forRun && runFlag) && !forBranch && !forExport) {
             error = o.command + " takes no option " + flag;
             return false;
@@ -161,6 +163,17 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
             o.session = value;
         } else if (flag == "--title") {
             o.title = value;
+        } else if (flag == "--note") {
+            o.note = value;
+        } else if (flag == "--snapshot-every") {
+            const auto eq = value.find('=');
+            auto every = eq == std::string::npos ? std::nullopt : parseSeconds(value.substr(0, eq));
+            if (!every || *every <= 0 || eq + 1 >= value.size()) {
+                error = "--snapshot-every " + value + ": expected SECONDS=DIR";
+                return false;
+            }
+            o.snapshotEvery = every;
+            o.snapshotDirectory = value.substr(eq + 1);
         } else if (flag == "--from" || flag == "--node") {
             o.node = value;
         } else if (flag == "--at") {

@@ -7,9 +7,10 @@
 //                     [--journal FILE] [--record FILE.csv --fields GLOB[,GLOB...] [--every SECONDS]]
 //                     [--print-final GLOB[,GLOB...]] [--write-journal FILE]
 //                     [--snapshot-at T=FILE]... [--restore FILE] [--break 'PATH OP VALUE']...
-//                     [--session DIR] [--title TEXT]
+//                     [--session DIR] [--title TEXT] [--note TEXT] [--snapshot-every S=DIR]
 //   leme-cli tree     SESSION
 //   leme-cli branch   SESSION --from NODE --at T [--journal FILE] [--until T2] [--title TEXT]
+//                     [--note TEXT]
 //                     [--print-final GLOB[,GLOB...]]
 //   leme-cli export   SESSION --node NODE --fields GLOB[,GLOB...] --csv FILE
 
@@ -53,6 +54,9 @@ struct Options {
     std::vector<std::string> breaks;
     std::optional<std::string> session;
     std::string title;
+    std::string note;
+    std::optional<Nanoseconds> snapshotEvery;
+    std::string snapshotDirectory;
     // branch / export
     std::string node;
     std::optional<Nanoseconds> at;

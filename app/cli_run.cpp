@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <filesystem>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -157,6 +158,22 @@ int driveRun(Simulator& sim, const Options& options, SessionRecorder* recorder) 
         }
     }
 
+    // Automatic snapshots every N seconds of simulation time, named by their time.
+    Nanoseconds nextSnapshot = 0;
+    std::string snapshotError;
+    if (options.snapshotEvery) {
+        std::error_code ec;
+        std::filesystem::create_directories(options.snapshotDirectory, ec);
+        if (ec) return fail("--snapshot-every: " + options.snapshotDirectory + ": " + ec.message());
+        sim.addInstantObserver([&](Nanoseconds t) {
+            if (t < nextSnapshot || !snapshotError.empty()) return;
+            const auto path = std::filesystem::path(options.snapshotDirectory) /
+                              (formatSeconds(t) + ".snap");
+            if (Result r = storeSnapshotFile(sim, path.string()); !r) snapshotError = r.message;
+            nextSnapshot = (t / *options.snapshotEvery + 1) * *options.snapshotEvery;
+        });
+    }
+
     // Ctrl-C ends the run cleanly: outputs are still written.
     std::signal(SIGINT, [](int) { interrupted = true; });
     sim.addInstantObserver([&](Nanoseconds) {
@@ -186,9 +203,11 @@ int driveRun(Simulator& sim, const Options& options, SessionRecorder* recorder) 
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
 
     int exitCode = 0;
+    if (!snapshotError.empty()) exitCode = fail("--snapshot-every: " + snapshotError);
     if (csv && !csv->good()) exitCode = fail("--record " + *options.record + ": write failed");
     if (recorder) {
         if (Result r = recorder->finish(); !r) exitCode = fail("--session: " + r.message);
+        if (!options.note.empty()) recorder->setNote(options.note);
     }
     if (hit) {
         std::cout << "break: " << hit->rule << " at t=" << formatSeconds(sim.lastBreakTime())

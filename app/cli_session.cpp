@@ -70,6 +70,7 @@ int commandBranch(const Options& options, const ModelRegistry& registry) {
     Options run = options;
     run.until = options.until.value_or(std::max(parent->end, at));
     const int code = driveRun(*sim, run, &recorder);
+    if (code == 0 && !options.note.empty()) recorder.setNote(options.note);
     if (code == 0) {
         std::cerr << "leme-cli: node " << child.id << " branched from " << parent->id << " at t="
                   << formatSeconds(at) << " s\n";

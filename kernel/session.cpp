@@ -210,6 +210,17 @@ Result Session::keyframeAtOrBefore(const std::string& id, Nanoseconds t, std::st
     return Result::success();
 }
 
+std::string Session::note(const std::string& id) const {
+    return readText(fs::path(nodeDirectory(id)) / "note.txt");
+}
+
+Result Session::setNote(const std::string& id, const std::string& text) {
+    if (!find(id)) return Result::failure(directory_ + ": no node " + id);
+    std::error_code ec;
+    fs::create_directories(nodeDirectory(id), ec);
+    return writeFileAtomically((fs::path(nodeDirectory(id)) / "note.txt").string(), bytesOf(text));
+}
+
 Result Session::recordedFields(const std::string& id, std::vector<std::string>& paths) const {
     const fs::path path = fs::path(nodeDirectory(id)) / "fields.txt";
     std::ifstream in(path);

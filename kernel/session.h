@@ -68,6 +68,9 @@ public:
     Result keyframeAtOrBefore(const std::string& id, Nanoseconds t, std::string& path,
                               Nanoseconds& time) const;
     Result recordedFields(const std::string& id, std::vector<std::string>& paths) const;
+    // The user's note on a node (free text, nodes/ID/note.txt).
+    std::string note(const std::string& id) const;
+    Result setNote(const std::string& id, const std::string& text);
 
 private:
     Result saveTree(bool durable = true) const;

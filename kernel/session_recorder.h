@@ -30,6 +30,7 @@ public:
     // Flushes everything and records the node's end time.
     Result finish();
     const SessionNode& node() const { return node_; }
+    Result setNote(const std::string& text) { return session_.setNote(node_.id, text); }
 
     // The fields a session records, in frame order.
     static std::vector<const Field*> recordedFields(const Simulator& simulator);

@@ -24,4 +24,5 @@ qt_add_translations(leme
   TS_FILES ${PROJECT_SOURCE_DIR}/translations/leme_en.ts
            ${PROJECT_SOURCE_DIR}/translations/leme_pt_BR.ts
   SOURCES ${LEME_TRANSLATED_SOURCES}
+  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}
   RESOURCE_PREFIX /i18n)

@@ -39,10 +39,10 @@ int main(int argc, char* argv[]) {
     parser.process(application);
 
     const QStringList positional = parser.positionalArguments();
-    const QString scenario = positional.isEmpty()
-                                 ? QDir(QStringLiteral(LEME_SOURCE_DIR))
-                                       .filePath(QStringLiteral("scenarios/baseline"))
-                                 : positional.front();
+    const QString scenario =
+        positional.isEmpty()
+            ? QDir(QStringLiteral(LEME_SOURCE_DIR)).filePath(QStringLiteral("scenarios/baseline"))
+            : positional.front();
     bool afterOk = false;
     const double afterSeconds = parser.value(after).toDouble(&afterOk);
     if (!afterOk || afterSeconds < 0) {

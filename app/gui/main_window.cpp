@@ -100,8 +100,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 MainWindow::~MainWindow() { worker_->close(); }
 
 void MainWindow::createActions() {
-    open_ = new QAction(QIcon::fromTheme(QStringLiteral("document-open")), tr("&Open scenario…"),
-                        this);
+    open_ =
+        new QAction(QIcon::fromTheme(QStringLiteral("document-open")), tr("&Open scenario…"), this);
     open_->setShortcut(QKeySequence::Open);
     connect(open_, &QAction::triggered, this, &MainWindow::chooseScenario);
 
@@ -114,8 +114,8 @@ void MainWindow::createActions() {
     restoreSnapshot_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
     connect(restoreSnapshot_, &QAction::triggered, this, &MainWindow::restoreSnapshot);
 
-    runHold_ = new QAction(QIcon::fromTheme(QStringLiteral("media-playback-start")), tr("&Run"),
-                           this);
+    runHold_ =
+        new QAction(QIcon::fromTheme(QStringLiteral("media-playback-start")), tr("&Run"), this);
     runHold_->setShortcut(QKeySequence(Qt::Key_Space));
     runHold_->setToolTip(tr("Run or hold the simulation (Space)"));
     connect(runHold_, &QAction::triggered, this, &MainWindow::toggleRun);
@@ -148,23 +148,18 @@ void MainWindow::createActions() {
 }
 
 void MainWindow::createDocks() {
+    // The tree is the main work area; the log and the console dock around it.
     treePanel_ = new views::ModelTreePanel(treeModel_, this);
+    setCentralWidget(treePanel_);
     logPanel_ = new views::EventLogPanel(this);
     console_ = new views::ConsolePanel(this);
-    setDockNestingEnabled(true);
-    QDockWidget* tree = addPanel(treePanel_, tr("Model tree"), QStringLiteral("ModelTreeDock"),
-                                 Qt::LeftDockWidgetArea);
     QDockWidget* log = addPanel(logPanel_, tr("Event log"), QStringLiteral("EventLogDock"),
                                 Qt::BottomDockWidgetArea);
-    QDockWidget* console = addPanel(console_, tr("Console"), QStringLiteral("ConsoleDock"),
-                                    Qt::BottomDockWidgetArea);
+    QDockWidget* console =
+        addPanel(console_, tr("Console"), QStringLiteral("ConsoleDock"), Qt::BottomDockWidgetArea);
     splitDockWidget(log, console, Qt::Horizontal);
-    resizeDocks({tree}, {760}, Qt::Horizontal);
-    resizeDocks({log}, {260}, Qt::Vertical);
-    // The tree is the main work area; the docks share the rest.
-    auto* centre = new QWidget(this);
-    centre->setMaximumSize(0, 0);
-    setCentralWidget(centre);
+    resizeDocks({log}, {280}, Qt::Vertical);
+    resizeDocks({log, console}, {640, 640}, Qt::Horizontal);
 }
 
 QDockWidget* MainWindow::addPanel(QWidget* panel, const QString& title, const QString& objectName,
@@ -223,10 +218,10 @@ void MainWindow::createMenus() {
     QMenu* language = viewMenu_->addMenu(tr("&Language"));
     auto* languages = new QActionGroup(this);
     const QString current = QSettings().value(QStringLiteral("language")).toString();
-    const std::pair<QString, QString> choices[] = {{QString(), tr("System")},
-                                                   {QStringLiteral("en"), tr("English")},
-                                                   {QStringLiteral("pt_BR"),
-                                                    tr("Português (Brasil)")}};
+    const std::pair<QString, QString> choices[] = {
+        {QString(), tr("System")},
+        {QStringLiteral("en"), tr("English")},
+        {QStringLiteral("pt_BR"), tr("Português (Brasil)")}};
     for (const auto& [code, name] : choices) {
         QAction* choice = languages->addAction(name);
         choice->setCheckable(true);
@@ -318,6 +313,7 @@ void MainWindow::onLoaded(bool ok, const QStringList& errors) {
     }
     const Simulator* sim = worker_->simulator();
     treeModel_->setSimulator(sim, &worker_->layout(), worker_);
+    onFrame(worker_->frame());  // the state at time 0 came before the tree existed
     console_->setSender(worker_);
     QStringList fieldPaths;
     QStringList entryPaths;
@@ -384,24 +380,25 @@ void MainWindow::applySpeed() {
 // ------------------------------------------------------------------------------- snapshots
 
 void MainWindow::storeSnapshot() {
-    const QString file = QFileDialog::getSaveFileName(this, tr("Store snapshot"),
-                                                      QStringLiteral("snapshot.lsnap"),
-                                                      tr("Leme snapshots (*.lsnap)"));
+    const QString file =
+        QFileDialog::getSaveFileName(this, tr("Store snapshot"), QStringLiteral("snapshot.lsnap"),
+                                     tr("Leme snapshots (*.lsnap)"));
     if (file.isEmpty()) return;
     const std::string path = file.toStdString();
-    runWithProgress(tr("Storing snapshot…"),
-                    [path](Simulator& sim) { return storeSnapshotFile(sim, path); },
-                    tr("Snapshot stored in %1").arg(file));
+    runWithProgress(
+        tr("Storing snapshot…"), [path](Simulator& sim) { return storeSnapshotFile(sim, path); },
+        tr("Snapshot stored in %1").arg(file));
 }
 
 void MainWindow::restoreSnapshot() {
-    const QString file = QFileDialog::getOpenFileName(this, tr("Restore snapshot"), QString(),
-                                                      tr("Leme snapshots (*.lsnap);;All files (*)"));
+    const QString file = QFileDialog::getOpenFileName(
+        this, tr("Restore snapshot"), QString(), tr("Leme snapshots (*.lsnap);;All files (*)"));
     if (file.isEmpty()) return;
     const std::string path = file.toStdString();
-    runWithProgress(tr("Restoring snapshot…"),
-                    [path](Simulator& sim) { return restoreSnapshotFile(sim, path); },
-                    tr("Snapshot restored from %1").arg(file));
+    runWithProgress(
+        tr("Restoring snapshot…"),
+        [path](Simulator& sim) { return restoreSnapshotFile(sim, path); },
+        tr("Snapshot restored from %1").arg(file));
 }
 
 void MainWindow::runWithProgress(const QString& label, std::function<Result(Simulator&)> task,
@@ -453,10 +450,10 @@ void MainWindow::rebuildRecentMenu() {
 
 QString MainWindow::layoutKey() const {
     // One layout per scenario file; the path is hashed because QSettings keys treat '/' as groups.
-    const QByteArray hash = QCryptographicHash::hash(worker_->scenario().toUtf8(),
-                                                     QCryptographicHash::Sha1)
-                                .toHex()
-                                .left(16);
+    const QByteArray hash =
+        QCryptographicHash::hash(worker_->scenario().toUtf8(), QCryptographicHash::Sha1)
+            .toHex()
+            .left(16);
     return QStringLiteral("layouts/") + QString::fromLatin1(hash);
 }
 
@@ -471,8 +468,7 @@ void MainWindow::restoreLayout() {
     QSettings settings;
     const QByteArray state = settings.value(layoutKey() + QStringLiteral("/state")).toByteArray();
     restoreState(state.isEmpty() ? defaultLayout_ : state);
-    const QByteArray header =
-        settings.value(layoutKey() + QStringLiteral("/header")).toByteArray();
+    const QByteArray header = settings.value(layoutKey() + QStringLiteral("/header")).toByteArray();
     if (!header.isEmpty()) treePanel_->view()->header()->restoreState(header);
 }
 

@@ -38,7 +38,7 @@ class SimulationWorker;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
-public:
+  public:
     explicit MainWindow(QWidget* parent = nullptr);
     ~MainWindow() override;
 
@@ -58,13 +58,13 @@ public:
     QAction* stepAction() const { return step_; }
     QString lastBreakpoint() const { return lastBreakpoint_; }
 
-Q_SIGNALS:
+  Q_SIGNALS:
     void scenarioLoaded(bool ok);
 
-protected:
+  protected:
     void closeEvent(QCloseEvent* event) override;
 
-private:
+  private:
     void createActions();
     void createMenus();
     void createToolBar();

@@ -38,8 +38,8 @@ void ScreenshotRun::started(bool ok) {
 void ScreenshotRun::check() {
     if (grabbing_) return;
     SimulationWorker* worker = window_.worker();
-    const bool reached = worker->frame().simulationTime >= after_ &&
-                         worker->state() != SimulatorState::Executing;
+    const bool reached =
+        worker->frame().simulationTime >= after_ && worker->state() != SimulatorState::Executing;
     const bool stuck = worker->state() != SimulatorState::Executing && sinceStart_.elapsed() > 3000;
     if (!reached && !stuck && sinceStart_.elapsed() < kGiveUpMs) return;
     if (!reached) {

@@ -15,10 +15,10 @@ class MainWindow;
 
 class ScreenshotRun : public QObject {
     Q_OBJECT
-public:
+  public:
     ScreenshotRun(MainWindow& window, QString file, Nanoseconds after);
 
-private:
+  private:
     void started(bool ok);
     void check();
     void grab();

@@ -9,22 +9,31 @@ namespace {
 
 QString stateText(SimulatorState state) {
     switch (state) {
-        case SimulatorState::Building: return SimulationStatus::tr("no scenario");
+        case SimulatorState::Building:
+            return SimulationStatus::tr("no scenario");
         case SimulatorState::Connecting:
-        case SimulatorState::Initialising: return SimulationStatus::tr("loading");
-        case SimulatorState::Standby: return SimulationStatus::tr("held");
-        case SimulatorState::Executing: return SimulationStatus::tr("running");
-        case SimulatorState::Storing: return SimulationStatus::tr("storing");
-        case SimulatorState::Restoring: return SimulationStatus::tr("restoring");
-        case SimulatorState::Exiting: return SimulationStatus::tr("exited");
+        case SimulatorState::Initialising:
+            return SimulationStatus::tr("loading");
+        case SimulatorState::Standby:
+            return SimulationStatus::tr("held");
+        case SimulatorState::Executing:
+            return SimulationStatus::tr("running");
+        case SimulatorState::Storing:
+            return SimulationStatus::tr("storing");
+        case SimulatorState::Restoring:
+            return SimulationStatus::tr("restoring");
+        case SimulatorState::Exiting:
+            return SimulationStatus::tr("exited");
     }
     return {};
 }
 
 QString speedText(const Speed& speed) {
     switch (speed.mode) {
-        case SpeedMode::Afap: return SimulationStatus::tr("as fast as possible");
-        case SpeedMode::RealTime: return SimulationStatus::tr("real time");
+        case SpeedMode::Afap:
+            return SimulationStatus::tr("as fast as possible");
+        case SpeedMode::RealTime:
+            return SimulationStatus::tr("real time");
         case SpeedMode::Accelerated:
             return SimulationStatus::tr("accelerated ×%1").arg(speed.factor, 0, 'g', 4);
     }

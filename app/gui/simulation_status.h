@@ -17,7 +17,7 @@ namespace leme::gui {
 
 class SimulationStatus : public QWidget {
     Q_OBJECT
-public:
+  public:
     explicit SimulationStatus(QWidget* parent = nullptr);
 
     void showFrame(const views::SimulationFrame& frame, TaiNanoseconds epoch);
@@ -30,7 +30,7 @@ public:
     QLabel* speedLabel() const { return speed_; }
     QLabel* overrunsLabel() const { return overruns_; }
 
-private:
+  private:
     struct Sample {
         qint64 wallMs;
         Nanoseconds simulation;

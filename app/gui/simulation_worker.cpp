@@ -54,9 +54,7 @@ void SimulationWorker::threadBody(const QString& scenario, int generation) {
     }
     QMetaObject::invokeMethod(
         this,
-        [this, generation, ok = sim != nullptr, errors] {
-            finishLoading(generation, ok, errors);
-        },
+        [this, generation, ok = sim != nullptr, errors] { finishLoading(generation, ok, errors); },
         Qt::QueuedConnection);
     if (!sim) return;
     {

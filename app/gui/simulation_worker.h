@@ -28,7 +28,7 @@ namespace leme::gui {
 
 class SimulationWorker : public QObject, public views::CommandSender {
     Q_OBJECT
-public:
+  public:
     using Task = std::function<Result(Simulator&)>;
 
     explicit SimulationWorker(QObject* parent = nullptr);
@@ -62,14 +62,14 @@ public:
     // Runs `task` on the simulation thread between instants; the answer comes on the GUI thread.
     void runTask(Task task, Answer answer);
 
-Q_SIGNALS:
+  Q_SIGNALS:
     void loaded(bool ok, const QStringList& errors);
     void frameReady(const leme::views::SimulationFrame& frame);
     void logEntries(const std::vector<leme::LogEntry>& entries);
     void breakpointHit(const QString& message);
     void closed();
 
-private:
+  private:
     struct Pending {
         std::future<Result> answer;
         Answer reply;
@@ -105,8 +105,8 @@ private:
     views::SimulationFrame shared_;
     bool fresh_ = false;
     views::SimulationFrame front_;
-    std::uint64_t nextSerial_ = 1;          // simulation thread
-    std::optional<Nanoseconds> stopAt_;     // simulation thread
+    std::uint64_t nextSerial_ = 1;       // simulation thread
+    std::optional<Nanoseconds> stopAt_;  // simulation thread
 
     std::vector<Pending> pending_;
     std::uint64_t lastLogSequence_ = 0;

@@ -9,7 +9,8 @@ namespace {
 QString describe(const SteeringCommand& command) {
     QString text = QString::fromLatin1(steeringActionName(command.action)) + QLatin1Char(' ') +
                    QString::fromStdString(command.target);
-    if (command.needsValue()) text += QLatin1Char(' ') + QString::fromStdString(command.value.toText());
+    if (command.needsValue())
+        text += QLatin1Char(' ') + QString::fromStdString(command.value.toText());
     return text;
 }
 
@@ -42,7 +43,8 @@ std::optional<SteeringCommand> SteeringUndoCommand::inverse(const SteeringComman
         case SteeringAction::Unforce:
             if (!wasForced || !previous) return std::nullopt;
             return SteeringCommand{SteeringAction::Force, command.target, *previous};
-        case SteeringAction::Trigger: return std::nullopt;
+        case SteeringAction::Trigger:
+            return std::nullopt;
     }
     return std::nullopt;
 }

@@ -12,7 +12,7 @@
 namespace leme::gui {
 
 class SteeringUndoCommand : public QUndoCommand {
-public:
+  public:
     // `command` was already applied; `previousValue`/`wasForced` describe the target before it.
     SteeringUndoCommand(views::CommandSender& sender, const SteeringCommand& command,
                         const QString& previousValue, bool wasForced,
@@ -25,7 +25,7 @@ public:
     static std::optional<SteeringCommand> inverse(const SteeringCommand& command,
                                                   const QString& previousValue, bool wasForced);
 
-private:
+  private:
     views::CommandSender& sender_;
     SteeringCommand command_;
     std::optional<SteeringCommand> inverse_;

@@ -250,12 +250,13 @@ TEST(Cli, SessionTreeBranchAndExport) {
     const fs::path journal = scratch() / "branch.journal";
     std::ofstream(journal) << "60.5 force Spring.Osc_U_Force 2\n";
     CliResult branch = cli("branch " + session.string() + " --from 0 --at 60 --journal " +
-                           journal.string() + " --until 90 --title forced");
+                           journal.string() + " --until 90 --title forced --note 'Force at 60.5 s'");
     ASSERT_EQ(branch.exitCode, 0) << branch.err;
     CliResult tree = cli("tree " + session.string());
     ASSERT_EQ(tree.exitCode, 0) << tree.err;
     EXPECT_EQ(tree.out,
               "# node\tparent\tspan_s\ttitle\n0\t-\t0-120\tfirst run\n0.1\t0\t60-90\tforced\n");
+    EXPECT_EQ(readFile(session / "nodes" / "0.1" / "note.txt"), "Force at 60.5 s");
     const fs::path csv = scratch() / "export.csv";
     CliResult exported = cli("export " + session.string() + " --node 0.1 --fields 'Spring.*' --csv " +
                              csv.string());
@@ -307,4 +308,20 @@ TEST(Cli, ASessionKilledMidWriteOpensAgain) {
     EXPECT_EQ(rows[1].substr(0, 2), "0,");
     // Branching from what was kept still works.
     EXPECT_EQ(cli("branch " + session.string() + " --from 0 --at 100 --until 110").exitCode, 0);
+}
+
+TEST(Cli, AutomaticSnapshotsEveryNSeconds) {
+    const fs::path dir = scratch() / "auto";
+    fs::remove_all(dir);
+    CliResult r = cli("run " + kBaseline + " --until 25 --snapshot-every 10=" + dir.string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(fs::exists(dir / "0.snap"));
+    EXPECT_TRUE(fs::exists(dir / "10.snap"));
+    EXPECT_TRUE(fs::exists(dir / "20.snap"));
+    EXPECT_FALSE(fs::exists(dir / "30.snap"));
+    // Each restores and continues to the same end as the straight run.
+    CliResult straight = cli("run " + kBaseline + " --until 25 --print-final 'Spring.*'");
+    CliResult resumed = cli("run " + kBaseline + " --until 25 --restore " + (dir / "20.snap").string() +
+                            " --print-final 'Spring.*'");
+    EXPECT_EQ(straight.out, resumed.out);
 }
