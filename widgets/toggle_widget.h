@@ -1,0 +1,46 @@
+#pragma once
+
+// A boolean switch: click it, or press Space, to flip the value.
+
+#include <QWidget>
+
+#include "steering_value.h"
+
+namespace leme::widgets {
+
+class ToggleWidget : public QWidget {
+    Q_OBJECT
+  public:
+    explicit ToggleWidget(QWidget* parent = nullptr);
+
+    /// A bool.
+    static QList<ValueSignature> acceptedValues();
+
+    bool value() const { return value_; }
+
+    /// Text beside the switch for each state ("Eclipse" / "Sunlit"; "On" / "Off" by default).
+    void setStateTexts(const QString& onText, const QString& offText);
+
+    QSize sizeHint() const override;
+
+  public slots:
+    /// Shows `value` without emitting.
+    void setValue(bool value);
+
+  signals:
+    void valueChanged(bool value);
+
+  protected:
+    void paintEvent(QPaintEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+
+  private:
+    void toggleByUser();
+
+    bool value_ = false;
+    QString onText_;
+    QString offText_;
+};
+
+}  // namespace leme::widgets
