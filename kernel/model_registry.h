@@ -17,6 +17,12 @@ public:
     using Factory = std::function<std::unique_ptr<Model>(const std::string& instanceName)>;
 
     void add(const std::string& typeName, Factory factory, std::string description);
+    // The usual factory: a model type constructed from its instance name.
+    template <typename ModelType>
+    void addType(const std::string& typeName, std::string description) {
+        add(typeName, [](const std::string& name) { return std::make_unique<ModelType>(name); },
+            std::move(description));
+    }
     bool contains(const std::string& typeName) const;
     // Returns null for an unknown type.
     std::unique_ptr<Model> create(const std::string& typeName,

@@ -9,20 +9,13 @@
 
 namespace leme::models {
 
-namespace {
-template <typename T>
-ModelRegistry::Factory factoryOf() {
-    return [](const std::string& name) { return std::make_unique<T>(name); };
-}
-}  // namespace
-
 void registerTestingModels(ModelRegistry& registry) {
-    registry.add("HarmonicOscillator", factoryOf<HarmonicOscillator>(),
-                 "mass on a spring, propagated exactly");
-    registry.add("Gain", factoryOf<Gain>(), "y = gain * u + bias");
-    registry.add("Spinner", factoryOf<Spinner>(), "attitude at a constant body rate");
-    registry.add("Counter", factoryOf<Counter>(), "counts steps; a field of every type");
-    registry.add("GainChain", factoryOf<GainChain>(), "composite: two Gain children in series");
+    registry.addType<HarmonicOscillator>("HarmonicOscillator",
+                                         "mass on a spring, propagated exactly");
+    registry.addType<Gain>("Gain", "y = gain * u + bias");
+    registry.addType<Spinner>("Spinner", "attitude at a constant body rate");
+    registry.addType<Counter>("Counter", "counts steps; a field of every type");
+    registry.addType<GainChain>("GainChain", "composite: two Gain children in series");
 }
 
 void registerAllModels(ModelRegistry& registry) {

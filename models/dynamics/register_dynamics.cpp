@@ -11,22 +11,15 @@
 
 namespace leme::models {
 
-namespace {
-template <typename T>
-ModelRegistry::Factory factoryOf() {
-    return [](const std::string& name) { return std::make_unique<T>(name); };
-}
-}  // namespace
-
 void registerDynamicsModels(ModelRegistry& registry) {
-    registry.add("SCDynamics", factoryOf<SCDynamics>(),
-                 "rigid-body attitude (RK4 or CVODE) and two-body Kepler orbit");
-    registry.add("ReactionWheels", factoryOf<ReactionWheels>(),
-                 "three orthogonal reaction wheels, torque and speed limited");
-    registry.add("Gyro", factoryOf<Gyro>(), "rate gyro: body rate + bias + seeded noise");
-    registry.add("STR", factoryOf<StarTracker>(),
-                 "star tracker: attitude with misalignment and seeded noise");
-    registry.add("GPS", factoryOf<Gps>(), "GPS receiver: position and velocity with noise");
+    registry.addType<SCDynamics>("SCDynamics",
+                                 "rigid-body attitude (RK4 or CVODE) and two-body Kepler orbit");
+    registry.addType<ReactionWheels>("ReactionWheels",
+                                     "three orthogonal reaction wheels, torque and speed limited");
+    registry.addType<Gyro>("Gyro", "rate gyro: body rate + bias + seeded noise");
+    registry.addType<StarTracker>("STR",
+                                  "star tracker: attitude with misalignment and seeded noise");
+    registry.addType<Gps>("GPS", "GPS receiver: position and velocity with noise");
 }
 
 }  // namespace leme::models

@@ -119,6 +119,55 @@ TEST(Determinism, StraightRestoredAndReplayedRunsAgreeAtEveryStep) {
     EXPECT_EQ(replayedTrace, straightTrace);
 }
 
+// The same on the baseline spacecraft, with steering that reaches the dynamics state, a sensor's
+// health, a noise seed and the albedo grid (rebuilt live) along the way.
+TEST(Determinism, TheBaselineAgreesAtEveryStep) {
+    const std::string baseline = LEME_SOURCE_DIR "/scenarios/baseline";
+    const std::string tenDegrees = "0.17453292519943295";
+    auto steer = [&](Simulator& sim) {
+        ASSERT_TRUE(sim.execute({SteeringAction::Set, "Albedo.Albedo_P_LatResolution", *parseLiteral(tenDegrees)}));
+        ASSERT_TRUE(sim.execute({SteeringAction::Set, "Albedo.Albedo_P_LonResolution", *parseLiteral(tenDegrees)}));
+        ASSERT_TRUE(sim.run(10 * kSecond));
+        ASSERT_TRUE(sim.execute({SteeringAction::Set, "SCDynamics.SCDyn_Y_Rate_B", *parseLiteral("[0.01,-0.02,0.005]")}));
+        ASSERT_TRUE(sim.execute({SteeringAction::Force, "STR.STR_Y_Valid", *parseLiteral("false")}));
+        ASSERT_TRUE(sim.run(25 * kSecond));
+        ASSERT_TRUE(sim.execute({SteeringAction::Set, "Albedo.Albedo_P_LonResolution", *parseLiteral("0.08726646259971647")}));
+        ASSERT_TRUE(sim.execute({SteeringAction::Set, "MGM.MGM_P_Seed", *parseLiteral("99")}));
+        ASSERT_TRUE(sim.run(45 * kSecond));
+        ASSERT_TRUE(sim.execute({SteeringAction::Unforce, "STR.STR_Y_Valid", {}}));
+        ASSERT_TRUE(sim.run(60 * kSecond));
+    };
+    auto straight = load(baseline);
+    HashTrace straightTrace;
+    traceHashes(*straight, straightTrace);
+    std::vector<std::byte> snapshot;
+    straight->addInstantObserver([&](Nanoseconds t) {
+        if (t == 30 * kSecond) snapshot = encodeSnapshot(*straight);
+    });
+    steer(*straight);
+    ASSERT_EQ(straightTrace.size(), 601u);
+
+    auto restored = load(baseline);
+    ASSERT_TRUE(restoreSnapshot(*restored, snapshot, "t30"));
+    std::vector<JournalEntry> rest;
+    for (const auto& e : straight->journal()) {
+        if (e.time > 30 * kSecond) rest.push_back(e);
+    }
+    restored->scheduleJournal(rest);
+    HashTrace restoredTrace;
+    traceHashes(*restored, restoredTrace);
+    ASSERT_TRUE(restored->run(60 * kSecond));
+    ASSERT_EQ(restoredTrace.size(), 300u);
+    for (const auto& [t, h] : restoredTrace) EXPECT_EQ(h, straightTrace.at(t)) << "t=" << t;
+
+    auto replayed = load(baseline);
+    replayed->scheduleJournal(straight->journal());
+    HashTrace replayedTrace;
+    traceHashes(*replayed, replayedTrace);
+    ASSERT_TRUE(replayed->run(60 * kSecond));
+    EXPECT_EQ(replayedTrace, straightTrace);
+}
+
 TEST(Sessions, SeeksReadBackExactlyAndPlaybackGoesBothWays) {
     const fs::path dir = freshDir("seek");
     auto sim = load(kScenario);
