@@ -1,4 +1,44 @@
 # Sources of models/obc (the on-board software), relative to models/.
+#
+# The algorithms are a plain C11 flight-software core (obc/flight/) that also builds into the
+# external on-board computer (issue 9); here, the software verification facility, it runs in
+# double precision. The C++ models wrap it.
+set(LEME_FLIGHT_SOURCES
+  obc/flight/flight_math.c
+  obc/flight/sun_determination.c
+  obc/flight/bapta_control.c
+  obc/flight/attitude_control.c
+  obc/flight/attitude_determination.c
+  obc/flight/fdir_counter.c
+  obc/flight/fdir.c
+)
+# The project's warning set is for C++; the flight core gets the C subset plus
+# -Wdouble-promotion, which keeps single-precision builds free of silent double arithmetic.
+set(LEME_FLIGHT_WARNINGS
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wdouble-promotion
+  -Wstrict-prototypes -Wmissing-prototypes
+  $<$<BOOL:${LEME_WARNINGS_AS_ERRORS}>:-Werror>)
+
+add_library(leme_flight STATIC ${LEME_FLIGHT_SOURCES})
+set_target_properties(leme_flight PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_definitions(leme_flight PUBLIC FLIGHT_REAL=double)
+target_compile_options(leme_flight PRIVATE ${LEME_FLIGHT_WARNINGS})
+target_include_directories(leme_flight PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(leme_flight PRIVATE m)
+
+# The same sources in the flight build's single precision, compiled (not linked) so a float
+# warning shows here before it reaches the firmware.
+add_library(leme_flight_float OBJECT ${LEME_FLIGHT_SOURCES})
+set_target_properties(leme_flight_float PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON
+                                                   C_EXTENSIONS OFF)
+target_compile_options(leme_flight_float PRIVATE ${LEME_FLIGHT_WARNINGS})
+
 target_sources(leme_models PRIVATE
   obc/register_obc.cpp
+  obc/sun_det.cpp
+  obc/bapta_controller.cpp
+  obc/controller.cpp
+  obc/att_det.cpp
+  obc/fdir_monitor.cpp
 )
+target_link_libraries(leme_models PRIVATE leme_flight)

@@ -23,7 +23,9 @@ flight_vec3 flight_vec3_scale(flight_vec3 a, flight_real s) {
     return flight_vec3_make(a.x * s, a.y * s, a.z * s);
 }
 
-flight_real flight_vec3_dot(flight_vec3 a, flight_vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+flight_real flight_vec3_dot(flight_vec3 a, flight_vec3 b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 
 flight_vec3 flight_vec3_cross(flight_vec3 a, flight_vec3 b) {
     return flight_vec3_make(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
@@ -108,7 +110,8 @@ flight_vec3 flight_quat_to_rotation_vector(flight_quat q) {
     return flight_vec3_scale(u, angle / s);
 }
 
-flight_quat flight_quat_from_matrix(const flight_real m[3][3]) {
+flight_quat flight_quat_from_matrix(const flight_mat3* rotation) {
+    const flight_real(*m)[3] = rotation->m;
     const flight_real trace = m[0][0] + m[1][1] + m[2][2];
     flight_quat q;
     if (trace >= m[0][0] && trace >= m[1][1] && trace >= m[2][2]) {

@@ -34,8 +34,8 @@ flight_vec3 flight_quat_rotate(flight_quat q, flight_vec3 v);
 flight_quat flight_quat_from_rotation_vector(flight_vec3 r);
 /* The shortest rotation vector of q (angle in [0, pi] times the unit axis). */
 flight_vec3 flight_quat_to_rotation_vector(flight_quat q);
-/* From the rotation matrix m (row-major, v_ref = m v_body), Shepperd's method. */
-flight_quat flight_quat_from_matrix(const flight_real m[3][3]);
+/* From the rotation matrix (v_ref = m v_body), Shepperd's method. */
+flight_quat flight_quat_from_matrix(const flight_mat3* rotation);
 
 /* An angle into [0, 2 pi) and into (-pi, pi]. */
 flight_real flight_wrap_two_pi(flight_real angle);

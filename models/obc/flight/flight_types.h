@@ -23,4 +23,9 @@ typedef struct {
     flight_real x, y, z, w;
 } flight_quat;
 
+/* A 3x3 matrix, row-major: m[row][column]. */
+typedef struct {
+    flight_real m[3][3];
+} flight_mat3;
+
 #endif

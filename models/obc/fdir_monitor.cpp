@@ -1,0 +1,161 @@
+#include "models/obc/fdir_monitor.h"
+
+#include "models/obc/flight/fdir.h"
+#include "models/obc/flight/flight_math.h"
+#include "models/obc/flight_bridge.h"
+
+namespace leme::models {
+
+namespace {
+const std::vector<std::string> kControllerModes = {"Standby", "SunPointing", "Nominal", "Inertial"};
+const std::vector<std::string> kAttDetModes = {"NONE", "STR", "TRIAD", "GYRO"};
+
+fdir_counter toCounter(std::int32_t count, bool fault) { return {count, fault ? 1 : 0}; }
+}  // namespace
+
+void FdirMonitor::publishRule(Publisher& p, const std::string& name, Rule& rule,
+                              const std::string& what) {
+    p.field("FDIR_Y_" + name + "ErrorCount", rule.count,
+            {.description = "error events counted (up on error, down on a good check): " + what,
+             .kind = FieldKind::Output,
+             .min = 0,
+             .state = true});
+    p.field("FDIR_Y_" + name + "Fault", rule.fault,
+            {.description =
+                 "fault confirmed (count reached the persistence, not yet back to 0): " + what,
+             .kind = FieldKind::Output,
+             .state = true});
+}
+
+void FdirMonitor::publish(Publisher& p) {
+    p.enumeration("FDIR_U_ControllerMode", controllerMode_,
+                  {.description = "controller mode (Ctrl_Y_Mode)",
+                   .kind = FieldKind::Input,
+                   .enumNames = kControllerModes});
+    p.field(
+        "FDIR_U_ControllerActive", controllerActive_,
+        {.description = "the controller has a target (Ctrl_Y_Active)", .kind = FieldKind::Input});
+    p.field("FDIR_U_PointingError", pointingError_,
+            {.unit = "rad",
+             .description = "angle to the target attitude (Ctrl_Y_PointingError)",
+             .kind = FieldKind::Input});
+    p.field("FDIR_U_SagCommandedAngle", sagCommandedAngle_,
+            {.unit = "rad",
+             .description = "commanded wing angle (Bapta_Y_CommandedAngle)",
+             .kind = FieldKind::Input});
+    p.field("FDIR_U_SAG1Angle", sag1Angle_,
+            {.unit = "rad",
+             .description = "measured SAG1 angle (SAG1.SAG_Y_Angle)",
+             .kind = FieldKind::Input});
+    p.field("FDIR_U_SAG2Angle", sag2Angle_,
+            {.unit = "rad",
+             .description = "measured SAG2 angle (SAG2.SAG_Y_Angle)",
+             .kind = FieldKind::Input});
+    p.field("FDIR_U_SunVector_B", sunVector_,
+            {.description = "determined Sun, body frame (SunDet_Y_SunVector_B)",
+             .kind = FieldKind::Input});
+    p.field("FDIR_U_SunValid", sunValid_,
+            {.description = "the Sun vector is this cycle's (SunDet_Y_Valid)",
+             .kind = FieldKind::Input});
+    p.field("FDIR_U_StrValid", strValid_,
+            {.description = "star tracker health (STR_Y_Valid)", .kind = FieldKind::Input});
+    p.field("FDIR_U_MgmValid", mgmValid_,
+            {.description = "magnetometer health (MGM_Y_Valid)", .kind = FieldKind::Input});
+    p.field("FDIR_U_GyroValid", gyroValid_,
+            {.description = "gyro health (Gyro_Y_Valid)", .kind = FieldKind::Input});
+    p.field("FDIR_U_CssValid", cssValid_,
+            {.description = "Sun sensor assembly health (CSSAsbShadow.CSS_Y_Valid)",
+             .kind = FieldKind::Input});
+    p.field("FDIR_U_Eclipse", eclipse_,
+            {.description = "spacecraft in the umbra: no Sun for TRIAD (Eclipse_Y_Status)",
+             .kind = FieldKind::Input});
+    p.field("FDIR_U_Qinit", qinit_,
+            {.description = "attitude determination's last valid quaternion (AttDet_Y_Qinit)",
+             .kind = FieldKind::Input});
+    p.field("FDIR_P_Persistence", persistence_,
+            {.description = "checks in a row (1 Hz) that raise a fault, and that clear it",
+             .kind = FieldKind::Parameter,
+             .min = 1,
+             .max = 100000});
+    p.field("FDIR_P_PointingErrorLimit", pointingErrorLimit_,
+            {.unit = "rad",
+             .description = "pointing error above which a check counts an error",
+             .kind = FieldKind::Parameter,
+             .min = 0.0,
+             .max = 3.141592653589793});
+    p.field("FDIR_P_SagAngleLimit", sagAngleLimit_,
+            {.unit = "rad",
+             .description = "commanded minus measured wing angle above which a check errs",
+             .kind = FieldKind::Parameter,
+             .min = 0.0,
+             .max = 3.141592653589793});
+    p.field("FDIR_P_BetaLimit", betaLimit_,
+            {.unit = "rad",
+             .description = "largest beta angle (determined Sun to the wings' XZ plane) expected "
+                            "in nominal mode",
+             .kind = FieldKind::Parameter,
+             .min = 0.0,
+             .max = 1.5707963267948966});
+    publishRule(p, "Pointing", pointing_, "pointing error over its limit");
+    publishRule(p, "SAG1", sag1_, "SAG1 angle off its command");
+    publishRule(p, "SAG2", sag2_, "SAG2 angle off its command");
+    publishRule(p, "Beta", beta_, "beta angle over its limit in nominal mode");
+    publishRule(p, "STR", str_, "star tracker invalid");
+    publishRule(p, "MGM", mgm_, "magnetometer invalid");
+    publishRule(p, "Gyro", gyro_, "gyro invalid");
+    publishRule(p, "CSS", css_, "Sun sensor assembly invalid");
+    p.field("FDIR_Y_BetaAngle", betaAngle_,
+            {.unit = "rad",
+             .description = "last beta angle checked (nominal mode, Sun determined)",
+             .kind = FieldKind::Output,
+             .min = 0.0,
+             .max = 1.5707963267948966});
+    p.enumeration("FDIR_Y_AttDetMode", attDetMode_,
+                  {.description = "attitude determination mode the fault tree allows "
+                                  "(to AttDet_U_ModeCommand)",
+                   .kind = FieldKind::Output,
+                   .enumNames = kAttDetModes});
+    p.field("FDIR_Y_AttDetFault", attDetFault_,
+            {.description = "top event of the fault tree: no determination possible",
+             .kind = FieldKind::Output});
+    p.entryPoint(
+        "Step", [this] { step(); }, "run the FDIR checks once");
+}
+
+void FdirMonitor::initialise() {
+    // Health as it stands, without waiting for a persistence: the software boots with the
+    // equipment it finds.
+    attDetMode_ = fdir_select_attdet_mode(!str_.fault, !mgm_.fault, !eclipse_ && !css_.fault,
+                                          flight_quat_is_valid(toFlight(qinit_)), !gyro_.fault);
+    attDetFault_ = attDetMode_ == 0;
+}
+
+void FdirMonitor::step() {
+    const fdir_params params{persistence_, toFlight(pointingErrorLimit_), toFlight(sagAngleLimit_),
+                             toFlight(betaLimit_)};
+    const fdir_inputs inputs{controllerMode_,          controllerActive_ ? 1 : 0,
+                             toFlight(pointingError_), toFlight(sagCommandedAngle_),
+                             toFlight(sag1Angle_),     toFlight(sag2Angle_),
+                             toFlight(sunVector_),     sunValid_ ? 1 : 0,
+                             strValid_ ? 1 : 0,        mgmValid_ ? 1 : 0,
+                             gyroValid_ ? 1 : 0,       cssValid_ ? 1 : 0,
+                             eclipse_ ? 1 : 0,         toFlight(qinit_)};
+    Rule* rules[] = {&pointing_, &sag1_, &sag2_, &beta_, &str_, &mgm_, &gyro_, &css_};
+    fdir_state state{};
+    fdir_counter* counters[] = {&state.pointing, &state.sag1, &state.sag2, &state.beta,
+                                &state.str,      &state.mgm,  &state.gyro, &state.css};
+    for (std::size_t i = 0; i < std::size(rules); ++i) {
+        *counters[i] = toCounter(rules[i]->count, rules[i]->fault);
+    }
+    fdir_outputs outputs{toFlight(betaAngle_), attDetMode_, attDetFault_ ? 1 : 0};
+    fdir_step(&params, &inputs, &state, &outputs);
+    for (std::size_t i = 0; i < std::size(rules); ++i) {
+        rules[i]->count = counters[i]->count;
+        rules[i]->fault = counters[i]->fault != 0;
+    }
+    betaAngle_ = static_cast<double>(outputs.beta_angle);
+    attDetMode_ = outputs.attdet_mode;
+    attDetFault_ = outputs.attdet_fault != 0;
+}
+
+}  // namespace leme::models

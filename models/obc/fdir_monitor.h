@@ -1,0 +1,57 @@
+#pragma once
+// FDIR: the on-board fault detection, isolation and recovery rules of thesis 6.4.1, checked at
+// 1 Hz (flight/fdir.h): pointing error, solar-array orientation, Sun/beta coherence in nominal
+// mode, and the equipment health that selects the attitude determination mode by the fault tree
+// of Fig 6.14. Counters and flags are published, as the thesis plots them (Fig 6.19).
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <string>
+
+#include "kernel/model.h"
+
+namespace leme::models {
+
+class FdirMonitor : public Model {
+  public:
+    using Model::Model;
+
+    void publish(Publisher& publisher) override;
+    void initialise() override;
+    void step();  // entry point "Step"
+
+  private:
+    struct Rule {
+        std::int32_t count = 0;
+        bool fault = false;
+    };
+    void publishRule(Publisher& p, const std::string& name, Rule& rule, const std::string& what);
+
+    // Inputs
+    std::int32_t controllerMode_ = 0;                           // FDIR_U_ControllerMode
+    bool controllerActive_ = false;                             // FDIR_U_ControllerActive
+    double pointingError_ = 0.0;                                // FDIR_U_PointingError, rad
+    double sagCommandedAngle_ = 0.0;                            // FDIR_U_SagCommandedAngle, rad
+    double sag1Angle_ = 0.0;                                    // FDIR_U_SAG1Angle, rad
+    double sag2Angle_ = 0.0;                                    // FDIR_U_SAG2Angle, rad
+    Eigen::Vector3d sunVector_{1.0, 0.0, 0.0};                  // FDIR_U_SunVector_B
+    bool sunValid_ = false;                                     // FDIR_U_SunValid
+    bool strValid_ = true;                                      // FDIR_U_StrValid
+    bool mgmValid_ = true;                                      // FDIR_U_MgmValid
+    bool gyroValid_ = true;                                     // FDIR_U_GyroValid
+    bool cssValid_ = true;                                      // FDIR_U_CssValid
+    bool eclipse_ = false;                                      // FDIR_U_Eclipse
+    Eigen::Quaterniond qinit_{Eigen::Quaterniond::Identity()};  // FDIR_U_Qinit
+    // Parameters
+    std::int32_t persistence_ = 10;                   // FDIR_P_Persistence
+    double pointingErrorLimit_ = 0.0872664625997165;  // FDIR_P_PointingErrorLimit, rad (5 deg)
+    double sagAngleLimit_ = 0.0872664625997165;       // FDIR_P_SagAngleLimit, rad (5 deg)
+    double betaLimit_ = 0.5235987755982988;           // FDIR_P_BetaLimit, rad (30 deg)
+    // Outputs (state: the counters are the FDIR's memory)
+    Rule pointing_, sag1_, sag2_, beta_, str_, mgm_, gyro_, css_;
+    double betaAngle_ = 0.0;       // FDIR_Y_BetaAngle, rad
+    std::int32_t attDetMode_ = 1;  // FDIR_Y_AttDetMode
+    bool attDetFault_ = false;     // FDIR_Y_AttDetFault
+};
+
+}  // namespace leme::models
