@@ -29,6 +29,7 @@ include(models/obc.cmake)
 if(LEME_BUILD_GUI)
   include(widgets/widgets.cmake)
   include(gui/gui.cmake)
+  include(views3d/views3d.cmake)
 endif()
 
 leme_test(test_steering unit steering/test_adapters.cpp steering/test_breakpoints.cpp

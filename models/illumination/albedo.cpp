@@ -23,6 +23,16 @@ std::size_t cellsAcross(double span, double resolution) {
 }
 }  // namespace
 
+Albedo::Albedo(std::string name) : Model(std::move(name)) {
+    // The CSS boresights of the baseline body (CSS1 +X+Y+Z ... CSS8 -X-Y-Z), until linked.
+    const double k = 1.0 / std::sqrt(3.0);
+    for (std::size_t i = 0; i < 8; ++i) {
+        sensorNormals_[3 * i] = (i & 4) ? -k : k;
+        sensorNormals_[3 * i + 1] = (i & 2) ? -k : k;
+        sensorNormals_[3 * i + 2] = (i & 1) ? -k : k;
+    }
+}
+
 void Albedo::publish(Publisher& p) {
     p.field("Albedo_U_SunPosition_J", sunPosition_,
             {.unit = "m",
@@ -65,6 +75,20 @@ void Albedo::publish(Publisher& p) {
              .kind = FieldKind::Parameter,
              .min = 0.0,
              .max = 1.0});
+    p.field("Albedo_U_Attitude_J", attitude_,
+            {.description = "attitude, body relative to J2000 (x,y,z,w), for the sensor normals",
+             .kind = FieldKind::Input});
+    p.array("Albedo_U_SensorNormals_B", std::span<double>(sensorNormals_),
+            {.description = "outward normals of the eight CSS, body frame, x,y,z each "
+                            "(CSSAsbShadow.CSS_Y_Boresights_B)",
+             .kind = FieldKind::Input,
+             .min = -1.0,
+             .max = 1.0});
+    p.array("Albedo_Y_SensorIrradiance", std::span<double>(sensorIrradiance_),
+            {.unit = "W/m^2",
+             .description = "albedo on each CSS's plane from the lit cells in front of it "
+                            "(CSS1..CSS8)",
+             .kind = FieldKind::Output});
     p.field("Albedo_Y_Irradiance", irradiance_,
             {.unit = "W/m^2",
              .description = "sum over the lit cells seen of their irradiance",
@@ -172,6 +196,13 @@ void Albedo::albedoSC() {
     irradiance_ = reflection.irradiance;
     vector_ = toInertial(reflection.vector);
     seenCount_ = static_cast<std::int32_t>(reflection.seenCount);
+    const Eigen::Matrix3d bodyToEarthFixed =
+        j2000ToEarthFixed_ * attitude_.normalized().toRotationMatrix();
+    for (std::size_t i = 0; i < sensorIrradiance_.size(); ++i) {
+        Eigen::Vector3d n(sensorNormals_[3 * i], sensorNormals_[3 * i + 1], sensorNormals_[3 * i + 2]);
+        const double length = n.norm();
+        sensorIrradiance_[i] = length > 0.0 ? grid_.planeIrradiance(bodyToEarthFixed * n / length) : 0.0;
+    }
 }
 
 }  // namespace leme::models

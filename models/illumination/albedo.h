@@ -10,6 +10,8 @@
 // models/environment. Nutation (< 0.005 deg) and polar motion are neglected, far below a cell. A
 // change of resolution, table or k rebuilds the grid at the next entry point.
 
+#include <Eigen/Geometry>
+#include <array>
 #include <Eigen/Core>
 #include <cstdint>
 #include <optional>
@@ -24,7 +26,7 @@ class Albedo : public Model {
   public:
     enum class Table : std::int32_t { TomsMean, CeresAllSky, CeresClearSky, Uniform };
 
-    using Model::Model;
+    explicit Albedo(std::string name);
 
     void publish(Publisher& publisher) override;
     void configure() override;
@@ -59,6 +61,11 @@ class Albedo : public Model {
     double sigmaFactor_ = 0.0;          // Albedo_P_SigmaFactor: TOMS mean + k sigma
     double uniformReflectivity_ = 0.3;  // Albedo_P_UniformReflectivity (Table = Uniform)
     // Outputs
+    // Albedo_U_Attitude_J: body relative to J2000 (x,y,z,w), to turn the sensor normals.
+    Eigen::Quaterniond attitude_{Eigen::Quaterniond::Identity()};
+    // Albedo_U_SensorNormals_B: the eight CSS boresights (CSSAsbShadow.CSS_Y_Boresights_B).
+    std::array<double, 24> sensorNormals_{};
+    std::array<double, 8> sensorIrradiance_{};  // Albedo_Y_SensorIrradiance, W/m^2
     double irradiance_ = 0.0;                // Albedo_Y_Irradiance, W/m^2
     Eigen::Vector3d vector_{0.0, 0.0, 0.0};  // Albedo_Y_Vector_J, W/m^2
     std::int32_t cellCount_ = 0;             // Albedo_Y_CellCount

@@ -20,6 +20,10 @@ void AlbedoGrid::build(std::size_t latitudeCount, std::size_t longitudeCount,
     lit_.reserve(count);
     seen_.clear();
     seen_.reserve(count);
+    seenDirection_.clear();
+    seenDirection_.reserve(count);
+    seenIrradiance_.clear();
+    seenIrradiance_.reserve(count);
     const double latStep = kPi / static_cast<double>(latitudeCount);
     const double lonStep = 2.0 * kPi / static_cast<double>(longitudeCount);
     const double r2 = kEarthRadius * kEarthRadius;
@@ -58,6 +62,8 @@ AlbedoGrid::Reflection AlbedoGrid::reflect(const Eigen::Vector3d& spacecraft,
                                            double sunIrradiance) {
     for (std::uint32_t cell : seen_) cellIrradiance_[cell] = 0.0;
     seen_.clear();
+    seenDirection_.clear();
+    seenIrradiance_.clear();
     Reflection result;
     // A cell is above the spacecraft's horizon when n . r > R.
     const double radius = kEarthRadius;
@@ -74,11 +80,22 @@ AlbedoGrid::Reflection AlbedoGrid::reflect(const Eigen::Vector3d& spacecraft,
             scale * reflectivity_[cell] * areas_[cell] * sunCosine_[cell] * satelliteCosine / d2;
         cellIrradiance_[cell] = e;
         seen_.push_back(cell);
+        seenDirection_.push_back(toCell / d);
+        seenIrradiance_.push_back(e);
         result.irradiance += e;
         result.vector += (e / d) * toCell;
     }
     result.seenCount = seen_.size();
     return result;
+}
+
+double AlbedoGrid::planeIrradiance(const Eigen::Vector3d& normal) const {
+    double total = 0.0;
+    for (std::size_t k = 0; k < seenDirection_.size(); ++k) {
+        const double c = normal.dot(seenDirection_[k]);
+        if (c > 0.0) total += seenIrradiance_[k] * c;
+    }
+    return total;
 }
 
 }  // namespace leme::models

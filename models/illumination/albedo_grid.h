@@ -51,6 +51,10 @@ class AlbedoGrid {
     };
     Reflection reflect(const Eigen::Vector3d& spacecraft, double sunIrradiance);
     double cellIrradiance(std::size_t cell) const { return cellIrradiance_[cell]; }
+    // Irradiance on a plate of outward normal n (Earth-fixed, unit) from the cells of the last
+    // reflect() in front of it: sum of E * max(0, n . u), u the unit vector to the cell. This is
+    // what one sensor sees (thesis 6.11), unlike n . vector, which also counts cells behind it.
+    double planeIrradiance(const Eigen::Vector3d& normal) const;
 
   private:
     std::size_t latitudeCount_ = 0;
@@ -61,6 +65,8 @@ class AlbedoGrid {
     std::vector<double> sunCosine_;
     std::vector<std::uint32_t> lit_;   // indices of lit cells, capacity = size()
     std::vector<std::uint32_t> seen_;  // lit and seen at the last reflect()
+    std::vector<Eigen::Vector3d> seenDirection_;  // unit vector to each of them
+    std::vector<double> seenIrradiance_;           // and its E
     std::vector<double> cellIrradiance_;
 };
 

@@ -22,6 +22,12 @@ void CoarseSunSensor::publish(Publisher& p) {
             {.unit = "W/m^2",
              .description = "albedo vector, body frame: a plate of normal n receives n . A",
              .kind = FieldKind::Input});
+    p.field("CSS_U_AlbedoIrradiance", albedoIrradiance_,
+            {.unit = "W/m^2",
+             .description = "albedo on the sensor's plane from the Earth cells in front of it "
+                            "(Albedo.Albedo_Y_SensorIrradiance); adds to n . A",
+             .kind = FieldKind::Input,
+             .min = 0.0});
     p.field("CSS_U_PanelShadow", panelShadow_,
             {.description = "a solar panel is between the sensor and the Sun",
              .kind = FieldKind::Input});
@@ -134,7 +140,8 @@ void CoarseSunSensor::step() {
             if (!shadow_) direct = cosIncidence * irradiance_;
         }
     }
-    const double reflected = boresightLength > 0.0 ? std::max(0.0, b.dot(albedo_)) : 0.0;
+    const double reflected =
+        albedoIrradiance_ + (boresightLength > 0.0 ? std::max(0.0, b.dot(albedo_)) : 0.0);
     const double scale = maxCurrent_ / referenceIrradiance_;
     if (failed_) {
         current_ = 0.0;

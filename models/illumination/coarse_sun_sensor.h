@@ -26,6 +26,7 @@ class CoarseSunSensor : public Model {
 
     // Used by the assembly (which owns the sensor) to place it and cast the panels' shadows.
     const Eigen::Vector3d& position() const { return position_; }
+    const Eigen::Vector3d& boresight() const { return boresight_; }
     void setMounting(const Eigen::Vector3d& position, const Eigen::Vector3d& boresight,
                      const Eigen::Vector3d& azimuthReference);
     bool failed() const { return failed_; }
@@ -38,6 +39,7 @@ class CoarseSunSensor : public Model {
     Eigen::Vector3d sunVector_{1.0, 0.0, 0.0};  // CSS_U_SunVector_B, any length
     double irradiance_ = 1361.0;                // CSS_U_Irradiance, W/m^2
     Eigen::Vector3d albedo_{0.0, 0.0, 0.0};     // CSS_U_Albedo_B, W/m^2
+    double albedoIrradiance_ = 0.0;             // CSS_U_AlbedoIrradiance, W/m^2
     bool panelShadow_ = false;                  // CSS_U_PanelShadow
     // Parameters
     Eigen::Vector3d position_{0.5, 0.5, 0.5};          // CSS_P_Position_B, m

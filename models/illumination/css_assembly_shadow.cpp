@@ -89,6 +89,15 @@ void CssAssemblyShadow::publish(Publisher& p) {
              .description = "albedo vector, body frame (Albedo_J2BF): a plate of normal n "
                             "receives n . A",
              .kind = FieldKind::Input});
+    p.array("CSS_U_SensorAlbedo", std::span<double>(sensorAlbedo_),
+            {.unit = "W/m^2",
+             .description = "albedo on each sensor's plane, CSS1..CSS8 "
+                            "(Albedo.Albedo_Y_SensorIrradiance)",
+             .kind = FieldKind::Input,
+             .min = 0.0});
+    p.array("CSS_Y_Boresights_B", std::span<double>(boresights_),
+            {.description = "unit boresights of CSS1..CSS8, body frame, x,y,z each (for Albedo)",
+             .kind = FieldKind::Output});
     publishWing(p, "SAG1", wing1_);
     publishWing(p, "SAG2", wing2_);
     p.field("CSS_P_PanelShadows", panelShadows_,
@@ -113,6 +122,7 @@ void CssAssemblyShadow::connect() {
             FieldLink{&fieldOf(*this, "CSS_U_Albedo_B"), &fieldOf(s, "CSS_U_Albedo_B")},
         };
         panelShadowInput_[i] = &fieldOf(s, "CSS_U_PanelShadow");
+        albedoInput_[i] = &fieldOf(s, "CSS_U_AlbedoIrradiance");
     }
 }
 
@@ -133,9 +143,12 @@ void CssAssemblyShadow::step() {
         }
         // Written as a link would write it; prepareInputs then restores a forced value.
         std::memcpy(panelShadowInput_[i]->data(), &shadowed, sizeof(shadowed));
+        std::memcpy(albedoInput_[i]->data(), &sensorAlbedo_[i], sizeof(double));
         s.prepareInputs();
         s.step();
         currents_[i] = s.current();
+        const Eigen::Vector3d b = s.boresight().normalized();
+        for (std::size_t k = 0; k < 3; ++k) boresights_[3 * i + k] = b[static_cast<Eigen::Index>(k)];
         valid_ = valid_ && !s.failed();
     }
 }

@@ -11,8 +11,10 @@
 //   CSS5 (-X+Y+Z)  CSS6 (-X+Y-Z)  CSS7 (-X-Y+Z)  CSS8 (-X-Y-Z)
 // Their azimuth 0 points along the projection of body +Z (-Z for the -Z sensors). The wings'
 // geometry comes in through the SAG inputs (SAG1 normally on +Y, SAG2 on -Y).
-// The albedo reaches each sensor as n . A from the albedo vector input (see CoarseSunSensor):
-// the Albedo model sums its cells into that vector, so no model reaches into another's memory.
+// The albedo reaches each sensor from the Earth cells in front of its plane: the Albedo model
+// sums them per sensor (Albedo_Y_SensorIrradiance, from the boresights this assembly publishes)
+// into CSS_U_SensorAlbedo. The vector input CSS_U_Albedo_B adds n . A on top (the baseline
+// links the user's injection there, thesis Albedo_J2BF), so no model reads another's memory.
 
 #include <Eigen/Core>
 #include <array>
@@ -56,6 +58,8 @@ class CssAssemblyShadow : public Model {
     Eigen::Vector3d sunVector_{1.0, 0.0, 0.0};  // CSS_U_SunVector_B
     double irradiance_ = 1361.0;                // CSS_U_Irradiance, W/m^2
     Eigen::Vector3d albedo_{0.0, 0.0, 0.0};     // CSS_U_Albedo_B, W/m^2
+    std::array<double, kSensorCount> sensorAlbedo_{};      // CSS_U_SensorAlbedo, W/m^2
+    std::array<double, 3 * kSensorCount> boresights_{};    // CSS_Y_Boresights_B
     WingInputs wing1_{.side = 1};               // CSS_U_SAG1*
     WingInputs wing2_{.side = -1};              // CSS_U_SAG2*
     // Parameters
@@ -66,6 +70,7 @@ class CssAssemblyShadow : public Model {
     // Internal wiring into each child, as kernel links would do it, so forcings still apply.
     std::array<std::array<FieldLink, 3>, kSensorCount> intoSensor_{};
     std::array<Field*, kSensorCount> panelShadowInput_{};
+    std::array<Field*, kSensorCount> albedoInput_{};
 };
 
 }  // namespace leme::models

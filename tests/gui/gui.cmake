@@ -1,1 +1,18 @@
-# GUI tests (Qt Test, under xvfb-run)
+# GUI tests (Qt Test). They need no GL, so they run offscreen here and under xvfb-run in CI alike.
+# leme_gui_test(NAME sources...): one Qt Test binary labelled `gui`.
+function(leme_gui_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE leme_gui Qt6::Test leme_warnings)
+  target_compile_definitions(${name} PRIVATE LEME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+                       TIMEOUT 180)
+endfunction()
+
+leme_gui_test(test_gui_workbench gui/test_gui_workbench.cpp gui/gui_test_support.h)
+leme_gui_test(test_gui_stall gui/test_gui_stall.cpp gui/gui_test_support.h)
+# The stall measurement means something only on an otherwise idle machine.
+set_tests_properties(test_gui_stall PROPERTIES RUN_SERIAL TRUE)
+leme_gui_test(test_gui_translations gui/test_gui_translations.cpp)
+target_compile_definitions(test_gui_translations PRIVATE
+  LEME_LUPDATE="$<TARGET_FILE:Qt6::lupdate>")

@@ -1,0 +1,67 @@
+#pragma once
+// Helpers for the GUI tests: private settings, opening a scenario, reading the kernel's own view
+// of a field on the simulation thread.
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <memory>
+#include <string>
+
+#include "app/gui/main_window.h"
+#include "app/gui/simulation_worker.h"
+#include "kernel/field.h"
+#include "kernel/simulator.h"
+
+namespace leme::gui::testing {
+
+inline QString scenarioPath(const char* name) {
+    return QDir(QStringLiteral(LEME_SOURCE_DIR))
+        .filePath(QStringLiteral("scenarios/") + QLatin1String(name));
+}
+
+// Settings in a throwaway folder, so tests neither read nor change the user's.
+inline void useTemporarySettings(QTemporaryDir& dir) {
+    QCoreApplication::setOrganizationName(QStringLiteral("LemeTests"));
+    QCoreApplication::setApplicationName(QStringLiteral("leme-tests"));
+    QSettings::setDefaultFormat(QSettings::IniFormat);
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, dir.path());
+}
+
+inline bool openAndWait(MainWindow& window, const QString& path, int timeoutMs = 60000) {
+    window.setReportErrorsToStderr(true);  // a message box would wait for a click forever
+    QSignalSpy loaded(&window, &MainWindow::scenarioLoaded);
+    window.openScenario(path);
+    if (!loaded.wait(timeoutMs)) return false;
+    return loaded.front().front().toBool();
+}
+
+// The kernel's text of a field (or "!" + why it failed), read on the simulation thread.
+inline QString kernelValue(SimulationWorker& worker, const std::string& path,
+                           bool* forced = nullptr) {
+    auto text = std::make_shared<std::string>();
+    auto isForced = std::make_shared<bool>(false);
+    bool answered = false;
+    worker.runTask(
+        [text, isForced, path](Simulator& sim) {
+            const Field* field = sim.findField(path);
+            if (!field) return Result::failure("no field " + path);
+            *text = field->valueText();
+            *isForced = field->anyForced();
+            return Result::success();
+        },
+        [&answered, text](const Result& r) {
+            if (!r) *text = "!" + r.message;
+            answered = true;
+        });
+    if (!QTest::qWaitFor([&answered] { return answered; }, 5000))
+        return QStringLiteral("!no answer");
+    if (forced) *forced = *isForced;
+    return QString::fromStdString(*text);
+}
+
+}  // namespace leme::gui::testing

@@ -1,0 +1,80 @@
+// The GUI never stalls on the kernel: the baseline runs AFAP for 30 s of wall time while a 10 ms
+// timer on the GUI thread measures how late it fires; the worst lateness must stay under 50 ms.
+
+#include <QElapsedTimer>
+#include <QEventLoop>
+#include <QTimer>
+#include <cstdio>
+
+#include "gui_test_support.h"
+#include "views/simulation_frame.h"
+
+using namespace leme;
+using namespace leme::gui;
+
+class StallTest : public QObject {
+    Q_OBJECT
+  private Q_SLOTS:
+    void initTestCase() {
+        QVERIFY(settingsDir_.isValid());
+        testing::useTemporarySettings(settingsDir_);
+    }
+
+    void afapRunKeepsTheEventLoopResponsive() {
+        MainWindow window;
+        window.show();
+        QString scenario = testing::scenarioPath("baseline");
+        if (!testing::openAndWait(window, scenario)) {
+            qWarning("baseline did not load; measuring on scenarios/testing");
+            scenario = testing::scenarioPath("testing");
+            QVERIFY(testing::openAndWait(window, scenario));
+        }
+        int frames = 0;
+        connect(window.worker(), &SimulationWorker::frameReady, this, [&frames] { ++frames; });
+        window.worker()->setSpeed(Speed{});
+        window.worker()->run();
+
+        constexpr qint64 kIntervalMs = 10;
+        const qint64 durationMs = qEnvironmentVariableIntValue("LEME_STALL_SECONDS") > 0
+                                      ? qEnvironmentVariableIntValue("LEME_STALL_SECONDS") * 1000
+                                      : 30000;
+        QElapsedTimer clock;
+        clock.start();
+        qint64 expected = kIntervalMs;
+        qint64 worst = 0;
+        QTimer probe;
+        probe.setTimerType(Qt::PreciseTimer);
+        probe.setInterval(static_cast<int>(kIntervalMs));
+        connect(&probe, &QTimer::timeout, this, [&] {
+            const qint64 now = clock.elapsed();
+            worst = std::max(worst, now - expected);
+            expected = now + kIntervalMs;
+        });
+        probe.start();
+        // A plain event loop: QTest::qWait sleeps between its rounds and would add its own stalls.
+        QEventLoop loop;
+        QTimer::singleShot(static_cast<int>(durationMs), &loop, &QEventLoop::quit);
+        loop.exec();
+        probe.stop();
+        const Nanoseconds simulated = window.worker()->frame().simulationTime;
+        const auto instants = window.worker()->frame().instants;
+        window.worker()->hold();
+
+        std::printf(
+            "GUI stall: worst timer lateness %lld ms over %.1f s wall (AFAP, %s), "
+            "%d frames, %s s simulated in %llu instants\n",
+            static_cast<long long>(worst), static_cast<double>(clock.elapsed()) / 1000.0,
+            qPrintable(scenario), frames, formatSeconds(simulated).c_str(),
+            static_cast<unsigned long long>(instants));
+        std::fflush(stdout);
+        QVERIFY(frames > 0);
+        QVERIFY(simulated > 0);
+        QVERIFY2(worst < 50, qPrintable(QStringLiteral("worst lateness %1 ms").arg(worst)));
+    }
+
+  private:
+    QTemporaryDir settingsDir_;
+};
+
+QTEST_MAIN(StallTest)
+#include "test_gui_stall.moc"

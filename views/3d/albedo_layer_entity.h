@@ -1,0 +1,49 @@
+#pragma once
+// An albedo layer on the Earth (thesis Figs 6.47, 6.50, 6.51): the cells of the albedo grid
+// (row 0 at the South Pole, column 0 at longitude -180 deg, as models/illumination/albedo_grid.h)
+// drawn just above the surface, translucent, in false colour from blue (low) to red (high):
+// either the reflectivity table or the simulated albedo (reflectivity x cos of the Sun on lit
+// cells; dark cells left clear). Follows grid-resolution changes: setGrid rebuilds the cells.
+
+#include <QList>
+#include <QVector4D>
+#include <Qt3DCore/QEntity>
+
+namespace leme::views {
+
+class VertexMesh;
+
+class AlbedoLayerEntity : public Qt3DCore::QEntity {
+    Q_OBJECT
+  public:
+    enum class Layer { Reflectivity, SimulatedAlbedo };
+
+    explicit AlbedoLayerEntity(Qt3DCore::QNode* parent = nullptr);
+
+    // latitudeCount x longitudeCount values 0..1, row-major from the South Pole.
+    void setGrid(int latitudeCount, int longitudeCount, const QList<float>& reflectivity);
+    // cos of the Sun's zenith angle per cell, 0 where dark (AlbedoGrid::sunCosine).
+    void setSunCosines(const QList<float>& sunCosines);
+    void setLayer(Layer layer);
+    void setOpacity(float opacity);
+    Layer layer() const { return layer_; }
+    int cellCount() const { return latitudeCount_ * longitudeCount_; }
+
+    // The false-colour scale: 0 blue, 0.5 green, 1 red.
+    static QVector4D falseColour(float value, float alpha);
+
+  private:
+    void rebuildGeometry();
+    void recolour();
+
+    int latitudeCount_ = 0;
+    int longitudeCount_ = 0;
+    int verticesPerCell_ = 0;
+    QList<float> reflectivity_;
+    QList<float> sunCosines_;
+    Layer layer_ = Layer::Reflectivity;
+    float opacity_ = 0.6f;
+    VertexMesh* mesh_;
+};
+
+}  // namespace leme::views

@@ -1,0 +1,151 @@
+#include "views/3d/scene_3d_widget.h"
+
+#include <QEventLoop>
+#include <QMatrix4x4>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <Qt3DCore/QEntity>
+#include <Qt3DExtras/QOrbitCameraController>
+#include <Qt3DExtras/Qt3DWindow>
+#include <Qt3DRender/QCamera>
+#include <Qt3DRender/QCameraSelector>
+#include <Qt3DRender/QClearBuffers>
+#include <Qt3DRender/QFilterKey>
+#include <Qt3DRender/QLayer>
+#include <Qt3DRender/QLayerFilter>
+#include <Qt3DRender/QRenderCapture>
+#include <Qt3DRender/QRenderSurfaceSelector>
+#include <Qt3DRender/QSortPolicy>
+#include <Qt3DRender/QTechniqueFilter>
+#include <Qt3DRender/QViewport>
+#include <memory>
+
+#include "views/3d/unlit_material.h"
+
+namespace leme::views {
+
+namespace {
+
+// Qt 6.4 defaults to its RHI renderer, which wants Vulkan-style shaders with Qt's private uniform
+// block layouts; our annotation shaders are plain GLSL 3.2, so ask for the OpenGL renderer unless
+// the user chose one. Qt3DWindow reads this when it is constructed.
+Qt3DExtras::Qt3DWindow* makeWindow() {
+    if (!qEnvironmentVariableIsSet("QT3D_RENDERER")) qputenv("QT3D_RENDERER", "opengl");
+    return new Qt3DExtras::Qt3DWindow;
+}
+
+}  // namespace
+
+Scene3DWidget::Scene3DWidget(QWidget* parent)
+    : QWidget(parent),
+      window_(makeWindow()),
+      root_(new Qt3DCore::QEntity),
+      camera_(window_->camera()),
+      controller_(new Qt3DExtras::QOrbitCameraController(root_)),
+      clearBuffers_(nullptr),
+      capture_(nullptr),
+      translucentLayer_(new Qt3DRender::QLayer(root_)) {
+    // Our own frame graph instead of QForwardRenderer's: the forward pass for the opaque scene,
+    // then the translucent layer sorted back to front, then the capture of the finished frame.
+    auto* surface = new Qt3DRender::QRenderSurfaceSelector;
+    surface->setSurface(window_);
+    auto* viewport = new Qt3DRender::QViewport(surface);
+    auto* cameraSelector = new Qt3DRender::QCameraSelector(viewport);
+    cameraSelector->setCamera(camera_);
+    auto* techniques = new Qt3DRender::QTechniqueFilter(cameraSelector);
+    auto* forward = new Qt3DRender::QFilterKey;
+    forward->setName(QStringLiteral("renderingStyle"));
+    forward->setValue(QStringLiteral("forward"));
+    techniques->addMatch(forward);
+    clearBuffers_ = new Qt3DRender::QClearBuffers(techniques);
+    clearBuffers_->setBuffers(Qt3DRender::QClearBuffers::ColorDepthBuffer);
+    clearBuffers_->setClearColor(clearColour_);
+    auto* opaque = new Qt3DRender::QLayerFilter(clearBuffers_);
+    opaque->addLayer(translucentLayer_);
+    opaque->setFilterMode(Qt3DRender::QLayerFilter::DiscardAnyMatchingLayers);
+    auto* translucent = new Qt3DRender::QLayerFilter(techniques);
+    translucent->addLayer(translucentLayer_);
+    translucent->setFilterMode(Qt3DRender::QLayerFilter::AcceptAnyMatchingLayers);
+    auto* sort = new Qt3DRender::QSortPolicy(translucent);
+    sort->setSortTypes(
+        QList<Qt3DRender::QSortPolicy::SortType>{Qt3DRender::QSortPolicy::BackToFront});
+    capture_ = new Qt3DRender::QRenderCapture(sort);
+    window_->setActiveFrameGraph(surface);
+
+    window_->setRootEntity(root_);
+    camera_->lens()->setPerspectiveProjection(40.0f, 4.0f / 3.0f, 0.05f, 1000.0f);
+    controller_->setCamera(camera_);
+    resetView();
+
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    QWidget* container = QWidget::createWindowContainer(window_, this);
+    container->setMinimumSize(160, 120);
+    container->setFocusPolicy(Qt::StrongFocus);
+    layout->addWidget(container);
+}
+
+Scene3DWidget::~Scene3DWidget() = default;
+
+void Scene3DWidget::resetView() {
+    camera_->setUpVector(homeUp_);
+    camera_->setPosition(homePosition_);
+    camera_->setViewCenter(homeViewCentre_);
+}
+
+void Scene3DWidget::setHomeView(const QVector3D& position, const QVector3D& viewCentre,
+                                const QVector3D& up) {
+    homePosition_ = position;
+    homeViewCentre_ = viewCentre;
+    homeUp_ = up;
+    resetView();
+}
+
+void Scene3DWidget::setClearColour(const QColor& colour) {
+    clearColour_ = colour;
+    clearBuffers_->setClearColor(colour);
+}
+
+void Scene3DWidget::setCameraSpeeds(float linear, float look) {
+    controller_->setLinearSpeed(linear);
+    controller_->setLookSpeed(look);
+}
+
+void Scene3DWidget::sortTranslucentEntities() {
+    const auto entities = root_->findChildren<Qt3DCore::QEntity*>();
+    for (Qt3DCore::QEntity* entity : entities) {
+        const auto materials = entity->componentsOfType<UnlitMaterial>();
+        const bool translucent = !materials.isEmpty() && materials.front()->translucent();
+        if (translucent && !entity->components().contains(translucentLayer_))
+            entity->addComponent(translucentLayer_);
+    }
+}
+
+Qt3DRender::QRenderCaptureReply* Scene3DWidget::requestCapture() {
+    return capture_->requestCapture();
+}
+
+QImage Scene3DWidget::captureFrame(int timeoutMilliseconds) {
+    std::unique_ptr<Qt3DRender::QRenderCaptureReply> reply(requestCapture());
+    if (!reply) return {};
+    if (!reply->isComplete()) {
+        QEventLoop loop;
+        QTimer::singleShot(timeoutMilliseconds, &loop, &QEventLoop::quit);
+        connect(reply.get(), &Qt3DRender::QRenderCaptureReply::completed, &loop, &QEventLoop::quit);
+        loop.exec();
+    }
+    return reply->isComplete() ? reply->image() : QImage();
+}
+
+bool Scene3DWidget::saveScreenshot(const QString& path, int timeoutMilliseconds) {
+    const QImage frame = captureFrame(timeoutMilliseconds);
+    return !frame.isNull() && frame.save(path, "PNG");
+}
+
+QPointF Scene3DWidget::projectToFrame(const QVector3D& world, const QSize& frameSize) const {
+    const QMatrix4x4 viewProjection = camera_->projectionMatrix() * camera_->viewMatrix();
+    const QVector3D ndc = viewProjection.map(world);  // divides by w
+    return {(ndc.x() + 1.0) * 0.5 * frameSize.width(), (1.0 - ndc.y()) * 0.5 * frameSize.height()};
+}
+
+}  // namespace leme::views

@@ -1,0 +1,108 @@
+#include "views/3d/unlit_material.h"
+
+#include <QVector4D>
+#include <Qt3DRender/QBlendEquation>
+#include <Qt3DRender/QBlendEquationArguments>
+#include <Qt3DRender/QCullFace>
+#include <Qt3DRender/QEffect>
+#include <Qt3DRender/QFilterKey>
+#include <Qt3DRender/QGraphicsApiFilter>
+#include <Qt3DRender/QLineWidth>
+#include <Qt3DRender/QNoDepthMask>
+#include <Qt3DRender/QParameter>
+#include <Qt3DRender/QRenderPass>
+#include <Qt3DRender/QShaderProgram>
+#include <Qt3DRender/QTechnique>
+
+namespace leme::views {
+
+namespace {
+
+constexpr const char* kUniformVertexShader = R"(#version 150 core
+in vec3 vertexPosition;
+uniform mat4 modelViewProjection;
+uniform vec4 colour;
+out vec4 fragmentColour;
+void main() {
+    fragmentColour = colour;
+    gl_Position = modelViewProjection * vec4(vertexPosition, 1.0);
+})";
+
+constexpr const char* kPerVertexVertexShader = R"(#version 150 core
+in vec3 vertexPosition;
+in vec4 vertexColor;
+uniform mat4 modelViewProjection;
+out vec4 fragmentColour;
+void main() {
+    fragmentColour = vertexColor;
+    gl_Position = modelViewProjection * vec4(vertexPosition, 1.0);
+})";
+
+constexpr const char* kFragmentShader = R"(#version 150 core
+in vec4 fragmentColour;
+out vec4 outputColour;
+void main() { outputColour = fragmentColour; })";
+
+QVector4D toVector(const QColor& colour) {
+    return {static_cast<float>(colour.redF()), static_cast<float>(colour.greenF()),
+            static_cast<float>(colour.blueF()), static_cast<float>(colour.alphaF())};
+}
+
+}  // namespace
+
+UnlitMaterial::UnlitMaterial(const QColor& colour, Qt3DCore::QNode* parent, Colouring colouring)
+    : Qt3DRender::QMaterial(parent),
+      colour_(colour),
+      translucent_(colour.alphaF() < 1.0 || colouring == Colouring::PerVertex),
+      colourParameter_(new Qt3DRender::QParameter(QStringLiteral("colour"), toVector(colour))),
+      lineWidth_(new Qt3DRender::QLineWidth) {
+    auto* shader = new Qt3DRender::QShaderProgram;
+    shader->setVertexShaderCode(colouring == Colouring::Uniform ? kUniformVertexShader
+                                                                : kPerVertexVertexShader);
+    shader->setFragmentShaderCode(kFragmentShader);
+
+    auto* pass = new Qt3DRender::QRenderPass;
+    pass->setShaderProgram(shader);
+    auto* noCulling = new Qt3DRender::QCullFace;
+    noCulling->setMode(Qt3DRender::QCullFace::NoCulling);
+    pass->addRenderState(noCulling);
+    lineWidth_->setValue(1.0f);
+    pass->addRenderState(lineWidth_);
+    // Translucent only when asked: opaque annotations must still write depth to hide what is
+    // behind them.
+    if (translucent_) {
+        auto* blend = new Qt3DRender::QBlendEquationArguments;
+        blend->setSourceRgba(Qt3DRender::QBlendEquationArguments::SourceAlpha);
+        blend->setDestinationRgba(Qt3DRender::QBlendEquationArguments::OneMinusSourceAlpha);
+        pass->addRenderState(blend);
+        auto* equation = new Qt3DRender::QBlendEquation;
+        equation->setBlendFunction(Qt3DRender::QBlendEquation::Add);
+        pass->addRenderState(equation);
+        pass->addRenderState(new Qt3DRender::QNoDepthMask);
+    }
+
+    auto* technique = new Qt3DRender::QTechnique;
+    technique->graphicsApiFilter()->setApi(Qt3DRender::QGraphicsApiFilter::OpenGL);
+    technique->graphicsApiFilter()->setProfile(Qt3DRender::QGraphicsApiFilter::CoreProfile);
+    technique->graphicsApiFilter()->setMajorVersion(3);
+    technique->graphicsApiFilter()->setMinorVersion(2);
+    auto* forward = new Qt3DRender::QFilterKey;
+    forward->setName(QStringLiteral("renderingStyle"));
+    forward->setValue(QStringLiteral("forward"));
+    technique->addFilterKey(forward);
+    technique->addRenderPass(pass);
+
+    auto* effect = new Qt3DRender::QEffect;
+    effect->addTechnique(technique);
+    setEffect(effect);
+    addParameter(colourParameter_);
+}
+
+void UnlitMaterial::setColour(const QColor& colour) {
+    colour_ = colour;
+    colourParameter_->setValue(toVector(colour));
+}
+
+void UnlitMaterial::setLineWidth(float width) { lineWidth_->setValue(width); }
+
+}  // namespace leme::views

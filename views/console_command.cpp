@@ -1,0 +1,64 @@
+#include "views/console_command.h"
+
+#include <cctype>
+
+#include "kernel/literal.h"
+
+namespace leme::views {
+
+namespace {
+
+struct Cursor {
+    const std::string& text;
+    std::size_t pos = 0;
+
+    void skipSpaces() {
+        while (pos < text.size() && std::isspace(static_cast<unsigned char>(text[pos]))) ++pos;
+    }
+    std::string word() {
+        const std::size_t start = pos;
+        while (pos < text.size() && !std::isspace(static_cast<unsigned char>(text[pos]))) ++pos;
+        return text.substr(start, pos - start);
+    }
+};
+
+ConsoleParse failure(std::size_t column, const std::string& message) {
+    return {std::nullopt, "column " + std::to_string(column + 1) + ": " + message};
+}
+
+}  // namespace
+
+ConsoleParse parseConsoleCommand(const std::string& input) {
+    std::string line = input.substr(0, input.find('#'));
+    while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.pop_back();
+    Cursor cursor{line};
+    cursor.skipSpaces();
+    if (cursor.pos == line.size()) return {};
+    const std::size_t actionColumn = cursor.pos;
+    const std::string actionText = cursor.word();
+    const auto action = parseSteeringAction(actionText);
+    if (!action) {
+        return failure(actionColumn, "unknown command \"" + actionText +
+                                         "\" (expected set, force, unforce or trigger)");
+    }
+    SteeringCommand command;
+    command.action = *action;
+    cursor.skipSpaces();
+    const std::size_t pathColumn = cursor.pos;
+    command.target = cursor.word();
+    if (command.target.empty()) return failure(pathColumn, "missing field path");
+    cursor.skipSpaces();
+    const std::size_t valueColumn = cursor.pos;
+    const std::string rest = line.substr(cursor.pos);
+    if (command.needsValue()) {
+        LiteralError error;
+        const auto value = parseLiteral(rest, &error);
+        if (!value) return failure(valueColumn + error.offset, error.message);
+        command.value = *value;
+    } else if (!rest.empty()) {
+        return failure(valueColumn, std::string(steeringActionName(*action)) + " takes no value");
+    }
+    return {command, {}};
+}
+
+}  // namespace leme::views

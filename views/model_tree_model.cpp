@@ -1,0 +1,367 @@
+#include "views/model_tree_model.h"
+
+#include <QBrush>
+#include <QColor>
+#include <QFont>
+#include <QMimeData>
+#include <QPointer>
+
+#include "kernel/field.h"
+#include "kernel/literal.h"
+#include "kernel/model.h"
+#include "kernel/simulator.h"
+
+namespace leme::views {
+
+const char* const ModelTreeModel::kFieldPathsMimeType = "application/x-leme-field-paths";
+
+namespace {
+
+QString fieldKindText(FieldKind kind) {
+    switch (kind) {
+        case FieldKind::Input:
+            return ModelTreeModel::tr("input");
+        case FieldKind::Output:
+            return ModelTreeModel::tr("output");
+        case FieldKind::Parameter:
+            return ModelTreeModel::tr("parameter");
+    }
+    return {};
+}
+
+}  // namespace
+
+ModelTreeModel::ModelTreeModel(QObject* parent) : QAbstractItemModel(parent) {}
+
+void ModelTreeModel::setSimulator(const Simulator* simulator, const FrameLayout* layout,
+                                  CommandSender* sender) {
+    beginResetModel();
+    ++generation_;
+    nodes_.clear();
+    topLevel_.clear();
+    groups_.clear();
+    nodeOfPath_.clear();
+    frame_ = {};
+    layout_ = layout;
+    sender_ = sender;
+    if (simulator && layout) {
+        std::unordered_map<const void*, std::size_t> fieldIndexOf;
+        for (std::size_t i = 0; i < simulator->fields().size(); ++i) {
+            fieldIndexOf[simulator->fields()[i]] = i;
+        }
+        for (const auto& model : simulator->models()) addModel(*model, -1, fieldIndexOf);
+        for (std::size_t i = 0; i < nodes_.size(); ++i) {
+            if (!nodes_[i].children.empty()) groups_.push_back(static_cast<int>(i));
+        }
+    }
+    endResetModel();
+}
+
+int ModelTreeModel::addNode(Node node) {
+    const int id = static_cast<int>(nodes_.size());
+    auto& siblings = childrenOf(node.parent);
+    node.row = static_cast<int>(siblings.size());
+    siblings.push_back(id);
+    nodeOfPath_.insert(node.path, id);
+    nodes_.push_back(std::move(node));
+    return id;
+}
+
+void ModelTreeModel::addModel(const Model& model, int parent,
+                              const std::unordered_map<const void*, std::size_t>& fieldIndexOf) {
+    Node modelNode;
+    modelNode.kind = NodeKind::Model;
+    modelNode.name = QString::fromStdString(model.name());
+    modelNode.path = QString::fromStdString(model.path());
+    modelNode.parent = parent;
+    modelNode.kindText = QString::fromStdString(model.typeName());
+    const int self = addNode(std::move(modelNode));
+
+    for (const auto& field : model.fields()) {
+        const auto found = fieldIndexOf.find(field.get());
+        if (found == fieldIndexOf.end()) continue;
+        Node fieldNode;
+        fieldNode.kind = NodeKind::Field;
+        fieldNode.name = QString::fromStdString(field->name());
+        fieldNode.path = QString::fromStdString(field->path());
+        fieldNode.parent = self;
+        fieldNode.fieldIndex = found->second;
+        const int fieldId = addNode(std::move(fieldNode));
+        if (field->isScalar()) continue;
+        for (std::size_t e = 0; e < field->count(); ++e) {
+            Node elementNode;
+            elementNode.kind = NodeKind::Element;
+            elementNode.name = QStringLiteral("[%1]").arg(e);
+            elementNode.path = QString::fromStdString(field->path()) + elementNode.name;
+            elementNode.parent = fieldId;
+            elementNode.fieldIndex = found->second;
+            elementNode.element = e;
+            addNode(std::move(elementNode));
+        }
+    }
+    for (const auto& entry : model.entryPoints()) {
+        Node entryNode;
+        entryNode.kind = NodeKind::EntryPoint;
+        entryNode.name = QString::fromStdString(entry->name);
+        entryNode.path = QString::fromStdString(entry->path);
+        entryNode.parent = self;
+        entryNode.kindText = QString::fromStdString(entry->description);
+        addNode(std::move(entryNode));
+    }
+    for (const auto& child : model.children()) addModel(*child, self, fieldIndexOf);
+}
+
+void ModelTreeModel::showFrame(const SimulationFrame& frame) {
+    if (!layout_ || !layout_->holds(frame)) return;
+    frame_ = frame;
+    for (const int group : groups_) {
+        const auto& children = nodes_[static_cast<std::size_t>(group)].children;
+        Q_EMIT dataChanged(indexOfNode(children.front(), ValueColumn),
+                           indexOfNode(children.back(), ForcedColumn),
+                           {Qt::DisplayRole, Qt::FontRole, Qt::ForegroundRole});
+    }
+}
+
+std::vector<int>& ModelTreeModel::childrenOf(int node) {
+    return node < 0 ? topLevel_ : nodes_[static_cast<std::size_t>(node)].children;
+}
+
+const std::vector<int>& ModelTreeModel::childrenOf(int node) const {
+    return node < 0 ? topLevel_ : nodes_[static_cast<std::size_t>(node)].children;
+}
+
+const ModelTreeModel::Node* ModelTreeModel::nodeAt(const QModelIndex& index) const {
+    if (!index.isValid() || index.model() != this) return nullptr;
+    const auto id = static_cast<std::size_t>(index.internalId());
+    return id < nodes_.size() ? &nodes_[id] : nullptr;
+}
+
+QModelIndex ModelTreeModel::indexOfNode(int node, int column) const {
+    return createIndex(nodes_[static_cast<std::size_t>(node)].row, column,
+                       static_cast<quintptr>(node));
+}
+
+QModelIndex ModelTreeModel::index(int row, int column, const QModelIndex& parent) const {
+    if (column < 0 || column >= ColumnCount || row < 0) return {};
+    const int parentNode = parent.isValid() ? static_cast<int>(parent.internalId()) : -1;
+    const auto& children = childrenOf(parentNode);
+    if (static_cast<std::size_t>(row) >= children.size()) return {};
+    return createIndex(row, column, static_cast<quintptr>(children[static_cast<std::size_t>(row)]));
+}
+
+QModelIndex ModelTreeModel::parent(const QModelIndex& child) const {
+    const Node* node = nodeAt(child);
+    if (!node || node->parent < 0) return {};
+    return indexOfNode(node->parent, 0);
+}
+
+int ModelTreeModel::rowCount(const QModelIndex& parent) const {
+    if (parent.isValid() && parent.column() != 0) return 0;
+    const int parentNode = parent.isValid() ? static_cast<int>(parent.internalId()) : -1;
+    return static_cast<int>(childrenOf(parentNode).size());
+}
+
+int ModelTreeModel::columnCount(const QModelIndex&) const { return ColumnCount; }
+
+QString ModelTreeModel::nodeValueText(const Node& node) const {
+    if (!layout_) return {};
+    switch (node.kind) {
+        case NodeKind::Field:
+            return layout_->valueText(frame_, node.fieldIndex);
+        case NodeKind::Element:
+            return layout_->elementText(frame_, node.fieldIndex, node.element);
+        case NodeKind::Model:
+        case NodeKind::EntryPoint:
+            return {};
+    }
+    return {};
+}
+
+bool ModelTreeModel::nodeForced(const Node& node) const {
+    if (!layout_) return false;
+    if (node.kind == NodeKind::Field) return layout_->anyForced(frame_, node.fieldIndex);
+    if (node.kind == NodeKind::Element) {
+        return layout_->isForced(frame_, node.fieldIndex, node.element);
+    }
+    return false;
+}
+
+QVariant ModelTreeModel::data(const QModelIndex& index, int role) const {
+    const Node* node = nodeAt(index);
+    if (!node) return {};
+    const bool isFieldLike = node->kind == NodeKind::Field || node->kind == NodeKind::Element;
+    const Field* field = isFieldLike && layout_ ? &layout_->field(node->fieldIndex) : nullptr;
+    switch (role) {
+        case Qt::DisplayRole:
+        case Qt::EditRole:
+            switch (index.column()) {
+                case NameColumn:
+                    return node->name;
+                case ValueColumn:
+                    return nodeValueText(*node);
+                case UnitColumn:
+                    return field ? QString::fromStdString(field->meta().unit) : QString();
+                case KindColumn:
+                    if (field) {
+                        return node->kind == NodeKind::Element
+                                   ? QString()
+                                   : fieldKindText(field->meta().kind) + QStringLiteral(" · ") +
+                                         QString::fromStdString(
+                                             fieldTypeName(field->type(), field->count()));
+                    }
+                    return node->kind == NodeKind::EntryPoint ? tr("entry point") : node->kindText;
+                case ForcedColumn:
+                    return nodeForced(*node) ? tr("forced") : QString();
+                default:
+                    return {};
+            }
+        case Qt::ToolTipRole:
+            if (!node->refusal.isEmpty()) return node->refusal;
+            if (field) return QString::fromStdString(field->meta().description);
+            if (node->kind == NodeKind::EntryPoint) return node->kindText;
+            return node->path;
+        case Qt::FontRole:
+            if (nodeForced(*node)) {
+                QFont bold;
+                bold.setBold(true);
+                return bold;
+            }
+            return {};
+        case Qt::ForegroundRole:
+            if (!node->refusal.isEmpty()) return QBrush(QColor(0xc0, 0x10, 0x10));
+            if (nodeForced(*node)) return QBrush(QColor(0xb0, 0x50, 0x00));
+            return {};
+        case PathRole:
+            return node->path;
+        default:
+            return {};
+    }
+}
+
+bool ModelTreeModel::setData(const QModelIndex& index, const QVariant& value, int role) {
+    const Node* node = nodeAt(index);
+    if (!node || role != Qt::EditRole || index.column() != ValueColumn) return false;
+    if (node->kind != NodeKind::Field && node->kind != NodeKind::Element) return false;
+    steer(index, SteeringAction::Set, value.toString());
+    return true;  // the value itself arrives with the next frame, if the kernel applies it
+}
+
+Qt::ItemFlags ModelTreeModel::flags(const QModelIndex& index) const {
+    const Node* node = nodeAt(index);
+    if (!node) return Qt::NoItemFlags;
+    Qt::ItemFlags flags = Qt::ItemIsEnabled | Qt::ItemIsSelectable;
+    const bool isFieldLike = node->kind == NodeKind::Field || node->kind == NodeKind::Element;
+    if (isFieldLike) flags |= Qt::ItemIsDragEnabled;
+    if (isFieldLike && index.column() == ValueColumn) flags |= Qt::ItemIsEditable;
+    return flags;
+}
+
+QVariant ModelTreeModel::headerData(int section, Qt::Orientation orientation, int role) const {
+    if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return {};
+    switch (section) {
+        case NameColumn:
+            return tr("Name");
+        case ValueColumn:
+            return tr("Value");
+        case UnitColumn:
+            return tr("Unit");
+        case KindColumn:
+            return tr("Kind");
+        case ForcedColumn:
+            return tr("Forced");
+        default:
+            return {};
+    }
+}
+
+QStringList ModelTreeModel::mimeTypes() const {
+    return {QString::fromLatin1(kFieldPathsMimeType), QStringLiteral("text/plain")};
+}
+
+QMimeData* ModelTreeModel::mimeData(const QModelIndexList& indexes) const {
+    QStringList paths;
+    for (const QModelIndex& index : indexes) {
+        const Node* node = nodeAt(index);
+        if (!node || index.column() != NameColumn) continue;
+        if (node->kind == NodeKind::Field || node->kind == NodeKind::Element) paths << node->path;
+    }
+    if (paths.isEmpty()) return nullptr;
+    auto* mime = new QMimeData;
+    mime->setData(QString::fromLatin1(kFieldPathsMimeType), paths.join(QLatin1Char('\n')).toUtf8());
+    mime->setText(paths.join(QLatin1Char('\n')));
+    return mime;
+}
+
+ModelTreeModel::NodeKind ModelTreeModel::nodeKind(const QModelIndex& index) const {
+    const Node* node = nodeAt(index);
+    return node ? node->kind : NodeKind::Model;
+}
+
+QString ModelTreeModel::pathOf(const QModelIndex& index) const {
+    const Node* node = nodeAt(index);
+    return node ? node->path : QString();
+}
+
+QString ModelTreeModel::valueTextOf(const QModelIndex& index) const {
+    const Node* node = nodeAt(index);
+    return node ? nodeValueText(*node) : QString();
+}
+
+bool ModelTreeModel::isForced(const QModelIndex& index) const {
+    const Node* node = nodeAt(index);
+    return node && nodeForced(*node);
+}
+
+QString ModelTreeModel::refusalOf(const QModelIndex& index) const {
+    const Node* node = nodeAt(index);
+    return node ? node->refusal : QString();
+}
+
+QModelIndex ModelTreeModel::indexOfPath(const QString& path) const {
+    const auto found = nodeOfPath_.constFind(path);
+    return found == nodeOfPath_.constEnd() ? QModelIndex() : indexOfNode(found.value(), 0);
+}
+
+void ModelTreeModel::setRefusal(int node, const QString& refusal) {
+    auto& n = nodes_[static_cast<std::size_t>(node)];
+    if (n.refusal == refusal) return;
+    n.refusal = refusal;
+    Q_EMIT dataChanged(indexOfNode(node, NameColumn), indexOfNode(node, ForcedColumn),
+                       {Qt::ToolTipRole, Qt::ForegroundRole});
+}
+
+void ModelTreeModel::steer(const QModelIndex& index, SteeringAction action,
+                           const QString& valueText) {
+    const Node* node = nodeAt(index);
+    if (!node || !sender_) return;
+    const int id = static_cast<int>(index.internalId());
+    SteeringCommand command;
+    command.action = action;
+    command.target = node->path.toStdString();
+    if (command.needsValue()) {
+        LiteralError error;
+        const auto literal = parseLiteral(valueText.trimmed().toStdString(), &error);
+        if (!literal) {
+            const QString message =
+                tr("%1: not a value: %2").arg(node->path, QString::fromStdString(error.message));
+            setRefusal(id, message);
+            Q_EMIT steeringAnswered(command, false, message);
+            return;
+        }
+        command.value = *literal;
+    }
+    QPointer<ModelTreeModel> self(this);
+    const int generation = generation_;
+    const QString previous = nodeValueText(*node);
+    const bool wasForced = nodeForced(*node);
+    sender_->send(command,
+                  [self, generation, id, command, previous, wasForced](const Result& result) {
+                      if (!self || self->generation_ != generation) return;
+                      const QString message = QString::fromStdString(result.message);
+                      self->setRefusal(id, result.ok ? QString() : message);
+                      Q_EMIT self->steeringAnswered(command, result.ok, message);
+                      if (result.ok) Q_EMIT self->steeringApplied(command, previous, wasForced);
+                  });
+}
+
+}  // namespace leme::views

@@ -1,0 +1,105 @@
+#pragma once
+// The instance hierarchy as the kernel published it (thesis Fig 5.12): models (composite children
+// nested), their fields and entry points, vector/quaternion/array fields expanded to elements.
+// Structure and metadata come from the simulator once; values and forcing from each frame.
+// Edits become steering commands; a refusal is kept on the row and shown in red with its reason.
+
+#include <QAbstractItemModel>
+#include <QHash>
+#include <QString>
+#include <unordered_map>
+#include <vector>
+
+#include "kernel/steering_command.h"
+#include "views/command_sender.h"
+#include "views/simulation_frame.h"
+
+namespace leme {
+class Model;
+class Simulator;
+struct EntryPoint;
+}  // namespace leme
+
+namespace leme::views {
+
+class ModelTreeModel : public QAbstractItemModel {
+    Q_OBJECT
+  public:
+    enum Column { NameColumn, ValueColumn, UnitColumn, KindColumn, ForcedColumn, ColumnCount };
+    enum class NodeKind { Model, Field, Element, EntryPoint };
+    // The steering path of a row ("Inst.Field", "Inst.Field[2]", "Inst.EntryPoint").
+    static constexpr int PathRole = Qt::UserRole + 1;
+    static const char* const kFieldPathsMimeType;
+
+    explicit ModelTreeModel(QObject* parent = nullptr);
+
+    // Rebuilds the tree from a loaded simulator (metadata only: safe on the GUI thread), or
+    // empties it when `simulator` is null.
+    void setSimulator(const Simulator* simulator, const FrameLayout* layout, CommandSender* sender);
+    void showFrame(const SimulationFrame& frame);
+
+    NodeKind nodeKind(const QModelIndex& index) const;
+    QString pathOf(const QModelIndex& index) const;
+    QString valueTextOf(const QModelIndex& index) const;  // from the latest frame
+    bool isForced(const QModelIndex& index) const;
+    QString refusalOf(const QModelIndex& index) const;
+    QModelIndex indexOfPath(const QString& path) const;  // column 0; invalid when unknown
+
+    // Sends set/force/unforce/trigger for a row; the answer comes back as steeringAnswered.
+    void steer(const QModelIndex& index, SteeringAction action, const QString& valueText = {});
+
+    // QAbstractItemModel
+    QModelIndex index(int row, int column, const QModelIndex& parent = {}) const override;
+    QModelIndex parent(const QModelIndex& child) const override;
+    int rowCount(const QModelIndex& parent = {}) const override;
+    int columnCount(const QModelIndex& parent = {}) const override;
+    QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
+    bool setData(const QModelIndex& index, const QVariant& value, int role = Qt::EditRole) override;
+    Qt::ItemFlags flags(const QModelIndex& index) const override;
+    QVariant headerData(int section, Qt::Orientation orientation,
+                        int role = Qt::DisplayRole) const override;
+    QStringList mimeTypes() const override;
+    QMimeData* mimeData(const QModelIndexList& indexes) const override;
+
+  Q_SIGNALS:
+    // After the kernel answered a command sent from this tree (ok, or its refusal).
+    void steeringAnswered(const leme::SteeringCommand& command, bool ok, const QString& message);
+    // After the kernel applied a command from this tree, with what the row showed before (undo).
+    void steeringApplied(const leme::SteeringCommand& command, const QString& previousValue,
+                         bool wasForced);
+
+  private:
+    struct Node {
+        NodeKind kind = NodeKind::Model;
+        QString name;
+        QString path;
+        int parent = -1;
+        int row = 0;
+        std::vector<int> children;
+        std::size_t fieldIndex = 0;  // Field and Element
+        std::size_t element = 0;     // Element
+        QString kindText;            // Model: its type; EntryPoint: its description
+        QString refusal;             // the kernel's last refusal for this row, if any
+    };
+    int addNode(Node node);
+    void addModel(const Model& model, int parent,
+                  const std::unordered_map<const void*, std::size_t>& fieldIndexOf);
+    const Node* nodeAt(const QModelIndex& index) const;
+    std::vector<int>& childrenOf(int node);
+    const std::vector<int>& childrenOf(int node) const;
+    QString nodeValueText(const Node& node) const;
+    bool nodeForced(const Node& node) const;
+    void setRefusal(int node, const QString& refusal);
+    QModelIndex indexOfNode(int node, int column) const;
+
+    const FrameLayout* layout_ = nullptr;
+    CommandSender* sender_ = nullptr;
+    SimulationFrame frame_;
+    std::vector<Node> nodes_;
+    std::vector<int> topLevel_;
+    std::vector<int> groups_;  // nodes with children, for per-parent dataChanged
+    QHash<QString, int> nodeOfPath_;
+    int generation_ = 0;  // answers meant for an earlier tree are dropped
+};
+
+}  // namespace leme::views

@@ -1,0 +1,108 @@
+#include "views/model_tree_panel.h"
+
+#include <QApplication>
+#include <QClipboard>
+#include <QHeaderView>
+#include <QInputDialog>
+#include <QLineEdit>
+#include <QMenu>
+#include <QSortFilterProxyModel>
+#include <QTreeView>
+#include <QVBoxLayout>
+
+#include "views/model_tree_model.h"
+
+namespace leme::views {
+
+ModelTreePanel::ModelTreePanel(ModelTreeModel* model, QWidget* parent)
+    : QWidget(parent), model_(model) {
+    proxy_ = new QSortFilterProxyModel(this);
+    proxy_->setSourceModel(model_);
+    proxy_->setRecursiveFilteringEnabled(true);
+    proxy_->setAutoAcceptChildRows(true);
+    proxy_->setFilterCaseSensitivity(Qt::CaseInsensitive);
+    proxy_->setFilterKeyColumn(ModelTreeModel::NameColumn);
+    // Values change 60 times a second; only the name filter decides what is shown.
+    proxy_->setDynamicSortFilter(false);
+
+    filter_ = new QLineEdit(this);
+    filter_->setPlaceholderText(tr("Filter by name"));
+    filter_->setClearButtonEnabled(true);
+    connect(filter_, &QLineEdit::textChanged, this, [this](const QString& text) {
+        proxy_->setFilterFixedString(text);
+        if (!text.isEmpty()) view_->expandAll();
+    });
+
+    view_ = new QTreeView(this);
+    view_->setModel(proxy_);
+    view_->setUniformRowHeights(true);
+    view_->setAlternatingRowColors(true);
+    view_->setDragEnabled(true);
+    view_->setDragDropMode(QAbstractItemView::DragOnly);
+    view_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+    view_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed |
+                           QAbstractItemView::SelectedClicked);
+    view_->setContextMenuPolicy(Qt::CustomContextMenu);
+    view_->header()->setStretchLastSection(false);
+    view_->header()->setSectionResizeMode(ModelTreeModel::NameColumn, QHeaderView::Interactive);
+    view_->header()->setSectionResizeMode(ModelTreeModel::ValueColumn, QHeaderView::Stretch);
+    view_->setColumnWidth(ModelTreeModel::NameColumn, 280);
+    view_->setColumnWidth(ModelTreeModel::UnitColumn, 60);
+    view_->setColumnWidth(ModelTreeModel::KindColumn, 160);
+    view_->setColumnWidth(ModelTreeModel::ForcedColumn, 60);
+    connect(view_, &QTreeView::customContextMenuRequested, this, &ModelTreePanel::showContextMenu);
+    connect(model_, &QAbstractItemModel::modelReset, view_, [this] {
+        // Models open one level deep: instances and their fields, not every element.
+        for (int row = 0; row < proxy_->rowCount(); ++row) view_->expand(proxy_->index(row, 0));
+    });
+
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(2, 2, 2, 2);
+    layout->addWidget(filter_);
+    layout->addWidget(view_);
+}
+
+QModelIndex ModelTreePanel::sourceIndex(const QModelIndex& viewIndex) const {
+    return proxy_->mapToSource(viewIndex);
+}
+
+QModelIndex ModelTreePanel::viewIndexOfPath(const QString& path) const {
+    return proxy_->mapFromSource(model_->indexOfPath(path));
+}
+
+void ModelTreePanel::showContextMenu(const QPoint& position) {
+    const QModelIndex source = sourceIndex(view_->indexAt(position));
+    if (!source.isValid()) return;
+    const auto kind = model_->nodeKind(source);
+    const QString path = model_->pathOf(source);
+    QMenu menu(this);
+    if (kind == ModelTreeModel::NodeKind::Field || kind == ModelTreeModel::NodeKind::Element) {
+        menu.addAction(tr("Set value…"), this,
+                       [this, source] { askAndSteer(source, SteeringAction::Set); });
+        menu.addAction(tr("Force…"), this,
+                       [this, source] { askAndSteer(source, SteeringAction::Force); });
+        QAction* unforce = menu.addAction(tr("Unforce"), this, [this, source] {
+            model_->steer(source, SteeringAction::Unforce);
+        });
+        unforce->setEnabled(model_->isForced(source));
+        menu.addSeparator();
+        menu.addAction(tr("Plot"), this, [this, path] { Q_EMIT plotRequested(path); });
+    } else if (kind == ModelTreeModel::NodeKind::EntryPoint) {
+        menu.addAction(tr("Trigger"), this,
+                       [this, source] { model_->steer(source, SteeringAction::Trigger); });
+    }
+    menu.addAction(tr("Copy path"), this, [path] { QApplication::clipboard()->setText(path); });
+    menu.exec(view_->viewport()->mapToGlobal(position));
+}
+
+void ModelTreePanel::askAndSteer(const QModelIndex& source, SteeringAction steering) {
+    const QString path = model_->pathOf(source);
+    const QString title =
+        steering == SteeringAction::Force ? tr("Force %1").arg(path) : tr("Set %1").arg(path);
+    bool ok = false;
+    const QString text = QInputDialog::getText(this, title, tr("Value:"), QLineEdit::Normal,
+                                               model_->valueTextOf(source), &ok);
+    if (ok) model_->steer(source, steering, text);
+}
+
+}  // namespace leme::views

@@ -1,0 +1,41 @@
+#pragma once
+// The model tree panel: a name filter over the tree, inline value editing (set), and a context
+// menu to force, unforce, trigger, copy a path or plot a field.
+
+#include <QWidget>
+
+#include "kernel/steering_command.h"
+
+class QLineEdit;
+class QSortFilterProxyModel;
+class QTreeView;
+
+namespace leme::views {
+
+class ModelTreeModel;
+
+class ModelTreePanel : public QWidget {
+    Q_OBJECT
+  public:
+    explicit ModelTreePanel(ModelTreeModel* model, QWidget* parent = nullptr);
+
+    QTreeView* view() const { return view_; }
+    QLineEdit* filterEdit() const { return filter_; }
+    // The tree model's index for a row of the view (through the filter).
+    QModelIndex sourceIndex(const QModelIndex& viewIndex) const;
+    QModelIndex viewIndexOfPath(const QString& path) const;
+
+  Q_SIGNALS:
+    void plotRequested(const QString& fieldPath);
+
+  private:
+    void showContextMenu(const QPoint& position);
+    void askAndSteer(const QModelIndex& source, SteeringAction action);
+
+    ModelTreeModel* model_;
+    QSortFilterProxyModel* proxy_;
+    QLineEdit* filter_;
+    QTreeView* view_;
+};
+
+}  // namespace leme::views
