@@ -38,8 +38,8 @@ void describe(const Model& model, const std::string& prefix) {
         const FieldMeta& m = f->meta();
         std::cout << "| `" << prefix << f->name() << "` | " << fieldTypeName(f->type(), f->count())
                   << " | " << (m.unit.empty() ? "-" : cell(m.unit)) << " | "
-                  << fieldKindName(m.kind) << (m.state ? ", state" : "") << " | "
-                  << cell(range(m)) << " | " << cell(m.description) << " |\n";
+                  << fieldKindName(m.kind) << (m.state ? ", state" : "") << " | " << cell(range(m))
+                  << " | " << cell(m.description) << " |\n";
     }
     for (const auto& child : model.children()) describe(*child, prefix + child->name() + "/");
 }

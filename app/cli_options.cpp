@@ -77,15 +77,16 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
         const std::string& flag = args[i];
         // Which command takes which option.
         static const std::vector<std::string> runOnly = {
-            "--mode", "--epoch", "--set", "--force", "--write-journal", "--record", "--fields",
-            "--every", "--snapshot-at", "--restore", "--break", "--session", "--snapshot-every"};
+            "--mode",   "--epoch",   "--set",           "--force",       "--write-journal",
+            "--record", "--fields",  "--every",         "--snapshot-at", "--restore",
+            "--break",  "--session", "--snapshot-every"};
         const bool forRun = o.command == "run";
-        const bool forBranch = o.command == "branch" &&
-                               (flag == "--from" || flag == "--at" || flag == "--journal" ||
-                                flag == "--until" || flag == "--title" || flag == "--note" ||
-                                flag == "--print-final");
-        const bool forExport = o.command == "export" &&
-                               (flag == "--node" || flag == "--fields" || flag == "--csv");
+        const bool forBranch =
+            o.command == "branch" &&
+            (flag == "--from" || flag == "--at" || flag == "--journal" || flag == "--until" ||
+             flag == "--title" || flag == "--note" || flag == "--print-final");
+        const bool forExport =
+            o.command == "export" && (flag == "--node" || flag == "--fields" || flag == "--csv");
         const bool runFlag = std::find(runOnly.begin(), runOnly.end(), flag) != runOnly.end() ||
                              flag == "--until" || flag == "--journal" || flag == "--print-final" ||
                              flag == "--title" || flag == "--note";

@@ -4,7 +4,8 @@
 //   leme-cli fields   SCENARIO
 //   leme-cli run      SCENARIO [--until SECONDS] [--mode afap|realtime|accelerated:FACTOR]
 //                     [--epoch UTC] [--set PATH=VALUE]... [--force PATH=VALUE]...
-//                     [--journal FILE] [--record FILE.csv --fields GLOB[,GLOB...] [--every SECONDS]]
+//                     [--journal FILE] [--record FILE.csv --fields GLOB[,GLOB...] [--every
+//                     SECONDS]]
 //                     [--print-final GLOB[,GLOB...]] [--write-journal FILE]
 //                     [--snapshot-at T=FILE]... [--restore FILE] [--break 'PATH OP VALUE']...
 //                     [--session DIR] [--title TEXT] [--note TEXT] [--snapshot-every S=DIR]
@@ -36,7 +37,7 @@ struct SnapshotAt {
 };
 
 struct Options {
-    std::string command;  // validate, fields, run, tree, branch, export, help
+    std::string command;   // validate, fields, run, tree, branch, export, help
     std::string scenario;  // or the session folder for tree, branch, export
     std::optional<Nanoseconds> until;
     Speed speed;

@@ -4,8 +4,8 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -80,7 +80,8 @@ std::unique_ptr<Simulator> loadForCli(const std::string& scenario,
     return std::move(loaded.simulator);
 }
 
-bool scheduleJournalFile(Simulator& sim, const std::string& path, std::optional<Nanoseconds> after) {
+bool scheduleJournalFile(Simulator& sim, const std::string& path,
+                         std::optional<Nanoseconds> after) {
     std::ifstream in(path);
     if (!in) {
         fail("--journal " + path + ": cannot open");
@@ -98,7 +99,7 @@ bool scheduleJournalFile(Simulator& sim, const std::string& path, std::optional<
         Result r = sim.check(e.command);
         if (r && after && e.time <= *after) {
             r = Result::failure("entry at " + formatSeconds(e.time) +
-                                " s is not after the branch time " + formatSeconds(*after) + " s");
+                                " s is not after the start time " + formatSeconds(*after) + " s");
         }
         if (!r) {
             std::cerr << path << ":" << e.line << ":1: error: " << r.message << '\n';
@@ -134,9 +135,11 @@ int driveRun(Simulator& sim, const Options& options, SessionRecorder* recorder) 
     if (options.record) {
         std::vector<const Field*> fields;
         std::string error;
-        if (!resolveGlobs(sim, options.recordFields, fields, error)) return fail("--fields: " + error);
+        if (!resolveGlobs(sim, options.recordFields, fields, error))
+            return fail("--fields: " + error);
         csv = std::make_unique<CsvRecorder>(fields, options.every);
-        if (!csv->open(*options.record)) return fail("--record " + *options.record + ": cannot write");
+        if (!csv->open(*options.record))
+            return fail("--record " + *options.record + ": cannot write");
         sim.addInstantObserver([&](Nanoseconds t) { csv->record(t); });
     }
     std::vector<const Field*> finalFields;
@@ -167,8 +170,8 @@ int driveRun(Simulator& sim, const Options& options, SessionRecorder* recorder) 
         if (ec) return fail("--snapshot-every: " + options.snapshotDirectory + ": " + ec.message());
         sim.addInstantObserver([&](Nanoseconds t) {
             if (t < nextSnapshot || !snapshotError.empty()) return;
-            const auto path = std::filesystem::path(options.snapshotDirectory) /
-                              (formatSeconds(t) + ".snap");
+            const auto path =
+                std::filesystem::path(options.snapshotDirectory) / (formatSeconds(t) + ".snap");
             if (Result r = storeSnapshotFile(sim, path.string()); !r) snapshotError = r.message;
             nextSnapshot = (t / *options.snapshotEvery + 1) * *options.snapshotEvery;
         });
@@ -196,7 +199,8 @@ int driveRun(Simulator& sim, const Options& options, SessionRecorder* recorder) 
     for (const SnapshotAt& s : snapshots) {
         if (options.until && s.time > *options.until) continue;
         if (!(going = leg(s.time))) break;
-        if (Result r = storeSnapshotFile(sim, s.file); !r) return fail("--snapshot-at: " + r.message);
+        if (Result r = storeSnapshotFile(sim, s.file); !r)
+            return fail("--snapshot-at: " + r.message);
     }
     if (going) leg(options.until);
     const double wall =
@@ -245,7 +249,10 @@ int commandRun(const Options& options, const ModelRegistry& registry) {
         !applySteering(*sim, options.forces, SteeringAction::Force, "--force")) {
         return kExitError;
     }
-    if (options.journal && !scheduleJournalFile(*sim, *options.journal, std::nullopt)) {
+    // After a restore, a journal continues from the snapshot's time.
+    const std::optional<Nanoseconds> after =
+        options.restore ? std::optional<Nanoseconds>(sim->simulationTime()) : std::nullopt;
+    if (options.journal && !scheduleJournalFile(*sim, *options.journal, after)) {
         return kExitError;
     }
     Session session;

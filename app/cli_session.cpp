@@ -9,8 +9,8 @@
 #include "kernel/path_glob.h"
 #include "kernel/session_branch.h"
 #include "kernel/session_history.h"
-#include "kernel/simulator.h"
 #include "kernel/session_recorder.h"
+#include "kernel/simulator.h"
 #include "kernel/snapshot_file.h"
 
 namespace leme::cli {
@@ -26,7 +26,8 @@ bool openSession(const std::string& directory, Session& session) {
 }
 
 // The session's scenario, checked to be the one the session was recorded with.
-std::unique_ptr<Simulator> loadSessionScenario(const Session& session, const ModelRegistry& registry) {
+std::unique_ptr<Simulator> loadSessionScenario(const Session& session,
+                                               const ModelRegistry& registry) {
     auto sim = loadForCli(session.scenario(), session.epoch(), registry);
     if (sim && sim->identity() != session.identity()) {
         fail(session.directory() + ": the scenario " + session.scenario() +
@@ -72,8 +73,8 @@ int commandBranch(const Options& options, const ModelRegistry& registry) {
     const int code = driveRun(*sim, run, &recorder);
     if (code == 0 && !options.note.empty()) recorder.setNote(options.note);
     if (code == 0) {
-        std::cerr << "leme-cli: node " << child.id << " branched from " << parent->id << " at t="
-                  << formatSeconds(at) << " s\n";
+        std::cerr << "leme-cli: node " << child.id << " branched from " << parent->id
+                  << " at t=" << formatSeconds(at) << " s\n";
     }
     return code;
 }

@@ -15,11 +15,10 @@ struct OpName {
     const char* text;
     BreakOp op;
 };
-constexpr OpName kOps[] = {{"<", BreakOp::Less},         {"<=", BreakOp::LessEqual},
-                           {">", BreakOp::Greater},      {">=", BreakOp::GreaterEqual},
-                           {"==", BreakOp::Equal},       {"!=", BreakOp::NotEqual},
-                           {"crosses", BreakOp::Crosses}, {"changes", BreakOp::Changes},
-                           {"runs", BreakOp::Runs}};
+constexpr OpName kOps[] = {
+    {"<", BreakOp::Less},          {"<=", BreakOp::LessEqual},    {">", BreakOp::Greater},
+    {">=", BreakOp::GreaterEqual}, {"==", BreakOp::Equal},        {"!=", BreakOp::NotEqual},
+    {"crosses", BreakOp::Crosses}, {"changes", BreakOp::Changes}, {"runs", BreakOp::Runs}};
 
 std::vector<double> currentValues(const BreakRule& rule) {
     std::vector<double> values;
@@ -36,19 +35,27 @@ std::vector<double> currentValues(const BreakRule& rule) {
 
 bool holds(const BreakRule& rule, const std::vector<double>& now) {
     switch (rule.op) {
-        case BreakOp::Runs: return rule.entryPoint->runs != rule.previousRuns;
-        case BreakOp::Changes: return now != rule.previous;
+        case BreakOp::Runs:
+            return rule.entryPoint->runs != rule.previousRuns;
+        case BreakOp::Changes:
+            return now != rule.previous;
         case BreakOp::Crosses: {
             if (rule.previous.empty()) return false;
             const double before = rule.previous[0], after = now[0], v = rule.value;
             return (before < v && after >= v) || (before > v && after <= v);
         }
-        case BreakOp::Less: return now[0] < rule.value;
-        case BreakOp::LessEqual: return now[0] <= rule.value;
-        case BreakOp::Greater: return now[0] > rule.value;
-        case BreakOp::GreaterEqual: return now[0] >= rule.value;
-        case BreakOp::Equal: return now[0] == rule.value;
-        case BreakOp::NotEqual: return now[0] != rule.value;
+        case BreakOp::Less:
+            return now[0] < rule.value;
+        case BreakOp::LessEqual:
+            return now[0] <= rule.value;
+        case BreakOp::Greater:
+            return now[0] > rule.value;
+        case BreakOp::GreaterEqual:
+            return now[0] >= rule.value;
+        case BreakOp::Equal:
+            return now[0] == rule.value;
+        case BreakOp::NotEqual:
+            return now[0] != rule.value;
     }
     return false;
 }
@@ -124,7 +131,8 @@ bool parseBreakRule(const std::string& text, BreakRule& rule, std::string& error
 }
 
 Result BreakpointSet::add(Breakpoint breakpoint, const Simulator& simulator) {
-    if (breakpoint.rules.empty()) return Result::failure("breakpoint " + breakpoint.name + " has no rules");
+    if (breakpoint.rules.empty())
+        return Result::failure("breakpoint " + breakpoint.name + " has no rules");
     for (BreakRule& rule : breakpoint.rules) {
         if (Result r = resolve(rule, simulator); !r) return r;
     }

@@ -19,7 +19,17 @@ class Simulator;
 class Field;
 struct EntryPoint;
 
-enum class BreakOp { Less, LessEqual, Greater, GreaterEqual, Equal, NotEqual, Crosses, Changes, Runs };
+enum class BreakOp {
+    Less,
+    LessEqual,
+    Greater,
+    GreaterEqual,
+    Equal,
+    NotEqual,
+    Crosses,
+    Changes,
+    Runs
+};
 
 struct BreakRule {
     std::string text;
@@ -45,7 +55,7 @@ struct Breakpoint {
 };
 
 class BreakpointSet {
-public:
+  public:
     // Resolves every rule against the simulator; refuses unknown paths or an unindexed vector
     // compared with a number. Replaces a breakpoint of the same name.
     Result add(Breakpoint breakpoint, const Simulator& simulator);
@@ -65,7 +75,7 @@ public:
     // Restores definitions and memories, resolving again against `simulator`.
     void restoreState(StateReader& reader, const Simulator& simulator);
 
-private:
+  private:
     std::vector<Breakpoint> breakpoints_;
 };
 

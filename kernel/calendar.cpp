@@ -50,19 +50,17 @@ struct LeapStep {
 // IERS leap seconds since 1972 (TAI - UTC from that UTC date on).
 const std::array<LeapStep, 28>& leapTable() {
     static const std::array<LeapStep, 28> table = [] {
-        const int dates[28][3] = {{1972, 1, 1},  {1972, 7, 1},  {1973, 1, 1},  {1974, 1, 1},
-                                  {1975, 1, 1},  {1976, 1, 1},  {1977, 1, 1},  {1978, 1, 1},
-                                  {1979, 1, 1},  {1980, 1, 1},  {1981, 7, 1},  {1982, 7, 1},
-                                  {1983, 7, 1},  {1985, 7, 1},  {1988, 1, 1},  {1990, 1, 1},
-                                  {1991, 1, 1},  {1992, 7, 1},  {1993, 7, 1},  {1994, 7, 1},
-                                  {1996, 1, 1},  {1997, 7, 1},  {1999, 1, 1},  {2006, 1, 1},
-                                  {2009, 1, 1},  {2012, 7, 1},  {2015, 7, 1},  {2017, 1, 1}};
+        const int dates[28][3] = {
+            {1972, 1, 1}, {1972, 7, 1}, {1973, 1, 1}, {1974, 1, 1}, {1975, 1, 1}, {1976, 1, 1},
+            {1977, 1, 1}, {1978, 1, 1}, {1979, 1, 1}, {1980, 1, 1}, {1981, 7, 1}, {1982, 7, 1},
+            {1983, 7, 1}, {1985, 7, 1}, {1988, 1, 1}, {1990, 1, 1}, {1991, 1, 1}, {1992, 7, 1},
+            {1993, 7, 1}, {1994, 7, 1}, {1996, 1, 1}, {1997, 7, 1}, {1999, 1, 1}, {2006, 1, 1},
+            {2009, 1, 1}, {2012, 7, 1}, {2015, 7, 1}, {2017, 1, 1}};
         std::array<LeapStep, 28> t{};
         for (int i = 0; i < 28; ++i) {
-            const std::int64_t days =
-                daysFromCivil(dates[i][0], static_cast<unsigned>(dates[i][1]),
-                              static_cast<unsigned>(dates[i][2])) -
-                kDays1970To2000;
+            const std::int64_t days = daysFromCivil(dates[i][0], static_cast<unsigned>(dates[i][1]),
+                                                    static_cast<unsigned>(dates[i][2])) -
+                                      kDays1970To2000;
             t[static_cast<std::size_t>(i)] = {days * kSecondsPerDay, 10 + i};
         }
         return t;
@@ -118,9 +116,9 @@ std::optional<TaiNanoseconds> parseUtc(std::string_view text) {
         (month == 2 && day == 29 && !leapYear) || hour > 23 || minute > 59 || second > 59) {
         return std::nullopt;
     }
-    const std::int64_t days = daysFromCivil(year, static_cast<unsigned>(month),
-                                            static_cast<unsigned>(day)) -
-                              kDays1970To2000;
+    const std::int64_t days =
+        daysFromCivil(year, static_cast<unsigned>(month), static_cast<unsigned>(day)) -
+        kDays1970To2000;
     const std::int64_t utcSeconds = days * kSecondsPerDay + hour * 3600 + minute * 60 + second;
     const std::int64_t taiSeconds = utcSeconds + leapForUtcSeconds(utcSeconds) - 32;
     // 32 s = TAI - UTC at 2000-01-01, so that the count is zero at 2000-01-01T00:00:00 UTC.
@@ -155,11 +153,10 @@ std::string formatUtc(TaiNanoseconds tai) {
     }
     const Civil c = civilFromDays(days + kDays1970To2000);
     char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%04lld-%02u-%02uT%02lld:%02lld:%02lld",
-                  static_cast<long long>(c.year), c.month, c.day,
-                  static_cast<long long>(secondOfDay / 3600),
-                  static_cast<long long>(secondOfDay / 60 % 60),
-                  static_cast<long long>(secondOfDay % 60));
+    std::snprintf(
+        buffer, sizeof buffer, "%04lld-%02u-%02uT%02lld:%02lld:%02lld",
+        static_cast<long long>(c.year), c.month, c.day, static_cast<long long>(secondOfDay / 3600),
+        static_cast<long long>(secondOfDay / 60 % 60), static_cast<long long>(secondOfDay % 60));
     std::string text = buffer;
     if (fraction != 0) {
         std::string digits = std::to_string(fraction);

@@ -35,7 +35,7 @@ std::string CsvRecorder::row(Nanoseconds time, const std::vector<const Field*>& 
             text += ",";
             // Booleans as 0/1 so every column plots as a number.
             text += f->elementKind() == ElementKind::Bool ? (f->elementAsDouble(i) != 0 ? "1" : "0")
-                                                         : f->elementText(i);
+                                                          : f->elementText(i);
         }
     }
     return text;

@@ -13,7 +13,7 @@
 namespace leme {
 
 class CsvRecorder {
-public:
+  public:
     // every = 0: one row per instant.
     CsvRecorder(std::vector<const Field*> fields, Nanoseconds every);
 
@@ -27,7 +27,7 @@ public:
     static std::string row(Nanoseconds time, const std::vector<const Field*>& fields,
                            const std::vector<const std::byte*>& values);
 
-private:
+  private:
     std::vector<const Field*> fields_;
     Nanoseconds every_;
     Nanoseconds nextDue_ = 0;

@@ -27,7 +27,7 @@ inline constexpr const char* EnterExiting = "EnterExiting";
 }  // namespace events
 
 class EventManager {
-public:
+  public:
     using Handler = std::function<void(const std::string& event)>;
 
     explicit EventManager(Logger& logger) : logger_(logger) {}
@@ -36,7 +36,7 @@ public:
     // Logs the event (level "event") and calls its handlers in subscription order.
     void emit(const std::string& event);
 
-private:
+  private:
     Logger& logger_;
     std::map<std::string, std::vector<Handler>> handlers_;
 };

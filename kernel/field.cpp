@@ -50,9 +50,8 @@ Field::Field(std::string name, std::string path, FieldType type, std::size_t cou
       savedBytes_(count * elementSize_) {}
 
 Result Field::convertItem(const std::string& item, std::size_t element, std::byte* out) const {
-    const std::string where = element < count_ && count_ > 1
-                                  ? path_ + "[" + std::to_string(element) + "]"
-                                  : path_;
+    const std::string where =
+        element < count_ && count_ > 1 ? path_ + "[" + std::to_string(element) + "]" : path_;
     switch (elementKind_) {
         case ElementKind::Bool:
             if (item == "true" || item == "false") {
@@ -72,7 +71,8 @@ Result Field::convertItem(const std::string& item, std::size_t element, std::byt
                     }
                     if (!found) {
                         std::string names;
-                        for (const auto& n : meta_.enumNames) names += (names.empty() ? "" : ", ") + n;
+                        for (const auto& n : meta_.enumNames)
+                            names += (names.empty() ? "" : ", ") + n;
                         return Result::failure(where + ": " + quoted(item) +
                                                " is not one of the values " + names);
                     }
@@ -85,8 +85,7 @@ Result Field::convertItem(const std::string& item, std::size_t element, std::byt
                 return Result::failure(where + ": " + item + " is outside the enumeration 0.." +
                                        std::to_string(meta_.enumNames.size()) + "-1");
             }
-            if (elementKind_ == ElementKind::Int32 &&
-                (value < INT32_MIN || value > INT32_MAX)) {
+            if (elementKind_ == ElementKind::Int32 && (value < INT32_MIN || value > INT32_MAX)) {
                 return Result::failure(where + ": " + item + " does not fit in an int32");
             }
             const auto asDouble = static_cast<double>(value);
@@ -271,10 +270,14 @@ void Field::restoreState(StateReader& reader) {
 double Field::elementAsDouble(std::size_t element) const {
     const std::byte* p = effectiveElement(element);
     switch (elementKind_) {
-        case ElementKind::Bool: return load<bool>(p) ? 1.0 : 0.0;
-        case ElementKind::Int32: return load<std::int32_t>(p);
-        case ElementKind::Int64: return static_cast<double>(load<std::int64_t>(p));
-        case ElementKind::Double: return load<double>(p);
+        case ElementKind::Bool:
+            return load<bool>(p) ? 1.0 : 0.0;
+        case ElementKind::Int32:
+            return load<std::int32_t>(p);
+        case ElementKind::Int64:
+            return static_cast<double>(load<std::int64_t>(p));
+        case ElementKind::Double:
+            return load<double>(p);
     }
     return 0.0;
 }
@@ -282,10 +285,14 @@ double Field::elementAsDouble(std::size_t element) const {
 std::string Field::elementText(std::size_t element) const {
     const std::byte* p = effectiveElement(element);
     switch (elementKind_) {
-        case ElementKind::Bool: return load<bool>(p) ? "true" : "false";
-        case ElementKind::Int32: return std::to_string(load<std::int32_t>(p));
-        case ElementKind::Int64: return std::to_string(load<std::int64_t>(p));
-        case ElementKind::Double: return formatDouble(load<double>(p));
+        case ElementKind::Bool:
+            return load<bool>(p) ? "true" : "false";
+        case ElementKind::Int32:
+            return std::to_string(load<std::int32_t>(p));
+        case ElementKind::Int64:
+            return std::to_string(load<std::int64_t>(p));
+        case ElementKind::Double:
+            return formatDouble(load<double>(p));
     }
     return {};
 }

@@ -23,13 +23,13 @@ class Field;
 
 // Told when a field's forcing changes, so the owner keeps a short list of what to re-apply.
 class ForcingListener {
-public:
+  public:
     virtual ~ForcingListener() = default;
     virtual void forcingChanged(Field& field) = 0;
 };
 
 class Field {
-public:
+  public:
     Field(std::string name, std::string path, FieldType type, std::size_t count, void* data,
           FieldMeta meta, ForcingListener* listener);
 
@@ -71,7 +71,7 @@ public:
     std::byte* data() { return data_; }
     const std::byte* data() const { return data_; }
 
-private:
+  private:
     Result convert(const Literal& value, std::optional<std::size_t> element,
                    std::vector<std::byte>& bytes) const;
     Result convertItem(const std::string& item, std::size_t element, std::byte* out) const;

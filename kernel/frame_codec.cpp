@@ -93,7 +93,11 @@ std::optional<ChunkHeader> readChunkHeader(const std::byte* data, std::size_t av
     h.compressedSize = get<std::uint32_t>(p);
     h.crc = get<std::uint32_t>(p);
     h.frameSize = get<std::uint32_t>(p);
-    if (h.frameCount == 0 || h.frameSize < sizeof(Nanoseconds) || h.lastTime < h.firstTime) {
+    // The header is outside the CRC: bound what it may ask for (a chunk is a few MB at most).
+    constexpr std::uint64_t kMaxChunkBytes = 1ULL << 28;
+    if (h.frameCount == 0 || h.frameSize < sizeof(Nanoseconds) || h.lastTime < h.firstTime ||
+        static_cast<std::uint64_t>(h.frameCount) * h.frameSize > kMaxChunkBytes ||
+        h.compressedSize > kMaxChunkBytes) {
         return std::nullopt;
     }
     return h;

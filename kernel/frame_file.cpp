@@ -142,8 +142,8 @@ const std::vector<std::byte>& FrameReader::chunk(std::size_t index) {
     if (index == cachedChunk_) return cache_;
     const Entry& e = index_[index];
     std::vector<std::byte> body(e.header.compressedSize);
-    const auto n = ::pread(fd_, body.data(), body.size(),
-                           static_cast<off_t>(e.offset + ChunkHeader::kSize));
+    const auto n =
+        ::pread(fd_, body.data(), body.size(), static_cast<off_t>(e.offset + ChunkHeader::kSize));
     cache_ = n == static_cast<ssize_t>(body.size()) ? decodeChunk(e.header, body.data())
                                                     : std::vector<std::byte>{};
     cachedChunk_ = index;
@@ -153,9 +153,9 @@ const std::vector<std::byte>& FrameReader::chunk(std::size_t index) {
 std::optional<std::vector<std::byte>> FrameReader::frameAt(Nanoseconds t) {
     if (index_.empty() || t < firstTime()) return std::nullopt;
     // The last chunk starting at or before t holds the answer.
-    auto it = std::upper_bound(index_.begin(), index_.end(), t, [](Nanoseconds time, const Entry& e) {
-        return time < e.header.firstTime;
-    });
+    auto it = std::upper_bound(
+        index_.begin(), index_.end(), t,
+        [](Nanoseconds time, const Entry& e) { return time < e.header.firstTime; });
     const std::size_t c = static_cast<std::size_t>(it - index_.begin()) - 1;
     const std::vector<std::byte>& frames = chunk(c);
     if (frames.empty()) return std::nullopt;
@@ -166,8 +166,9 @@ std::optional<std::vector<std::byte>> FrameReader::frameAt(Nanoseconds t) {
         if (ft > t) break;
         best = f;
     }
-    return std::vector<std::byte>(frames.begin() + static_cast<std::ptrdiff_t>(best * frameSize_),
-                                  frames.begin() + static_cast<std::ptrdiff_t>((best + 1) * frameSize_));
+    return std::vector<std::byte>(
+        frames.begin() + static_cast<std::ptrdiff_t>(best * frameSize_),
+        frames.begin() + static_cast<std::ptrdiff_t>((best + 1) * frameSize_));
 }
 
 }  // namespace leme

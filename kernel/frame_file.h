@@ -4,8 +4,8 @@
 // detected by its header and CRC, and the file is read up to the last complete chunk.
 
 #include <condition_variable>
-#include <cstring>
 #include <cstdint>
+#include <cstring>
 #include <deque>
 #include <mutex>
 #include <optional>
@@ -19,7 +19,7 @@
 namespace leme {
 
 class FrameWriter {
-public:
+  public:
     // frameSize includes the leading int64 time.
     FrameWriter(std::string path, std::size_t frameSize, std::size_t framesPerChunk = 100);
     ~FrameWriter();
@@ -33,7 +33,7 @@ public:
     // Writes what is buffered and waits for the thread to finish writing it.
     Result flush();
 
-private:
+  private:
     void writerLoop();
     void handOver();
 
@@ -52,7 +52,7 @@ private:
 };
 
 class FrameReader {
-public:
+  public:
     ~FrameReader();
     Result open(const std::string& path);
     std::size_t frameSize() const { return frameSize_; }
@@ -70,6 +70,7 @@ public:
         for (std::size_t c = 0; c < index_.size(); ++c) {
             if (index_[c].header.lastTime < from || index_[c].header.firstTime > to) continue;
             const std::vector<std::byte>& frames = chunk(c);
+            if (frames.empty()) continue;  // a damaged chunk: its CRC or zlib stream failed
             for (std::size_t f = 0; f < index_[c].header.frameCount; ++f) {
                 const std::byte* frame = frames.data() + f * frameSize_;
                 Nanoseconds t;
@@ -79,7 +80,7 @@ public:
         }
     }
 
-private:
+  private:
     struct Entry {
         std::uint64_t offset;
         ChunkHeader header;

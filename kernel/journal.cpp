@@ -6,10 +6,14 @@ namespace leme {
 
 const char* steeringActionName(SteeringAction action) {
     switch (action) {
-        case SteeringAction::Set: return "set";
-        case SteeringAction::Force: return "force";
-        case SteeringAction::Unforce: return "unforce";
-        case SteeringAction::Trigger: return "trigger";
+        case SteeringAction::Set:
+            return "set";
+        case SteeringAction::Force:
+            return "force";
+        case SteeringAction::Unforce:
+            return "unforce";
+        case SteeringAction::Trigger:
+            return "trigger";
     }
     return "set";
 }
@@ -120,8 +124,7 @@ bool parseJournal(std::string_view text, const std::string& fileName,
             if (!value) return fail(valueColumn + literalError.offset, literalError.message);
             entry.command.value = *value;
         } else if (!rest.empty()) {
-            return fail(valueColumn, std::string(steeringActionName(*action)) +
-                                         " takes no value");
+            return fail(valueColumn, std::string(steeringActionName(*action)) + " takes no value");
         }
         entries.push_back(std::move(entry));
         if (end == text.size()) break;

@@ -4,11 +4,16 @@ namespace leme {
 
 const char* logLevelName(LogLevel level) {
     switch (level) {
-        case LogLevel::Info: return "info";
-        case LogLevel::Warning: return "warning";
-        case LogLevel::Error: return "error";
-        case LogLevel::Event: return "event";
-        case LogLevel::Debug: return "debug";
+        case LogLevel::Info:
+            return "info";
+        case LogLevel::Warning:
+            return "warning";
+        case LogLevel::Error:
+            return "error";
+        case LogLevel::Event:
+            return "event";
+        case LogLevel::Debug:
+            return "debug";
     }
     return "info";
 }

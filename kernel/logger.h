@@ -31,7 +31,7 @@ struct LogEntry {
 std::string formatLogEntry(const LogEntry& entry);
 
 class Logger {
-public:
+  public:
     using Listener = std::function<void(const LogEntry&)>;
 
     explicit Logger(std::size_t capacity = 10000);
@@ -62,7 +62,7 @@ public:
     std::vector<LogEntry> entriesAfter(std::uint64_t after) const;
     std::size_t capacity() const { return capacity_; }
 
-private:
+  private:
     mutable std::mutex mutex_;
     std::size_t capacity_;
     std::deque<LogEntry> ring_;

@@ -33,7 +33,7 @@ struct Services {
 };
 
 class Model : public ForcingListener {
-public:
+  public:
     explicit Model(std::string name);
     ~Model() override;
     Model(const Model&) = delete;
@@ -66,13 +66,13 @@ public:
     void forcingChanged(Field& field) override;
     void attach(const Services* services, std::string typeName);
 
-protected:
+  protected:
     Model& addChild(std::unique_ptr<Model> child);
     Logger& logger() const;
     const TimeKeeper& time() const;
     EventManager& events() const;
 
-private:
+  private:
     friend class Publisher;
 
     std::string name_;

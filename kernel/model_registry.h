@@ -13,14 +13,15 @@ namespace leme {
 class Model;
 
 class ModelRegistry {
-public:
+  public:
     using Factory = std::function<std::unique_ptr<Model>(const std::string& instanceName)>;
 
     void add(const std::string& typeName, Factory factory, std::string description);
     // The usual factory: a model type constructed from its instance name.
     template <typename ModelType>
     void addType(const std::string& typeName, std::string description) {
-        add(typeName, [](const std::string& name) { return std::make_unique<ModelType>(name); },
+        add(
+            typeName, [](const std::string& name) { return std::make_unique<ModelType>(name); },
             std::move(description));
     }
     bool contains(const std::string& typeName) const;
@@ -30,7 +31,7 @@ public:
     std::vector<std::string> typeNames() const;
     const std::string& description(const std::string& typeName) const;
 
-private:
+  private:
     struct Entry {
         Factory factory;
         std::string description;

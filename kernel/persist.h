@@ -15,9 +15,9 @@
 namespace leme {
 
 class StateWriter {
-public:
+  public:
     template <typename T>
-        requires std::is_trivially_copyable_v<T>
+    requires std::is_trivially_copyable_v<T>
     void write(const T& value) {
         const auto* p = reinterpret_cast<const std::byte*>(&value);
         bytes_.insert(bytes_.end(), p, p + sizeof(T));
@@ -36,17 +36,16 @@ public:
     }
     const std::vector<std::byte>& bytes() const { return bytes_; }
 
-private:
+  private:
     std::vector<std::byte> bytes_;
 };
 
 class StateReader {
-public:
+  public:
     StateReader(const std::byte* data, std::size_t size) : data_(data), size_(size) {}
 
     template <typename T>
-        requires std::is_trivially_copyable_v<T>
-    T read() {
+    requires std::is_trivially_copyable_v<T> T read() {
         need(sizeof(T));
         T value;
         std::memcpy(&value, data_ + position_, sizeof(T));
@@ -72,9 +71,9 @@ public:
     }
     bool atEnd() const { return position_ == size_; }
 
-private:
+  private:
     void need(std::size_t n) const {
-        if (position_ + n > size_) throw std::runtime_error("snapshot: model state is truncated");
+        if (n > size_ - position_) throw std::runtime_error("snapshot: model state is truncated");
     }
     const std::byte* data_;
     std::size_t size_;

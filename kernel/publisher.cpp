@@ -9,12 +9,12 @@ namespace leme {
 void Publisher::add(const std::string& name, FieldType type, std::size_t count, void* data,
                     FieldMeta meta) {
     for (const auto& f : model_.fields_) {
-        if (f->name() == name) throw std::invalid_argument(model_.path() + ": field " + name +
-                                                           " published twice");
+        if (f->name() == name)
+            throw std::invalid_argument(model_.path() + ": field " + name + " published twice");
     }
     for (const auto& e : model_.entryPoints_) {
-        if (e->name == name) throw std::invalid_argument(model_.path() + ": " + name +
-                                                         " is already an entry point");
+        if (e->name == name)
+            throw std::invalid_argument(model_.path() + ": " + name + " is already an entry point");
     }
     model_.fields_.push_back(std::make_unique<Field>(name, model_.path() + "." + name, type, count,
                                                      data, std::move(meta), &model_));
@@ -53,12 +53,13 @@ void Publisher::enumeration(const std::string& name, std::int32_t& value, FieldM
 void Publisher::entryPoint(const std::string& name, std::function<void()> body,
                            std::string description) {
     for (const auto& f : model_.fields_) {
-        if (f->name() == name) throw std::invalid_argument(model_.path() + ": " + name +
-                                                           " is already a field");
+        if (f->name() == name)
+            throw std::invalid_argument(model_.path() + ": " + name + " is already a field");
     }
     for (const auto& e : model_.entryPoints_) {
-        if (e->name == name) throw std::invalid_argument(model_.path() + ": entry point " + name +
-                                                         " published twice");
+        if (e->name == name)
+            throw std::invalid_argument(model_.path() + ": entry point " + name +
+                                        " published twice");
     }
     auto ep = std::make_unique<EntryPoint>();
     ep->name = name;

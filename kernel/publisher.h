@@ -17,7 +17,7 @@ namespace leme {
 class Model;
 
 class Publisher {
-public:
+  public:
     explicit Publisher(Model& model) : model_(model) {}
 
     void field(const std::string& name, bool& value, FieldMeta meta);
@@ -31,10 +31,9 @@ public:
     // meta.enumNames names the values 0..n-1.
     void enumeration(const std::string& name, std::int32_t& value, FieldMeta meta);
 
-    void entryPoint(const std::string& name, std::function<void()> body,
-                    std::string description);
+    void entryPoint(const std::string& name, std::function<void()> body, std::string description);
 
-private:
+  private:
     void add(const std::string& name, FieldType type, std::size_t count, void* data,
              FieldMeta meta);
     Model& model_;

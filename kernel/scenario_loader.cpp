@@ -17,7 +17,7 @@ using Kind = ScenarioStatement::Kind;
 constexpr const char* kDefaultEpoch = "2000-01-01T12:00:00Z";
 
 class Builder {
-public:
+  public:
     Builder(const ParsedScenario& parsed, const ModelRegistry& registry,
             const ScenarioOptions& options, std::vector<std::string>& errors)
         : parsed_(parsed), registry_(registry), options_(options), errors_(errors) {}
@@ -35,7 +35,7 @@ public:
         return std::move(sim_);
     }
 
-private:
+  private:
     void error(const SourceLocation& where, const std::string& message) {
         errors_.push_back(formatError(where, message));
     }
@@ -82,7 +82,8 @@ private:
             auto model = registry_.create(type.text, name.text);
             if (!model) {
                 std::string known;
-                for (const auto& n : registry_.typeNames()) known += (known.empty() ? "" : ", ") + n;
+                for (const auto& n : registry_.typeNames())
+                    known += (known.empty() ? "" : ", ") + n;
                 error(type.where, "unknown model type " + type.text + " (known: " + known + ")");
                 continue;
             }
@@ -114,7 +115,8 @@ private:
                 }
                 continue;  // applied after Initialise
             }
-            if (Result r = field->set(st.value, address->element); !r) error(st.valueWhere, r.message);
+            if (Result r = field->set(st.value, address->element); !r)
+                error(st.valueWhere, r.message);
         }
         return errors_.size() == before;
     }

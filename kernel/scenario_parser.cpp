@@ -23,7 +23,7 @@ struct Line {
 };
 
 class FileParser {
-public:
+  public:
     FileParser(ParsedScenario& out, std::vector<std::string>& errors,
                std::vector<std::string>& includeStack)
         : out_(out), errors_(errors), stack_(includeStack) {}
@@ -73,7 +73,7 @@ public:
         stack_.pop_back();
     }
 
-private:
+  private:
     SourceLocation at(const Line& line, std::size_t column) const {
         return {file_, line.number, static_cast<int>(column) + 1};
     }
@@ -149,9 +149,8 @@ private:
         st.where = t[0].where;
         Token path = t[0];
         const auto dot = path.text.find('.');
-        path.text = dot == std::string::npos
-                        ? blockModel + "." + path.text
-                        : blockModel + "/" + path.text;
+        path.text =
+            dot == std::string::npos ? blockModel + "." + path.text : blockModel + "/" + path.text;
         st.tokens.push_back(path);
         if (valueAfterEquals(line, t[1], st)) out_.statements.push_back(std::move(st));
     }
@@ -199,7 +198,8 @@ private:
             st.tokens = {t[1], t[3]};
         } else if (k == "set" || k == "force") {
             if (t.size() < 3 || t[2].text != "=") {
-                error(t.size() > 2 ? t[2].where : keyword.where, "expected: " + k + " PATH = VALUE");
+                error(t.size() > 2 ? t[2].where : keyword.where,
+                      "expected: " + k + " PATH = VALUE");
                 return;
             }
             st.kind = k == "set" ? Kind::Set : Kind::Force;
@@ -248,9 +248,8 @@ private:
                         return;
                     }
                 } else if (t[i].text == "repeat") {
-                    auto [p, ec] = std::from_chars(value.text.data(),
-                                                   value.text.data() + value.text.size(),
-                                                   st.repeat);
+                    auto [p, ec] = std::from_chars(
+                        value.text.data(), value.text.data() + value.text.size(), st.repeat);
                     if (ec != std::errc() || p != value.text.data() + value.text.size() ||
                         st.repeat < -1) {
                         error(value.where, "repeat must be -1 (for ever) or a count >= 0");
@@ -268,8 +267,9 @@ private:
             }
         } else if (k == "adapter") {
             if (t.size() < 4) {
-                expectCount(99, "adapter NAME -> FIELD [scale S] [bias B] [min A] [max B] "
-                                "[threshold T] [trigger ENTRYPOINT] [inhibited]");
+                expectCount(99,
+                            "adapter NAME -> FIELD [scale S] [bias B] [min A] [max B] "
+                            "[threshold T] [trigger ENTRYPOINT] [inhibited]");
                 return;
             }
             st.kind = Kind::Adapter;

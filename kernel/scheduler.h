@@ -31,7 +31,7 @@ struct ScheduledEvent {
 };
 
 class Scheduler {
-public:
+  public:
     Task& addTask(std::string name, std::vector<EntryPoint*> entryPoints);
     Task* findTask(const std::string& name);
     const std::vector<std::unique_ptr<Task>>& tasks() const { return tasks_; }
@@ -56,7 +56,7 @@ public:
     // Runs one entry point as the scheduler would.
     static void dispatch(EntryPoint& entryPoint);
 
-private:
+  private:
     void pushHeap(const ScheduledEvent& event);
     std::vector<std::unique_ptr<Task>> tasks_;
     std::vector<ScheduledEvent> heap_;  // min-heap on (nextTime, id)

@@ -1,6 +1,7 @@
 #include "kernel/session.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -51,7 +52,8 @@ Result Session::create(const std::string& directory, const std::string& scenario
     std::string text = "# Leme session\nformat 1\nscenario " + session.scenario_ + "\nidentity " +
                        hex(identity) + "\n";
     if (epoch) text += "epoch " + formatUtc(*epoch) + "\n";
-    if (Result r = writeFileAtomically((fs::path(directory) / "session.txt").string(), bytesOf(text));
+    if (Result r =
+            writeFileAtomically((fs::path(directory) / "session.txt").string(), bytesOf(text));
         !r) {
         return r;
     }
@@ -80,9 +82,18 @@ Result Session::open(const std::string& directory, Session& session) {
         } else if (key == "scenario") {
             session.scenario_ = value;
         } else if (key == "identity") {
-            session.identity_ = std::stoull(value, nullptr, 16);
+            auto [ptr, ec] =
+                std::from_chars(value.data(), value.data() + value.size(), session.identity_, 16);
+            if (ec != std::errc() || ptr != value.data() + value.size()) {
+                return Result::failure(info.string() + ":" + std::to_string(number) +
+                                       ": bad identity \"" + value + "\"");
+            }
         } else if (key == "epoch") {
             session.epoch_ = parseUtc(value);
+            if (!session.epoch_) {
+                return Result::failure(info.string() + ":" + std::to_string(number) +
+                                       ": bad epoch \"" + value + "\"");
+            }
         }
     }
     const fs::path tree = fs::path(directory) / "tree.txt";
@@ -106,6 +117,11 @@ Result Session::open(const std::string& directory, Session& session) {
                                    ": expected ID<TAB>PARENT<TAB>START<TAB>END<TAB>TITLE");
         }
         node.parent = parent == "-" ? "" : parent;
+        if (!node.parent.empty() && !session.find(node.parent)) {
+            return Result::failure(tree.string() + ":" + std::to_string(number) + ": node " +
+                                   node.id + " names parent " + node.parent +
+                                   ", which is not listed before it");
+        }
         node.start = *s;
         node.end = *e;
         session.nodes_.push_back(node);
@@ -128,8 +144,13 @@ std::string Session::nextChildId(const std::string& parent) const {
     int highest = 0;
     const std::string prefix = parent + ".";
     for (const auto& n : nodes_) {
-        if (n.parent == parent && n.id.rfind(prefix, 0) == 0) {
-            highest = std::max(highest, std::stoi(n.id.substr(prefix.size())));
+        int child = 0;
+        const std::string rest = n.parent == parent && n.id.rfind(prefix, 0) == 0
+                                     ? n.id.substr(prefix.size())
+                                     : std::string();
+        auto [ptr, ec] = std::from_chars(rest.data(), rest.data() + rest.size(), child);
+        if (!rest.empty() && ec == std::errc() && ptr == rest.data() + rest.size()) {
+            highest = std::max(highest, child);
         }
     }
     return prefix + std::to_string(highest + 1);
@@ -205,7 +226,8 @@ Result Session::keyframeAtOrBefore(const std::string& id, Nanoseconds t, std::st
         }
     }
     if (!found) {
-        return Result::failure("node " + id + " has no keyframe at or before t=" + formatSeconds(t));
+        return Result::failure("node " + id +
+                               " has no keyframe at or before t=" + formatSeconds(t));
     }
     return Result::success();
 }

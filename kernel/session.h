@@ -41,7 +41,7 @@ struct HistorySegment {
 };
 
 class Session {
-public:
+  public:
     static Result create(const std::string& directory, const std::string& scenario,
                          std::optional<TaiNanoseconds> epoch, std::uint64_t identity,
                          Session& session);
@@ -72,7 +72,7 @@ public:
     std::string note(const std::string& id) const;
     Result setNote(const std::string& id, const std::string& text);
 
-private:
+  private:
     Result saveTree(bool durable = true) const;
     std::string directory_;
     std::string scenario_;

@@ -28,7 +28,8 @@ Result prepareBranch(const Session& session, const SessionNode& parent, Nanoseco
     simulator.scheduleJournal(history);
     // Breakpoints may hold the re-run; they do not stop it short of t.
     while (simulator.simulationTime() < at) {
-        if (Result r = simulator.run(at); !r) return Result::failure("re-running to t: " + r.message);
+        if (Result r = simulator.run(at); !r)
+            return Result::failure("re-running to t: " + r.message);
         simulator.clearLastBreak();
     }
     return Result::success();

@@ -24,7 +24,8 @@ Result SessionHistory::open(const Session& session, const std::string& nodeId) {
             return Result::failure("node " + s.node + " records other fields than its parent");
         }
         auto reader = std::make_unique<FrameReader>();
-        if (Result r = reader->open((fs::path(session.nodeDirectory(s.node)) / "frames.bin").string());
+        if (Result r =
+                reader->open((fs::path(session.nodeDirectory(s.node)) / "frames.bin").string());
             !r) {
             return r;
         }
@@ -86,7 +87,8 @@ std::optional<Nanoseconds> SessionHistory::previousFrameTime(Nanoseconds t) {
     return ft;
 }
 
-Playback::Playback(Simulator& viewer, SessionHistory& history) : viewer_(viewer), history_(history) {
+Playback::Playback(Simulator& viewer, SessionHistory& history)
+    : viewer_(viewer), history_(history) {
     for (const auto& path : history_.fieldPaths()) fields_.push_back(viewer_.findField(path));
 }
 

@@ -16,7 +16,7 @@ class Simulator;
 class Field;
 
 class SessionHistory {
-public:
+  public:
     Result open(const Session& session, const std::string& nodeId);
     const std::vector<std::string>& fieldPaths() const { return fieldPaths_; }
     bool empty() const { return segments_.empty(); }
@@ -37,7 +37,7 @@ public:
         }
     }
 
-private:
+  private:
     struct Segment {
         std::unique_ptr<FrameReader> reader;
         Nanoseconds from;
@@ -51,7 +51,7 @@ private:
 // Replays a history into a simulator that is not running (a viewer): each seek writes the
 // recorded values into its state fields, so every view reads them as if live.
 class Playback {
-public:
+  public:
     Playback(Simulator& viewer, SessionHistory& history);
 
     Result seek(Nanoseconds t);
@@ -62,7 +62,7 @@ public:
     bool advance(double wallSeconds);
     Nanoseconds time() const { return time_; }
 
-private:
+  private:
     Simulator& viewer_;
     SessionHistory& history_;
     std::vector<Field*> fields_;

@@ -12,7 +12,10 @@ namespace fs = std::filesystem;
 
 SessionRecorder::SessionRecorder(Simulator& simulator, Session& session, SessionNode node,
                                  Nanoseconds keyframeEvery)
-    : simulator_(simulator), session_(session), node_(std::move(node)), keyframeEvery_(keyframeEvery) {}
+    : simulator_(simulator),
+      session_(session),
+      node_(std::move(node)),
+      keyframeEvery_(keyframeEvery) {}
 
 SessionRecorder::~SessionRecorder() {
     if (observer_ != SIZE_MAX) simulator_.removeInstantObserver(observer_);
@@ -76,7 +79,8 @@ void SessionRecorder::appendJournal() {
 
 void SessionRecorder::writeKeyframe(Nanoseconds time) {
     // Keyframes are for seeks and branches; not fsynced, they are rebuilt by a replay if lost.
-    const std::string path = (fs::path(directory_) / "keyframes" / (formatSeconds(time) + ".snap")).string();
+    const std::string path =
+        (fs::path(directory_) / "keyframes" / (formatSeconds(time) + ".snap")).string();
     writeFileAtomically(path, encodeSnapshot(simulator_), false);
     node_.end = time;
     session_.saveNode(node_, false);

@@ -19,7 +19,7 @@ class Simulator;
 class Field;
 
 class SessionRecorder {
-public:
+  public:
     static constexpr Nanoseconds kDefaultKeyframeEvery = 60 * kNanosecondsPerSecond;
 
     SessionRecorder(Simulator& simulator, Session& session, SessionNode node,
@@ -35,7 +35,7 @@ public:
     // The fields a session records, in frame order.
     static std::vector<const Field*> recordedFields(const Simulator& simulator);
 
-private:
+  private:
     void onInstant(Nanoseconds time);
     void appendJournal();
     void writeKeyframe(Nanoseconds time);

@@ -27,7 +27,7 @@ std::optional<Nanoseconds> parseSeconds(std::string_view text) {
     Nanoseconds whole = 0;
     bool anyDigit = false;
     for (; i < text.size() && text[i] >= '0' && text[i] <= '9'; ++i) {
-        if (whole > (INT64_MAX / kNanosecondsPerSecond) / 10) return std::nullopt;
+        if (whole > INT64_MAX / kNanosecondsPerSecond) return std::nullopt;
         whole = whole * 10 + (text[i] - '0');
         anyDigit = true;
     }
@@ -43,6 +43,10 @@ std::optional<Nanoseconds> parseSeconds(std::string_view text) {
         for (; digits < 9; ++digits) frac *= 10;
     }
     if (!anyDigit || i != text.size()) return std::nullopt;
+    constexpr Nanoseconds kMaxWhole = INT64_MAX / kNanosecondsPerSecond;
+    if (whole > kMaxWhole || (whole == kMaxWhole && frac > INT64_MAX % kNanosecondsPerSecond)) {
+        return std::nullopt;
+    }
     const Nanoseconds total = whole * kNanosecondsPerSecond + frac;
     return negative ? -total : total;
 }

@@ -15,14 +15,22 @@ constexpr auto kCatchUpLimit = std::chrono::milliseconds(500);
 
 const char* simulatorStateName(SimulatorState state) {
     switch (state) {
-        case SimulatorState::Building: return "building";
-        case SimulatorState::Connecting: return "connecting";
-        case SimulatorState::Initialising: return "initialising";
-        case SimulatorState::Standby: return "standby";
-        case SimulatorState::Executing: return "executing";
-        case SimulatorState::Storing: return "storing";
-        case SimulatorState::Restoring: return "restoring";
-        case SimulatorState::Exiting: return "exiting";
+        case SimulatorState::Building:
+            return "building";
+        case SimulatorState::Connecting:
+            return "connecting";
+        case SimulatorState::Initialising:
+            return "initialising";
+        case SimulatorState::Standby:
+            return "standby";
+        case SimulatorState::Executing:
+            return "executing";
+        case SimulatorState::Storing:
+            return "storing";
+        case SimulatorState::Restoring:
+            return "restoring";
+        case SimulatorState::Exiting:
+            return "exiting";
     }
     return "building";
 }
@@ -48,24 +56,38 @@ void Simulator::setState(SimulatorState next) {
     }
     auto leave = [&](SimulatorState s) -> const char* {
         switch (s) {
-            case SimulatorState::Connecting: return events::LeaveConnecting;
-            case SimulatorState::Initialising: return events::LeaveInitialising;
-            case SimulatorState::Standby: return events::LeaveStandby;
-            case SimulatorState::Executing: return events::LeaveExecuting;
-            case SimulatorState::Storing: return events::LeaveStoring;
-            case SimulatorState::Restoring: return events::LeaveRestoring;
-            default: return nullptr;
+            case SimulatorState::Connecting:
+                return events::LeaveConnecting;
+            case SimulatorState::Initialising:
+                return events::LeaveInitialising;
+            case SimulatorState::Standby:
+                return events::LeaveStandby;
+            case SimulatorState::Executing:
+                return events::LeaveExecuting;
+            case SimulatorState::Storing:
+                return events::LeaveStoring;
+            case SimulatorState::Restoring:
+                return events::LeaveRestoring;
+            default:
+                return nullptr;
         }
     };
     auto enter = [&](SimulatorState s) -> const char* {
         switch (s) {
-            case SimulatorState::Initialising: return events::EnterInitialising;
-            case SimulatorState::Standby: return events::EnterStandby;
-            case SimulatorState::Executing: return events::EnterExecuting;
-            case SimulatorState::Storing: return events::EnterStoring;
-            case SimulatorState::Restoring: return events::EnterRestoring;
-            case SimulatorState::Exiting: return events::EnterExiting;
-            default: return nullptr;
+            case SimulatorState::Initialising:
+                return events::EnterInitialising;
+            case SimulatorState::Standby:
+                return events::EnterStandby;
+            case SimulatorState::Executing:
+                return events::EnterExecuting;
+            case SimulatorState::Storing:
+                return events::EnterStoring;
+            case SimulatorState::Restoring:
+                return events::EnterRestoring;
+            case SimulatorState::Exiting:
+                return events::EnterExiting;
+            default:
+                return nullptr;
         }
     };
     if (const char* e = leave(previous)) events_.emit(e);
@@ -229,8 +251,8 @@ Result Simulator::check(const SteeringCommand& command) const {
 }
 
 Result Simulator::executeThroughAdapter(const SteeringCommand& command) {
+    if (Result r = check(command); !r) return r;
     SteeringAdapter* adapter = findAdapter(command.target.substr(1));
-    if (!adapter) return Result::failure("unknown adapter " + command.target);
     const AdapterSpec& spec = adapter->spec();
     if (command.action == SteeringAction::Unforce) {
         return execute({SteeringAction::Unforce, spec.target, {}});
@@ -251,7 +273,8 @@ Result Simulator::addAdapter(const AdapterSpec& spec) {
     const Field* field = address ? findField(address->path) : nullptr;
     if (!field) return Result::failure("adapter @" + spec.name + ": unknown field " + spec.target);
     if (address->element && (*address->element >= field->count() || field->count() == 1)) {
-        return Result::failure("adapter @" + spec.name + ": " + spec.target + " has no such element");
+        return Result::failure("adapter @" + spec.name + ": " + spec.target +
+                               " has no such element");
     }
     if (!spec.trigger.empty() && !findEntryPoint(spec.trigger)) {
         return Result::failure("adapter @" + spec.name + ": unknown entry point " + spec.trigger);
@@ -287,11 +310,11 @@ Result Simulator::execute(const SteeringCommand& command) {
     } else {
         auto address = parseFieldAddress(command.target);
         Field* field = findField(address->path);
-        Result r = command.action == SteeringAction::Set     ? field->set(command.value,
-                                                                          address->element)
-                   : command.action == SteeringAction::Force ? field->force(command.value,
-                                                                            address->element)
-                                                             : field->unforce(address->element);
+        Result r = command.action == SteeringAction::Set
+                       ? field->set(command.value, address->element)
+                   : command.action == SteeringAction::Force
+                       ? field->force(command.value, address->element)
+                       : field->unforce(address->element);
         if (!r) return r;
     }
     JournalEntry entry{effectiveTime(), command, 0};
@@ -372,8 +395,7 @@ Result Simulator::applyDueJournal(Nanoseconds instant) {
         JournalEntry entry = std::move(replay_.front());
         replay_.pop_front();
         if (Result r = execute(entry.command); !r) {
-            return Result::failure("journal line " + std::to_string(entry.line) + ": " +
-                                   r.message);
+            return Result::failure("journal line " + std::to_string(entry.line) + ": " + r.message);
         }
     }
     return Result::success();
@@ -403,6 +425,18 @@ Result Simulator::executeInstant(Nanoseconds time) {
         return Result::failure(std::string("at t=") + formatSeconds(time) + " s: " + e.what());
     }
     ++instants_;
+    // Breakpoints first, so observers (recorders, keyframes, the GUI's frames) see the
+    // breakpoints' memory of this instant and a hit.
+    if (!breakpoints_.empty()) {
+        if (auto fired = breakpoints_.evaluate()) {
+            lastBreak_ = fired;
+            lastBreakTime_ = time;
+            logger_.event("Breakpoint",
+                          fired->name + ": " + fired->rule + " at t=" + formatSeconds(time) + " s");
+            std::lock_guard lock(queueMutex_);
+            runRequest_ = RunRequest::Hold;
+        }
+    }
     for (const auto& observer : instantObservers_) {
         if (observer) observer(time);
     }
@@ -445,9 +479,12 @@ Result Simulator::loop(std::optional<Nanoseconds> stopAt, bool returnWhenHeld) {
         std::lock_guard lock(queueMutex_);
         runRequest_ = RunRequest::Hold;
     };
+    // A failure holds the simulation. run()/step() return it; serve() keeps serving (a GUI
+    // must still be able to inspect, steer and resume), and its log has the reason.
     auto fail = [&](Result failure) {
         hold();
         if (executing) setState(SimulatorState::Standby);
+        executing = false;
         return failure;
     };
     while (true) {
@@ -461,6 +498,7 @@ Result Simulator::loop(std::optional<Nanoseconds> stopAt, bool returnWhenHeld) {
         const std::optional<Nanoseconds> next = scheduler_.nextTime();
         if (stopAt && (!next || *next > *stopAt)) {
             time_.setSimulationTime(std::max(time_.simulationTime(), *stopAt));
+            hold();
             break;
         }
         if (request == RunRequest::Hold) {
@@ -489,9 +527,9 @@ Result Simulator::loop(std::optional<Nanoseconds> stopAt, bool returnWhenHeld) {
         if (request == RunRequest::Run && time_.speed().mode != SpeedMode::Afap) {
             // Sleep until the wall time of this instant; a command wakes the loop early.
             const auto deadline =
-                paceWallAnchor_ + std::chrono::nanoseconds(static_cast<std::int64_t>(
-                                      static_cast<double>(instant - paceSimAnchor_) /
-                                      time_.speed().factor));
+                paceWallAnchor_ +
+                std::chrono::nanoseconds(static_cast<std::int64_t>(
+                    static_cast<double>(instant - paceSimAnchor_) / time_.speed().factor));
             std::unique_lock lock(queueMutex_);
             if (queueChanged_.wait_until(lock, deadline, [&] {
                     return !steeringQueue_.empty() || !controlQueue_.empty() || !taskQueue_.empty();
@@ -503,19 +541,19 @@ Result Simulator::loop(std::optional<Nanoseconds> stopAt, bool returnWhenHeld) {
             if (late > kOverrunTolerance) ++overruns_;
             if (late > kCatchUpLimit) anchorPace();  // soft real time: do not race to catch up
         }
-        if (outcome = applyDueJournal(instant); !outcome) return fail(outcome);
-        time_.setSimulationTime(instant);
-        if (outcome = executeInstant(instant); !outcome) return fail(outcome);
-        if (request == RunRequest::Step) hold();
-        if (!breakpoints_.empty()) {
-            if (auto fired = breakpoints_.evaluate()) {
-                lastBreak_ = fired;
-                lastBreakTime_ = instant;
-                logger_.event("Breakpoint", fired->name + ": " + fired->rule + " at t=" +
-                                                formatSeconds(instant) + " s");
-                hold();
-            }
+        if (outcome = applyDueJournal(instant); !outcome) {
+            logger_.error("Simulator", outcome.message);
+            if (returnWhenHeld) return fail(outcome);
+            fail(outcome);
+            continue;
         }
+        time_.setSimulationTime(instant);
+        if (outcome = executeInstant(instant); !outcome) {
+            if (returnWhenHeld) return fail(outcome);
+            fail(outcome);
+            continue;
+        }
+        if (request == RunRequest::Step) hold();
     }
     bool exiting;
     {

@@ -53,7 +53,7 @@ struct ControlCommand {
 };
 
 class Simulator {
-public:
+  public:
     Simulator();
     ~Simulator();
     Simulator(const Simulator&) = delete;
@@ -138,7 +138,7 @@ public:
     std::uint64_t overruns() const { return overruns_; }
     std::uint64_t instantsExecuted() const { return instants_; }
 
-private:
+  private:
     struct PendingSteering {
         SteeringCommand command;
         std::promise<Result> promise;

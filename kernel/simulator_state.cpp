@@ -117,7 +117,8 @@ void Simulator::applyState(StateReader& r) {
         for (std::byte& b : own) b = r.read<std::byte>();
         StateReader ownReader(own.data(), own.size());
         m->restore(ownReader);
-        if (!ownReader.atEnd()) throw std::runtime_error("snapshot: " + m->path() + " state has extra bytes");
+        if (!ownReader.atEnd())
+            throw std::runtime_error("snapshot: " + m->path() + " state has extra bytes");
         if (r.read<std::uint64_t>() != m->entryPoints().size()) {
             throw std::runtime_error("snapshot: entry points of " + m->path() + " differ");
         }
@@ -147,7 +148,8 @@ void Simulator::applyState(StateReader& r) {
         AdapterSpec spec;
         std::size_t bad = 0;
         std::string error;
-        if (!parseAdapterSpec(words, spec, bad, error)) throw std::runtime_error("snapshot: " + error);
+        if (!parseAdapterSpec(words, spec, bad, error))
+            throw std::runtime_error("snapshot: " + error);
         adapters_.push_back(std::make_unique<SteeringAdapter>(spec));
         adapters_.back()->restoreState(r);
     }
@@ -166,8 +168,12 @@ Result Simulator::restoreState(const std::byte* data, std::size_t size) {
         applyState(reader);
         return Result::success();
     } catch (const std::exception& e) {
-        StateReader undo(backup.bytes().data(), backup.bytes().size());
-        applyState(undo);  // our own bytes: cannot fail
+        try {
+            StateReader undo(backup.bytes().data(), backup.bytes().size());
+            applyState(undo);  // our own bytes, just written
+        } catch (const std::exception& again) {
+            logger_.error("Snapshot", std::string("could not put the state back: ") + again.what());
+        }
         return Result::failure(e.what());
     }
 }

@@ -75,7 +75,8 @@ Result readSnapshotInfo(const std::vector<std::byte>& snapshot, const std::strin
                                std::to_string(payloadSize) + " payload bytes)");
     }
     if (crcOf(snapshot.data() + kHeaderSize, payloadSize) != crc) {
-        return Result::failure(source + ": snapshot checksum does not match (the file is corrupted)");
+        return Result::failure(source +
+                               ": snapshot checksum does not match (the file is corrupted)");
     }
     return Result::success();
 }
@@ -86,13 +87,13 @@ Result restoreSnapshot(Simulator& simulator, const std::vector<std::byte>& snaps
     if (Result r = readSnapshotInfo(snapshot, source, info); !r) return r;
     if (info.identity != simulator.identity()) {
         return Result::failure(source + ": snapshot of another scenario (identity " +
-                               hex(info.identity) + ", this scenario " +
-                               hex(simulator.identity()) + ")");
+                               hex(info.identity) + ", this scenario " + hex(simulator.identity()) +
+                               ")");
     }
     Result r = simulator.restoreState(snapshot.data() + kHeaderSize, snapshot.size() - kHeaderSize);
     if (!r) return Result::failure(source + ": " + r.message);
-    simulator.logger().event("Snapshot", "restored " + source + " at t=" +
-                                             formatSeconds(info.simulationTime) + " s");
+    simulator.logger().event(
+        "Snapshot", "restored " + source + " at t=" + formatSeconds(info.simulationTime) + " s");
     return Result::success();
 }
 
@@ -115,7 +116,8 @@ Result writeFileAtomically(const std::string& path, const std::vector<std::byte>
     ::close(fd);
     if (!synced || std::rename(temporary.c_str(), path.c_str()) != 0) {
         ::unlink(temporary.c_str());
-        return Result::failure(path + ": cannot put the file in place (" + std::strerror(errno) + ")");
+        return Result::failure(path + ": cannot put the file in place (" + std::strerror(errno) +
+                               ")");
     }
     return Result::success();
 }
@@ -134,8 +136,8 @@ Result readWholeFile(const std::string& path, std::vector<std::byte>& bytes) {
 Result storeSnapshotFile(Simulator& simulator, const std::string& path) {
     const std::vector<std::byte> bytes = encodeSnapshot(simulator);
     if (Result r = writeFileAtomically(path, bytes); !r) return r;
-    simulator.logger().event("Snapshot", "stored " + path + " at t=" +
-                                             formatSeconds(simulator.simulationTime()) + " s");
+    simulator.logger().event(
+        "Snapshot", "stored " + path + " at t=" + formatSeconds(simulator.simulationTime()) + " s");
     return Result::success();
 }
 

@@ -61,7 +61,8 @@ bool parseAdapterSpec(const std::vector<std::string>& words, AdapterSpec& spec,
             continue;
         }
         double number = 0;
-        if (!toDouble(value, number)) return fail(i, key + ": expected a number, got \"" + value + "\"");
+        if (!toDouble(value, number))
+            return fail(i, key + ": expected a number, got \"" + value + "\"");
         if (key == "scale") {
             spec.scale = number;
         } else if (key == "bias") {

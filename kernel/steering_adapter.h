@@ -37,7 +37,7 @@ bool parseAdapterSpec(const std::vector<std::string>& words, AdapterSpec& spec,
                       std::size_t& badWord, std::string& error);
 
 class SteeringAdapter {
-public:
+  public:
     explicit SteeringAdapter(AdapterSpec spec) : spec_(std::move(spec)) {}
 
     const AdapterSpec& spec() const { return spec_; }
@@ -56,7 +56,7 @@ public:
     void storeState(StateWriter& writer) const;
     void restoreState(StateReader& reader);
 
-private:
+  private:
     AdapterSpec spec_;
     std::vector<double> lastPassed_;  // empty until a value passed
 };

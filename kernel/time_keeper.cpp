@@ -8,9 +8,12 @@ namespace leme {
 
 std::string formatSpeed(const Speed& speed) {
     switch (speed.mode) {
-        case SpeedMode::Afap: return "afap";
-        case SpeedMode::RealTime: return "realtime";
-        case SpeedMode::Accelerated: return "accelerated:" + formatDouble(speed.factor);
+        case SpeedMode::Afap:
+            return "afap";
+        case SpeedMode::RealTime:
+            return "realtime";
+        case SpeedMode::Accelerated:
+            return "accelerated:" + formatDouble(speed.factor);
     }
     return "afap";
 }
@@ -35,8 +38,7 @@ bool parseSpeed(const std::string& text, Speed& speed, std::string& error) {
             return false;
         }
         if (!(factor >= Speed::kMinFactor && factor <= Speed::kMaxFactor)) {
-            error = "accelerated factor " + text.substr(prefix.size()) +
-                    " is outside [0.01, 1000]";
+            error = "accelerated factor " + text.substr(prefix.size()) + " is outside [0.01, 1000]";
             return false;
         }
         speed = {SpeedMode::Accelerated, factor};

@@ -26,7 +26,7 @@ std::string formatSpeed(const Speed& speed);
 bool parseSpeed(const std::string& text, Speed& speed, std::string& error);
 
 class TimeKeeper {
-public:
+  public:
     Nanoseconds simulationTime() const { return simulationTime_; }
     void setSimulationTime(Nanoseconds t) { simulationTime_ = t; }
 
@@ -48,7 +48,7 @@ public:
     const Speed& speed() const { return speed_; }
     void setSpeed(const Speed& speed) { speed_ = speed; }
 
-private:
+  private:
     Nanoseconds simulationTime_ = 0;
     TaiNanoseconds epoch_ = 0;
     TaiNanoseconds missionStart_ = 0;

@@ -1,6 +1,9 @@
 # The leme workbench (issue 6): the simulation worker thread, the main window, and the executable.
 # leme_gui is a library so the GUI tests drive the same window the executable shows.
 add_library(leme_gui STATIC
+  binding/binding_manager.cpp
+  binding/field_binding.cpp
+  binding/linkage_dialog.cpp
   main_window.cpp
   screenshot_run.cpp
   simulation_status.cpp
@@ -8,7 +11,12 @@ add_library(leme_gui STATIC
   steering_undo_command.cpp
   translations.cpp
 )
-target_link_libraries(leme_gui PUBLIC leme_views leme_kernel leme_models Qt6::Widgets
+# Extra docks and dialogs: 3D views, breakpoints, plots, scheduler.
+target_sources(leme_gui PRIVATE panels/breakpoints_dialog.cpp panels/frame_fields.cpp
+  panels/plot_panel.cpp panels/scheduler_panel.cpp panels/views_3d_feeder.cpp
+  panels/view_3d_holder.cpp panels/workbench_panels.cpp)
+target_link_libraries(leme_gui PUBLIC leme_views3d Qt6::Charts)
+target_link_libraries(leme_gui PUBLIC leme_views leme_widgets leme_kernel leme_models Qt6::Widgets
                       PRIVATE leme_warnings)
 
 add_executable(leme main.cpp)
@@ -19,6 +27,8 @@ target_link_libraries(leme PRIVATE leme_gui leme_views leme_kernel leme_models Q
 # Every user-visible string of app/gui and views/, compiled into the executable under :/i18n.
 file(GLOB LEME_TRANSLATED_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/app/gui/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/*.h
+     ${PROJECT_SOURCE_DIR}/app/gui/panels/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/panels/*.h
+     ${PROJECT_SOURCE_DIR}/app/gui/binding/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/binding/*.h
      ${PROJECT_SOURCE_DIR}/views/*.cpp ${PROJECT_SOURCE_DIR}/views/*.h)
 qt_add_translations(leme
   TS_FILES ${PROJECT_SOURCE_DIR}/translations/leme_en.ts

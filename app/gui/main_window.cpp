@@ -25,6 +25,8 @@
 #include <QUndoStack>
 #include <iostream>
 
+#include "app/gui/binding/binding_manager.h"
+#include "app/gui/panels/workbench_panels.h"
 #include "app/gui/simulation_status.h"
 #include "app/gui/simulation_worker.h"
 #include "app/gui/steering_undo_command.h"
@@ -59,6 +61,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     statusBar()->addPermanentWidget(status_);
 
     connect(worker_, &SimulationWorker::loaded, this, &MainWindow::onLoaded);
+    bindings_ = new binding::BindingManager(*this, *worker_);  // after onLoaded: layout first
     connect(worker_, &SimulationWorker::frameReady, this, &MainWindow::onFrame);
     connect(worker_, &SimulationWorker::logEntries, logPanel_, &views::EventLogPanel::append);
     connect(worker_, &SimulationWorker::breakpointHit, this, &MainWindow::onBreakpoint);
@@ -160,6 +163,7 @@ void MainWindow::createDocks() {
     splitDockWidget(log, console, Qt::Horizontal);
     resizeDocks({log}, {280}, Qt::Vertical);
     resizeDocks({log, console}, {640, 640}, Qt::Horizontal);
+    panels_ = new panels::WorkbenchPanels(this, worker_, treePanel_);
 }
 
 QDockWidget* MainWindow::addPanel(QWidget* panel, const QString& title, const QString& objectName,
@@ -202,8 +206,12 @@ void MainWindow::createMenus() {
     QMenu* simulation = menuBar()->addMenu(tr("&Simulation"));
     simulation->addAction(runHold_);
     simulation->addAction(step_);
+    simulation->addAction(panels_->breakpointsAction());
     simulation->addSeparator();
     simulation->addActions(modes_->actions());
+    simulation->addSeparator();
+    needsScenario_ << simulation->addAction(tr("&Bind widget…"), this,
+                                            [this] { bindings_->showDialog(); });
 
     viewMenu_ = menuBar()->addMenu(tr("&View"));
     for (QDockWidget* dock : findChildren<QDockWidget*>()) {
@@ -271,6 +279,7 @@ void MainWindow::openScenario(const QString& path) {
     if (worker_->isReady()) saveLayout();
     treeModel_->setSimulator(nullptr, nullptr, nullptr);
     console_->setSender(nullptr);
+    panels_->scenarioClosed();
     undo_->clear();
     logPanel_->clear();
     status_->reset();
@@ -313,6 +322,7 @@ void MainWindow::onLoaded(bool ok, const QStringList& errors) {
     }
     const Simulator* sim = worker_->simulator();
     treeModel_->setSimulator(sim, &worker_->layout(), worker_);
+    panels_->scenarioLoaded();
     onFrame(worker_->frame());  // the state at time 0 came before the tree existed
     console_->setSender(worker_);
     QStringList fieldPaths;
@@ -337,10 +347,12 @@ void MainWindow::onLoaded(bool ok, const QStringList& errors) {
 void MainWindow::onFrame(const views::SimulationFrame& frame) {
     treeModel_->showFrame(frame);
     status_->showFrame(frame, worker_->epoch());
+    panels_->showFrame(frame);
 }
 
 void MainWindow::onBreakpoint(const QString& message) {
     lastBreakpoint_ = message;
+    panels_->breakpointHit(message);
     statusBar()->showMessage(tr("Breakpoint: %1").arg(message));
 }
 

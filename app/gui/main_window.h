@@ -35,6 +35,12 @@ namespace leme::gui {
 
 class SimulationStatus;
 class SimulationWorker;
+namespace panels {
+class WorkbenchPanels;  // 3D views, breakpoints, plots, scheduler
+}
+namespace binding {
+class BindingManager;
+}
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -48,6 +54,7 @@ class MainWindow : public QMainWindow {
     void setReportErrorsToStderr(bool toStderr) { errorsToStderr_ = toStderr; }
 
     SimulationWorker* worker() const { return worker_; }
+    binding::BindingManager* bindings() const { return bindings_; }
     views::ModelTreeModel* treeModel() const { return treeModel_; }
     views::ModelTreePanel* treePanel() const { return treePanel_; }
     views::EventLogPanel* logPanel() const { return logPanel_; }
@@ -57,6 +64,7 @@ class MainWindow : public QMainWindow {
     QAction* runHoldAction() const { return runHold_; }
     QAction* stepAction() const { return step_; }
     QString lastBreakpoint() const { return lastBreakpoint_; }
+    panels::WorkbenchPanels* panels() const { return panels_; }
 
   Q_SIGNALS:
     void scenarioLoaded(bool ok);
@@ -93,11 +101,13 @@ class MainWindow : public QMainWindow {
     void chooseLanguage(const QString& language);
 
     SimulationWorker* worker_;
+    binding::BindingManager* bindings_ = nullptr;  // issue 7: widgets bound to fields
     views::ModelTreeModel* treeModel_;
     views::ModelTreePanel* treePanel_ = nullptr;
     views::EventLogPanel* logPanel_ = nullptr;
     views::ConsolePanel* console_ = nullptr;
     SimulationStatus* status_ = nullptr;
+    panels::WorkbenchPanels* panels_ = nullptr;
     QUndoStack* undo_;
     QMenu* viewMenu_ = nullptr;
     QMenu* recentMenu_ = nullptr;

@@ -199,9 +199,11 @@ void Albedo::albedoSC() {
     const Eigen::Matrix3d bodyToEarthFixed =
         j2000ToEarthFixed_ * attitude_.normalized().toRotationMatrix();
     for (std::size_t i = 0; i < sensorIrradiance_.size(); ++i) {
-        Eigen::Vector3d n(sensorNormals_[3 * i], sensorNormals_[3 * i + 1], sensorNormals_[3 * i + 2]);
+        Eigen::Vector3d n(sensorNormals_[3 * i], sensorNormals_[3 * i + 1],
+                          sensorNormals_[3 * i + 2]);
         const double length = n.norm();
-        sensorIrradiance_[i] = length > 0.0 ? grid_.planeIrradiance(bodyToEarthFixed * n / length) : 0.0;
+        sensorIrradiance_[i] =
+            length > 0.0 ? grid_.planeIrradiance(bodyToEarthFixed * n / length) : 0.0;
     }
 }
 

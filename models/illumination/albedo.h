@@ -10,9 +10,9 @@
 // models/environment. Nutation (< 0.005 deg) and polar motion are neglected, far below a cell. A
 // change of resolution, table or k rebuilds the grid at the next entry point.
 
+#include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
-#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 
@@ -66,11 +66,11 @@ class Albedo : public Model {
     // Albedo_U_SensorNormals_B: the eight CSS boresights (CSSAsbShadow.CSS_Y_Boresights_B).
     std::array<double, 24> sensorNormals_{};
     std::array<double, 8> sensorIrradiance_{};  // Albedo_Y_SensorIrradiance, W/m^2
-    double irradiance_ = 0.0;                // Albedo_Y_Irradiance, W/m^2
-    Eigen::Vector3d vector_{0.0, 0.0, 0.0};  // Albedo_Y_Vector_J, W/m^2
-    std::int32_t cellCount_ = 0;             // Albedo_Y_CellCount
-    std::int32_t litCount_ = 0;              // Albedo_Y_LitCells
-    std::int32_t seenCount_ = 0;             // Albedo_Y_SeenCells
+    double irradiance_ = 0.0;                   // Albedo_Y_Irradiance, W/m^2
+    Eigen::Vector3d vector_{0.0, 0.0, 0.0};     // Albedo_Y_Vector_J, W/m^2
+    std::int32_t cellCount_ = 0;                // Albedo_Y_CellCount
+    std::int32_t litCount_ = 0;                 // Albedo_Y_LitCells
+    std::int32_t seenCount_ = 0;                // Albedo_Y_SeenCells
 
     AlbedoGrid grid_;
     BuiltWith built_;

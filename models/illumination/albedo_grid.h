@@ -63,10 +63,10 @@ class AlbedoGrid {
     std::vector<double> areas_;
     std::vector<double> reflectivity_;
     std::vector<double> sunCosine_;
-    std::vector<std::uint32_t> lit_;   // indices of lit cells, capacity = size()
-    std::vector<std::uint32_t> seen_;  // lit and seen at the last reflect()
+    std::vector<std::uint32_t> lit_;              // indices of lit cells, capacity = size()
+    std::vector<std::uint32_t> seen_;             // lit and seen at the last reflect()
     std::vector<Eigen::Vector3d> seenDirection_;  // unit vector to each of them
-    std::vector<double> seenIrradiance_;           // and its E
+    std::vector<double> seenIrradiance_;          // and its E
     std::vector<double> cellIrradiance_;
 };
 

@@ -148,7 +148,8 @@ void CssAssemblyShadow::step() {
         s.step();
         currents_[i] = s.current();
         const Eigen::Vector3d b = s.boresight().normalized();
-        for (std::size_t k = 0; k < 3; ++k) boresights_[3 * i + k] = b[static_cast<Eigen::Index>(k)];
+        for (std::size_t k = 0; k < 3; ++k)
+            boresights_[3 * i + k] = b[static_cast<Eigen::Index>(k)];
         valid_ = valid_ && !s.failed();
     }
 }

@@ -55,13 +55,13 @@ class CssAssemblyShadow : public Model {
 
     std::array<CoarseSunSensor*, kSensorCount> sensors_{};
     // Inputs
-    Eigen::Vector3d sunVector_{1.0, 0.0, 0.0};  // CSS_U_SunVector_B
-    double irradiance_ = 1361.0;                // CSS_U_Irradiance, W/m^2
-    Eigen::Vector3d albedo_{0.0, 0.0, 0.0};     // CSS_U_Albedo_B, W/m^2
-    std::array<double, kSensorCount> sensorAlbedo_{};      // CSS_U_SensorAlbedo, W/m^2
-    std::array<double, 3 * kSensorCount> boresights_{};    // CSS_Y_Boresights_B
-    WingInputs wing1_{.side = 1};               // CSS_U_SAG1*
-    WingInputs wing2_{.side = -1};              // CSS_U_SAG2*
+    Eigen::Vector3d sunVector_{1.0, 0.0, 0.0};           // CSS_U_SunVector_B
+    double irradiance_ = 1361.0;                         // CSS_U_Irradiance, W/m^2
+    Eigen::Vector3d albedo_{0.0, 0.0, 0.0};              // CSS_U_Albedo_B, W/m^2
+    std::array<double, kSensorCount> sensorAlbedo_{};    // CSS_U_SensorAlbedo, W/m^2
+    std::array<double, 3 * kSensorCount> boresights_{};  // CSS_Y_Boresights_B
+    WingInputs wing1_{.side = 1};                        // CSS_U_SAG1*
+    WingInputs wing2_{.side = -1};                       // CSS_U_SAG2*
     // Parameters
     bool panelShadows_ = true;  // CSS_P_PanelShadows
     // Outputs

@@ -1,16 +1,15 @@
 // leme-cli as scripts and CI use it: exit codes, messages, CSV shape, final values.
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
-
-#include <chrono>
 #include <thread>
 
 namespace {
@@ -142,8 +141,7 @@ TEST(Cli, SetAndForceApplyAtTimeZero) {
 TEST(Cli, BadSetNamesTheFieldAndTheRuleAndExits2) {
     CliResult r = cli("run " + kBaseline + " --until 1 --set Spring.Osc_P_Mass=-3");
     EXPECT_EQ(r.exitCode, 2);
-    EXPECT_NE(r.err.find("Spring.Osc_P_Mass: -3 is outside the range"), std::string::npos)
-        << r.err;
+    EXPECT_NE(r.err.find("Spring.Osc_P_Mass: -3 is outside the range"), std::string::npos) << r.err;
     r = cli("run " + kBaseline + " --set Spring.Nope=1");
     EXPECT_EQ(r.exitCode, 2);
     EXPECT_NE(r.err.find("unknown field Spring.Nope"), std::string::npos) << r.err;
@@ -176,11 +174,13 @@ TEST(Cli, JournalReplaysAndErrorsPointAtTheLine) {
 TEST(Cli, WrittenJournalReplaysToTheSameFinalState) {
     const fs::path written = scratch() / "written.journal";
     const std::string finals = " --print-final '*'";
-    CliResult first = cli("run " + kBaseline + " --until 3 --set Sensor.Gain_P_Gain=-1.25"
+    CliResult first = cli("run " + kBaseline +
+                          " --until 3 --set Sensor.Gain_P_Gain=-1.25"
                           " --force Body.Spin_P_Rate_B[0]=0.3 --write-journal " +
                           written.string() + finals);
     ASSERT_EQ(first.exitCode, 0) << first.err;
-    CliResult replay = cli("run " + kBaseline + " --until 3 --journal " + written.string() + finals);
+    CliResult replay =
+        cli("run " + kBaseline + " --until 3 --journal " + written.string() + finals);
     ASSERT_EQ(replay.exitCode, 0) << replay.err;
     EXPECT_EQ(first.out, replay.out);
 }
@@ -227,8 +227,8 @@ TEST(Cli, SnapshotAtThenRestoreContinuesTheSame) {
                              " --print-final '*'");
     ASSERT_EQ(straight.exitCode, 0) << straight.err;
     ASSERT_TRUE(fs::exists(snap));
-    CliResult resumed = cli("run " + kBaseline + " --until 9 --restore " + snap.string() +
-                            " --print-final '*'");
+    CliResult resumed =
+        cli("run " + kBaseline + " --until 9 --restore " + snap.string() + " --print-final '*'");
     ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
     EXPECT_EQ(straight.out, resumed.out);
     // A damaged snapshot is refused with the reason.
@@ -249,8 +249,9 @@ TEST(Cli, SessionTreeBranchAndExport) {
     ASSERT_EQ(run.exitCode, 0) << run.err;
     const fs::path journal = scratch() / "branch.journal";
     std::ofstream(journal) << "60.5 force Spring.Osc_U_Force 2\n";
-    CliResult branch = cli("branch " + session.string() + " --from 0 --at 60 --journal " +
-                           journal.string() + " --until 90 --title forced --note 'Force at 60.5 s'");
+    CliResult branch =
+        cli("branch " + session.string() + " --from 0 --at 60 --journal " + journal.string() +
+            " --until 90 --title forced --note 'Force at 60.5 s'");
     ASSERT_EQ(branch.exitCode, 0) << branch.err;
     CliResult tree = cli("tree " + session.string());
     ASSERT_EQ(tree.exitCode, 0) << tree.err;
@@ -258,8 +259,8 @@ TEST(Cli, SessionTreeBranchAndExport) {
               "# node\tparent\tspan_s\ttitle\n0\t-\t0-120\tfirst run\n0.1\t0\t60-90\tforced\n");
     EXPECT_EQ(readFile(session / "nodes" / "0.1" / "note.txt"), "Force at 60.5 s");
     const fs::path csv = scratch() / "export.csv";
-    CliResult exported = cli("export " + session.string() + " --node 0.1 --fields 'Spring.*' --csv " +
-                             csv.string());
+    CliResult exported =
+        cli("export " + session.string() + " --node 0.1 --fields 'Spring.*' --csv " + csv.string());
     ASSERT_EQ(exported.exitCode, 0) << exported.err;
     auto rows = lines(readFile(csv));
     ASSERT_EQ(rows.size(), 902u);  // header + 0 .. 90 s at 10 Hz
@@ -269,10 +270,10 @@ TEST(Cli, SessionTreeBranchAndExport) {
     EXPECT_EQ(cli("branch " + session.string() + " --from 0 --at 500").exitCode, 2);
     EXPECT_EQ(cli("branch " + session.string() + " --from 0.7 --at 5").exitCode, 2);
     EXPECT_EQ(cli("tree " + scratch().string()).exitCode, 2);
-    EXPECT_EQ(cli("export " + session.string() + " --node 0 --fields 'Sensor.*' --csv " +
-                  csv.string())
-                  .exitCode,
-              2);  // not recorded (not state)
+    EXPECT_EQ(
+        cli("export " + session.string() + " --node 0 --fields 'Sensor.*' --csv " + csv.string())
+            .exitCode,
+        2);  // not recorded (not state)
 }
 
 // Killed with SIGKILL in the middle of a run, the session opens again with everything up to the
@@ -298,8 +299,8 @@ TEST(Cli, ASessionKilledMidWriteOpensAgain) {
 
     ASSERT_EQ(cli("tree " + session.string()).exitCode, 0);
     const fs::path csv = scratch() / "killed.csv";
-    CliResult exported = cli("export " + session.string() + " --node 0 --fields 'Spring.*' --csv " +
-                             csv.string());
+    CliResult exported =
+        cli("export " + session.string() + " --node 0 --fields 'Spring.*' --csv " + csv.string());
     ASSERT_EQ(exported.exitCode, 0) << exported.err;
     EXPECT_NE(exported.err.find("incomplete last chunk were skipped"), std::string::npos);
     auto rows = lines(readFile(csv));
@@ -321,7 +322,7 @@ TEST(Cli, AutomaticSnapshotsEveryNSeconds) {
     EXPECT_FALSE(fs::exists(dir / "30.snap"));
     // Each restores and continues to the same end as the straight run.
     CliResult straight = cli("run " + kBaseline + " --until 25 --print-final 'Spring.*'");
-    CliResult resumed = cli("run " + kBaseline + " --until 25 --restore " + (dir / "20.snap").string() +
-                            " --print-final 'Spring.*'");
+    CliResult resumed = cli("run " + kBaseline + " --until 25 --restore " +
+                            (dir / "20.snap").string() + " --print-final 'Spring.*'");
     EXPECT_EQ(straight.out, resumed.out);
 }

@@ -89,7 +89,7 @@ TEST(Links, RefuseMismatchedAndDoubleLinks) {
     Result r = sim.addLink("A.Y_Output", "B.U_Vector");
     EXPECT_FALSE(r);
     EXPECT_EQ(r.message, "cannot link A.Y_Output (double) to B.U_Vector (vector3)");
-    EXPECT_FALSE(sim.addLink("A.U_Input", "B.U_Input"));  // from an input
+    EXPECT_FALSE(sim.addLink("A.U_Input", "B.U_Input"));   // from an input
     EXPECT_FALSE(sim.addLink("A.Y_Output", "B.P_Ratio"));  // into a parameter
     ASSERT_TRUE(sim.addLink("A.Y_Output", "B.U_Input"));
     r = sim.addLink("B.Y_Output", "B.U_Input");

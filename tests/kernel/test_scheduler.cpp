@@ -12,10 +12,11 @@ namespace {
 
 // Records the simulation time and its name at each call, into a shared trace.
 class Tracer : public Model {
-public:
+  public:
     Tracer(std::string name, std::vector<std::string>* trace) : Model(name), trace_(trace) {}
     void publish(Publisher& p) override {
-        p.entryPoint("Tick", [this] { tick(); }, "trace");
+        p.entryPoint(
+            "Tick", [this] { tick(); }, "trace");
     }
     void tick() {
         const Nanoseconds now = time().simulationTime();
@@ -29,7 +30,7 @@ public:
     std::int64_t count = 0;
     std::int64_t irregular = 0;
 
-private:
+  private:
     std::vector<std::string>* trace_;
 };
 
@@ -81,7 +82,7 @@ TEST(Scheduler, SameTimeRunsInScheduleOrderAndTaskOrder) {
     f.sim.scheduler().schedule(f.task("First", {"B.Tick", "A.Tick"}), 0, 2 * kTenthSecond, -1);
     f.sim.initialise();
     ASSERT_TRUE(f.sim.run(2 * kTenthSecond));
-    const std::vector<std::string> expected = {"C@0",   "B@0", "A@0", "C@0.1",
+    const std::vector<std::string> expected = {"C@0",   "B@0",   "A@0",  "C@0.1",
                                                "C@0.2", "B@0.2", "A@0.2"};
     EXPECT_EQ(f.trace, expected);
 }
@@ -95,7 +96,7 @@ TEST(Scheduler, OffsetsAndRepeatCounts) {
     f.sim.scheduler().schedule(f.task("Thrice", {"B.Tick"}), 0, 300'000'000, 2);
     f.sim.initialise();
     ASSERT_TRUE(f.sim.run(2'000'000'000));
-    const std::vector<std::string> expected = {"B@0",    "A@0.25", "B@0.3",  "B@0.6",
+    const std::vector<std::string> expected = {"B@0",    "A@0.25", "B@0.3", "B@0.6",
                                                "A@0.75", "A@1.25", "A@1.75"};
     EXPECT_EQ(f.trace, expected);
     EXPECT_EQ(f.sim.simulationTime(), 2'000'000'000);
@@ -133,7 +134,8 @@ TEST(Scheduler, AnEntryPointThatThrowsHoldsTheSimulationAndSaysWhere) {
     struct Faulty : Model {
         using Model::Model;
         void publish(Publisher& p) override {
-            p.entryPoint("Explode", [] { throw std::runtime_error("boom"); }, "fails");
+            p.entryPoint(
+                "Explode", [] { throw std::runtime_error("boom"); }, "fails");
         }
     };
     f.sim.addModel(std::make_unique<Faulty>("F"));

@@ -32,3 +32,16 @@ TEST(SimTime, FormatsShortestExactText) {
 }
 
 }  // namespace leme
+
+namespace leme {
+
+// The largest time int64 nanoseconds hold is 9223372036.854775807 s; beyond is refused, not
+// wrapped around.
+TEST(SimTime, RefusesTimesBeyondInt64) {
+    EXPECT_EQ(parseSeconds("9223372036.854775807"), INT64_MAX);
+    EXPECT_FALSE(parseSeconds("9223372036.854775808"));
+    EXPECT_FALSE(parseSeconds("9223372037"));
+    EXPECT_FALSE(parseSeconds("99999999999999999999"));
+}
+
+}  // namespace leme

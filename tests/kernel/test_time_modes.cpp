@@ -49,8 +49,9 @@ TEST(TimeModes, RealTimeCountsOverruns) {
     struct Slow : Model {
         using Model::Model;
         void publish(Publisher& p) override {
-            p.entryPoint("Work", [] { std::this_thread::sleep_for(std::chrono::milliseconds(25)); },
-                         "takes longer than its period");
+            p.entryPoint(
+                "Work", [] { std::this_thread::sleep_for(std::chrono::milliseconds(25)); },
+                "takes longer than its period");
         }
     };
     sim.addModel(std::make_unique<Slow>("S"));
@@ -107,6 +108,60 @@ TEST(TimeModes, HoldRunStepAndSteerFromAnotherThread) {
     EXPECT_EQ(t.b->seenInput, 42.0);
     ASSERT_EQ(sim.journal().size(), 1u);
     EXPECT_EQ(sim.journal()[0].time, heldAt + 100'000'000);
+}
+
+}  // namespace leme
+
+namespace leme {
+
+// A worker loop survives a model failure: it holds, says why in the log, and still obeys.
+TEST(TimeModes, ServeHoldsOnAFailureAndKeepsServing) {
+    Simulator sim;
+    struct Fragile : Model {
+        using Model::Model;
+        bool broken = true;
+        int runs = 0;
+        void publish(Publisher& p) override {
+            p.field("P_Broken", broken, {.kind = FieldKind::Parameter});
+            p.entryPoint(
+                "Step",
+                [this] {
+                    if (broken) throw std::runtime_error("broken");
+                    ++runs;
+                },
+                "fails while broken");
+        }
+    };
+    auto& model = static_cast<Fragile&>(sim.addModel(std::make_unique<Fragile>("F")));
+    sim.configure();
+    sim.connect();
+    sim.scheduler().schedule(sim.scheduler().addTask("Main", {sim.findEntryPoint("F.Step")}), 0,
+                             100'000'000, -1);
+    sim.initialise();
+    std::thread worker([&] { sim.serve(); });
+    sim.post(ControlCommand{RunRequest::Run, std::nullopt});
+    auto failureLogged = [&] {
+        for (const auto& e : sim.logger().entriesAfter(0)) {
+            if (e.level == LogLevel::Error && e.message.find("broken") != std::string::npos) {
+                return true;
+            }
+        }
+        return false;
+    };
+    const auto deadline = Clock::now() + std::chrono::seconds(20);
+    while (!failureLogged() && Clock::now() < deadline) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    EXPECT_TRUE(failureLogged());
+    EXPECT_EQ(sim.state(), SimulatorState::Standby);  // held, not gone
+    // Still served: a steering command is answered, and the run resumes once repaired.
+    EXPECT_TRUE(sim.post(SteeringCommand{SteeringAction::Set, "F.P_Broken", lit("false")}).get());
+    sim.post(ControlCommand{RunRequest::Step, std::nullopt});
+    auto done = sim.post([](Simulator&) { return Result::success(); });
+    EXPECT_EQ(done.wait_for(std::chrono::seconds(20)), std::future_status::ready);
+    sim.post(ControlCommand{RunRequest::Exit, std::nullopt});
+    worker.join();
+    EXPECT_GE(model.runs, 1);
 }
 
 }  // namespace leme

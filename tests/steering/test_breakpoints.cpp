@@ -41,8 +41,8 @@ double holdTime(const std::string& ruleText, bool enabled = true) {
 
 // The testing scenario's spring: x(t) = cos(2t); the counter steps at 0.5, 1.5, ...
 TEST(Breakpoints, EveryOperator) {
-    EXPECT_DOUBLE_EQ(holdTime("Spring.Osc_Y_Position < 0"), 0.8);   // cos(1.6) < 0 first
-    EXPECT_DOUBLE_EQ(holdTime("Spring.Osc_Y_Position <= -1"), -1);  // never exactly -1
+    EXPECT_DOUBLE_EQ(holdTime("Spring.Osc_Y_Position < 0"), 0.8);    // cos(1.6) < 0 first
+    EXPECT_DOUBLE_EQ(holdTime("Spring.Osc_Y_Position <= -1"), -1);   // never exactly -1
     EXPECT_DOUBLE_EQ(holdTime("Spring.Osc_Y_Velocity > 1.9"), 2.2);  // -2 sin(4.4) = 1.905
     EXPECT_DOUBLE_EQ(holdTime("Ticks.Cnt_Y_Count >= 3"), 2.5);
     EXPECT_DOUBLE_EQ(holdTime("Ticks.Cnt_Y_Count == 5"), 4.5);

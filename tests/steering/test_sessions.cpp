@@ -62,8 +62,8 @@ void traceHashes(Simulator& sim, HashTrace& trace) {
 }
 
 fs::path freshDir(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() /
-                         ("leme-session-" + std::to_string(::getpid()) + "-" + name);
+    const fs::path dir =
+        fs::temp_directory_path() / ("leme-session-" + std::to_string(::getpid()) + "-" + name);
     fs::remove_all(dir);
     return dir;
 }
@@ -76,7 +76,8 @@ void steeredRun(Simulator& sim, Nanoseconds until) {
     ASSERT_TRUE(sim.execute({SteeringAction::Set, "Spring.Osc_P_Mass", *parseLiteral("2")}));
     ASSERT_TRUE(sim.run(30 * kSecond));
     ASSERT_TRUE(sim.execute({SteeringAction::Force, "Spring.Osc_U_Force", *parseLiteral("1.5")}));
-    ASSERT_TRUE(sim.execute({SteeringAction::Set, "Body.Spin_P_Rate_B", *parseLiteral("[0.1,0.2,0]")}));
+    ASSERT_TRUE(
+        sim.execute({SteeringAction::Set, "Body.Spin_P_Rate_B", *parseLiteral("[0.1,0.2,0]")}));
     ASSERT_TRUE(sim.run(75 * kSecond + 50'000'000));
     ASSERT_TRUE(sim.execute({SteeringAction::Unforce, "Spring.Osc_U_Force", {}}));
     ASSERT_TRUE(sim.execute({SteeringAction::Force, "Chain/G1.Gain_Y_Output", *parseLiteral("4")}));
@@ -125,13 +126,18 @@ TEST(Determinism, TheBaselineAgreesAtEveryStep) {
     const std::string baseline = LEME_SOURCE_DIR "/scenarios/baseline";
     const std::string tenDegrees = "0.17453292519943295";
     auto steer = [&](Simulator& sim) {
-        ASSERT_TRUE(sim.execute({SteeringAction::Set, "Albedo.Albedo_P_LatResolution", *parseLiteral(tenDegrees)}));
-        ASSERT_TRUE(sim.execute({SteeringAction::Set, "Albedo.Albedo_P_LonResolution", *parseLiteral(tenDegrees)}));
+        ASSERT_TRUE(sim.execute(
+            {SteeringAction::Set, "Albedo.Albedo_P_LatResolution", *parseLiteral(tenDegrees)}));
+        ASSERT_TRUE(sim.execute(
+            {SteeringAction::Set, "Albedo.Albedo_P_LonResolution", *parseLiteral(tenDegrees)}));
         ASSERT_TRUE(sim.run(10 * kSecond));
-        ASSERT_TRUE(sim.execute({SteeringAction::Set, "SCDynamics.SCDyn_Y_Rate_B", *parseLiteral("[0.01,-0.02,0.005]")}));
-        ASSERT_TRUE(sim.execute({SteeringAction::Force, "STR.STR_Y_Valid", *parseLiteral("false")}));
+        ASSERT_TRUE(sim.execute({SteeringAction::Set, "SCDynamics.SCDyn_Y_Rate_B",
+                                 *parseLiteral("[0.01,-0.02,0.005]")}));
+        ASSERT_TRUE(
+            sim.execute({SteeringAction::Force, "STR.STR_Y_Valid", *parseLiteral("false")}));
         ASSERT_TRUE(sim.run(25 * kSecond));
-        ASSERT_TRUE(sim.execute({SteeringAction::Set, "Albedo.Albedo_P_LonResolution", *parseLiteral("0.08726646259971647")}));
+        ASSERT_TRUE(sim.execute({SteeringAction::Set, "Albedo.Albedo_P_LonResolution",
+                                 *parseLiteral("0.08726646259971647")}));
         ASSERT_TRUE(sim.execute({SteeringAction::Set, "MGM.MGM_P_Seed", *parseLiteral("99")}));
         ASSERT_TRUE(sim.run(45 * kSecond));
         ASSERT_TRUE(sim.execute({SteeringAction::Unforce, "STR.STR_Y_Valid", {}}));
@@ -195,7 +201,8 @@ TEST(Sessions, SeeksReadBackExactlyAndPlaybackGoesBothWays) {
     auto viewer = load(kScenario);
     Playback playback(*viewer, history);
     const Field* shown = viewer->findField("Spring.Osc_Y_Position");
-    for (Nanoseconds t : {0LL, 100'000'000LL, 33'300'000'000LL, 99'900'000'000LL, 200'000'000'000LL}) {
+    for (Nanoseconds t :
+         {0LL, 100'000'000LL, 33'300'000'000LL, 99'900'000'000LL, 200'000'000'000LL}) {
         ASSERT_TRUE(playback.seek(t));
         EXPECT_EQ(std::memcmp(shown->data(), live.at(t).data(), 8), 0) << t;
     }
@@ -241,7 +248,8 @@ TEST(Sessions, BranchesReplayTheirParentExactlyThenDiverge) {
     }
     auto different = load(kScenario);
     ASSERT_TRUE(prepareBranch(session, root, 85 * kSecond, *different));
-    ASSERT_TRUE(different->execute({SteeringAction::Set, "Spring.Osc_Y_Velocity", *parseLiteral("5")}));
+    ASSERT_TRUE(
+        different->execute({SteeringAction::Set, "Spring.Osc_Y_Velocity", *parseLiteral("5")}));
     SessionNode other{session.nextChildId("0"), "0", 85 * kSecond, 85 * kSecond, "kicked"};
     EXPECT_EQ(other.id, "0.2");
     {

@@ -23,7 +23,8 @@ std::string stateBytes(const Simulator& sim) {
     std::string bytes = formatSeconds(sim.simulationTime());
     for (const Field* f : sim.fields()) {
         bytes.append(reinterpret_cast<const char*>(f->data()), f->byteSize());
-        for (std::size_t i = 0; i < f->count(); ++i) bytes += f->elementText(i) + (f->isForced(i) ? "!" : "");
+        for (std::size_t i = 0; i < f->count(); ++i)
+            bytes += f->elementText(i) + (f->isForced(i) ? "!" : "");
     }
     return bytes;
 }
@@ -36,12 +37,17 @@ fs::path scratch(const std::string& name) {
 
 // A probe whose private state (a counter and a random generator) lives outside its fields.
 class NoisyProbe : public testing::Probe {
-public:
+  public:
     using Probe::Probe;
     void publish(Publisher& p) override {
         Probe::publish(p);
-        p.entryPoint("Noise", [this] { output = std::uniform_real_distribution<>(0, 1)(engine); ++calls; },
-                     "draw a number");
+        p.entryPoint(
+            "Noise",
+            [this] {
+                output = std::uniform_real_distribution<>(0, 1)(engine);
+                ++calls;
+            },
+            "draw a number");
     }
     void store(StateWriter& w) const override {
         w.write(calls);
@@ -62,9 +68,9 @@ struct NoisySim {
         probe = static_cast<NoisyProbe*>(&sim->addModel(std::make_unique<NoisyProbe>("N")));
         sim->configure();
         sim->connect();
-        sim->scheduler().schedule(
-            sim->scheduler().addTask("Main", {sim->findEntryPoint("N.Noise"), sim->findEntryPoint("N.Step")}),
-            0, 100'000'000, -1);
+        sim->scheduler().schedule(sim->scheduler().addTask("Main", {sim->findEntryPoint("N.Noise"),
+                                                                    sim->findEntryPoint("N.Step")}),
+                                  0, 100'000'000, -1);
         sim->initialise();
     }
 };

@@ -1,0 +1,132 @@
+#include "app/gui/binding/binding_manager.h"
+
+#include <QCryptographicHash>
+#include <QDockWidget>
+#include <QEvent>
+#include <QMainWindow>
+#include <QMessageBox>
+#include <QSettings>
+#include <algorithm>
+
+#include "app/gui/binding/linkage_dialog.h"
+#include "app/gui/simulation_worker.h"
+
+namespace leme::gui::binding {
+
+namespace {
+QString keyFor(const QString& scenario) {
+    const QByteArray hash =
+        QCryptographicHash::hash(scenario.toUtf8(), QCryptographicHash::Sha1).toHex().left(16);
+    return QStringLiteral("bindings/") + QString::fromLatin1(hash);
+}
+}  // namespace
+
+BindingManager::BindingManager(QMainWindow& window, SimulationWorker& worker)
+    : QObject(&window),
+      window_(window),
+      worker_(worker),
+      factory_(widgets::WidgetFactory::withBuiltinWidgets()) {
+    // Connected after the window's own slot, so the window's layout is restored first.
+    connect(&worker_, &SimulationWorker::loaded, this, [this](bool ok) { onLoaded(ok); });
+    connect(&worker_, &SimulationWorker::closed, this, [this] {
+        saveState();
+        clear();
+    });
+    window_.installEventFilter(this);
+}
+
+BindingManager::~BindingManager() { clearing_ = true; }
+
+bool BindingManager::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == &window_ && event->type() == QEvent::Close) saveState();
+    return QObject::eventFilter(watched, event);
+}
+
+void BindingManager::showDialog() {
+    const Simulator* sim = worker_.simulator();
+    if (!sim) return;
+    LinkageDialog dialog(*sim, factory_, &window_);
+    if (dialog.exec() != QDialog::Accepted) return;
+    QString reason;
+    if (!bind(dialog.spec(), &reason)) {
+        QMessageBox::warning(&window_, tr("Bind widget"),
+                             tr("The widget could not be bound: %1").arg(reason));
+    }
+}
+
+FieldBinding* BindingManager::bind(const BindingSpec& spec, QString* reason) {
+    auto* dock = new QDockWidget(&window_);
+    FieldBinding* binding = FieldBinding::create(worker_, factory_, spec, dock, reason, this);
+    if (!binding) {
+        delete dock;
+        return nullptr;
+    }
+    dock->setWindowTitle(tr("%1 — %2%3")
+                             .arg(spec.fieldPath, spec.widgetType,
+                                  spec.force ? tr(" (force)") : QString()));
+    dock->setObjectName(QStringLiteral("BindingDock%1").arg(nextDock_++));
+    dock->setWidget(binding->widget());
+    dock->setAttribute(Qt::WA_DeleteOnClose);
+    window_.addDockWidget(Qt::RightDockWidgetArea, dock);
+    bindings_.push_back(binding);
+    docks_.push_back(dock);
+    connect(dock, &QObject::destroyed, this, [this, dock, binding] {
+        if (clearing_) return;
+        const auto at = std::find(docks_.begin(), docks_.end(), dock);
+        if (at == docks_.end()) return;
+        bindings_.erase(bindings_.begin() + (at - docks_.begin()));
+        docks_.erase(at);
+        delete binding;
+        saveBindings();
+    });
+    saveBindings();
+    return binding;
+}
+
+QDockWidget* BindingManager::dockOf(const FieldBinding* binding) const {
+    const auto at = std::find(bindings_.begin(), bindings_.end(), binding);
+    return at == bindings_.end() ? nullptr : docks_[static_cast<std::size_t>(at - bindings_.begin())];
+}
+
+void BindingManager::onLoaded(bool ok) {
+    clear();
+    if (!ok) return;
+    key_ = keyFor(worker_.scenario());
+    QSettings settings;
+    const QVariantList saved = settings.value(key_ + QStringLiteral("/list")).toList();
+    const QByteArray state = settings.value(key_ + QStringLiteral("/state")).toByteArray();
+    nextDock_ = 1;
+    for (const QVariant& item : saved) {
+        QString reason;
+        if (!bind(BindingSpec::fromVariant(item.toMap()), &reason)) {
+            qWarning("leme: a saved binding was dropped: %s", qPrintable(reason));
+        }
+    }
+    saveBindings();  // drops what no longer binds
+    if (!docks_.empty() && !state.isEmpty()) window_.restoreState(state);
+    // Closing a binding's dock removes the binding, so every binding left is shown.
+    for (QDockWidget* dock : docks_) dock->show();
+}
+
+void BindingManager::saveBindings() const {
+    if (key_.isEmpty()) return;
+    QVariantList list;
+    for (const FieldBinding* b : bindings_) list << b->spec().toVariant();
+    QSettings().setValue(key_ + QStringLiteral("/list"), list);
+}
+
+void BindingManager::saveState() const {
+    if (key_.isEmpty()) return;
+    QSettings().setValue(key_ + QStringLiteral("/state"), window_.saveState());
+}
+
+void BindingManager::clear() {
+    clearing_ = true;
+    for (QDockWidget* dock : docks_) delete dock;  // the widget goes with it, the binding after
+    for (FieldBinding* b : bindings_) delete b;
+    docks_.clear();
+    bindings_.clear();
+    clearing_ = false;
+}
+
+}  // namespace leme::gui::binding

@@ -1,0 +1,185 @@
+#include "app/gui/binding/linkage_dialog.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <functional>
+#include <limits>
+
+#include "kernel/field.h"
+#include "kernel/model.h"
+#include "kernel/simulator.h"
+#include "widgets/widget_factory.h"
+
+namespace leme::gui::binding {
+
+namespace {
+QDoubleSpinBox* numberBox(double value, QWidget* parent) {
+    auto* box = new QDoubleSpinBox(parent);
+    box->setRange(-std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
+    box->setDecimals(6);
+    box->setValue(value);
+    return box;
+}
+}  // namespace
+
+LinkageDialog::LinkageDialog(const Simulator& simulator, const widgets::WidgetFactory& factory,
+                             QWidget* parent)
+    : QDialog(parent), simulator_(simulator), factory_(factory) {
+    setWindowTitle(tr("Bind widget"));
+    for (const Field* f : simulator.fields()) paths_ << QString::fromStdString(f->path());
+
+    search_ = new QLineEdit(this);
+    search_->setPlaceholderText(tr("Search fields"));
+    search_->setClearButtonEnabled(true);
+    fields_ = new QListWidget(this);
+    fieldInfo_ = new QLabel(this);
+    fieldInfo_->setWordWrap(true);
+    types_ = new QComboBox(this);
+    set_ = new QRadioButton(tr("Set"), this);
+    force_ = new QRadioButton(tr("Force"), this);
+    set_->setChecked(true);
+
+    adapter_ = new QGroupBox(tr("Through a steering adapter"), this);
+    adapter_->setCheckable(true);
+    adapter_->setChecked(false);
+    scale_ = numberBox(1.0, adapter_);
+    bias_ = numberBox(0.0, adapter_);
+    useMin_ = new QCheckBox(tr("Minimum"), adapter_);
+    min_ = numberBox(0.0, adapter_);
+    useMax_ = new QCheckBox(tr("Maximum"), adapter_);
+    max_ = numberBox(0.0, adapter_);
+    threshold_ = numberBox(0.0, adapter_);
+    threshold_->setMinimum(0.0);
+    trigger_ = new QComboBox(adapter_);
+    trigger_->addItem(tr("(none)"), QString());
+    std::function<void(const Model&)> collect = [&](const Model& model) {
+        for (const auto& e : model.entryPoints()) {
+            const QString path = QString::fromStdString(e->path);
+            trigger_->addItem(path, path);
+        }
+        for (const auto& child : model.children()) collect(*child);
+    };
+    for (const auto& model : simulator.models()) collect(*model);
+
+    auto* adapterForm = new QFormLayout(adapter_);
+    adapterForm->addRow(tr("Scale"), scale_);
+    adapterForm->addRow(tr("Bias"), bias_);
+    adapterForm->addRow(useMin_, min_);
+    adapterForm->addRow(useMax_, max_);
+    adapterForm->addRow(tr("Threshold"), threshold_);
+    adapterForm->addRow(tr("Trigger"), trigger_);
+
+    buttons_ = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
+    connect(buttons_, &QDialogButtonBox::accepted, this, &QDialog::accept);
+    connect(buttons_, &QDialogButtonBox::rejected, this, &QDialog::reject);
+
+    auto* mode = new QHBoxLayout;
+    mode->addWidget(set_);
+    mode->addWidget(force_);
+    mode->addStretch();
+    auto* form = new QFormLayout;
+    form->addRow(tr("Widget"), types_);
+    form->addRow(tr("Command"), mode);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->addWidget(new QLabel(tr("Field"), this));
+    layout->addWidget(search_);
+    layout->addWidget(fields_, 1);
+    layout->addWidget(fieldInfo_);
+    layout->addLayout(form);
+    layout->addWidget(adapter_);
+    layout->addWidget(buttons_);
+
+    connect(search_, &QLineEdit::textChanged, this, &LinkageDialog::refilter);
+    connect(fields_, &QListWidget::currentTextChanged, this, &LinkageDialog::onFieldChanged);
+    refilter();
+    resize(520, 640);
+}
+
+void LinkageDialog::setFilter(const QString& text) { search_->setText(text); }
+
+void LinkageDialog::selectField(const QString& path) {
+    if (!fields_->findItems(path, Qt::MatchExactly).isEmpty()) {
+        fields_->setCurrentItem(fields_->findItems(path, Qt::MatchExactly).front());
+        return;
+    }
+    search_->clear();
+    const auto items = fields_->findItems(path, Qt::MatchExactly);
+    if (!items.isEmpty()) fields_->setCurrentItem(items.front());
+}
+
+void LinkageDialog::refilter() {
+    const QString current = fields_->currentItem() ? fields_->currentItem()->text() : QString();
+    const QStringList words = search_->text().split(QLatin1Char(' '), Qt::SkipEmptyParts);
+    fields_->clear();
+    for (const QString& path : paths_) {
+        const bool all = std::all_of(words.begin(), words.end(), [&](const QString& w) {
+            return path.contains(w, Qt::CaseInsensitive);
+        });
+        if (all) fields_->addItem(path);
+    }
+    const auto items = fields_->findItems(current, Qt::MatchExactly);
+    if (!items.isEmpty()) fields_->setCurrentItem(items.front());
+    onFieldChanged();
+}
+
+void LinkageDialog::onFieldChanged() {
+    types_->clear();
+    const Field* field = fields_->currentItem()
+                             ? simulator_.findField(fields_->currentItem()->text().toStdString())
+                             : nullptr;
+    if (!field) {
+        fieldInfo_->setText(tr("Choose a field to steer."));
+        buttons_->button(QDialogButtonBox::Ok)->setEnabled(false);
+        return;
+    }
+    const widgets::ValueDescription value = describeField(*field);
+    const QStringList compatible = factory_.typesFor(value);
+    for (const QString& name : compatible) {
+        const widgets::WidgetType* type = factory_.type(name);
+        types_->addItem(type && !type->description.isEmpty()
+                            ? QStringLiteral("%1 — %2").arg(name, type->description)
+                            : name,
+                        name);
+    }
+    const QString shape = QString::fromStdString(fieldTypeName(field->type(), field->count()));
+    const QString unit = field->meta().unit.empty() ? QStringLiteral("1")
+                                                    : QString::fromStdString(field->meta().unit);
+    if (compatible.isEmpty()) {
+        fieldInfo_->setText(tr("%1 (%2, %3): no widget can steer this field.").arg(
+            QString::fromStdString(field->path()), shape, unit));
+    } else {
+        fieldInfo_->setText(QStringLiteral("%1 (%2, %3)").arg(
+            QString::fromStdString(field->path()), shape, unit));
+    }
+    buttons_->button(QDialogButtonBox::Ok)->setEnabled(!compatible.isEmpty());
+}
+
+BindingSpec LinkageDialog::spec() const {
+    BindingSpec s;
+    s.fieldPath = fields_->currentItem() ? fields_->currentItem()->text() : QString();
+    s.widgetType = types_->currentData().toString();
+    s.force = force_->isChecked();
+    s.useAdapter = adapter_->isChecked();
+    s.scale = scale_->value();
+    s.bias = bias_->value();
+    if (useMin_->isChecked()) s.min = min_->value();
+    if (useMax_->isChecked()) s.max = max_->value();
+    s.threshold = threshold_->value();
+    s.trigger = trigger_->currentData().toString();
+    return s;
+}
+
+}  // namespace leme::gui::binding

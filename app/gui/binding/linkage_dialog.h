@@ -1,0 +1,64 @@
+#pragma once
+// The linkage dialog (thesis Fig 5.19): pick a field (a search box filters the paths), a widget
+// type that can steer it, set or force, and the options of an optional steering adapter.
+
+#include <QDialog>
+#include <QStringList>
+
+#include "app/gui/binding/field_binding.h"
+
+class QCheckBox;
+class QComboBox;
+class QDialogButtonBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QListWidget;
+class QRadioButton;
+class QGroupBox;
+
+namespace leme {
+class Simulator;
+}
+
+namespace leme::gui::binding {
+
+class LinkageDialog : public QDialog {
+    Q_OBJECT
+  public:
+    LinkageDialog(const Simulator& simulator, const widgets::WidgetFactory& factory,
+                  QWidget* parent = nullptr);
+
+    BindingSpec spec() const;
+    // For the tests and for "bind this field" entry points.
+    void selectField(const QString& path);
+    void setFilter(const QString& text);
+    QListWidget* fieldList() const { return fields_; }
+    QComboBox* widgetTypes() const { return types_; }
+
+  private:
+    void refilter();
+    void onFieldChanged();
+
+    const Simulator& simulator_;
+    const widgets::WidgetFactory& factory_;
+    QStringList paths_;
+    QLineEdit* search_;
+    QListWidget* fields_;
+    QLabel* fieldInfo_;
+    QComboBox* types_;
+    QRadioButton* set_;
+    QRadioButton* force_;
+    QGroupBox* adapter_;
+    QDoubleSpinBox* scale_;
+    QDoubleSpinBox* bias_;
+    QCheckBox* useMin_;
+    QDoubleSpinBox* min_;
+    QCheckBox* useMax_;
+    QDoubleSpinBox* max_;
+    QDoubleSpinBox* threshold_;
+    QComboBox* trigger_;
+    QDialogButtonBox* buttons_;
+};
+
+}  // namespace leme::gui::binding

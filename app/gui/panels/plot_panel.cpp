@@ -1,0 +1,164 @@
+#include "app/gui/panels/plot_panel.h"
+
+#include <QAction>
+#include <QChart>
+#include <QChartView>
+#include <QFile>
+#include <QFileDialog>
+#include <QLineSeries>
+#include <QTextStream>
+#include <QToolBar>
+#include <QValueAxis>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <map>
+
+#include "app/gui/panels/frame_fields.h"
+#include "kernel/field.h"
+
+namespace leme::gui::panels {
+
+PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
+    setObjectName(QStringLiteral("PlotPanel"));
+    chart_ = new QChart;
+    chart_->legend()->setAlignment(Qt::AlignBottom);
+    timeAxis_ = new QValueAxis(chart_);
+    timeAxis_->setTitleText(tr("Time (s)"));
+    valueAxis_ = new QValueAxis(chart_);
+    chart_->addAxis(timeAxis_, Qt::AlignBottom);
+    chart_->addAxis(valueAxis_, Qt::AlignLeft);
+    view_ = new QChartView(chart_, this);
+    view_->setRenderHint(QPainter::Antialiasing);
+
+    auto* bar = new QToolBar(this);
+    pause_ = bar->addAction(tr("Pause"));
+    pause_->setCheckable(true);
+    connect(pause_, &QAction::toggled, this, &PlotPanel::setPaused);
+    bar->addAction(tr("Clear"), this, &PlotPanel::clearSeries);
+    bar->addAction(tr("Export PNG…"), this, &PlotPanel::exportPngWithDialog);
+    bar->addAction(tr("Export CSV…"), this, &PlotPanel::exportCsvWithDialog);
+    auto* box = new QVBoxLayout(this);
+    box->setContentsMargins(0, 0, 0, 0);
+    box->setSpacing(0);
+    box->addWidget(bar);
+    box->addWidget(view_);
+    chart_->setTitle(tr("Plot a field from the model tree's context menu"));
+}
+
+void PlotPanel::setFrameLayout(const views::FrameLayout* layout) {
+    for (Series& s : series_) {
+        chart_->removeSeries(s.line);
+        delete s.line;
+    }
+    series_.clear();
+    layout_ = layout;
+    empty_ = true;
+    lastSerial_ = 0;
+}
+
+bool PlotPanel::addField(const QString& path) {
+    if (!layout_) return false;
+    const auto index = findFieldIndex(*layout_, path.toStdString());
+    if (!index) return false;
+    for (const Series& s : series_) {
+        if (s.field == *index) return true;  // already plotted
+    }
+    const Field& field = layout_->field(*index);
+    for (std::size_t e = 0; e < field.count(); ++e) {
+        Series s{*index, e,
+                 field.count() == 1 ? path : QStringLiteral("%1[%2]").arg(path).arg(e), nullptr};
+        s.line = new QLineSeries;
+        s.line->setName(s.name);
+        chart_->addSeries(s.line);
+        s.line->attachAxis(timeAxis_);
+        s.line->attachAxis(valueAxis_);
+        series_.push_back(s);
+    }
+    chart_->setTitle(QString());
+    return true;
+}
+
+void PlotPanel::showFrame(const views::SimulationFrame& frame) {
+    if (paused_ || series_.empty() || !layout_ || !layout_->holds(frame)) return;
+    if (frame.serial == lastSerial_) return;
+    lastSerial_ = frame.serial;
+    const double t = double(frame.simulationTime) * 1e-9;
+    for (Series& s : series_) {
+        const double v = layout_->elementAsDouble(frame, s.field, s.element);
+        if (empty_) {
+            minValue_ = maxValue_ = v;
+            firstTime_ = t;
+            empty_ = false;
+        }
+        minValue_ = std::min(minValue_, v);
+        maxValue_ = std::max(maxValue_, v);
+        s.line->append(t, v);
+        if (s.line->count() > kMaxPoints) {
+            s.line->removePoints(0, s.line->count() - kMaxPoints);
+            firstTime_ = s.line->at(0).x();
+        }
+    }
+    timeAxis_->setRange(firstTime_, std::max(t, firstTime_ + 1e-6));
+    const double margin = std::max(1e-9, (maxValue_ - minValue_) * 0.05);
+    valueAxis_->setRange(minValue_ - margin, maxValue_ + margin);
+}
+
+void PlotPanel::clearSeries() {
+    for (Series& s : series_) s.line->clear();
+    empty_ = true;
+}
+
+void PlotPanel::setPaused(bool paused) {
+    paused_ = paused;
+    if (pause_->isChecked() != paused) pause_->setChecked(paused);
+}
+
+int PlotPanel::pointCount() const {
+    int n = 0;
+    for (const Series& s : series_) n += s.line->count();
+    return n;
+}
+
+bool PlotPanel::exportPng(const QString& file) { return view_->grab().save(file, "PNG"); }
+
+bool PlotPanel::exportCsv(const QString& file) const {
+    QFile out(file);
+    if (!out.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text)) return false;
+    QTextStream text(&out);
+    // One row per time, one column per series (every series gets a point per frame).
+    text << "time_s";
+    std::map<double, std::vector<QString>> rows;
+    for (std::size_t i = 0; i < series_.size(); ++i) {
+        text << ',' << series_[i].name;
+        for (const QPointF& p : series_[i].line->points()) {
+            auto& row = rows[p.x()];
+            row.resize(series_.size());
+            row[i] = QString::number(p.y(), 'g', 17);
+        }
+    }
+    text << '\n';
+    for (const auto& [time, values] : rows) {
+        text << QString::number(time, 'g', 15);
+        for (std::size_t i = 0; i < series_.size(); ++i) {
+            text << ',' << (i < values.size() ? values[i] : QString());
+        }
+        text << '\n';
+    }
+    return text.status() == QTextStream::Ok;
+}
+
+void PlotPanel::exportPngWithDialog() {
+    const QString file = QFileDialog::getSaveFileName(this, tr("Export plot"),
+                                                      QStringLiteral("plot.png"),
+                                                      tr("PNG images (*.png)"));
+    if (!file.isEmpty()) exportPng(file);
+}
+
+void PlotPanel::exportCsvWithDialog() {
+    const QString file = QFileDialog::getSaveFileName(this, tr("Export plot data"),
+                                                      QStringLiteral("plot.csv"),
+                                                      tr("CSV files (*.csv)"));
+    if (!file.isEmpty()) exportCsv(file);
+}
+
+}  // namespace leme::gui::panels

@@ -1,0 +1,116 @@
+#include "app/gui/panels/scheduler_panel.h"
+
+#include <QHeaderView>
+#include <QPointer>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "kernel/entry_point.h"
+#include "kernel/scheduler.h"
+#include "kernel/simulator.h"
+
+namespace leme::gui::panels {
+
+namespace {
+enum Column { kTask, kEntryPoints, kPeriod, kNext, kRepeat, kColumns };
+
+struct TaskRow {
+    QString name;
+    QString entryPoints;
+    Nanoseconds period = -1;  // -1: not scheduled
+    Nanoseconds next = 0;
+    std::int64_t repeat = 0;
+};
+
+QString seconds(Nanoseconds ns) { return QString::number(nanosecondsToSeconds(ns), 'g', 9); }
+}  // namespace
+
+SchedulerPanel::SchedulerPanel(Poster poster, QWidget* parent)
+    : QWidget(parent), poster_(std::move(poster)) {
+    setObjectName(QStringLiteral("SchedulerPanel"));
+    table_ = new QTableWidget(0, kColumns, this);
+    table_->setHorizontalHeaderLabels(
+        {tr("Task"), tr("Entry points"), tr("Period"), tr("Next run"), tr("Runs left")});
+    table_->horizontalHeader()->setSectionResizeMode(kEntryPoints, QHeaderView::Stretch);
+    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table_->verticalHeader()->hide();
+    auto* refreshButton = new QPushButton(tr("Refresh"), this);
+    connect(refreshButton, &QPushButton::clicked, this, &SchedulerPanel::refresh);
+    auto* box = new QVBoxLayout(this);
+    box->setContentsMargins(0, 0, 0, 0);
+    box->addWidget(table_);
+    box->addWidget(refreshButton, 0, Qt::AlignRight);
+    timer_ = new QTimer(this);
+    timer_->setInterval(1000);
+    connect(timer_, &QTimer::timeout, this, [this] {
+        if (isVisible()) refresh();
+    });
+}
+
+void SchedulerPanel::setActive(bool active) {
+    active_ = active;
+    if (!active) {
+        table_->setRowCount(0);
+        timer_->stop();
+        return;
+    }
+    timer_->start();
+    refresh();
+}
+
+void SchedulerPanel::refresh() {
+    if (!active_ || !poster_) return;
+    auto rows = std::make_shared<std::vector<TaskRow>>();
+    QPointer<SchedulerPanel> self(this);
+    poster_(
+        [rows](Simulator& sim) {
+            Scheduler& scheduler = sim.scheduler();
+            std::map<const leme::Task*, ScheduledEvent> events;
+            for (const ScheduledEvent& e : scheduler.pending()) events.emplace(e.task, e);
+            for (const auto& task : scheduler.tasks()) {
+                TaskRow row;
+                row.name = QString::fromStdString(task->name);
+                QStringList names;
+                for (const EntryPoint* e : task->entryPoints) {
+                    if (e) names << QString::fromStdString(e->path);
+                }
+                row.entryPoints = names.join(QStringLiteral(", "));
+                if (auto it = events.find(task.get()); it != events.end()) {
+                    row.period = it->second.period;
+                    row.next = it->second.nextTime;
+                    row.repeat = it->second.repeat;
+                }
+                rows->push_back(row);
+            }
+            return Result::success();
+        },
+        [self, rows](const Result& result) {
+            if (!self || !result.ok) return;
+            QTableWidget* table = self->table_;
+            table->setRowCount(int(rows->size()));
+            for (int i = 0; i < int(rows->size()); ++i) {
+                const TaskRow& row = (*rows)[std::size_t(i)];
+                const bool scheduled = row.period >= 0;
+                table->setItem(i, kTask, new QTableWidgetItem(row.name));
+                table->setItem(i, kEntryPoints, new QTableWidgetItem(row.entryPoints));
+                table->setItem(i, kPeriod,
+                               new QTableWidgetItem(!scheduled       ? tr("not scheduled")
+                                                    : row.period > 0 ? tr("%1 s").arg(seconds(row.period))
+                                                                     : tr("once")));
+                table->setItem(i, kNext, new QTableWidgetItem(
+                                             scheduled ? tr("%1 s").arg(seconds(row.next)) : QString()));
+                table->setItem(i, kRepeat,
+                               new QTableWidgetItem(!scheduled      ? QString()
+                                                    : row.repeat < 0 ? tr("for ever")
+                                                                     : QString::number(row.repeat)));
+            }
+            Q_EMIT self->refreshed();
+        });
+}
+
+}  // namespace leme::gui::panels

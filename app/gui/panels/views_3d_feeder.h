@@ -1,0 +1,56 @@
+#pragma once
+// Feeds the Qt 3D attitude and orbit views (issue 8) from the frames: the attitude, the simulated
+// and determined Sun, the solar array wings and the sensor shadows; the orbit trail (accumulated
+// frame by frame), the spacecraft, the Sun direction and the sidereal angle of the frame's epoch.
+// Fields a scenario lacks are simply not fed, so the views keep their default scene.
+
+#include <QList>
+#include <QObject>
+#include <QVector3D>
+#include <array>
+#include <optional>
+
+#include "kernel/calendar.h"
+#include "views/simulation_frame.h"
+
+namespace leme::views {
+class AttitudeView;
+class OrbitView;
+}  // namespace leme::views
+
+namespace leme::gui::panels {
+
+class Views3DFeeder : public QObject {
+    Q_OBJECT
+  public:
+    static constexpr int kMaxTrailPoints = 20000;
+
+    Views3DFeeder(views::AttitudeView* attitude, views::OrbitView* orbit,
+                  QObject* parent = nullptr);
+
+    // A new scenario (or none: `layout` null); the trail starts again.
+    void setLayout(const views::FrameLayout* layout, TaiNanoseconds epoch);
+    void showFrame(const views::SimulationFrame& frame);
+
+    int trailSize() const { return static_cast<int>(trail_.size()); }
+
+  private:
+    using Index = std::optional<std::size_t>;
+    QVector3D vector3(const views::SimulationFrame& frame, std::size_t field) const;
+    double scalar(const views::SimulationFrame& frame, const Index& field) const;
+
+    views::AttitudeView* attitude_;
+    views::OrbitView* orbit_;
+    const views::FrameLayout* layout_ = nullptr;
+    TaiNanoseconds epoch_ = 0;
+    Index attitudeField_, sunField_, determinedSunField_, positionField_, sunDirectionField_;
+    struct Panel {
+        Index angle, offset, width, height, side;
+    };
+    std::array<Panel, 2> panels_{};
+    std::array<Index, 8> shadows_{};
+    QList<QVector3D> trail_;
+    Nanoseconds lastTime_ = -1;
+};
+
+}  // namespace leme::gui::panels

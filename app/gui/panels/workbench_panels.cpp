@@ -1,0 +1,114 @@
+#include "app/gui/panels/workbench_panels.h"
+
+#include <QAction>
+#include <QDockWidget>
+#include <QLabel>
+#include <QMainWindow>
+#include <QOpenGLContext>
+
+#include "app/gui/panels/breakpoints_dialog.h"
+#include "app/gui/panels/plot_panel.h"
+#include "app/gui/panels/scheduler_panel.h"
+#include "app/gui/panels/view_3d_holder.h"
+#include "app/gui/panels/views_3d_feeder.h"
+#include "app/gui/simulation_worker.h"
+#include "views/3d/attitude_view.h"
+#include "views/3d/orbit_view.h"
+#include "views/model_tree_panel.h"
+
+namespace leme::gui::panels {
+
+WorkbenchPanels::WorkbenchPanels(QMainWindow* window, SimulationWorker* worker,
+                                 views::ModelTreePanel* tree)
+    : QObject(window), window_(window), worker_(worker) {
+    auto poster = [worker](SimulationWorker::Task task, views::CommandSender::Answer answer) {
+        if (worker->isReady()) worker->runTask(std::move(task), std::move(answer));
+    };
+
+    // Qt 3D needs OpenGL (the offscreen platform has none): without it the docks say so.
+    QOpenGLContext probe;
+    const bool hasGl = probe.create();
+    attitude_ = hasGl ? new views::AttitudeView(window) : nullptr;
+    orbit_ = hasGl ? new views::OrbitView(window) : nullptr;
+    feeder_ = new Views3DFeeder(attitude_, orbit_, this);
+    auto orNotice = [this](views::Scene3DWidget* view) -> QWidget* {
+        if (view) return new View3DHolder(view, window_);
+        auto* notice = new QLabel(tr("No OpenGL: the 3D view is not available."), window_);
+        notice->setAlignment(Qt::AlignCenter);
+        return notice;
+    };
+    QDockWidget* attitude = addDock(orNotice(attitude_), tr("Attitude"),
+                                    QStringLiteral("AttitudeDock"), Qt::RightDockWidgetArea);
+    QDockWidget* orbit = addDock(orNotice(orbit_), tr("Orbit"), QStringLiteral("OrbitDock"),
+                                 Qt::RightDockWidgetArea);
+    window->splitDockWidget(attitude, orbit, Qt::Vertical);
+    window->resizeDocks({attitude}, {480}, Qt::Horizontal);
+
+    plots_ = new PlotPanel(window);
+    plotsDock_ = addDock(plots_, tr("Plots"), QStringLiteral("PlotsDock"), Qt::BottomDockWidgetArea);
+    scheduler_ = new SchedulerPanel(poster, window);
+    QDockWidget* schedulerDock = addDock(scheduler_, tr("Scheduler"), QStringLiteral("SchedulerDock"),
+                                     Qt::BottomDockWidgetArea);
+    // Tabbed with the first bottom dock (the event log), so the default layout keeps its shape.
+    for (QDockWidget* dock : window->findChildren<QDockWidget*>()) {
+        if (dock != plotsDock_ && dock != schedulerDock &&
+            window->dockWidgetArea(dock) == Qt::BottomDockWidgetArea) {
+            window->tabifyDockWidget(dock, plotsDock_);
+            window->tabifyDockWidget(plotsDock_, schedulerDock);
+            dock->raise();
+            break;
+        }
+    }
+
+    breakpoints_ = new BreakpointsDialog(poster, window);
+    breakpointsAction_ = new QAction(tr("&Breakpoints…"), this);
+    breakpointsAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_B));
+    connect(breakpointsAction_, &QAction::triggered, this, [this] {
+        breakpoints_->refresh();
+        breakpoints_->show();
+        breakpoints_->raise();
+    });
+
+    connect(tree, &views::ModelTreePanel::plotRequested, this, [this](const QString& path) {
+        if (plots_->addField(path)) {
+            plotsDock_->show();
+            plotsDock_->raise();
+        }
+    });
+}
+
+QDockWidget* WorkbenchPanels::addDock(QWidget* panel, const QString& title,
+                                      const QString& objectName, Qt::DockWidgetArea area) {
+    auto* dock = new QDockWidget(title, window_);
+    dock->setObjectName(objectName);
+    dock->setWidget(panel);
+    window_->addDockWidget(area, dock);
+    return dock;
+}
+
+void WorkbenchPanels::scenarioClosed() {
+    feeder_->setLayout(nullptr, 0);
+    plots_->setFrameLayout(nullptr);
+    scheduler_->setActive(false);
+    breakpoints_->clear();
+}
+
+void WorkbenchPanels::scenarioLoaded() {
+    feeder_->setLayout(&worker_->layout(), worker_->epoch());
+    plots_->setFrameLayout(&worker_->layout());
+    scheduler_->setActive(true);
+    breakpoints_->refresh();
+    showFrame(worker_->frame());
+}
+
+void WorkbenchPanels::showFrame(const views::SimulationFrame& frame) {
+    feeder_->showFrame(frame);
+    plots_->showFrame(frame);
+}
+
+void WorkbenchPanels::breakpointHit(const QString& message) {
+    breakpoints_->showHit(message);
+    breakpoints_->refresh();
+}
+
+}  // namespace leme::gui::panels

@@ -1,0 +1,66 @@
+#pragma once
+// The workbench's extra docks and dialogs, kept out of main_window.cpp: the Qt 3D attitude and
+// orbit views fed from the frames (issue 8), the breakpoints dialog, the plots and the scheduler.
+// The main window creates it with its docks and forwards the scenario's lifecycle and the frames.
+
+#include <QObject>
+
+#include "views/simulation_frame.h"
+
+class QAction;
+class QDockWidget;
+class QMainWindow;
+
+namespace leme::views {
+class AttitudeView;
+class ModelTreePanel;
+class OrbitView;
+}  // namespace leme::views
+
+namespace leme::gui {
+class SimulationWorker;
+}
+
+namespace leme::gui::panels {
+
+class BreakpointsDialog;
+class PlotPanel;
+class SchedulerPanel;
+class Views3DFeeder;
+
+class WorkbenchPanels : public QObject {
+    Q_OBJECT
+  public:
+    WorkbenchPanels(QMainWindow* window, SimulationWorker* worker, views::ModelTreePanel* tree);
+
+    void scenarioClosed();  // before another one opens
+    void scenarioLoaded();
+    void showFrame(const views::SimulationFrame& frame);
+    void breakpointHit(const QString& message);
+
+    QAction* breakpointsAction() const { return breakpointsAction_; }
+    views::AttitudeView* attitudeView() const { return attitude_; }
+    views::OrbitView* orbitView() const { return orbit_; }
+    Views3DFeeder* feeder() const { return feeder_; }
+    BreakpointsDialog* breakpoints() const { return breakpoints_; }
+    PlotPanel* plots() const { return plots_; }
+    SchedulerPanel* scheduler() const { return scheduler_; }
+    QDockWidget* plotsDock() const { return plotsDock_; }
+
+  private:
+    QDockWidget* addDock(QWidget* panel, const QString& title, const QString& objectName,
+                         Qt::DockWidgetArea area);
+
+    QMainWindow* window_;
+    SimulationWorker* worker_;
+    views::AttitudeView* attitude_;
+    views::OrbitView* orbit_;
+    Views3DFeeder* feeder_;
+    BreakpointsDialog* breakpoints_;
+    PlotPanel* plots_;
+    SchedulerPanel* scheduler_;
+    QDockWidget* plotsDock_ = nullptr;
+    QAction* breakpointsAction_;
+};
+
+}  // namespace leme::gui::panels
