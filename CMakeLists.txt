@@ -21,7 +21,8 @@ add_library(leme_warnings INTERFACE)
 target_compile_options(leme_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wnon-virtual-dtor
   -Wno-missing-field-initializers  # designated initialisers leave defaulted members out on purpose
-  -Wold-style-cast -Woverloaded-virtual -Wnull-dereference
+  # (-Wnull-dereference is left out: at -O2 GCC 12 reports false positives through QPointer.)
+  -Wold-style-cast -Woverloaded-virtual
   $<$<BOOL:${LEME_WARNINGS_AS_ERRORS}>:-Werror>)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

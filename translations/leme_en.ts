@@ -231,6 +231,10 @@
         <source>The language changes the next time Leme starts.</source>
         <translation>The language changes the next time Leme starts.</translation>
     </message>
+    <message>
+        <source>&amp;Bind widget…</source>
+        <translation>&amp;Bind widget…</translation>
+    </message>
 </context>
 <context>
     <name>leme::gui::SimulationStatus</name>
@@ -328,6 +332,115 @@
     <message>
         <source>no scenario is open</source>
         <translation>no scenario is open</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::binding::BindingManager</name>
+    <message>
+        <source>Bind widget</source>
+        <translation>Bind widget</translation>
+    </message>
+    <message>
+        <source>The widget could not be bound: %1</source>
+        <translation>The widget could not be bound: %1</translation>
+    </message>
+    <message>
+        <source>%1 — %2%3</source>
+        <translation>%1 — %2%3</translation>
+    </message>
+    <message>
+        <source> (force)</source>
+        <translation> (force)</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::binding::FieldBinding</name>
+    <message>
+        <source>no scenario is loaded</source>
+        <translation>no scenario is loaded</translation>
+    </message>
+    <message>
+        <source>no field %1</source>
+        <translation>no field %1</translation>
+    </message>
+    <message>
+        <source>the field %1 is not in the frames</source>
+        <translation>the field %1 is not in the frames</translation>
+    </message>
+    <message>
+        <source>the widget %1 cannot be bound yet</source>
+        <translation>the widget %1 cannot be bound yet</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::binding::LinkageDialog</name>
+    <message>
+        <source>Bind widget</source>
+        <translation>Bind widget</translation>
+    </message>
+    <message>
+        <source>Search fields</source>
+        <translation>Search fields</translation>
+    </message>
+    <message>
+        <source>Set</source>
+        <translation>Set</translation>
+    </message>
+    <message>
+        <source>Force</source>
+        <translation>Force</translation>
+    </message>
+    <message>
+        <source>Through a steering adapter</source>
+        <translation>Through a steering adapter</translation>
+    </message>
+    <message>
+        <source>Minimum</source>
+        <translation>Minimum</translation>
+    </message>
+    <message>
+        <source>Maximum</source>
+        <translation>Maximum</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>(none)</translation>
+    </message>
+    <message>
+        <source>Scale</source>
+        <translation>Scale</translation>
+    </message>
+    <message>
+        <source>Bias</source>
+        <translation>Bias</translation>
+    </message>
+    <message>
+        <source>Threshold</source>
+        <translation>Threshold</translation>
+    </message>
+    <message>
+        <source>Trigger</source>
+        <translation>Trigger</translation>
+    </message>
+    <message>
+        <source>Widget</source>
+        <translation>Widget</translation>
+    </message>
+    <message>
+        <source>Command</source>
+        <translation>Command</translation>
+    </message>
+    <message>
+        <source>Field</source>
+        <translation>Field</translation>
+    </message>
+    <message>
+        <source>Choose a field to steer.</source>
+        <translation>Choose a field to steer.</translation>
+    </message>
+    <message>
+        <source>%1 (%2, %3): no widget can steer this field.</source>
+        <translation>%1 (%2, %3): no widget can steer this field.</translation>
     </message>
 </context>
 <context>
@@ -554,6 +667,210 @@ Values: true/false, numbers, [a,b,c], enum names.</translation>
     <message>
         <source>Simulated seconds to run (AFAP) before the screenshot.</source>
         <translation>Simulated seconds to run (AFAP) before the screenshot.</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::BreakpointsDialog</name>
+    <message>
+        <source>Breakpoints</source>
+        <translation>Breakpoints</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Rules</source>
+        <translation>Rules</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Mode</translation>
+    </message>
+    <message>
+        <source>Enabled</source>
+        <translation>Enabled</translation>
+    </message>
+    <message>
+        <source>e.g. high-rate</source>
+        <translation>e.g. high-rate</translation>
+    </message>
+    <message>
+        <source>PATH OP VALUE; PATH changes; ENTRYPOINT runs</source>
+        <translation>PATH OP VALUE; PATH changes; ENTRYPOINT runs</translation>
+    </message>
+    <message>
+        <source>All rules at once</source>
+        <translation>All rules at once</translation>
+    </message>
+    <message>
+        <source>&amp;Add</source>
+        <translation>&amp;Add</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1</source>
+        <translation>Breakpoint %1</translation>
+    </message>
+    <message>
+        <source>Re&amp;move</source>
+        <translation>Re&amp;move</translation>
+    </message>
+    <message>
+        <source>Name:</source>
+        <translation>Name:</translation>
+    </message>
+    <message>
+        <source>Rules:</source>
+        <translation>Rules:</translation>
+    </message>
+    <message>
+        <source>Rule refused: %1</source>
+        <translation>Rule refused: %1</translation>
+    </message>
+    <message>
+        <source>A breakpoint needs at least one rule.</source>
+        <translation>A breakpoint needs at least one rule.</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 added</source>
+        <translation>Breakpoint %1 added</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 removed</source>
+        <translation>Breakpoint %1 removed</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 enabled</source>
+        <translation>Breakpoint %1 enabled</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 disabled</source>
+        <translation>Breakpoint %1 disabled</translation>
+    </message>
+    <message>
+        <source>all</source>
+        <translation>all</translation>
+    </message>
+    <message>
+        <source>any</source>
+        <translation>any</translation>
+    </message>
+    <message>
+        <source>Hit: %1</source>
+        <translation>Hit: %1</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::PlotPanel</name>
+    <message>
+        <source>Time (s)</source>
+        <translation>Time (s)</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>Clear</translation>
+    </message>
+    <message>
+        <source>Export PNG…</source>
+        <translation>Export PNG…</translation>
+    </message>
+    <message>
+        <source>Export CSV…</source>
+        <translation>Export CSV…</translation>
+    </message>
+    <message>
+        <source>Plot a field from the model tree&apos;s context menu</source>
+        <translation>Plot a field from the model tree&apos;s context menu</translation>
+    </message>
+    <message>
+        <source>Export plot</source>
+        <translation>Export plot</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>PNG images (*.png)</translation>
+    </message>
+    <message>
+        <source>Export plot data</source>
+        <translation>Export plot data</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV files (*.csv)</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::SchedulerPanel</name>
+    <message>
+        <source>Task</source>
+        <translation>Task</translation>
+    </message>
+    <message>
+        <source>Entry points</source>
+        <translation>Entry points</translation>
+    </message>
+    <message>
+        <source>Period</source>
+        <translation>Period</translation>
+    </message>
+    <message>
+        <source>Next run</source>
+        <translation>Next run</translation>
+    </message>
+    <message>
+        <source>Runs left</source>
+        <translation>Runs left</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>Refresh</translation>
+    </message>
+    <message>
+        <source>not scheduled</source>
+        <translation>not scheduled</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>once</source>
+        <translation>once</translation>
+    </message>
+    <message>
+        <source>for ever</source>
+        <translation>for ever</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::WorkbenchPanels</name>
+    <message>
+        <source>Attitude</source>
+        <translation>Attitude</translation>
+    </message>
+    <message>
+        <source>Orbit</source>
+        <translation>Orbit</translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation>Plots</translation>
+    </message>
+    <message>
+        <source>Scheduler</source>
+        <translation>Scheduler</translation>
+    </message>
+    <message>
+        <source>&amp;Breakpoints…</source>
+        <translation>&amp;Breakpoints…</translation>
+    </message>
+    <message>
+        <source>No OpenGL: the 3D view is not available.</source>
+        <translation>No OpenGL: the 3D view is not available.</translation>
     </message>
 </context>
 </TS>

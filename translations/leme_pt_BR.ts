@@ -231,6 +231,10 @@
         <source>The language changes the next time Leme starts.</source>
         <translation>O idioma muda na próxima vez que o Leme for iniciado.</translation>
     </message>
+    <message>
+        <source>&amp;Bind widget…</source>
+        <translation>&amp;Vincular widget…</translation>
+    </message>
 </context>
 <context>
     <name>leme::gui::SimulationStatus</name>
@@ -328,6 +332,115 @@
     <message>
         <source>no scenario is open</source>
         <translation>nenhum cenário está aberto</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::binding::BindingManager</name>
+    <message>
+        <source>Bind widget</source>
+        <translation>Vincular widget</translation>
+    </message>
+    <message>
+        <source>The widget could not be bound: %1</source>
+        <translation>Não foi possível vincular o widget: %1</translation>
+    </message>
+    <message>
+        <source>%1 — %2%3</source>
+        <translation>%1 — %2%3</translation>
+    </message>
+    <message>
+        <source> (force)</source>
+        <translation> (forçado)</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::binding::FieldBinding</name>
+    <message>
+        <source>no scenario is loaded</source>
+        <translation>nenhum cenário está carregado</translation>
+    </message>
+    <message>
+        <source>no field %1</source>
+        <translation>não há o campo %1</translation>
+    </message>
+    <message>
+        <source>the field %1 is not in the frames</source>
+        <translation>o campo %1 não está nos quadros</translation>
+    </message>
+    <message>
+        <source>the widget %1 cannot be bound yet</source>
+        <translation>o widget %1 ainda não pode ser vinculado</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::binding::LinkageDialog</name>
+    <message>
+        <source>Bind widget</source>
+        <translation>Vincular widget</translation>
+    </message>
+    <message>
+        <source>Search fields</source>
+        <translation>Buscar campos</translation>
+    </message>
+    <message>
+        <source>Set</source>
+        <translation>Atribuir</translation>
+    </message>
+    <message>
+        <source>Force</source>
+        <translation>Forçar</translation>
+    </message>
+    <message>
+        <source>Through a steering adapter</source>
+        <translation>Por um adaptador de controle</translation>
+    </message>
+    <message>
+        <source>Minimum</source>
+        <translation>Mínimo</translation>
+    </message>
+    <message>
+        <source>Maximum</source>
+        <translation>Máximo</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>(nenhum)</translation>
+    </message>
+    <message>
+        <source>Scale</source>
+        <translation>Escala</translation>
+    </message>
+    <message>
+        <source>Bias</source>
+        <translation>Deslocamento</translation>
+    </message>
+    <message>
+        <source>Threshold</source>
+        <translation>Limiar</translation>
+    </message>
+    <message>
+        <source>Trigger</source>
+        <translation>Disparar</translation>
+    </message>
+    <message>
+        <source>Widget</source>
+        <translation>Widget</translation>
+    </message>
+    <message>
+        <source>Command</source>
+        <translation>Comando</translation>
+    </message>
+    <message>
+        <source>Field</source>
+        <translation>Campo</translation>
+    </message>
+    <message>
+        <source>Choose a field to steer.</source>
+        <translation>Escolha um campo a controlar.</translation>
+    </message>
+    <message>
+        <source>%1 (%2, %3): no widget can steer this field.</source>
+        <translation>%1 (%2, %3): nenhum widget pode controlar este campo.</translation>
     </message>
 </context>
 <context>
@@ -554,6 +667,210 @@ Valores: true/false, números, [a,b,c], nomes de enumeração.</translation>
     <message>
         <source>Simulated seconds to run (AFAP) before the screenshot.</source>
         <translation>Segundos simulados a executar (AFAP) antes da captura.</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::BreakpointsDialog</name>
+    <message>
+        <source>Breakpoints</source>
+        <translation>Pontos de parada</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Nome</translation>
+    </message>
+    <message>
+        <source>Rules</source>
+        <translation>Regras</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Modo</translation>
+    </message>
+    <message>
+        <source>Enabled</source>
+        <translation>Ativo</translation>
+    </message>
+    <message>
+        <source>e.g. high-rate</source>
+        <translation>p. ex. taxa-alta</translation>
+    </message>
+    <message>
+        <source>PATH OP VALUE; PATH changes; ENTRYPOINT runs</source>
+        <translation>CAMINHO OP VALOR; CAMINHO changes; PONTODEENTRADA runs</translation>
+    </message>
+    <message>
+        <source>All rules at once</source>
+        <translation>Todas as regras ao mesmo tempo</translation>
+    </message>
+    <message>
+        <source>&amp;Add</source>
+        <translation>&amp;Adicionar</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1</source>
+        <translation>Ponto de parada %1</translation>
+    </message>
+    <message>
+        <source>Re&amp;move</source>
+        <translation>Re&amp;mover</translation>
+    </message>
+    <message>
+        <source>Name:</source>
+        <translation>Nome:</translation>
+    </message>
+    <message>
+        <source>Rules:</source>
+        <translation>Regras:</translation>
+    </message>
+    <message>
+        <source>Rule refused: %1</source>
+        <translation>Regra recusada: %1</translation>
+    </message>
+    <message>
+        <source>A breakpoint needs at least one rule.</source>
+        <translation>Um ponto de parada precisa de pelo menos uma regra.</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 added</source>
+        <translation>Ponto de parada %1 adicionado</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 removed</source>
+        <translation>Ponto de parada %1 removido</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 enabled</source>
+        <translation>Ponto de parada %1 ativado</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 disabled</source>
+        <translation>Ponto de parada %1 desativado</translation>
+    </message>
+    <message>
+        <source>all</source>
+        <translation>todas</translation>
+    </message>
+    <message>
+        <source>any</source>
+        <translation>qualquer</translation>
+    </message>
+    <message>
+        <source>Hit: %1</source>
+        <translation>Disparou: %1</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::PlotPanel</name>
+    <message>
+        <source>Time (s)</source>
+        <translation>Tempo (s)</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pausar</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>Limpar</translation>
+    </message>
+    <message>
+        <source>Export PNG…</source>
+        <translation>Exportar PNG…</translation>
+    </message>
+    <message>
+        <source>Export CSV…</source>
+        <translation>Exportar CSV…</translation>
+    </message>
+    <message>
+        <source>Plot a field from the model tree&apos;s context menu</source>
+        <translation>Plote um campo pelo menu de contexto da árvore de modelos</translation>
+    </message>
+    <message>
+        <source>Export plot</source>
+        <translation>Exportar gráfico</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>Imagens PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>Export plot data</source>
+        <translation>Exportar dados do gráfico</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>Arquivos CSV (*.csv)</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::SchedulerPanel</name>
+    <message>
+        <source>Task</source>
+        <translation>Tarefa</translation>
+    </message>
+    <message>
+        <source>Entry points</source>
+        <translation>Pontos de entrada</translation>
+    </message>
+    <message>
+        <source>Period</source>
+        <translation>Período</translation>
+    </message>
+    <message>
+        <source>Next run</source>
+        <translation>Próxima execução</translation>
+    </message>
+    <message>
+        <source>Runs left</source>
+        <translation>Execuções restantes</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>Atualizar</translation>
+    </message>
+    <message>
+        <source>not scheduled</source>
+        <translation>não agendada</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>once</source>
+        <translation>uma vez</translation>
+    </message>
+    <message>
+        <source>for ever</source>
+        <translation>sempre</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::WorkbenchPanels</name>
+    <message>
+        <source>Attitude</source>
+        <translation>Atitude</translation>
+    </message>
+    <message>
+        <source>Orbit</source>
+        <translation>Órbita</translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation>Gráficos</translation>
+    </message>
+    <message>
+        <source>Scheduler</source>
+        <translation>Escalonador</translation>
+    </message>
+    <message>
+        <source>&amp;Breakpoints…</source>
+        <translation>&amp;Pontos de parada…</translation>
+    </message>
+    <message>
+        <source>No OpenGL: the 3D view is not available.</source>
+        <translation>Sem OpenGL: a vista 3D não está disponível.</translation>
     </message>
 </context>
 </TS>

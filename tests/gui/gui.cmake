@@ -16,3 +16,8 @@ set_tests_properties(test_gui_stall PROPERTIES RUN_SERIAL TRUE)
 leme_gui_test(test_gui_translations gui/test_gui_translations.cpp)
 target_compile_definitions(test_gui_translations PRIVATE
   LEME_LUPDATE="$<TARGET_FILE:Qt6::lupdate>")
+leme_gui_test(test_gui_panels gui/test_gui_panels.cpp gui/gui_test_support.h)
+# The 3D docks render through Qt 3D: a display is needed (CI runs ctest under xvfb-run).
+set_tests_properties(test_gui_panels PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")
+leme_gui_test(test_gui_binding gui/test_gui_binding.cpp gui/gui_test_support.h)

@@ -19,7 +19,7 @@ add_library(leme_warnings INTERFACE)
 target_compile_options(leme_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wnon-virtual-dtor
   -Wno-missing-field-initializers
-  -Wold-style-cast -Woverloaded-virtual -Wnull-dereference -Werror)
+  -Wold-style-cast -Woverloaded-virtual -Werror)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Test 3DCore 3DRender 3DExtras 3DInput)
 
