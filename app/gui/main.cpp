@@ -51,6 +51,9 @@ int main(int argc, char* argv[]) {
         return 2;
     }
 
+    // The 3D docks copy their rendered image into the window only for screenshots (a window
+    // grab cannot see Qt 3D's native surfaces, and the copy costs a software-GL readback).
+    application.setProperty("leme.screenshot", parser.isSet(screenshot));
     leme::gui::MainWindow window;
     if (parser.isSet(screenshot)) {
         window.setReportErrorsToStderr(true);

@@ -242,7 +242,9 @@ class BindingTest : public QObject {
         const int moves = 40;
         turnKnob(knob, 120.0, moves, 4);
         const std::uint64_t sent = binding->commandsSent() - sentBefore;
-        QVERIFY2(sent >= 2 && sent < static_cast<std::uint64_t>(moves),
+        // An AFAP run can deliver a frame between any two moves, so this bound is "at most one
+        // per move and frame"; the held case above shows the coalescing itself.
+        QVERIFY2(sent >= 2 && sent <= static_cast<std::uint64_t>(moves) + 1,
                  qPrintable(QString::number(sent)));
         // Every command of the drag (all but the release's) went out on a different frame.
         std::vector<std::uint64_t> serials(binding->sentAtSerials().begin() +

@@ -35,6 +35,10 @@ class PanelsTest : public QObject {
         window_ = std::make_unique<MainWindow>();
         window_->resize(1400, 900);
         window_->show();
+        // The 3D docks start closed (software GL costs an AFAP run its CPU); open them here.
+        for (const char* name : {"AttitudeDock", "OrbitDock"}) {
+            if (auto* dock = window_->findChild<QDockWidget*>(QLatin1String(name))) dock->show();
+        }
         QVERIFY(testing::openAndWait(*window_, testing::scenarioPath("baseline"), 120000));
         QVERIFY(window_->panels());
         // A missing OpenGL fails, never skips.

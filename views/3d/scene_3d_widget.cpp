@@ -7,6 +7,7 @@
 #include <Qt3DCore/QEntity>
 #include <Qt3DExtras/QOrbitCameraController>
 #include <Qt3DExtras/Qt3DWindow>
+#include <Qt3DRender/QRenderSettings>
 #include <Qt3DRender/QCamera>
 #include <Qt3DRender/QCameraSelector>
 #include <Qt3DRender/QClearBuffers>
@@ -71,6 +72,9 @@ Scene3DWidget::Scene3DWidget(QWidget* parent)
         QList<Qt3DRender::QSortPolicy::SortType>{Qt3DRender::QSortPolicy::BackToFront});
     capture_ = new Qt3DRender::QRenderCapture(sort);
     window_->setActiveFrameGraph(surface);
+    // Render when something changed, not continuously: without a GPU, Mesa renders in software
+    // and a continuous 60 Hz redraw takes the CPU the simulation and the GUI thread need.
+    window_->renderSettings()->setRenderPolicy(Qt3DRender::QRenderSettings::OnDemand);
 
     window_->setRootEntity(root_);
     camera_->lens()->setPerspectiveProjection(40.0f, 4.0f / 3.0f, 0.05f, 1000.0f);

@@ -1,6 +1,7 @@
 #include "app/gui/panels/view_3d_holder.h"
 
 #include <QPainter>
+#include <QCoreApplication>
 #include <QTimer>
 #include <QVBoxLayout>
 #include <Qt3DRender/QRenderCaptureReply>
@@ -17,7 +18,7 @@ View3DHolder::View3DHolder(views::Scene3DWidget* view, QWidget* parent)
     timer_ = new QTimer(this);
     timer_->setInterval(kCaptureMs);
     connect(timer_, &QTimer::timeout, this, &View3DHolder::capture);
-    timer_->start();
+    if (QCoreApplication::instance()->property("leme.screenshot").toBool()) timer_->start();
 }
 
 void View3DHolder::capture() {

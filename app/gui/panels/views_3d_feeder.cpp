@@ -13,7 +13,9 @@ namespace leme::gui::panels {
 
 Views3DFeeder::Views3DFeeder(views::AttitudeView* attitude, views::OrbitView* orbit,
                              QObject* parent)
-    : QObject(parent), attitude_(attitude), orbit_(orbit) {}
+    : QObject(parent), attitude_(attitude), orbit_(orbit) {
+    trailing_.setSingleShot(true);
+    connect(&trailing_, &QTimer::timeout, this, &Views3DFeeder::feedLatest);}
 
 void Views3DFeeder::setLayout(const views::FrameLayout* layout, TaiNanoseconds epoch) {
     layout_ = layout;
@@ -62,6 +64,24 @@ double Views3DFeeder::scalar(const views::SimulationFrame& frame, const Index& f
 }
 
 void Views3DFeeder::showFrame(const views::SimulationFrame& frame) {
+    // Qt 3D syncs its scene on the GUI thread and Mesa renders in software: feeding the views
+    // ten times a second keeps an AFAP run's GUI responsive. The newest frame in between is
+    // kept and fed when the interval ends, so the views always end on the last frame.
+    if (fed_.isValid() && fed_.elapsed() < kFeedIntervalMs) {
+        latest_ = frame;
+        if (!trailing_.isActive()) {
+            trailing_.start(static_cast<int>(kFeedIntervalMs - fed_.elapsed()) + 1);
+        }
+        return;
+    }
+    feed(frame);
+}
+
+void Views3DFeeder::feedLatest() { feed(latest_); }
+
+void Views3DFeeder::feed(const views::SimulationFrame& frame) {
+    trailing_.stop();
+    fed_.restart();
     if (!attitude_ || !orbit_ || !layout_ || !layout_->holds(frame)) return;
     if (attitudeField_) {
         const std::size_t q = *attitudeField_;

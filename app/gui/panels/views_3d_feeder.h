@@ -1,4 +1,7 @@
 #pragma once
+
+#include <QElapsedTimer>
+#include <QTimer>
 // Feeds the Qt 3D attitude and orbit views (issue 8) from the frames: the attitude, the simulated
 // and determined Sun, the solar array wings and the sensor shadows; the orbit trail (accumulated
 // frame by frame), the spacecraft, the Sun direction and the sidereal angle of the frame's epoch.
@@ -51,6 +54,12 @@ class Views3DFeeder : public QObject {
     std::array<Index, 8> shadows_{};
     QList<QVector3D> trail_;
     Nanoseconds lastTime_ = -1;
+    void feed(const views::SimulationFrame& frame);
+    void feedLatest();
+    QElapsedTimer fed_;
+    QTimer trailing_;
+    views::SimulationFrame latest_;
+    static constexpr qint64 kFeedIntervalMs = 100;
 };
 
 }  // namespace leme::gui::panels

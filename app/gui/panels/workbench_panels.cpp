@@ -43,6 +43,10 @@ WorkbenchPanels::WorkbenchPanels(QMainWindow* window, SimulationWorker* worker,
                                  Qt::RightDockWidgetArea);
     window->splitDockWidget(attitude, orbit, Qt::Vertical);
     window->resizeDocks({attitude}, {480}, Qt::Horizontal);
+    // Closed by default: without a GPU, Mesa renders them in software on this machine's few
+    // cores, which an AFAP run needs; View > Attitude / Orbit opens them.
+    attitude->hide();
+    orbit->hide();
 
     plots_ = new PlotPanel(window);
     plotsDock_ = addDock(plots_, tr("Plots"), QStringLiteral("PlotsDock"), Qt::BottomDockWidgetArea);
