@@ -5,8 +5,10 @@ function(leme_gui_test name)
   target_link_libraries(${name} PRIVATE leme_gui Qt6::Test leme_warnings)
   target_compile_definitions(${name} PRIVATE LEME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME ${name} COMMAND ${name})
+  # One at a time: they drive a live simulation with wall-clock waits, and on a 2-core machine
+  # another test running beside them changes what they measure.
   set_tests_properties(${name} PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
-                       TIMEOUT 180)
+                       TIMEOUT 180 RUN_SERIAL TRUE)
 endfunction()
 
 leme_gui_test(test_gui_workbench gui/test_gui_workbench.cpp gui/gui_test_support.h)

@@ -201,7 +201,10 @@ class BindingTest : public QObject {
             return std::abs(std::remainder(a - b, 2.0 * std::numbers::pi));
         };
         const double gap0 = distance(sag0, commanded);
-        worker->runUntil(worker->frame().simulationTime + secondsToNanoseconds(5.0));
+        const Nanoseconds target = worker->frame().simulationTime + secondsToNanoseconds(5.0);
+        worker->runUntil(target);
+        // Wait for the run itself, not just for a Standby the worker may still be in.
+        QTRY_VERIFY_WITH_TIMEOUT(worker->frame().simulationTime >= target, 30000);
         QTRY_COMPARE_WITH_TIMEOUT(worker->state(), SimulatorState::Standby, 30000);
         const double sag1 = testing::kernelValue(*worker, "SAG1.SAG_Y_Angle").toDouble();
         const double gap1 = distance(sag1, commanded);
