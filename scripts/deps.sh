@@ -6,7 +6,8 @@ set -euo pipefail
 LEME_PACKAGES=(
   build-essential cmake ninja-build ccache pkg-config git
   qt6-base-dev qt6-3d-dev qt6-charts-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
-  libqt6opengl6-dev libqt6svg6-dev qt6-qpa-plugins libgl1-mesa-dri xplanet-images
+  libqt6opengl6-dev libqt6svg6-dev qt6-qpa-plugins libgl1-mesa-dri libxcb-cursor0 libxkbcommon-x11-0
+  xplanet-images
   libgl-dev libeigen3-dev libsundials-dev libassimp-dev libserialport-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth
