@@ -61,9 +61,9 @@ FieldBinding* BindingManager::bind(const BindingSpec& spec, QString* reason) {
         delete dock;
         return nullptr;
     }
-    dock->setWindowTitle(tr("%1 — %2%3")
-                             .arg(spec.fieldPath, spec.widgetType,
-                                  spec.force ? tr(" (force)") : QString()));
+    dock->setWindowTitle(
+        tr("%1 — %2%3")
+            .arg(spec.fieldPath, spec.widgetType, spec.force ? tr(" (force)") : QString()));
     dock->setObjectName(QStringLiteral("BindingDock%1").arg(nextDock_++));
     dock->setWidget(binding->widget());
     dock->setAttribute(Qt::WA_DeleteOnClose);
@@ -85,7 +85,8 @@ FieldBinding* BindingManager::bind(const BindingSpec& spec, QString* reason) {
 
 QDockWidget* BindingManager::dockOf(const FieldBinding* binding) const {
     const auto at = std::find(bindings_.begin(), bindings_.end(), binding);
-    return at == bindings_.end() ? nullptr : docks_[static_cast<std::size_t>(at - bindings_.begin())];
+    return at == bindings_.end() ? nullptr
+                                 : docks_[static_cast<std::size_t>(at - bindings_.begin())];
 }
 
 void BindingManager::onLoaded(bool ok) {

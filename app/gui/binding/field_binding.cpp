@@ -128,8 +128,9 @@ QString unitDimension(const std::string& unit) {
     for (const char* base : {"M", "L", "T", "I", "Th"}) {
         const auto it = exponents.find(base);
         if (it == exponents.end() || it->second == 0) continue;
-        parts << (it->second == 1 ? QString::fromLatin1(base)
-                                  : QStringLiteral("%1^%2").arg(QLatin1String(base)).arg(it->second));
+        parts << (it->second == 1
+                      ? QString::fromLatin1(base)
+                      : QStringLiteral("%1^%2").arg(QLatin1String(base)).arg(it->second));
     }
     return parts.isEmpty() ? widgets::dimension::kDimensionless : parts.join(QLatin1Char(' '));
 }
@@ -139,14 +140,26 @@ widgets::ValueDescription describeField(const Field& field) {
     d.size = static_cast<int>(field.count());
     d.unitDimension = unitDimension(field.meta().unit);
     switch (field.type()) {
-        case FieldType::Bool: d.kind = widgets::ValueKind::Bool; break;
+        case FieldType::Bool:
+            d.kind = widgets::ValueKind::Bool;
+            break;
         case FieldType::Int32:
         case FieldType::Int64:
-        case FieldType::Enum: d.kind = widgets::ValueKind::Integer; break;
-        case FieldType::Double: d.kind = widgets::ValueKind::Double; break;
-        case FieldType::Vector3: d.kind = widgets::ValueKind::Vector3; break;
-        case FieldType::Quaternion: d.kind = widgets::ValueKind::Quaternion; break;
-        case FieldType::DoubleArray: d.kind = widgets::ValueKind::DoubleArray; break;
+        case FieldType::Enum:
+            d.kind = widgets::ValueKind::Integer;
+            break;
+        case FieldType::Double:
+            d.kind = widgets::ValueKind::Double;
+            break;
+        case FieldType::Vector3:
+            d.kind = widgets::ValueKind::Vector3;
+            break;
+        case FieldType::Quaternion:
+            d.kind = widgets::ValueKind::Quaternion;
+            break;
+        case FieldType::DoubleArray:
+            d.kind = widgets::ValueKind::DoubleArray;
+            break;
     }
     return d;
 }

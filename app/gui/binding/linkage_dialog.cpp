@@ -158,11 +158,11 @@ void LinkageDialog::onFieldChanged() {
     const QString unit = field->meta().unit.empty() ? QStringLiteral("1")
                                                     : QString::fromStdString(field->meta().unit);
     if (compatible.isEmpty()) {
-        fieldInfo_->setText(tr("%1 (%2, %3): no widget can steer this field.").arg(
-            QString::fromStdString(field->path()), shape, unit));
+        fieldInfo_->setText(tr("%1 (%2, %3): no widget can steer this field.")
+                                .arg(QString::fromStdString(field->path()), shape, unit));
     } else {
-        fieldInfo_->setText(QStringLiteral("%1 (%2, %3)").arg(
-            QString::fromStdString(field->path()), shape, unit));
+        fieldInfo_->setText(
+            QStringLiteral("%1 (%2, %3)").arg(QString::fromStdString(field->path()), shape, unit));
     }
     buttons_->button(QDialogButtonBox::Ok)->setEnabled(!compatible.isEmpty());
 }

@@ -62,7 +62,8 @@ BreakpointsDialog::BreakpointsDialog(Poster poster, QWidget* parent)
     auto* remove = new QPushButton(tr("Re&move"), this);
     connect(remove, &QPushButton::clicked, this, [this] {
         const int row = table_->currentRow();
-        if (row >= 0 && table_->item(row, kName)) removeBreakpoint(table_->item(row, kName)->text());
+        if (row >= 0 && table_->item(row, kName))
+            removeBreakpoint(table_->item(row, kName)->text());
     });
     message_ = new QLabel(this);
     message_->setWordWrap(true);
@@ -139,8 +140,8 @@ void BreakpointsDialog::refresh() {
             for (const Breakpoint& b : sim.breakpoints().all()) {
                 QStringList texts;
                 for (const BreakRule& r : b.rules) texts << QString::fromStdString(r.text);
-                rows->push_back({QString::fromStdString(b.name),
-                                 texts.join(QStringLiteral("; ")), b.requireAll, b.enabled});
+                rows->push_back({QString::fromStdString(b.name), texts.join(QStringLiteral("; ")),
+                                 b.requireAll, b.enabled});
             }
             return Result::success();
         },
@@ -152,8 +153,8 @@ void BreakpointsDialog::refresh() {
                 const BreakpointRow& row = (*rows)[std::size_t(i)];
                 self->table_->setItem(i, kName, new QTableWidgetItem(row.name));
                 self->table_->setItem(i, kRules, new QTableWidgetItem(row.rules));
-                self->table_->setItem(
-                    i, kMode, new QTableWidgetItem(row.requireAll ? tr("all") : tr("any")));
+                self->table_->setItem(i, kMode,
+                                      new QTableWidgetItem(row.requireAll ? tr("all") : tr("any")));
                 auto* enabled = new QTableWidgetItem;
                 enabled->setFlags(Qt::ItemIsEnabled | Qt::ItemIsUserCheckable);
                 enabled->setCheckState(row.enabled ? Qt::Checked : Qt::Unchecked);

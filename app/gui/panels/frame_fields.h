@@ -11,6 +11,7 @@
 namespace leme::gui::panels {
 
 // The index of the field `path` in `layout`, if the scenario has it.
-std::optional<std::size_t> findFieldIndex(const views::FrameLayout& layout, const std::string& path);
+std::optional<std::size_t> findFieldIndex(const views::FrameLayout& layout,
+                                          const std::string& path);
 
 }  // namespace leme::gui::panels

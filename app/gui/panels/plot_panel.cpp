@@ -8,8 +8,8 @@
 #include <QLineSeries>
 #include <QTextStream>
 #include <QToolBar>
-#include <QValueAxis>
 #include <QVBoxLayout>
+#include <QValueAxis>
 #include <algorithm>
 #include <map>
 
@@ -65,8 +65,8 @@ bool PlotPanel::addField(const QString& path) {
     }
     const Field& field = layout_->field(*index);
     for (std::size_t e = 0; e < field.count(); ++e) {
-        Series s{*index, e,
-                 field.count() == 1 ? path : QStringLiteral("%1[%2]").arg(path).arg(e), nullptr};
+        Series s{*index, e, field.count() == 1 ? path : QStringLiteral("%1[%2]").arg(path).arg(e),
+                 nullptr};
         s.line = new QLineSeries;
         s.line->setName(s.name);
         chart_->addSeries(s.line);
@@ -148,16 +148,14 @@ bool PlotPanel::exportCsv(const QString& file) const {
 }
 
 void PlotPanel::exportPngWithDialog() {
-    const QString file = QFileDialog::getSaveFileName(this, tr("Export plot"),
-                                                      QStringLiteral("plot.png"),
-                                                      tr("PNG images (*.png)"));
+    const QString file = QFileDialog::getSaveFileName(
+        this, tr("Export plot"), QStringLiteral("plot.png"), tr("PNG images (*.png)"));
     if (!file.isEmpty()) exportPng(file);
 }
 
 void PlotPanel::exportCsvWithDialog() {
-    const QString file = QFileDialog::getSaveFileName(this, tr("Export plot data"),
-                                                      QStringLiteral("plot.csv"),
-                                                      tr("CSV files (*.csv)"));
+    const QString file = QFileDialog::getSaveFileName(
+        this, tr("Export plot data"), QStringLiteral("plot.csv"), tr("CSV files (*.csv)"));
     if (!file.isEmpty()) exportCsv(file);
 }
 

@@ -98,16 +98,19 @@ void SchedulerPanel::refresh() {
                 const bool scheduled = row.period >= 0;
                 table->setItem(i, kTask, new QTableWidgetItem(row.name));
                 table->setItem(i, kEntryPoints, new QTableWidgetItem(row.entryPoints));
-                table->setItem(i, kPeriod,
-                               new QTableWidgetItem(!scheduled       ? tr("not scheduled")
-                                                    : row.period > 0 ? tr("%1 s").arg(seconds(row.period))
-                                                                     : tr("once")));
-                table->setItem(i, kNext, new QTableWidgetItem(
-                                             scheduled ? tr("%1 s").arg(seconds(row.next)) : QString()));
-                table->setItem(i, kRepeat,
-                               new QTableWidgetItem(!scheduled      ? QString()
-                                                    : row.repeat < 0 ? tr("for ever")
-                                                                     : QString::number(row.repeat)));
+                table->setItem(
+                    i, kPeriod,
+                    new QTableWidgetItem(!scheduled       ? tr("not scheduled")
+                                         : row.period > 0 ? tr("%1 s").arg(seconds(row.period))
+                                                          : tr("once")));
+                table->setItem(i, kNext,
+                               new QTableWidgetItem(scheduled ? tr("%1 s").arg(seconds(row.next))
+                                                              : QString()));
+                table->setItem(
+                    i, kRepeat,
+                    new QTableWidgetItem(!scheduled       ? QString()
+                                         : row.repeat < 0 ? tr("for ever")
+                                                          : QString::number(row.repeat)));
             }
             Q_EMIT self->refreshed();
         });

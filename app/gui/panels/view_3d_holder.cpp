@@ -1,7 +1,7 @@
 #include "app/gui/panels/view_3d_holder.h"
 
-#include <QPainter>
 #include <QCoreApplication>
+#include <QPainter>
 #include <QTimer>
 #include <QVBoxLayout>
 #include <Qt3DRender/QRenderCaptureReply>

@@ -15,7 +15,8 @@ Views3DFeeder::Views3DFeeder(views::AttitudeView* attitude, views::OrbitView* or
                              QObject* parent)
     : QObject(parent), attitude_(attitude), orbit_(orbit) {
     trailing_.setSingleShot(true);
-    connect(&trailing_, &QTimer::timeout, this, &Views3DFeeder::feedLatest);}
+    connect(&trailing_, &QTimer::timeout, this, &Views3DFeeder::feedLatest);
+}
 
 void Views3DFeeder::setLayout(const views::FrameLayout* layout, TaiNanoseconds epoch) {
     layout_ = layout;
@@ -85,10 +86,9 @@ void Views3DFeeder::feed(const views::SimulationFrame& frame) {
     if (!attitude_ || !orbit_ || !layout_ || !layout_->holds(frame)) return;
     if (attitudeField_) {
         const std::size_t q = *attitudeField_;
-        attitude_->setAttitude(layout_->elementAsDouble(frame, q, 0),
-                               layout_->elementAsDouble(frame, q, 1),
-                               layout_->elementAsDouble(frame, q, 2),
-                               layout_->elementAsDouble(frame, q, 3));
+        attitude_->setAttitude(
+            layout_->elementAsDouble(frame, q, 0), layout_->elementAsDouble(frame, q, 1),
+            layout_->elementAsDouble(frame, q, 2), layout_->elementAsDouble(frame, q, 3));
     }
     if (sunField_) attitude_->setSunDirection(vector3(frame, *sunField_));
     if (determinedSunField_) attitude_->setDeterminedSun(vector3(frame, *determinedSunField_));
@@ -97,8 +97,7 @@ void Views3DFeeder::feed(const views::SimulationFrame& frame) {
         if (!p.angle || !p.offset || !p.width || !p.height) continue;
         const double side = p.side ? scalar(frame, p.side) : (i == 0 ? 1.0 : -1.0);
         attitude_->setPanel(i, scalar(frame, p.angle), scalar(frame, p.offset),
-                            scalar(frame, p.width), scalar(frame, p.height),
-                            side < 0.0 ? -1 : 1);
+                            scalar(frame, p.width), scalar(frame, p.height), side < 0.0 ? -1 : 1);
     }
     for (std::size_t i = 0; i < shadows_.size(); ++i) {
         if (shadows_[i]) attitude_->setSensorShadowed(i, scalar(frame, shadows_[i]) != 0.0);

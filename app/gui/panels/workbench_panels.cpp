@@ -49,10 +49,11 @@ WorkbenchPanels::WorkbenchPanels(QMainWindow* window, SimulationWorker* worker,
     orbit->hide();
 
     plots_ = new PlotPanel(window);
-    plotsDock_ = addDock(plots_, tr("Plots"), QStringLiteral("PlotsDock"), Qt::BottomDockWidgetArea);
+    plotsDock_ =
+        addDock(plots_, tr("Plots"), QStringLiteral("PlotsDock"), Qt::BottomDockWidgetArea);
     scheduler_ = new SchedulerPanel(poster, window);
-    QDockWidget* schedulerDock = addDock(scheduler_, tr("Scheduler"), QStringLiteral("SchedulerDock"),
-                                     Qt::BottomDockWidgetArea);
+    QDockWidget* schedulerDock = addDock(scheduler_, tr("Scheduler"),
+                                         QStringLiteral("SchedulerDock"), Qt::BottomDockWidgetArea);
     // Tabbed with the first bottom dock (the event log), so the default layout keeps its shape.
     for (QDockWidget* dock : window->findChildren<QDockWidget*>()) {
         if (dock != plotsDock_ && dock != schedulerDock &&
