@@ -31,8 +31,10 @@ std::unique_ptr<Simulator> baseline(const std::string& albedoGrid = {}) {
     if (!loaded.simulator) throw std::runtime_error(loaded.errors.front());
     if (albedoGrid == "10x10") {
         const std::string tenDegrees = "0.17453292519943295";
-        loaded.simulator->execute({SteeringAction::Set, "Albedo.Albedo_P_LatResolution", *parseLiteral(tenDegrees)});
-        loaded.simulator->execute({SteeringAction::Set, "Albedo.Albedo_P_LonResolution", *parseLiteral(tenDegrees)});
+        loaded.simulator->execute(
+            {SteeringAction::Set, "Albedo.Albedo_P_LatResolution", *parseLiteral(tenDegrees)});
+        loaded.simulator->execute(
+            {SteeringAction::Set, "Albedo.Albedo_P_LonResolution", *parseLiteral(tenDegrees)});
     }
     return std::move(loaded.simulator);
 }
@@ -51,7 +53,8 @@ void BM_BaselineCycle(benchmark::State& state, const std::string& grid) {
         static_cast<double>(state.iterations()) * 0.1, benchmark::Counter::kIsRate);
 }
 BENCHMARK_CAPTURE(BM_BaselineCycle, albedo_1x5deg, std::string())->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_BaselineCycle, albedo_10x10deg, std::string("10x10"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_BaselineCycle, albedo_10x10deg, std::string("10x10"))
+    ->Unit(benchmark::kMicrosecond);
 
 void BM_SnapshotStore(benchmark::State& state) {
     auto sim = baseline();

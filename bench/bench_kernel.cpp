@@ -13,14 +13,15 @@ using namespace leme;
 
 // The smallest model: one input, one output, an entry point that does almost nothing.
 class Tiny : public Model {
-public:
+  public:
     using Model::Model;
     void publish(Publisher& p) override {
         p.field("U_In", in, {.kind = FieldKind::Input});
         p.field("Y_Out", out, {.kind = FieldKind::Output});
         p.field("Y_Vec", vec, {.kind = FieldKind::Output});
         p.field("U_Vec", vecIn, {.kind = FieldKind::Input});
-        p.entryPoint("Step", [this] { out = in + 1.0; }, "out = in + 1");
+        p.entryPoint(
+            "Step", [this] { out = in + 1.0; }, "out = in + 1");
     }
     double in = 0.0;
     double out = 0.0;
@@ -46,9 +47,9 @@ void BM_EntryPointDispatch(benchmark::State& state) {
         sim.scheduler().runInstant(t++);
     }
     state.SetItemsProcessed(state.iterations() * state.range(0));
-    state.counters["ns_per_entry_point"] = benchmark::Counter(
-        static_cast<double>(state.iterations() * state.range(0)),
-        benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.counters["ns_per_entry_point"] =
+        benchmark::Counter(static_cast<double>(state.iterations() * state.range(0)),
+                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_EntryPointDispatch)->Arg(1)->Arg(10)->Arg(100);
 
@@ -67,9 +68,9 @@ void BM_RunLoopInstant(benchmark::State& state) {
         until += kBatch * 100'000'000;
         sim.run(until);
     }
-    state.counters["ns_per_instant"] = benchmark::Counter(
-        static_cast<double>(state.iterations() * kBatch),
-        benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.counters["ns_per_instant"] =
+        benchmark::Counter(static_cast<double>(state.iterations() * kBatch),
+                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_RunLoopInstant);
 
@@ -86,9 +87,9 @@ void BM_LinkCopy(benchmark::State& state) {
         benchmark::DoNotOptimize(a.out);
         benchmark::ClobberMemory();
     }
-    state.counters["ns_per_copy"] = benchmark::Counter(
-        static_cast<double>(state.iterations()),
-        benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    state.counters["ns_per_copy"] =
+        benchmark::Counter(static_cast<double>(state.iterations()),
+                           benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK_TEMPLATE(BM_LinkCopy, false)->Name("BM_LinkCopyScalar");
 BENCHMARK_TEMPLATE(BM_LinkCopy, true)->Name("BM_LinkCopyVector3");

@@ -8,10 +8,10 @@ class ModelRegistry;
 namespace leme::models {
 
 void registerTestingModels(ModelRegistry& registry);
-void registerDynamicsModels(ModelRegistry& registry);     // models/dynamics
-void registerEnvironmentModels(ModelRegistry& registry);  // models/environment
-void registerIlluminationModels(ModelRegistry& registry); // models/illumination
-void registerObcModels(ModelRegistry& registry);          // models/obc
+void registerDynamicsModels(ModelRegistry& registry);      // models/dynamics
+void registerEnvironmentModels(ModelRegistry& registry);   // models/environment
+void registerIlluminationModels(ModelRegistry& registry);  // models/illumination
+void registerObcModels(ModelRegistry& registry);           // models/obc
 void registerAllModels(ModelRegistry& registry);
 
 }  // namespace leme::models

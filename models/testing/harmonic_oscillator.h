@@ -9,7 +9,7 @@
 namespace leme::models {
 
 class HarmonicOscillator : public Model {
-public:
+  public:
     using Model::Model;
 
     void publish(Publisher& publisher) override;
@@ -18,7 +18,7 @@ public:
     void restore(StateReader& reader) override { reader.read(lastTime_); }
     void step();  // entry point "Step": brings the state to the current simulation time
 
-private:
+  private:
     double stiffness_ = 1.0;  // Osc_P_Stiffness, N/m
     double mass_ = 1.0;       // Osc_P_Mass, kg
     double force_ = 0.0;      // Osc_U_Force, N

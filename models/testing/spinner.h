@@ -10,7 +10,7 @@
 namespace leme::models {
 
 class Spinner : public Model {
-public:
+  public:
     using Model::Model;
 
     void publish(Publisher& publisher) override;
@@ -19,10 +19,10 @@ public:
     void restore(StateReader& reader) override { reader.read(lastTime_); }
     void step();
 
-private:
-    Eigen::Vector3d rate_{0.0, 0.0, 0.0};                  // Spin_P_Rate_B, rad/s
+  private:
+    Eigen::Vector3d rate_{0.0, 0.0, 0.0};                          // Spin_P_Rate_B, rad/s
     Eigen::Quaterniond attitude_{Eigen::Quaterniond::Identity()};  // Spin_Y_Attitude (J2000->B)
-    Eigen::Vector3d axisX_{1.0, 0.0, 0.0};                 // Spin_Y_BodyX_J
+    Eigen::Vector3d axisX_{1.0, 0.0, 0.0};                         // Spin_Y_BodyX_J
     Nanoseconds lastTime_ = 0;
 };
 

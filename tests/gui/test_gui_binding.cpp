@@ -161,8 +161,8 @@ class BindingTest : public QObject {
                 std::vector<double>(chosen.begin(), chosen.end()),
             5000);
         QVERIFY(forced);
-        const double moved = std::hypot(chosen[0] - before[0], chosen[1] - before[1],
-                                        chosen[2] - before[2]);
+        const double moved =
+            std::hypot(chosen[0] - before[0], chosen[1] - before[1], chosen[2] - before[2]);
         QVERIFY2(moved > 1e9, qPrintable(QString::number(moved)));
         // Running does not move it back: it is forced, and the widget shows the forced value.
         worker->runUntil(worker->frame().simulationTime + secondsToNanoseconds(2.0));
@@ -190,10 +190,10 @@ class BindingTest : public QObject {
         // The knob shows the kernel's commanded angle; a quarter turn of the dial is pi/2.
         turnKnob(knob, 90.0, 9, 0);
         const double commanded = knob->value();
-        QTRY_VERIFY(std::abs(testing::kernelValue(
-                                 *worker, "BaptaController.Bapta_Y_CommandedAngle")
-                                 .toDouble() -
-                             commanded) < 1e-12);
+        QTRY_VERIFY(
+            std::abs(
+                testing::kernelValue(*worker, "BaptaController.Bapta_Y_CommandedAngle").toDouble() -
+                commanded) < 1e-12);
         bool forced = false;
         testing::kernelValue(*worker, "BaptaController.Bapta_Y_CommandedAngle", &forced);
         QVERIFY(forced);
@@ -208,10 +208,10 @@ class BindingTest : public QObject {
         QTRY_COMPARE_WITH_TIMEOUT(worker->state(), SimulatorState::Standby, 30000);
         const double sag1 = testing::kernelValue(*worker, "SAG1.SAG_Y_Angle").toDouble();
         const double gap1 = distance(sag1, commanded);
-        QVERIFY2(gap1 < gap0 - 1e-3, qPrintable(QStringLiteral("SAG %1 -> %2, commanded %3")
-                                                     .arg(sag0)
-                                                     .arg(sag1)
-                                                     .arg(commanded)));
+        QVERIFY2(
+            gap1 < gap0 - 1e-3,
+            qPrintable(
+                QStringLiteral("SAG %1 -> %2, commanded %3").arg(sag0).arg(sag1).arg(commanded)));
         // The knob still shows the forced command, not the controller's own.
         QCOMPARE(knob->value(), commanded);
     }
@@ -233,10 +233,10 @@ class BindingTest : public QObject {
         QCOMPARE(binding->commandsSent(), std::uint64_t{2});
         QCOMPARE(binding->lastSentValue(), std::vector<double>{knob->value()});
         QVERIFY(!binding->hasPending());
-        QTRY_VERIFY(std::abs(testing::kernelValue(
-                                 *worker, "BaptaController.Bapta_Y_CommandedAngle")
-                                 .toDouble() -
-                             knob->value()) < 1e-12);
+        QTRY_VERIFY(
+            std::abs(
+                testing::kernelValue(*worker, "BaptaController.Bapta_Y_CommandedAngle").toDouble() -
+                knob->value()) < 1e-12);
 
         // Running as fast as possible, frames come at up to 60 Hz: at most one command each.
         window_->runHoldAction()->trigger();
@@ -250,18 +250,18 @@ class BindingTest : public QObject {
         QVERIFY2(sent >= 2 && sent <= static_cast<std::uint64_t>(moves) + 1,
                  qPrintable(QString::number(sent)));
         // Every command of the drag (all but the release's) went out on a different frame.
-        std::vector<std::uint64_t> serials(binding->sentAtSerials().begin() +
-                                               static_cast<std::ptrdiff_t>(sentBefore),
-                                           binding->sentAtSerials().end());
+        std::vector<std::uint64_t> serials(
+            binding->sentAtSerials().begin() + static_cast<std::ptrdiff_t>(sentBefore),
+            binding->sentAtSerials().end());
         QVERIFY(allDistinct(serials, serials.size() - 1));
         QCOMPARE(binding->lastSentValue(), std::vector<double>{knob->value()});
         const double last = knob->value();
         window_->runHoldAction()->trigger();
         QTRY_COMPARE(worker->state(), SimulatorState::Standby);
-        QTRY_VERIFY(std::abs(testing::kernelValue(
-                                 *worker, "BaptaController.Bapta_Y_CommandedAngle")
-                                 .toDouble() -
-                             last) < 1e-12);
+        QTRY_VERIFY(
+            std::abs(
+                testing::kernelValue(*worker, "BaptaController.Bapta_Y_CommandedAngle").toDouble() -
+                last) < 1e-12);
     }
 
     void bindingsComeBackWithTheScenario() {
@@ -291,8 +291,8 @@ class BindingTest : public QObject {
         QTRY_VERIFY(knob->isVisible() && knob->width() > 60 && knob->height() > 60);
         knob->setValue(2.5);
         turnKnob(knob, 90.0, 3, 0);  // 2.5 + pi/2 > 3
-        QTRY_VERIFY(std::abs(testing::kernelValue(
-                                 *window_->worker(), "BaptaController.Bapta_Y_CommandedAngle")
+        QTRY_VERIFY(std::abs(testing::kernelValue(*window_->worker(),
+                                                  "BaptaController.Bapta_Y_CommandedAngle")
                                  .toDouble() -
                              3.0) < 1e-12);
         // Closing the dock removes the binding, and it is not restored again.

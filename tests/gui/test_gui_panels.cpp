@@ -77,15 +77,14 @@ class PanelsTest : public QObject {
                                    float(layout.elementAsDouble(frame, *q, 1)),
                                    float(layout.elementAsDouble(frame, *q, 2)));
         const QQuaternion shown = window_->panels()->attitudeView()->attitude();
-        QVERIFY2(qFuzzyCompare(shown.normalized().toVector4D(),
-                               expected.normalized().toVector4D()) ||
-                     qFuzzyCompare(shown.normalized().toVector4D(),
-                                   -expected.normalized().toVector4D()),
-                 qPrintable(QStringLiteral("shown %1 %2 %3 %4")
-                                .arg(shown.scalar())
-                                .arg(shown.x())
-                                .arg(shown.y())
-                                .arg(shown.z())));
+        QVERIFY2(
+            qFuzzyCompare(shown.normalized().toVector4D(), expected.normalized().toVector4D()) ||
+                qFuzzyCompare(shown.normalized().toVector4D(), -expected.normalized().toVector4D()),
+            qPrintable(QStringLiteral("shown %1 %2 %3 %4")
+                           .arg(shown.scalar())
+                           .arg(shown.x())
+                           .arg(shown.y())
+                           .arg(shown.z())));
         // The orbit dock accumulated a trail and placed the spacecraft in Earth radii.
         QVERIFY(window_->panels()->feeder()->trailSize() > 1);
         const float r = window_->panels()->orbitView()->spacecraftScenePosition().length();
@@ -141,8 +140,9 @@ class PanelsTest : public QObject {
 
         // Disabled, the run goes on; removed, it is gone.
         dialog->setBreakpointEnabled(QStringLiteral("moving"), false);
-        QTRY_COMPARE(dialog->table()->item(dialog->rowOf(QStringLiteral("moving")), 3)->checkState(),
-                     Qt::Unchecked);
+        QTRY_COMPARE(
+            dialog->table()->item(dialog->rowOf(QStringLiteral("moving")), 3)->checkState(),
+            Qt::Unchecked);
         dialog->removeBreakpoint(QStringLiteral("moving"));
         QTRY_COMPARE(dialog->rowOf(QStringLiteral("moving")), -1);
         dialog->hide();

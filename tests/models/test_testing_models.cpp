@@ -70,9 +70,9 @@ TEST(Spinner, ASetOnTheStateChangesTheState) {
     ASSERT_TRUE(sim->run(1'000'000'000));
     // 90 degrees about Z.
     const double h = std::sqrt(0.5);
-    ASSERT_TRUE(sim->execute({SteeringAction::Set, "Body.Spin_Y_Attitude",
-                              *parseLiteral("[0,0," + std::to_string(h) + "," +
-                                            std::to_string(h) + "]")}));
+    ASSERT_TRUE(
+        sim->execute({SteeringAction::Set, "Body.Spin_Y_Attitude",
+                      *parseLiteral("[0,0," + std::to_string(h) + "," + std::to_string(h) + "]")}));
     ASSERT_TRUE(sim->run(2'000'000'000));
     // The set takes effect before the instant at 1.1 s, which brings the model from its last
     // time (1.0 s) onward: from the set attitude the body turns 0.1 rad/s * 1.0 s by 2.0 s.
@@ -84,7 +84,8 @@ TEST(Spinner, ASetOnTheStateChangesTheState) {
 // The composite's children are addressable and steerable like any model.
 TEST(GainChain, ChildrenAreSteerable) {
     auto sim = loadBaseline();
-    ASSERT_TRUE(sim->execute({SteeringAction::Force, "Chain/G1.Gain_Y_Output", *parseLiteral("10")}));
+    ASSERT_TRUE(
+        sim->execute({SteeringAction::Force, "Chain/G1.Gain_Y_Output", *parseLiteral("10")}));
     ASSERT_TRUE(sim->run(0));
     // G2 = 1 * G1 + (-1), with G1 forced to 10.
     EXPECT_EQ(value(*sim, "Chain.Chain_Y_Output"), 9.0);
