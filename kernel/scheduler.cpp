@@ -1,6 +1,7 @@
 #include "kernel/scheduler.h"
 
 #include <algorithm>
+#include <chrono>
 #include <memory>
 #include <stdexcept>
 
@@ -16,7 +17,7 @@ bool later(const ScheduledEvent& a, const ScheduledEvent& b) {
 }  // namespace
 
 Task& Scheduler::addTask(std::string name, std::vector<EntryPoint*> entryPoints) {
-    tasks_.push_back(std::make_unique<Task>(Task{std::move(name), std::move(entryPoints)}));
+    tasks_.push_back(std::make_unique<Task>(Task{std::move(name), std::move(entryPoints), {}}));
     return *tasks_.back();
 }
 
@@ -100,7 +101,9 @@ std::size_t Scheduler::runInstant(Nanoseconds time) {
         }
     }
     std::size_t count = 0;
+    using Clock = std::chrono::steady_clock;
     for (const ScheduledEvent& event : dueNow_) {
+        const Clock::time_point started = Clock::now();
         for (EntryPoint* ep : event.task->entryPoints) {
             try {
                 dispatch(*ep);
@@ -110,6 +113,12 @@ std::size_t Scheduler::runInstant(Nanoseconds time) {
             }
             ++count;
         }
+        TaskTiming& timing = event.task->timing;
+        timing.lastNs =
+            std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - started).count();
+        timing.maxNs = std::max(timing.maxNs, timing.lastNs);
+        timing.totalNs += timing.lastNs;
+        ++timing.runs;
     }
     dispatches_ += count;
     return count;

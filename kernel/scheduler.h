@@ -15,9 +15,20 @@
 
 namespace leme {
 
+// Wall-clock processing time of a task's runs (thesis 6.13 balances threads on it). Measured,
+// never part of the simulation state: snapshots, journals and results do not depend on it.
+struct TaskTiming {
+    std::uint64_t runs = 0;
+    std::int64_t lastNs = 0;
+    std::int64_t maxNs = 0;
+    std::int64_t totalNs = 0;
+    double meanNs() const { return runs ? double(totalNs) / double(runs) : 0.0; }
+};
+
 struct Task {
     std::string name;
     std::vector<EntryPoint*> entryPoints;
+    TaskTiming timing;
 };
 
 using EventId = std::int64_t;

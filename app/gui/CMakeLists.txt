@@ -4,6 +4,11 @@ add_library(leme_gui STATIC
   binding/binding_manager.cpp
   binding/field_binding.cpp
   binding/linkage_dialog.cpp
+  field_history.cpp
+  history/history_panel.cpp
+  history/session_controller.cpp
+  history/span_bar_delegate.cpp
+  layout_store.cpp
   main_window.cpp
   screenshot_run.cpp
   simulation_status.cpp
@@ -13,7 +18,7 @@ add_library(leme_gui STATIC
 )
 # Extra docks and dialogs: 3D views, breakpoints, plots, scheduler.
 target_sources(leme_gui PRIVATE panels/breakpoints_dialog.cpp panels/frame_fields.cpp
-  panels/plot_panel.cpp panels/scheduler_panel.cpp panels/views_3d_feeder.cpp
+  panels/plot_chart_view.cpp panels/plot_docks.cpp panels/plot_panel.cpp panels/scheduler_panel.cpp panels/views_3d_feeder.cpp
   panels/view_3d_holder.cpp panels/workbench_panels.cpp)
 target_link_libraries(leme_gui PUBLIC leme_views3d Qt6::Charts)
 target_link_libraries(leme_gui PUBLIC leme_views leme_widgets leme_kernel leme_models Qt6::Widgets
@@ -29,6 +34,7 @@ file(GLOB LEME_TRANSLATED_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/app/gui/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/*.h
      ${PROJECT_SOURCE_DIR}/app/gui/panels/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/panels/*.h
      ${PROJECT_SOURCE_DIR}/app/gui/binding/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/binding/*.h
+     ${PROJECT_SOURCE_DIR}/app/gui/history/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/history/*.h
      ${PROJECT_SOURCE_DIR}/views/*.cpp ${PROJECT_SOURCE_DIR}/views/*.h)
 qt_add_translations(leme
   TS_FILES ${PROJECT_SOURCE_DIR}/translations/leme_en.ts

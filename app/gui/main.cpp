@@ -1,4 +1,4 @@
-// leme: the steering workbench. `leme [SCENARIO] [--screenshot FILE --after SECONDS]`.
+// leme: the steering workbench. `leme [SCENARIO|SESSION] [--screenshot FILE --after SECONDS]`.
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -25,7 +25,8 @@ int main(int argc, char* argv[]) {
     parser.addVersionOption();
     parser.addPositionalArgument(
         QStringLiteral("scenario"),
-        QApplication::translate("main", "Scenario folder or .leme file (default: the baseline)."));
+        QApplication::translate(
+            "main", "Scenario folder, .leme file or session folder (default: the baseline)."));
     const QCommandLineOption screenshot(
         QStringLiteral("screenshot"),
         QApplication::translate("main", "Grab the whole window to FILE and quit."),
@@ -61,6 +62,6 @@ int main(int argc, char* argv[]) {
                                      leme::secondsToNanoseconds(afterSeconds));
     }
     window.show();
-    QTimer::singleShot(0, &window, [&window, scenario] { window.openScenario(scenario); });
+    QTimer::singleShot(0, &window, [&window, scenario] { window.openPath(scenario); });
     return QApplication::exec();
 }

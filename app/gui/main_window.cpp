@@ -4,13 +4,13 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
-#include <QCryptographicHash>
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHeaderView>
+#include <QInputDialog>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenuBar>
@@ -26,6 +26,10 @@
 #include <iostream>
 
 #include "app/gui/binding/binding_manager.h"
+#include "app/gui/history/history_panel.h"
+#include "app/gui/history/session_controller.h"
+#include "app/gui/layout_store.h"
+#include "app/gui/panels/plot_docks.h"
 #include "app/gui/panels/workbench_panels.h"
 #include "app/gui/simulation_status.h"
 #include "app/gui/simulation_worker.h"
@@ -50,18 +54,19 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     setObjectName(QStringLiteral("LemeMainWindow"));
     setWindowTitle(tr("Leme"));
     worker_ = new SimulationWorker(this);
+    // First, so the window's own setup of a loaded scenario precedes the bindings and sessions.
+    connect(worker_, &SimulationWorker::loaded, this, &MainWindow::onLoaded);
     treeModel_ = new views::ModelTreeModel(this);
     undo_ = new QUndoStack(this);
 
     createActions();
     createDocks();
-    createMenus();
+    bindings_ = new binding::BindingManager(*this, *worker_);
     createToolBar();
     status_ = new SimulationStatus(this);
     statusBar()->addPermanentWidget(status_);
 
-    connect(worker_, &SimulationWorker::loaded, this, &MainWindow::onLoaded);
-    bindings_ = new binding::BindingManager(*this, *worker_);  // after onLoaded: layout first
+    createMenus();
     connect(worker_, &SimulationWorker::frameReady, this, &MainWindow::onFrame);
     connect(worker_, &SimulationWorker::logEntries, logPanel_, &views::EventLogPanel::append);
     connect(worker_, &SimulationWorker::breakpointHit, this, &MainWindow::onBreakpoint);
@@ -147,7 +152,16 @@ void MainWindow::createActions() {
         if (accelerated_->isChecked()) applySpeed();
     });
 
-    needsScenario_ = {storeSnapshot_, restoreSnapshot_, runHold_, step_};
+    openSession_ = new QAction(tr("Open &session…"), this);
+    openSession_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+    openSession_->setToolTip(tr("Open a recorded session folder: its history tree and playback"));
+    connect(openSession_, &QAction::triggered, this, &MainWindow::chooseSession);
+    recordSession_ = new QAction(tr("Record s&ession…"), this);
+    recordSession_->setToolTip(
+        tr("Record the run from now on into a session folder (history tree, playback, branches)"));
+    connect(recordSession_, &QAction::triggered, this, &MainWindow::recordSession);
+
+    needsScenario_ = {storeSnapshot_, restoreSnapshot_, runHold_, step_, recordSession_};
 }
 
 void MainWindow::createDocks() {
@@ -164,6 +178,36 @@ void MainWindow::createDocks() {
     resizeDocks({log}, {280}, Qt::Vertical);
     resizeDocks({log, console}, {640, 640}, Qt::Horizontal);
     panels_ = new panels::WorkbenchPanels(this, worker_, treePanel_);
+    createHistoryDock();
+}
+
+void MainWindow::createHistoryDock() {
+    sessions_ = new SessionController(
+        *worker_, [this](const QString& scenario) { openScenario(scenario); }, this);
+    history_ = new HistoryPanel(*sessions_, this);
+    QDockWidget* dock =
+        addPanel(history_, tr("History"), QStringLiteral("HistoryDock"), Qt::BottomDockWidgetArea);
+    tabifyDockWidget(panels_->plotsDock(), dock);
+    connect(sessions_, &SessionController::opened, this, [this](bool ok, const QString& message) {
+        if (ok) {
+            addRecent(sessions_->directory());
+            setWindowTitle(tr("%1 — Leme").arg(QFileInfo(sessions_->directory()).fileName()));
+            findChild<QDockWidget*>(QStringLiteral("HistoryDock"))->show();
+            findChild<QDockWidget*>(QStringLiteral("HistoryDock"))->raise();
+            return;
+        }
+        statusBar()->showMessage(tr("Could not open the session: %1").arg(message));
+        if (errorsToStderr_) {
+            std::cerr << "leme: cannot open the session: " << message.toStdString() << '\n';
+        } else {
+            QMessageBox::warning(this, tr("Open session"),
+                                 tr("The session could not be opened: %1").arg(message));
+        }
+    });
+    connect(sessions_, &SessionController::failed, this, [this](const QString& message) {
+        statusBar()->showMessage(tr("Session: %1").arg(message), kStatusMessageMs);
+    });
+    connect(sessions_, &SessionController::changed, this, &MainWindow::refreshState);
 }
 
 QDockWidget* MainWindow::addPanel(QWidget* panel, const QString& title, const QString& objectName,
@@ -178,7 +222,10 @@ QDockWidget* MainWindow::addPanel(QWidget* panel, const QString& title, const QS
 void MainWindow::createMenus() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->addAction(open_);
+    file->addAction(openSession_);
     recentMenu_ = file->addMenu(tr("Open &recent"));
+    file->addSeparator();
+    file->addAction(recordSession_);
     file->addSeparator();
     file->addAction(storeSnapshot_);
     file->addAction(restoreSnapshot_);
@@ -217,11 +264,34 @@ void MainWindow::createMenus() {
     for (QDockWidget* dock : findChildren<QDockWidget*>()) {
         viewMenu_->addAction(dock->toggleViewAction());
     }
+    QMenu* bound = viewMenu_->addMenu(tr("&Bound widgets"));
+    bindings_->setMenu(bound);
+    viewMenu_->addAction(panels_->plotDocks()->newPlotAction());
     viewMenu_->addSeparator();
+    QAction* saveDefault = viewMenu_->addAction(tr("&Save layout as scenario default"));
+    saveDefault->setToolTip(
+        tr("Write the panels, plots and bound widgets into the scenario's "
+           "workbench.ini, for whoever opens it next"));
+    needsScenario_ << saveDefault;
+    connect(saveDefault, &QAction::triggered, this, [this] {
+        QString error;
+        if (saveLayoutAsScenarioDefault(&error)) {
+            statusBar()->showMessage(
+                tr("Layout saved in %1").arg(LayoutStore(worker_->scenario()).defaultFile()),
+                kStatusMessageMs);
+        } else {
+            QMessageBox::warning(this, tr("Save layout"), error);
+        }
+    });
     QAction* resetLayout = viewMenu_->addAction(tr("Reset &layout"));
+    resetLayout->setToolTip(tr("Back to the scenario's default layout, or Leme's"));
     connect(resetLayout, &QAction::triggered, this, [this] {
-        restoreState(defaultLayout_);
-        for (QDockWidget* dock : findChildren<QDockWidget*>()) dock->show();
+        if (worker_->isReady()) {
+            LayoutStore(worker_->scenario()).forgetUserLayout();
+            restoreLayout();
+        } else {
+            restoreState(defaultLayout_);
+        }
     });
     QMenu* language = viewMenu_->addMenu(tr("&Language"));
     auto* languages = new QActionGroup(this);
@@ -273,6 +343,45 @@ void MainWindow::chooseScenario() {
     if (file.isEmpty()) return;
     QSettings().setValue(QStringLiteral("lastDirectory"), QFileInfo(file).absolutePath());
     openScenario(file);
+}
+
+bool MainWindow::isSessionFolder(const QString& path) {
+    const QFileInfo info(path);
+    return info.isDir() && QFileInfo::exists(QDir(path).filePath(QStringLiteral("session.txt")));
+}
+
+void MainWindow::openPath(const QString& path) {
+    if (isSessionFolder(path)) {
+        sessions_->open(path);
+    } else {
+        openScenario(path);
+    }
+}
+
+void MainWindow::chooseSession() {
+    const QString start = QSettings().value(QStringLiteral("lastDirectory")).toString();
+    const QString folder =
+        QFileDialog::getExistingDirectory(this, tr("Open session folder"), start);
+    if (folder.isEmpty()) return;
+    if (!isSessionFolder(folder)) {
+        QMessageBox::warning(this, tr("Open session"),
+                             tr("%1 is not a session folder (it has no session.txt).").arg(folder));
+        return;
+    }
+    openPath(folder);
+}
+
+void MainWindow::recordSession() {
+    const QString folder = QFileDialog::getSaveFileName(
+        this, tr("Record session into a new folder"), QStringLiteral("session"), QString(), nullptr,
+        QFileDialog::ShowDirsOnly);
+    if (folder.isEmpty()) return;
+    bool ok = false;
+    const QString title =
+        QInputDialog::getText(this, tr("Record session"), tr("Title of the first node:"),
+                              QLineEdit::Normal, tr("run"), &ok);
+    if (!ok) return;
+    sessions_->record(folder, title);
 }
 
 void MainWindow::openScenario(const QString& path) {
@@ -359,6 +468,12 @@ void MainWindow::onBreakpoint(const QString& message) {
 void MainWindow::refreshState() {
     const bool ready = worker_->isReady();
     for (QAction* action : needsScenario_) action->setEnabled(ready);
+    // A played-back node shows recorded values: running from them would not be the recorded
+    // run; "Branch here" is the way back to live.
+    const bool playback = sessions_->mode() == SessionController::Mode::Playback;
+    runHold_->setEnabled(ready && !playback);
+    step_->setEnabled(ready && !playback);
+    recordSession_->setEnabled(ready && !playback);
     const SimulatorState state = worker_->state();
     const bool running = state == SimulatorState::Executing;
     runHold_->setText(running ? tr("&Hold") : tr("&Run"));
@@ -460,28 +575,28 @@ void MainWindow::rebuildRecentMenu() {
     recentMenu_->setEnabled(!recent.isEmpty());
 }
 
-QString MainWindow::layoutKey() const {
-    // One layout per scenario file; the path is hashed because QSettings keys treat '/' as groups.
-    const QByteArray hash =
-        QCryptographicHash::hash(worker_->scenario().toUtf8(), QCryptographicHash::Sha1)
-            .toHex()
-            .left(16);
-    return QStringLiteral("layouts/") + QString::fromLatin1(hash);
-}
-
 void MainWindow::saveLayout() {
-    QSettings settings;
-    settings.setValue(layoutKey() + QStringLiteral("/state"), saveState());
-    settings.setValue(layoutKey() + QStringLiteral("/header"),
-                      treePanel_->view()->header()->saveState());
+    const LayoutStore store(worker_->scenario());
+    store.setValue(QStringLiteral("window/state"), saveState());
+    store.setValue(QStringLiteral("window/treeHeader"), treePanel_->view()->header()->saveState());
+    store.setValue(QStringLiteral("plots/fields"), panels_->plotDocks()->fieldLists());
 }
 
 void MainWindow::restoreLayout() {
-    QSettings settings;
-    const QByteArray state = settings.value(layoutKey() + QStringLiteral("/state")).toByteArray();
+    const LayoutStore store(worker_->scenario());
+    // The plots first: restoreState places only docks that exist.
+    panels_->plotDocks()->restoreFieldLists(store.value(QStringLiteral("plots/fields")).toList());
+    const QByteArray state = store.value(QStringLiteral("window/state")).toByteArray();
     restoreState(state.isEmpty() ? defaultLayout_ : state);
-    const QByteArray header = settings.value(layoutKey() + QStringLiteral("/header")).toByteArray();
+    const QByteArray header = store.value(QStringLiteral("window/treeHeader")).toByteArray();
     if (!header.isEmpty()) treePanel_->view()->header()->restoreState(header);
+}
+
+bool MainWindow::saveLayoutAsScenarioDefault(QString* error) {
+    if (!worker_->isReady()) return false;
+    saveLayout();
+    bindings_->save();
+    return LayoutStore(worker_->scenario()).saveAsScenarioDefault(error);
 }
 
 void MainWindow::chooseLanguage(const QString& language) {
@@ -491,6 +606,16 @@ void MainWindow::chooseLanguage(const QString& language) {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+    if (history_->hasUnsavedNote()) {
+        const auto answer = QMessageBox::question(
+            this, tr("Quit Leme"), tr("The note on this session's node is not saved."),
+            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+        if (answer == QMessageBox::Cancel) {
+            event->ignore();
+            return;
+        }
+        if (answer == QMessageBox::Save) history_->saveNote();
+    }
     QSettings settings;
     settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
     if (worker_->isReady()) saveLayout();

@@ -1,8 +1,9 @@
 #pragma once
 // The workbench window (thesis 5.4.1): the model tree, the event log and the console as dockable
 // panels around the simulation worker, a toolbar and menus to open a scenario, run, hold, step,
-// choose the pace and store or restore snapshots, and a status bar with the run's vital signs.
-// The layout of the panels is kept per scenario.
+// choose the pace and store or restore snapshots, record, open and play back sessions with their
+// history tree, and a status bar with the run's vital signs. The layout of the panels is kept per
+// scenario (layout_store.h).
 
 #include <QMainWindow>
 #include <QStringList>
@@ -33,6 +34,8 @@ struct SimulationFrame;
 
 namespace leme::gui {
 
+class HistoryPanel;
+class SessionController;
 class SimulationStatus;
 class SimulationWorker;
 namespace panels {
@@ -50,6 +53,9 @@ class MainWindow : public QMainWindow {
 
     // Opens a scenario folder or .leme file; the outcome arrives as scenarioLoaded.
     void openScenario(const QString& path);
+    // A session folder (it holds session.txt) opens as a session, anything else as a scenario.
+    void openPath(const QString& path);
+    static bool isSessionFolder(const QString& path);
     // Load errors go to stderr instead of a message box (the --screenshot mode).
     void setReportErrorsToStderr(bool toStderr) { errorsToStderr_ = toStderr; }
 
@@ -65,6 +71,10 @@ class MainWindow : public QMainWindow {
     QAction* stepAction() const { return step_; }
     QString lastBreakpoint() const { return lastBreakpoint_; }
     panels::WorkbenchPanels* panels() const { return panels_; }
+    SessionController* sessions() const { return sessions_; }
+    HistoryPanel* historyPanel() const { return history_; }
+    // Writes the current layout as the scenario's default (workbench.ini beside it).
+    bool saveLayoutAsScenarioDefault(QString* error);
 
   Q_SIGNALS:
     void scenarioLoaded(bool ok);
@@ -81,6 +91,9 @@ class MainWindow : public QMainWindow {
                           Qt::DockWidgetArea area);
 
     void chooseScenario();
+    void chooseSession();
+    void recordSession();
+    void createHistoryDock();
     void onLoaded(bool ok, const QStringList& errors);
     void onFrame(const views::SimulationFrame& frame);
     void onBreakpoint(const QString& message);
@@ -95,7 +108,6 @@ class MainWindow : public QMainWindow {
 
     void addRecent(const QString& path);
     void rebuildRecentMenu();
-    QString layoutKey() const;
     void saveLayout();
     void restoreLayout();
     void chooseLanguage(const QString& language);
@@ -108,6 +120,8 @@ class MainWindow : public QMainWindow {
     views::ConsolePanel* console_ = nullptr;
     SimulationStatus* status_ = nullptr;
     panels::WorkbenchPanels* panels_ = nullptr;
+    SessionController* sessions_ = nullptr;
+    HistoryPanel* history_ = nullptr;
     QUndoStack* undo_;
     QMenu* viewMenu_ = nullptr;
     QMenu* recentMenu_ = nullptr;
@@ -115,6 +129,8 @@ class MainWindow : public QMainWindow {
     QByteArray defaultLayout_;
 
     QAction* open_ = nullptr;
+    QAction* openSession_ = nullptr;
+    QAction* recordSession_ = nullptr;
     QAction* storeSnapshot_ = nullptr;
     QAction* restoreSnapshot_ = nullptr;
     QAction* runHold_ = nullptr;

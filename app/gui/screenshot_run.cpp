@@ -5,6 +5,7 @@
 #include <QTimer>
 #include <iostream>
 
+#include "app/gui/history/session_controller.h"
 #include "app/gui/main_window.h"
 #include "app/gui/simulation_worker.h"
 
@@ -27,12 +28,27 @@ void ScreenshotRun::started(bool ok) {
         return;
     }
     sinceStart_.start();
-    SimulationWorker* worker = window_.worker();
-    worker->setSpeed(Speed{});
-    if (after_ > 0) worker->runUntil(after_);
+    SessionController* sessions = window_.sessions();
+    if (MainWindow::isSessionFolder(sessions->directory()) &&
+        sessions->mode() != SessionController::Mode::Recording) {
+        // A session: its root node is being loaded for playback; seek once it is.
+        connect(sessions, &SessionController::changed, this, &ScreenshotRun::seekPlayback);
+        seekPlayback();
+    } else {
+        SimulationWorker* worker = window_.worker();
+        worker->setSpeed(Speed{});
+        if (after_ > 0) worker->runUntil(after_);
+    }
     auto* poll = new QTimer(this);
     connect(poll, &QTimer::timeout, this, &ScreenshotRun::check);
     poll->start(50);
+}
+
+void ScreenshotRun::seekPlayback() {
+    SessionController* sessions = window_.sessions();
+    if (sought_ || sessions->mode() != SessionController::Mode::Playback) return;
+    sought_ = true;
+    sessions->seek(after_);
 }
 
 void ScreenshotRun::check() {

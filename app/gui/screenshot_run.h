@@ -1,7 +1,8 @@
 #pragma once
 // `leme SCENARIO --screenshot FILE --after SECONDS`: once the scenario is loaded, runs AFAP to the
 // first instant at or after SECONDS, lets the window repaint, grabs the whole window to FILE and
-// quits (exit 0; 2 when the scenario does not load or the file cannot be written).
+// quits (exit 0; 2 when the scenario does not load or the file cannot be written). With a
+// session folder, the playback of its root node seeks to SECONDS instead of running.
 
 #include <QElapsedTimer>
 #include <QObject>
@@ -20,6 +21,7 @@ class ScreenshotRun : public QObject {
 
   private:
     void started(bool ok);
+    void seekPlayback();
     void check();
     void grab();
 
@@ -27,6 +29,7 @@ class ScreenshotRun : public QObject {
     QString file_;
     Nanoseconds after_;
     bool grabbing_ = false;
+    bool sought_ = false;
     QElapsedTimer sinceStart_;
 };
 

@@ -41,6 +41,7 @@ void SimulationWorker::threadBody(const QString& scenario, int generation) {
     if (sim) {
         simulator_ = std::move(loaded.simulator);
         layout_ = views::FrameLayout(sim->fields());
+        history_.setLayout(&layout_);
         epoch_ = sim->timeKeeper().epoch();
         speed_ = sim->timeKeeper().speed();
         sim->addInstantObserver([this, sim](Nanoseconds time) {
@@ -89,6 +90,7 @@ void SimulationWorker::close() {
     delete thread_;
     thread_ = nullptr;
     serving_ = nullptr;
+    if (simulator_) Q_EMIT threadStopped();
     // Whatever was still waiting for an answer is answered now, so no caller is left hanging.
     for (auto& p : pending_) {
         if (p.answer.valid() &&
@@ -104,6 +106,7 @@ void SimulationWorker::close() {
     ready_ = false;
     loading_ = false;
     simulator_.reset();
+    history_.setLayout(nullptr);
     layout_ = {};
     back_ = shared_ = front_ = {};
     fresh_ = false;
@@ -118,6 +121,7 @@ SimulatorState SimulationWorker::state() const {
 void SimulationWorker::captureFrame() {
     layout_.capture(*simulator_, back_);
     back_.serial = nextSerial_++;
+    history_.record(back_);
     std::lock_guard lock(frameMutex_);
     std::swap(back_, shared_);
     fresh_ = true;

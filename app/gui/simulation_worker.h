@@ -16,6 +16,7 @@
 #include <optional>
 #include <vector>
 
+#include "app/gui/field_history.h"
 #include "kernel/logger.h"
 #include "kernel/model_registry.h"
 #include "kernel/simulator.h"
@@ -47,6 +48,8 @@ class SimulationWorker : public QObject, public views::CommandSender {
     const Simulator* simulator() const { return ready_ ? simulator_.get() : nullptr; }
     const views::FrameLayout& layout() const { return layout_; }
     const views::SimulationFrame& frame() const { return front_; }
+    // The recent past of the plottable fields, recorded on the simulation thread.
+    const FieldHistory& history() const { return history_; }
     TaiNanoseconds epoch() const { return epoch_; }
     SimulatorState state() const;
     Speed speed() const { return speed_; }
@@ -67,6 +70,9 @@ class SimulationWorker : public QObject, public views::CommandSender {
     void frameReady(const leme::views::SimulationFrame& frame);
     void logEntries(const std::vector<leme::LogEntry>& entries);
     void breakpointHit(const QString& message);
+    // In close(), once the simulation thread has stopped and before the simulator goes: what
+    // only that thread used may now be finished on the GUI thread.
+    void threadStopped();
     void closed();
 
   private:
@@ -87,6 +93,7 @@ class SimulationWorker : public QObject, public views::CommandSender {
     QTimer timer_;
     std::unique_ptr<Simulator> simulator_;
     views::FrameLayout layout_;
+    FieldHistory history_;
     TaiNanoseconds epoch_ = 0;
     QString scenario_;
     int openGeneration_ = 0;  // a load that finishes after close() or a newer open() is dropped

@@ -8,6 +8,7 @@
 #include <QGuiApplication>
 #include <QScreen>
 #include <QTableWidget>
+#include <algorithm>
 
 #include "app/gui/panels/breakpoints_dialog.h"
 #include "app/gui/panels/plot_panel.h"
@@ -191,6 +192,15 @@ class PanelsTest : public QObject {
             if (table->item(i, 2)->text() == QStringLiteral("0.1 s")) ++atTenHertz;
         }
         QVERIFY2(atTenHertz > 0, qPrintable(table->item(0, 2)->text()));
+        // Tasks that have run show a processing time; the baseline's albedo task (a 12 960-cell
+        // grid every 0.1 s) cannot take zero time, and its max is at least its mean.
+        double longest = 0.0;
+        for (int i = 0; i < table->rowCount(); ++i) {
+            if (table->item(i, 6)->text().isEmpty()) continue;
+            QVERIFY(table->item(i, 6)->text().toDouble() <= table->item(i, 7)->text().toDouble());
+            longest = std::max(longest, table->item(i, 7)->text().toDouble());
+        }
+        QVERIFY(longest > 0.0);
     }
 
     void scenarioWithoutTheFieldsKeepsTheDefaultScene() {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -127,6 +128,43 @@ TEST(Scheduler, RescheduleChangesThePeriod) {
     EXPECT_EQ(f.trace, (std::vector<std::string>{"A@0", "A@0.1", "A@0.5", "A@0.9"}));
     EXPECT_EQ(a->count, 4);
     EXPECT_FALSE(f.sim.scheduler().reschedule(id, 0, 0));  // a repeating event needs a period
+}
+
+// The processing time of a task is wall time around its entry points: a task whose entry point
+// waits 2 ms of steady clock takes at least that long each run (a lower bound the clock
+// guarantees; the upper end depends on the machine and is not asserted).
+TEST(Scheduler, MeasuresTheProcessingTimeOfEachTask) {
+    Fixture f;
+    struct Slow : Model {
+        using Model::Model;
+        void publish(Publisher& p) override {
+            p.entryPoint(
+                "Work",
+                [] {
+                    const auto until =
+                        std::chrono::steady_clock::now() + std::chrono::milliseconds(2);
+                    while (std::chrono::steady_clock::now() < until) {
+                    }
+                },
+                "busy for 2 ms");
+        }
+    };
+    f.sim.addModel(std::make_unique<Slow>("S"));
+    f.add("Quick", false);
+    f.ready();
+    Task& slow = f.task("Slow", {"S.Work"});
+    Task& quick = f.task("Quick", {"Quick.Tick"});
+    f.sim.scheduler().schedule(slow, 0, kTenthSecond, -1);
+    f.sim.scheduler().schedule(quick, 0, kTenthSecond, -1);
+    f.sim.initialise();
+    ASSERT_TRUE(f.sim.run(4 * kTenthSecond));
+    EXPECT_EQ(slow.timing.runs, 5u);
+    EXPECT_GE(slow.timing.lastNs, 2'000'000);
+    EXPECT_GE(slow.timing.maxNs, slow.timing.lastNs);
+    EXPECT_GE(slow.timing.totalNs, 5 * 2'000'000);
+    EXPECT_GE(slow.timing.meanNs(), 2e6);
+    EXPECT_EQ(quick.timing.runs, 5u);
+    EXPECT_LT(quick.timing.meanNs(), slow.timing.meanNs());
 }
 
 TEST(Scheduler, AnEntryPointThatThrowsHoldsTheSimulationAndSaysWhere) {

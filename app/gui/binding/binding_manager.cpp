@@ -1,25 +1,18 @@
 #include "app/gui/binding/binding_manager.h"
 
-#include <QCryptographicHash>
 #include <QDockWidget>
 #include <QEvent>
 #include <QMainWindow>
+#include <QMenu>
 #include <QMessageBox>
 #include <QSettings>
 #include <algorithm>
 
 #include "app/gui/binding/linkage_dialog.h"
+#include "app/gui/layout_store.h"
 #include "app/gui/simulation_worker.h"
 
 namespace leme::gui::binding {
-
-namespace {
-QString keyFor(const QString& scenario) {
-    const QByteArray hash =
-        QCryptographicHash::hash(scenario.toUtf8(), QCryptographicHash::Sha1).toHex().left(16);
-    return QStringLiteral("bindings/") + QString::fromLatin1(hash);
-}
-}  // namespace
 
 BindingManager::BindingManager(QMainWindow& window, SimulationWorker& worker)
     : QObject(&window),
@@ -68,6 +61,7 @@ FieldBinding* BindingManager::bind(const BindingSpec& spec, QString* reason) {
     dock->setWidget(binding->widget());
     dock->setAttribute(Qt::WA_DeleteOnClose);
     window_.addDockWidget(Qt::RightDockWidgetArea, dock);
+    if (menu_) menu_->addAction(dock->toggleViewAction());
     bindings_.push_back(binding);
     docks_.push_back(dock);
     connect(dock, &QObject::destroyed, this, [this, dock, binding] {
@@ -78,8 +72,10 @@ FieldBinding* BindingManager::bind(const BindingSpec& spec, QString* reason) {
         docks_.erase(at);
         delete binding;
         saveBindings();
+        if (menu_) menu_->setEnabled(!docks_.empty());
     });
     saveBindings();
+    if (menu_) menu_->setEnabled(true);
     return binding;
 }
 
@@ -91,11 +87,14 @@ QDockWidget* BindingManager::dockOf(const FieldBinding* binding) const {
 
 void BindingManager::onLoaded(bool ok) {
     clear();
-    if (!ok) return;
-    key_ = keyFor(worker_.scenario());
-    QSettings settings;
-    const QVariantList saved = settings.value(key_ + QStringLiteral("/list")).toList();
-    const QByteArray state = settings.value(key_ + QStringLiteral("/state")).toByteArray();
+    if (!ok) {
+        scenario_.clear();
+        return;
+    }
+    scenario_ = worker_.scenario();
+    const LayoutStore store(scenario_);
+    const QVariantList saved = store.value(QStringLiteral("bindings/list")).toList();
+    const QByteArray state = store.value(QStringLiteral("bindings/state")).toByteArray();
     nextDock_ = 1;
     for (const QVariant& item : saved) {
         QString reason;
@@ -107,18 +106,24 @@ void BindingManager::onLoaded(bool ok) {
     if (!docks_.empty() && !state.isEmpty()) window_.restoreState(state);
     // Closing a binding's dock removes the binding, so every binding left is shown.
     for (QDockWidget* dock : docks_) dock->show();
+    if (menu_) menu_->setEnabled(!docks_.empty());
 }
 
 void BindingManager::saveBindings() const {
-    if (key_.isEmpty()) return;
+    if (scenario_.isEmpty()) return;
     QVariantList list;
     for (const FieldBinding* b : bindings_) list << b->spec().toVariant();
-    QSettings().setValue(key_ + QStringLiteral("/list"), list);
+    LayoutStore(scenario_).setValue(QStringLiteral("bindings/list"), list);
 }
 
 void BindingManager::saveState() const {
-    if (key_.isEmpty()) return;
-    QSettings().setValue(key_ + QStringLiteral("/state"), window_.saveState());
+    if (scenario_.isEmpty()) return;
+    LayoutStore(scenario_).setValue(QStringLiteral("bindings/state"), window_.saveState());
+}
+
+void BindingManager::setMenu(QMenu* menu) {
+    menu_ = menu;
+    menu_->setEnabled(!docks_.empty());
 }
 
 void BindingManager::clear() {

@@ -1,7 +1,8 @@
 #pragma once
 // The main window's bound widgets: "Bind widget…" opens the linkage dialog, each binding lives in
-// its own dock, and the bindings of a scenario are saved with its layout (QSettings) and restored
-// when it opens again.
+// its own dock (listed in View > Bound widgets), and the bindings of a scenario are saved with
+// its layout (layout_store.h: the user's, else the scenario's workbench.ini) and restored when it
+// opens again.
 
 #include <QObject>
 #include <QString>
@@ -12,6 +13,7 @@
 
 class QDockWidget;
 class QMainWindow;
+class QMenu;
 
 namespace leme::gui {
 class SimulationWorker;
@@ -33,8 +35,13 @@ class BindingManager : public QObject {
     const std::vector<FieldBinding*>& bindings() const { return bindings_; }
     QDockWidget* dockOf(const FieldBinding* binding) const;
 
-    // Settings key of the open scenario ("bindings/<hash>").
-    QString settingsKey() const { return key_; }
+    // The menu that lists the binding docks (View > Bound widgets).
+    void setMenu(QMenu* menu);
+    // Saves the bindings and the dock state now (before the layout is written elsewhere).
+    void save() const {
+        saveBindings();
+        saveState();
+    }
 
   protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
@@ -50,7 +57,8 @@ class BindingManager : public QObject {
     widgets::WidgetFactory factory_;
     std::vector<FieldBinding*> bindings_;
     std::vector<QDockWidget*> docks_;
-    QString key_;
+    QString scenario_;
+    QMenu* menu_ = nullptr;
     bool clearing_ = false;
     int nextDock_ = 1;
 };

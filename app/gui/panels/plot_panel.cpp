@@ -2,10 +2,12 @@
 
 #include <QAction>
 #include <QChart>
-#include <QChartView>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QFile>
 #include <QFileDialog>
 #include <QLineSeries>
+#include <QMimeData>
 #include <QTextStream>
 #include <QToolBar>
 #include <QVBoxLayout>
@@ -13,12 +15,16 @@
 #include <algorithm>
 #include <map>
 
+#include "app/gui/field_history.h"
 #include "app/gui/panels/frame_fields.h"
+#include "app/gui/panels/plot_chart_view.h"
 #include "kernel/field.h"
+#include "views/model_tree_model.h"
 
 namespace leme::gui::panels {
 
-PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
+PlotPanel::PlotPanel(const FieldHistory* history, QWidget* parent)
+    : QWidget(parent), history_(history) {
     setObjectName(QStringLiteral("PlotPanel"));
     chart_ = new QChart;
     chart_->legend()->setAlignment(Qt::AlignBottom);
@@ -27,13 +33,25 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
     valueAxis_ = new QValueAxis(chart_);
     chart_->addAxis(timeAxis_, Qt::AlignBottom);
     chart_->addAxis(valueAxis_, Qt::AlignLeft);
-    view_ = new QChartView(chart_, this);
-    view_->setRenderHint(QPainter::Antialiasing);
+    view_ = new PlotChartView(chart_, this);
+    view_->installEventFilter(this);
+    connect(view_, &PlotChartView::userMoved, this, [this] {
+        setFollowing(false);
+        Q_EMIT activated();
+    });
+    setAcceptDrops(true);
 
     auto* bar = new QToolBar(this);
     pause_ = bar->addAction(tr("Pause"));
     pause_->setCheckable(true);
     connect(pause_, &QAction::toggled, this, &PlotPanel::setPaused);
+    follow_ = bar->addAction(tr("Follow"));
+    follow_->setCheckable(true);
+    follow_->setChecked(true);
+    follow_->setToolTip(
+        tr("Fit the axes to the data as it comes; zoom (drag a rectangle, wheel) "
+           "or pan (middle button, Shift+drag) to look closer"));
+    connect(follow_, &QAction::toggled, this, &PlotPanel::setFollowing);
     bar->addAction(tr("Clear"), this, &PlotPanel::clearSeries);
     bar->addAction(tr("Export PNG…"), this, &PlotPanel::exportPngWithDialog);
     bar->addAction(tr("Export CSV…"), this, &PlotPanel::exportCsvWithDialog);
@@ -42,7 +60,7 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
     box->setSpacing(0);
     box->addWidget(bar);
     box->addWidget(view_);
-    chart_->setTitle(tr("Plot a field from the model tree's context menu"));
+    chart_->setTitle(tr("Drag fields here from the model tree, or use its \"Plot\" action"));
 }
 
 void PlotPanel::setFrameLayout(const views::FrameLayout* layout) {
@@ -51,9 +69,11 @@ void PlotPanel::setFrameLayout(const views::FrameLayout* layout) {
         delete s.line;
     }
     series_.clear();
+    paths_.clear();
     layout_ = layout;
     empty_ = true;
     lastSerial_ = 0;
+    lastTime_ = 0.0;
 }
 
 bool PlotPanel::addField(const QString& path) {
@@ -64,18 +84,52 @@ bool PlotPanel::addField(const QString& path) {
         if (s.field == *index) return true;  // already plotted
     }
     const Field& field = layout_->field(*index);
+    // One series per element: a grid of thousands of cells is for the 3D layers, not a chart.
+    if (field.count() == 0 || field.count() > FieldHistory::kMaxElementsPerField) return false;
     for (std::size_t e = 0; e < field.count(); ++e) {
         Series s{*index, e, field.count() == 1 ? path : QStringLiteral("%1[%2]").arg(path).arg(e),
                  nullptr};
         s.line = new QLineSeries;
         s.line->setName(s.name);
+        // The past, from the field history, up to the last time this plot has shown.
+        if (history_) {
+            QList<QPointF> past = history_->series(*index, e);
+            const bool firstData = empty_;
+            if (!firstData) {
+                while (!past.isEmpty() && past.last().x() > lastTime_) past.removeLast();
+            }
+            if (past.size() > kMaxPoints) past = past.mid(past.size() - kMaxPoints);
+            for (const QPointF& point : past) widenRange(point.x(), point.y());
+            if (!past.isEmpty() && firstData) lastTime_ = past.last().x();
+            s.line->replace(past);
+        }
         chart_->addSeries(s.line);
         s.line->attachAxis(timeAxis_);
         s.line->attachAxis(valueAxis_);
         series_.push_back(s);
     }
+    paths_ << path;
     chart_->setTitle(QString());
+    fitAxes();
     return true;
+}
+
+void PlotPanel::widenRange(double t, double v) {
+    if (empty_) {
+        minValue_ = maxValue_ = v;
+        firstTime_ = t;
+        empty_ = false;
+    }
+    firstTime_ = std::min(firstTime_, t);
+    minValue_ = std::min(minValue_, v);
+    maxValue_ = std::max(maxValue_, v);
+}
+
+void PlotPanel::fitAxes() {
+    if (!following_ || empty_) return;
+    timeAxis_->setRange(firstTime_, std::max(lastTime_, firstTime_ + 1e-6));
+    const double margin = std::max(1e-9, (maxValue_ - minValue_) * 0.05);
+    valueAxis_->setRange(minValue_ - margin, maxValue_ + margin);
 }
 
 void PlotPanel::showFrame(const views::SimulationFrame& frame) {
@@ -83,29 +137,55 @@ void PlotPanel::showFrame(const views::SimulationFrame& frame) {
     if (frame.serial == lastSerial_) return;
     lastSerial_ = frame.serial;
     const double t = double(frame.simulationTime) * 1e-9;
+    if (!empty_ && t < lastTime_) clearSeries();  // the past was rewritten (restore, branch)
+    if (!empty_ && t == lastTime_) return;
     for (Series& s : series_) {
         const double v = layout_->elementAsDouble(frame, s.field, s.element);
-        if (empty_) {
-            minValue_ = maxValue_ = v;
-            firstTime_ = t;
-            empty_ = false;
-        }
-        minValue_ = std::min(minValue_, v);
-        maxValue_ = std::max(maxValue_, v);
+        widenRange(t, v);
         s.line->append(t, v);
         if (s.line->count() > kMaxPoints) {
             s.line->removePoints(0, s.line->count() - kMaxPoints);
             firstTime_ = s.line->at(0).x();
         }
     }
-    timeAxis_->setRange(firstTime_, std::max(t, firstTime_ + 1e-6));
-    const double margin = std::max(1e-9, (maxValue_ - minValue_) * 0.05);
-    valueAxis_->setRange(minValue_ - margin, maxValue_ + margin);
+    lastTime_ = t;
+    fitAxes();
 }
 
 void PlotPanel::clearSeries() {
     for (Series& s : series_) s.line->clear();
     empty_ = true;
+    lastTime_ = 0.0;
+}
+
+void PlotPanel::setFollowing(bool following) {
+    following_ = following;
+    if (follow_->isChecked() != following) follow_->setChecked(following);
+    fitAxes();
+}
+
+void PlotPanel::dragEnterEvent(QDragEnterEvent* event) {
+    if (event->mimeData()->hasFormat(
+            QString::fromLatin1(views::ModelTreeModel::kFieldPathsMimeType)))
+        event->acceptProposedAction();
+}
+
+void PlotPanel::dropEvent(QDropEvent* event) {
+    const QByteArray paths =
+        event->mimeData()->data(QString::fromLatin1(views::ModelTreeModel::kFieldPathsMimeType));
+    bool added = false;
+    for (const QString& path :
+         QString::fromUtf8(paths).split(QLatin1Char('\n'), Qt::SkipEmptyParts))
+        added = addField(path) || added;
+    if (added) {
+        event->acceptProposedAction();
+        Q_EMIT activated();
+    }
+}
+
+bool PlotPanel::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == view_ && event->type() == QEvent::FocusIn) Q_EMIT activated();
+    return QWidget::eventFilter(watched, event);
 }
 
 void PlotPanel::setPaused(bool paused) {

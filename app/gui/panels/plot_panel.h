@@ -1,9 +1,12 @@
 #pragma once
-// The plots dock: time series of chosen fields (a vector gives one series per element), several
-// series on one chart, fed from the frames (so at most 60 replots a second); pause, clear, export
-// to PNG and CSV. Fields come from the model tree's "Plot" action.
+// One plot: time series of chosen fields (a vector gives one series per element), several series
+// on one chart, fed from the frames (so at most 60 replots a second). A field added late starts
+// with its past from the workbench's field history. Pause, clear, follow the data or zoom and pan
+// (plot_chart_view.h), export to PNG and CSV. Fields come from the model tree's "Plot" action or
+// are dragged from the tree onto the chart.
 
 #include <QString>
+#include <QStringList>
 #include <QWidget>
 #include <vector>
 
@@ -12,17 +15,22 @@
 class QAction;
 class QLineSeries;
 class QChart;
-class QChartView;
 class QValueAxis;
 
+namespace leme::gui {
+class FieldHistory;
+}
+
 namespace leme::gui::panels {
+
+class PlotChartView;
 
 class PlotPanel : public QWidget {
     Q_OBJECT
   public:
     static constexpr int kMaxPoints = 20000;  // per series; older points are dropped
 
-    explicit PlotPanel(QWidget* parent = nullptr);
+    explicit PlotPanel(const FieldHistory* history = nullptr, QWidget* parent = nullptr);
 
     // A new scenario (or none): every series goes.
     void setFrameLayout(const views::FrameLayout* layout);
@@ -32,12 +40,26 @@ class PlotPanel : public QWidget {
     void clearSeries();
     void setPaused(bool paused);
     bool isPaused() const { return paused_; }
+    // Following: the axes fit the data as it comes; a zoom or pan by the user stops it.
+    void setFollowing(bool following);
+    bool isFollowing() const { return following_; }
+    QStringList fieldPaths() const { return paths_; }
+    PlotChartView* chartView() const { return view_; }
+    QValueAxis* timeAxis() const { return timeAxis_; }
 
     bool exportPng(const QString& file);
     bool exportCsv(const QString& file) const;
 
     int seriesCount() const { return int(series_.size()); }
     int pointCount() const;  // all series together
+
+  Q_SIGNALS:
+    void activated();  // the user worked with this plot: the tree's "Plot" goes here next
+
+  protected:
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+    bool eventFilter(QObject* watched, QEvent* event) override;
 
   private:
     struct Series {
@@ -48,20 +70,27 @@ class PlotPanel : public QWidget {
     };
     void exportPngWithDialog();
     void exportCsvWithDialog();
+    void fitAxes();
+    void widenRange(double t, double v);
 
+    const FieldHistory* history_;
     const views::FrameLayout* layout_ = nullptr;
+    QStringList paths_;
     QChart* chart_;
-    QChartView* view_;
+    PlotChartView* view_;
     QValueAxis* timeAxis_;
     QValueAxis* valueAxis_;
     QAction* pause_;
+    QAction* follow_;
     std::vector<Series> series_;
     std::uint64_t lastSerial_ = 0;
     double minValue_ = 0.0;
     double maxValue_ = 0.0;
     double firstTime_ = 0.0;
     bool empty_ = true;
+    double lastTime_ = 0.0;
     bool paused_ = false;
+    bool following_ = true;
 };
 
 }  // namespace leme::gui::panels

@@ -17,7 +17,7 @@
 namespace leme::gui::panels {
 
 namespace {
-enum Column { kTask, kEntryPoints, kPeriod, kNext, kRepeat, kColumns };
+enum Column { kTask, kEntryPoints, kPeriod, kNext, kRepeat, kLast, kMean, kMax, kLoad, kColumns };
 
 struct TaskRow {
     QString name;
@@ -25,17 +25,23 @@ struct TaskRow {
     Nanoseconds period = -1;  // -1: not scheduled
     Nanoseconds next = 0;
     std::int64_t repeat = 0;
+    TaskTiming timing;
 };
 
 QString seconds(Nanoseconds ns) { return QString::number(nanosecondsToSeconds(ns), 'g', 9); }
+QString microseconds(double ns) { return QString::number(ns * 1e-3, 'f', 1); }
 }  // namespace
 
 SchedulerPanel::SchedulerPanel(Poster poster, QWidget* parent)
     : QWidget(parent), poster_(std::move(poster)) {
     setObjectName(QStringLiteral("SchedulerPanel"));
     table_ = new QTableWidget(0, kColumns, this);
-    table_->setHorizontalHeaderLabels(
-        {tr("Task"), tr("Entry points"), tr("Period"), tr("Next run"), tr("Runs left")});
+    table_->setHorizontalHeaderLabels({tr("Task"), tr("Entry points"), tr("Period"), tr("Next run"),
+                                       tr("Runs left"), tr("Last (µs)"), tr("Mean (µs)"),
+                                       tr("Max (µs)"), tr("Load (%)")});
+    table_->setToolTip(
+        tr("Processing time: wall-clock time of each task's run, and the share of its period "
+           "it takes at real time"));
     table_->horizontalHeader()->setSectionResizeMode(kEntryPoints, QHeaderView::Stretch);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->verticalHeader()->hide();
@@ -80,6 +86,7 @@ void SchedulerPanel::refresh() {
                     if (e) names << QString::fromStdString(e->path);
                 }
                 row.entryPoints = names.join(QStringLiteral(", "));
+                row.timing = task->timing;
                 if (auto it = events.find(task.get()); it != events.end()) {
                     row.period = it->second.period;
                     row.next = it->second.nextTime;
@@ -111,6 +118,20 @@ void SchedulerPanel::refresh() {
                     new QTableWidgetItem(!scheduled       ? QString()
                                          : row.repeat < 0 ? tr("for ever")
                                                           : QString::number(row.repeat)));
+                const bool measured = row.timing.runs > 0;
+                auto number = [&](int column, const QString& text) {
+                    auto* item = new QTableWidgetItem(measured ? text : QString());
+                    item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+                    table->setItem(i, column, item);
+                };
+                number(kLast, microseconds(double(row.timing.lastNs)));
+                number(kMean, microseconds(row.timing.meanNs()));
+                number(kMax, microseconds(double(row.timing.maxNs)));
+                // The share of wall time the task needs at real time: mean / period.
+                number(kLoad, scheduled && row.period > 0
+                                  ? QString::number(
+                                        100.0 * row.timing.meanNs() / double(row.period), 'f', 3)
+                                  : QString());
             }
             Q_EMIT self->refreshed();
         });

@@ -1,6 +1,8 @@
 #pragma once
 // The scheduler panel: the scenario's tasks, their entry points, period, next run and runs left,
-// read on the simulation thread by a posted task, refreshed every second while shown.
+// and their processing time per run (last, mean, max, and the share of the period at real time:
+// the base of thesis scenario 6.13), read on the simulation thread by a posted task, refreshed
+// every second while shown.
 
 #include <QWidget>
 #include <functional>

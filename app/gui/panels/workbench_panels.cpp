@@ -7,6 +7,7 @@
 #include <QOpenGLContext>
 
 #include "app/gui/panels/breakpoints_dialog.h"
+#include "app/gui/panels/plot_docks.h"
 #include "app/gui/panels/plot_panel.h"
 #include "app/gui/panels/scheduler_panel.h"
 #include "app/gui/panels/view_3d_holder.h"
@@ -48,18 +49,17 @@ WorkbenchPanels::WorkbenchPanels(QMainWindow* window, SimulationWorker* worker,
     attitude->hide();
     orbit->hide();
 
-    plots_ = new PlotPanel(window);
-    plotsDock_ =
-        addDock(plots_, tr("Plots"), QStringLiteral("PlotsDock"), Qt::BottomDockWidgetArea);
+    plotDocks_ = new PlotDocks(window, &worker->history());
+    QDockWidget* plotsDock = plotDocks_->firstDock();
     scheduler_ = new SchedulerPanel(poster, window);
     QDockWidget* schedulerDock = addDock(scheduler_, tr("Scheduler"),
                                          QStringLiteral("SchedulerDock"), Qt::BottomDockWidgetArea);
     // Tabbed with the first bottom dock (the event log), so the default layout keeps its shape.
     for (QDockWidget* dock : window->findChildren<QDockWidget*>()) {
-        if (dock != plotsDock_ && dock != schedulerDock &&
+        if (dock != plotsDock && dock != schedulerDock &&
             window->dockWidgetArea(dock) == Qt::BottomDockWidgetArea) {
-            window->tabifyDockWidget(dock, plotsDock_);
-            window->tabifyDockWidget(plotsDock_, schedulerDock);
+            window->tabifyDockWidget(dock, plotsDock);
+            window->tabifyDockWidget(plotsDock, schedulerDock);
             dock->raise();
             break;
         }
@@ -74,13 +74,13 @@ WorkbenchPanels::WorkbenchPanels(QMainWindow* window, SimulationWorker* worker,
         breakpoints_->raise();
     });
 
-    connect(tree, &views::ModelTreePanel::plotRequested, this, [this](const QString& path) {
-        if (plots_->addField(path)) {
-            plotsDock_->show();
-            plotsDock_->raise();
-        }
-    });
+    connect(tree, &views::ModelTreePanel::plotRequested, this,
+            [this](const QString& path) { plotDocks_->plotField(path); });
 }
+
+PlotPanel* WorkbenchPanels::plots() const { return plotDocks_->first(); }
+
+QDockWidget* WorkbenchPanels::plotsDock() const { return plotDocks_->firstDock(); }
 
 QDockWidget* WorkbenchPanels::addDock(QWidget* panel, const QString& title,
                                       const QString& objectName, Qt::DockWidgetArea area) {
@@ -93,14 +93,14 @@ QDockWidget* WorkbenchPanels::addDock(QWidget* panel, const QString& title,
 
 void WorkbenchPanels::scenarioClosed() {
     feeder_->setLayout(nullptr, 0);
-    plots_->setFrameLayout(nullptr);
+    plotDocks_->setFrameLayout(nullptr);
     scheduler_->setActive(false);
     breakpoints_->clear();
 }
 
 void WorkbenchPanels::scenarioLoaded() {
     feeder_->setLayout(&worker_->layout(), worker_->epoch());
-    plots_->setFrameLayout(&worker_->layout());
+    plotDocks_->setFrameLayout(&worker_->layout());
     scheduler_->setActive(true);
     breakpoints_->refresh();
     showFrame(worker_->frame());
@@ -108,7 +108,7 @@ void WorkbenchPanels::scenarioLoaded() {
 
 void WorkbenchPanels::showFrame(const views::SimulationFrame& frame) {
     feeder_->showFrame(frame);
-    plots_->showFrame(frame);
+    plotDocks_->showFrame(frame);
 }
 
 void WorkbenchPanels::breakpointHit(const QString& message) {

@@ -24,6 +24,7 @@ class SimulationWorker;
 namespace leme::gui::panels {
 
 class BreakpointsDialog;
+class PlotDocks;
 class PlotPanel;
 class SchedulerPanel;
 class Views3DFeeder;
@@ -43,9 +44,10 @@ class WorkbenchPanels : public QObject {
     views::OrbitView* orbitView() const { return orbit_; }
     Views3DFeeder* feeder() const { return feeder_; }
     BreakpointsDialog* breakpoints() const { return breakpoints_; }
-    PlotPanel* plots() const { return plots_; }
+    PlotPanel* plots() const;  // the first plot
+    PlotDocks* plotDocks() const { return plotDocks_; }
     SchedulerPanel* scheduler() const { return scheduler_; }
-    QDockWidget* plotsDock() const { return plotsDock_; }
+    QDockWidget* plotsDock() const;
 
   private:
     QDockWidget* addDock(QWidget* panel, const QString& title, const QString& objectName,
@@ -57,9 +59,8 @@ class WorkbenchPanels : public QObject {
     views::OrbitView* orbit_;
     Views3DFeeder* feeder_;
     BreakpointsDialog* breakpoints_;
-    PlotPanel* plots_;
+    PlotDocks* plotDocks_;
     SchedulerPanel* scheduler_;
-    QDockWidget* plotsDock_ = nullptr;
     QAction* breakpointsAction_;
 };
 

@@ -1,0 +1,36 @@
+#pragma once
+// Where a scenario's workbench layout lives (docks, splitters, the tree's columns, plots, bound
+// widgets). Two places, read in this order, key by key:
+//   1. the user's own, in QSettings under "layouts/<hash of the scenario path>/": what the user
+//      left it as last time;
+//   2. the scenario's default, `workbench.ini` beside the scenario file (an INI file, so bindings
+//      read as text), written by View > Save layout as scenario default and shipped with the
+//      scenario, so a colleague opening it sees the panels and widgets its author set up.
+
+#include <QString>
+#include <QVariant>
+
+namespace leme::gui {
+
+class LayoutStore {
+  public:
+    static constexpr const char* kDefaultFileName = "workbench.ini";
+
+    explicit LayoutStore(const QString& scenarioPath = QString());
+
+    bool isOpen() const { return !scenario_.isEmpty(); }
+    QVariant value(const QString& key) const;
+    void setValue(const QString& key, const QVariant& value) const;
+    // The scenario's default file (it may not exist).
+    QString defaultFile() const;
+    // Writes every key of the user's layout into the scenario's default file.
+    bool saveAsScenarioDefault(QString* error) const;
+    // Forgets the user's layout, so the scenario's default applies again.
+    void forgetUserLayout() const;
+
+  private:
+    QString userGroup() const;
+    QString scenario_;
+};
+
+}  // namespace leme::gui
