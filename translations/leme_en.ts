@@ -2,6 +2,120 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en_US">
 <context>
+    <name>LayoutStore</name>
+    <message>
+        <source>cannot write %1</source>
+        <translation>cannot write %1</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::HistoryPanel</name>
+    <message>
+        <source>Node</source>
+        <translation>Node</translation>
+    </message>
+    <message>
+        <source>Title</source>
+        <translation>Title</translation>
+    </message>
+    <message>
+        <source>Span (s)</source>
+        <translation>Span (s)</translation>
+    </message>
+    <message>
+        <source>Horizon</source>
+        <translation>Horizon</translation>
+    </message>
+    <message>
+        <source>Go to the start of the node</source>
+        <translation>Go to the start of the node</translation>
+    </message>
+    <message>
+        <source>Previous recorded frame</source>
+        <translation>Previous recorded frame</translation>
+    </message>
+    <message>
+        <source>Play backward</source>
+        <translation>Play backward</translation>
+    </message>
+    <message>
+        <source>Pause the playback</source>
+        <translation>Pause the playback</translation>
+    </message>
+    <message>
+        <source>Play forward</source>
+        <translation>Play forward</translation>
+    </message>
+    <message>
+        <source>Next recorded frame</source>
+        <translation>Next recorded frame</translation>
+    </message>
+    <message>
+        <source>Go to the end of the node</source>
+        <translation>Go to the end of the node</translation>
+    </message>
+    <message>
+        <source>Jump to a time of the node's history</source>
+        <translation>Jump to a time of the node's history</translation>
+    </message>
+    <message>
+        <source>Playback acceleration: simulated seconds per wall second</source>
+        <translation>Playback acceleration: simulated seconds per wall second</translation>
+    </message>
+    <message>
+        <source>Branch here</source>
+        <translation>Branch here</translation>
+    </message>
+    <message>
+        <source>Create a child node at the playback time and continue live from there</source>
+        <translation>Create a child node at the playback time and continue live from there</translation>
+    </message>
+    <message>
+        <source>Notes on this node: what was tried, what was seen</source>
+        <translation>Notes on this node: what was tried, what was seen</translation>
+    </message>
+    <message>
+        <source>Save note</source>
+        <translation>Save note</translation>
+    </message>
+    <message>
+        <source>Speed:</source>
+        <translation>Speed:</translation>
+    </message>
+    <message>
+        <source>Title:</source>
+        <translation>Title:</translation>
+    </message>
+    <message>
+        <source>Note:</source>
+        <translation>Note:</translation>
+    </message>
+    <message>
+        <source>%1 – %2</source>
+        <translation>%1 – %2</translation>
+    </message>
+    <message>
+        <source>No session. File &gt; Record session… records the run; File &gt; Open session… opens a recorded one.</source>
+        <translation>No session. File &gt; Record session… records the run; File &gt; Open session… opens a recorded one.</translation>
+    </message>
+    <message>
+        <source>Session %1</source>
+        <translation>Session %1</translation>
+    </message>
+    <message>
+        <source>Recording node %1 into %2: the run is live.</source>
+        <translation>Recording node %1 into %2: the run is live.</translation>
+    </message>
+    <message>
+        <source>Playing back node %1 of %2: the views show the recording.</source>
+        <translation>Playing back node %1 of %2: the views show the recording.</translation>
+    </message>
+    <message>
+        <source>t = %1 s</source>
+        <translation>t = %1 s</translation>
+    </message>
+</context>
+<context>
     <name>leme::gui::MainWindow</name>
     <message>
         <source>Leme</source>
@@ -235,6 +349,125 @@
         <source>&amp;Bind widget…</source>
         <translation>&amp;Bind widget…</translation>
     </message>
+    <message>
+        <source>Open &amp;session…</source>
+        <translation>Open &amp;session…</translation>
+    </message>
+    <message>
+        <source>Open a recorded session folder: its history tree and playback</source>
+        <translation>Open a recorded session folder: its history tree and playback</translation>
+    </message>
+    <message>
+        <source>Record s&amp;ession…</source>
+        <translation>Record s&amp;ession…</translation>
+    </message>
+    <message>
+        <source>Record the run from now on into a session folder (history tree, playback, branches)</source>
+        <translation>Record the run from now on into a session folder (history tree, playback, branches)</translation>
+    </message>
+    <message>
+        <source>History</source>
+        <translation>History</translation>
+    </message>
+    <message>
+        <source>Could not open the session: %1</source>
+        <translation>Could not open the session: %1</translation>
+    </message>
+    <message>
+        <source>Open session</source>
+        <translation>Open session</translation>
+    </message>
+    <message>
+        <source>The session could not be opened: %1</source>
+        <translation>The session could not be opened: %1</translation>
+    </message>
+    <message>
+        <source>Session: %1</source>
+        <translation>Session: %1</translation>
+    </message>
+    <message>
+        <source>&amp;Bound widgets</source>
+        <translation>&amp;Bound widgets</translation>
+    </message>
+    <message>
+        <source>&amp;Save layout as scenario default</source>
+        <translation>&amp;Save layout as scenario default</translation>
+    </message>
+    <message>
+        <source>Write the panels, plots and bound widgets into the scenario's workbench.ini, for whoever opens it next</source>
+        <translation>Write the panels, plots and bound widgets into the scenario's workbench.ini, for whoever opens it next</translation>
+    </message>
+    <message>
+        <source>Layout saved in %1</source>
+        <translation>Layout saved in %1</translation>
+    </message>
+    <message>
+        <source>Save layout</source>
+        <translation>Save layout</translation>
+    </message>
+    <message>
+        <source>Back to the scenario's default layout, or Leme's</source>
+        <translation>Back to the scenario's default layout, or Leme's</translation>
+    </message>
+    <message>
+        <source>Open session folder</source>
+        <translation>Open session folder</translation>
+    </message>
+    <message>
+        <source>%1 is not a session folder (it has no session.txt).</source>
+        <translation>%1 is not a session folder (it has no session.txt).</translation>
+    </message>
+    <message>
+        <source>Record session into a new folder</source>
+        <translation>Record session into a new folder</translation>
+    </message>
+    <message>
+        <source>Record session</source>
+        <translation>Record session</translation>
+    </message>
+    <message>
+        <source>Title of the first node:</source>
+        <translation>Title of the first node:</translation>
+    </message>
+    <message>
+        <source>run</source>
+        <translation>run</translation>
+    </message>
+    <message>
+        <source>Quit Leme</source>
+        <translation>Quit Leme</translation>
+    </message>
+    <message>
+        <source>The note on this session's node is not saved.</source>
+        <translation>The note on this session's node is not saved.</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::SessionController</name>
+    <message>
+        <source>Open a scenario first.</source>
+        <translation>Open a scenario first.</translation>
+    </message>
+    <message>
+        <source>Branch from the playback to record live.</source>
+        <translation>Branch from the playback to record live.</translation>
+    </message>
+    <message>
+        <source>its scenario could not be loaded</source>
+        <translation>its scenario could not be loaded</translation>
+    </message>
+    <message>
+        <source>the scenario %1 has changed since this session was recorded (models, fields or tasks differ)</source>
+        <translation>the scenario %1 has changed since this session was recorded (models, fields or tasks differ)</translation>
+    </message>
+    <message>
+        <source>Choose a node and a time first.</source>
+        <translation>Choose a node and a time first.</translation>
+    </message>
+    <message>
+        <source>The branch failed: %1</source>
+        <translation>The branch failed: %1</translation>
+    </message>
 </context>
 <context>
     <name>leme::gui::SimulationStatus</name>
@@ -441,6 +674,253 @@
     <message>
         <source>%1 (%2, %3): no widget can steer this field.</source>
         <translation>%1 (%2, %3): no widget can steer this field.</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::BreakpointsDialog</name>
+    <message>
+        <source>Breakpoints</source>
+        <translation>Breakpoints</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Rules</source>
+        <translation>Rules</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Mode</translation>
+    </message>
+    <message>
+        <source>Enabled</source>
+        <translation>Enabled</translation>
+    </message>
+    <message>
+        <source>e.g. high-rate</source>
+        <translation>e.g. high-rate</translation>
+    </message>
+    <message>
+        <source>PATH OP VALUE; PATH changes; ENTRYPOINT runs</source>
+        <translation>PATH OP VALUE; PATH changes; ENTRYPOINT runs</translation>
+    </message>
+    <message>
+        <source>All rules at once</source>
+        <translation>All rules at once</translation>
+    </message>
+    <message>
+        <source>&amp;Add</source>
+        <translation>&amp;Add</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1</source>
+        <translation>Breakpoint %1</translation>
+    </message>
+    <message>
+        <source>Re&amp;move</source>
+        <translation>Re&amp;move</translation>
+    </message>
+    <message>
+        <source>Name:</source>
+        <translation>Name:</translation>
+    </message>
+    <message>
+        <source>Rules:</source>
+        <translation>Rules:</translation>
+    </message>
+    <message>
+        <source>Rule refused: %1</source>
+        <translation>Rule refused: %1</translation>
+    </message>
+    <message>
+        <source>A breakpoint needs at least one rule.</source>
+        <translation>A breakpoint needs at least one rule.</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 added</source>
+        <translation>Breakpoint %1 added</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 removed</source>
+        <translation>Breakpoint %1 removed</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 enabled</source>
+        <translation>Breakpoint %1 enabled</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 disabled</source>
+        <translation>Breakpoint %1 disabled</translation>
+    </message>
+    <message>
+        <source>all</source>
+        <translation>all</translation>
+    </message>
+    <message>
+        <source>any</source>
+        <translation>any</translation>
+    </message>
+    <message>
+        <source>Hit: %1</source>
+        <translation>Hit: %1</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::PlotDocks</name>
+    <message>
+        <source>New &amp;plot</source>
+        <translation>New &amp;plot</translation>
+    </message>
+    <message>
+        <source>Open another plot, tabbed with the first</source>
+        <translation>Open another plot, tabbed with the first</translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation>Plots</translation>
+    </message>
+    <message>
+        <source>Plot %1</source>
+        <translation>Plot %1</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::PlotPanel</name>
+    <message>
+        <source>Time (s)</source>
+        <translation>Time (s)</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>Clear</translation>
+    </message>
+    <message>
+        <source>Export PNG…</source>
+        <translation>Export PNG…</translation>
+    </message>
+    <message>
+        <source>Export CSV…</source>
+        <translation>Export CSV…</translation>
+    </message>
+    <message>
+        <source>Export plot</source>
+        <translation>Export plot</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>PNG images (*.png)</translation>
+    </message>
+    <message>
+        <source>Export plot data</source>
+        <translation>Export plot data</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV files (*.csv)</translation>
+    </message>
+    <message>
+        <source>Follow</source>
+        <translation>Follow</translation>
+    </message>
+    <message>
+        <source>Fit the axes to the data as it comes; zoom (drag a rectangle, wheel) or pan (middle button, Shift+drag) to look closer</source>
+        <translation>Fit the axes to the data as it comes; zoom (drag a rectangle, wheel) or pan (middle button, Shift+drag) to look closer</translation>
+    </message>
+    <message>
+        <source>Drag fields here from the model tree, or use its "Plot" action</source>
+        <translation>Drag fields here from the model tree, or use its "Plot" action</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::SchedulerPanel</name>
+    <message>
+        <source>Task</source>
+        <translation>Task</translation>
+    </message>
+    <message>
+        <source>Entry points</source>
+        <translation>Entry points</translation>
+    </message>
+    <message>
+        <source>Period</source>
+        <translation>Period</translation>
+    </message>
+    <message>
+        <source>Next run</source>
+        <translation>Next run</translation>
+    </message>
+    <message>
+        <source>Runs left</source>
+        <translation>Runs left</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>Refresh</translation>
+    </message>
+    <message>
+        <source>not scheduled</source>
+        <translation>not scheduled</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>once</source>
+        <translation>once</translation>
+    </message>
+    <message>
+        <source>for ever</source>
+        <translation>for ever</translation>
+    </message>
+    <message>
+        <source>Last (µs)</source>
+        <translation>Last (µs)</translation>
+    </message>
+    <message>
+        <source>Mean (µs)</source>
+        <translation>Mean (µs)</translation>
+    </message>
+    <message>
+        <source>Max (µs)</source>
+        <translation>Max (µs)</translation>
+    </message>
+    <message>
+        <source>Load (%)</source>
+        <translation>Load (%)</translation>
+    </message>
+    <message>
+        <source>Processing time: wall-clock time of each task's run, and the share of its period it takes at real time</source>
+        <translation>Processing time: wall-clock time of each task's run, and the share of its period it takes at real time</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::WorkbenchPanels</name>
+    <message>
+        <source>Attitude</source>
+        <translation>Attitude</translation>
+    </message>
+    <message>
+        <source>Orbit</source>
+        <translation>Orbit</translation>
+    </message>
+    <message>
+        <source>Scheduler</source>
+        <translation>Scheduler</translation>
+    </message>
+    <message>
+        <source>&amp;Breakpoints…</source>
+        <translation>&amp;Breakpoints…</translation>
+    </message>
+    <message>
+        <source>No OpenGL: the 3D view is not available.</source>
+        <translation>No OpenGL: the 3D view is not available.</translation>
     </message>
 </context>
 <context>
@@ -657,10 +1137,6 @@ Values: true/false, numbers, [a,b,c], enum names.</translation>
         <translation>Steer a running spacecraft simulation.</translation>
     </message>
     <message>
-        <source>Scenario folder or .leme file (default: the baseline).</source>
-        <translation>Scenario folder or .leme file (default: the baseline).</translation>
-    </message>
-    <message>
         <source>Grab the whole window to FILE and quit.</source>
         <translation>Grab the whole window to FILE and quit.</translation>
     </message>
@@ -668,209 +1144,9 @@ Values: true/false, numbers, [a,b,c], enum names.</translation>
         <source>Simulated seconds to run (AFAP) before the screenshot.</source>
         <translation>Simulated seconds to run (AFAP) before the screenshot.</translation>
     </message>
-</context>
-<context>
-    <name>leme::gui::panels::BreakpointsDialog</name>
     <message>
-        <source>Breakpoints</source>
-        <translation>Breakpoints</translation>
-    </message>
-    <message>
-        <source>Name</source>
-        <translation>Name</translation>
-    </message>
-    <message>
-        <source>Rules</source>
-        <translation>Rules</translation>
-    </message>
-    <message>
-        <source>Mode</source>
-        <translation>Mode</translation>
-    </message>
-    <message>
-        <source>Enabled</source>
-        <translation>Enabled</translation>
-    </message>
-    <message>
-        <source>e.g. high-rate</source>
-        <translation>e.g. high-rate</translation>
-    </message>
-    <message>
-        <source>PATH OP VALUE; PATH changes; ENTRYPOINT runs</source>
-        <translation>PATH OP VALUE; PATH changes; ENTRYPOINT runs</translation>
-    </message>
-    <message>
-        <source>All rules at once</source>
-        <translation>All rules at once</translation>
-    </message>
-    <message>
-        <source>&amp;Add</source>
-        <translation>&amp;Add</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1</source>
-        <translation>Breakpoint %1</translation>
-    </message>
-    <message>
-        <source>Re&amp;move</source>
-        <translation>Re&amp;move</translation>
-    </message>
-    <message>
-        <source>Name:</source>
-        <translation>Name:</translation>
-    </message>
-    <message>
-        <source>Rules:</source>
-        <translation>Rules:</translation>
-    </message>
-    <message>
-        <source>Rule refused: %1</source>
-        <translation>Rule refused: %1</translation>
-    </message>
-    <message>
-        <source>A breakpoint needs at least one rule.</source>
-        <translation>A breakpoint needs at least one rule.</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1 added</source>
-        <translation>Breakpoint %1 added</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1 removed</source>
-        <translation>Breakpoint %1 removed</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1 enabled</source>
-        <translation>Breakpoint %1 enabled</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1 disabled</source>
-        <translation>Breakpoint %1 disabled</translation>
-    </message>
-    <message>
-        <source>all</source>
-        <translation>all</translation>
-    </message>
-    <message>
-        <source>any</source>
-        <translation>any</translation>
-    </message>
-    <message>
-        <source>Hit: %1</source>
-        <translation>Hit: %1</translation>
-    </message>
-</context>
-<context>
-    <name>leme::gui::panels::PlotPanel</name>
-    <message>
-        <source>Time (s)</source>
-        <translation>Time (s)</translation>
-    </message>
-    <message>
-        <source>Pause</source>
-        <translation>Pause</translation>
-    </message>
-    <message>
-        <source>Clear</source>
-        <translation>Clear</translation>
-    </message>
-    <message>
-        <source>Export PNG…</source>
-        <translation>Export PNG…</translation>
-    </message>
-    <message>
-        <source>Export CSV…</source>
-        <translation>Export CSV…</translation>
-    </message>
-    <message>
-        <source>Plot a field from the model tree&apos;s context menu</source>
-        <translation>Plot a field from the model tree&apos;s context menu</translation>
-    </message>
-    <message>
-        <source>Export plot</source>
-        <translation>Export plot</translation>
-    </message>
-    <message>
-        <source>PNG images (*.png)</source>
-        <translation>PNG images (*.png)</translation>
-    </message>
-    <message>
-        <source>Export plot data</source>
-        <translation>Export plot data</translation>
-    </message>
-    <message>
-        <source>CSV files (*.csv)</source>
-        <translation>CSV files (*.csv)</translation>
-    </message>
-</context>
-<context>
-    <name>leme::gui::panels::SchedulerPanel</name>
-    <message>
-        <source>Task</source>
-        <translation>Task</translation>
-    </message>
-    <message>
-        <source>Entry points</source>
-        <translation>Entry points</translation>
-    </message>
-    <message>
-        <source>Period</source>
-        <translation>Period</translation>
-    </message>
-    <message>
-        <source>Next run</source>
-        <translation>Next run</translation>
-    </message>
-    <message>
-        <source>Runs left</source>
-        <translation>Runs left</translation>
-    </message>
-    <message>
-        <source>Refresh</source>
-        <translation>Refresh</translation>
-    </message>
-    <message>
-        <source>not scheduled</source>
-        <translation>not scheduled</translation>
-    </message>
-    <message>
-        <source>%1 s</source>
-        <translation>%1 s</translation>
-    </message>
-    <message>
-        <source>once</source>
-        <translation>once</translation>
-    </message>
-    <message>
-        <source>for ever</source>
-        <translation>for ever</translation>
-    </message>
-</context>
-<context>
-    <name>leme::gui::panels::WorkbenchPanels</name>
-    <message>
-        <source>Attitude</source>
-        <translation>Attitude</translation>
-    </message>
-    <message>
-        <source>Orbit</source>
-        <translation>Orbit</translation>
-    </message>
-    <message>
-        <source>Plots</source>
-        <translation>Plots</translation>
-    </message>
-    <message>
-        <source>Scheduler</source>
-        <translation>Scheduler</translation>
-    </message>
-    <message>
-        <source>&amp;Breakpoints…</source>
-        <translation>&amp;Breakpoints…</translation>
-    </message>
-    <message>
-        <source>No OpenGL: the 3D view is not available.</source>
-        <translation>No OpenGL: the 3D view is not available.</translation>
+        <source>Scenario folder, .leme file or session folder (default: the baseline).</source>
+        <translation>Scenario folder, .leme file or session folder (default: the baseline).</translation>
     </message>
 </context>
 </TS>

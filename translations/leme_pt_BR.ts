@@ -2,6 +2,120 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="pt_BR">
 <context>
+    <name>LayoutStore</name>
+    <message>
+        <source>cannot write %1</source>
+        <translation>não foi possível gravar %1</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::HistoryPanel</name>
+    <message>
+        <source>Node</source>
+        <translation>Nó</translation>
+    </message>
+    <message>
+        <source>Title</source>
+        <translation>Título</translation>
+    </message>
+    <message>
+        <source>Span (s)</source>
+        <translation>Intervalo (s)</translation>
+    </message>
+    <message>
+        <source>Horizon</source>
+        <translation>Horizonte</translation>
+    </message>
+    <message>
+        <source>Go to the start of the node</source>
+        <translation>Ir ao início do nó</translation>
+    </message>
+    <message>
+        <source>Previous recorded frame</source>
+        <translation>Quadro gravado anterior</translation>
+    </message>
+    <message>
+        <source>Play backward</source>
+        <translation>Reproduzir para trás</translation>
+    </message>
+    <message>
+        <source>Pause the playback</source>
+        <translation>Pausar a reprodução</translation>
+    </message>
+    <message>
+        <source>Play forward</source>
+        <translation>Reproduzir para a frente</translation>
+    </message>
+    <message>
+        <source>Next recorded frame</source>
+        <translation>Próximo quadro gravado</translation>
+    </message>
+    <message>
+        <source>Go to the end of the node</source>
+        <translation>Ir ao fim do nó</translation>
+    </message>
+    <message>
+        <source>Jump to a time of the node's history</source>
+        <translation>Saltar para um instante da história do nó</translation>
+    </message>
+    <message>
+        <source>Playback acceleration: simulated seconds per wall second</source>
+        <translation>Aceleração da reprodução: segundos simulados por segundo de relógio</translation>
+    </message>
+    <message>
+        <source>Branch here</source>
+        <translation>Ramificar aqui</translation>
+    </message>
+    <message>
+        <source>Create a child node at the playback time and continue live from there</source>
+        <translation>Criar um nó filho no instante da reprodução e continuar ao vivo a partir dele</translation>
+    </message>
+    <message>
+        <source>Notes on this node: what was tried, what was seen</source>
+        <translation>Notas sobre este nó: o que foi tentado, o que foi visto</translation>
+    </message>
+    <message>
+        <source>Save note</source>
+        <translation>Salvar nota</translation>
+    </message>
+    <message>
+        <source>Speed:</source>
+        <translation>Velocidade:</translation>
+    </message>
+    <message>
+        <source>Title:</source>
+        <translation>Título:</translation>
+    </message>
+    <message>
+        <source>Note:</source>
+        <translation>Nota:</translation>
+    </message>
+    <message>
+        <source>%1 – %2</source>
+        <translation>%1 – %2</translation>
+    </message>
+    <message>
+        <source>No session. File &gt; Record session… records the run; File &gt; Open session… opens a recorded one.</source>
+        <translation>Nenhuma sessão. Arquivo &gt; Gravar sessão… grava a execução; Arquivo &gt; Abrir sessão… abre uma gravada.</translation>
+    </message>
+    <message>
+        <source>Session %1</source>
+        <translation>Sessão %1</translation>
+    </message>
+    <message>
+        <source>Recording node %1 into %2: the run is live.</source>
+        <translation>Gravando o nó %1 em %2: a execução está ao vivo.</translation>
+    </message>
+    <message>
+        <source>Playing back node %1 of %2: the views show the recording.</source>
+        <translation>Reproduzindo o nó %1 de %2: as vistas mostram a gravação.</translation>
+    </message>
+    <message>
+        <source>t = %1 s</source>
+        <translation>t = %1 s</translation>
+    </message>
+</context>
+<context>
     <name>leme::gui::MainWindow</name>
     <message>
         <source>Leme</source>
@@ -235,6 +349,125 @@
         <source>&amp;Bind widget…</source>
         <translation>&amp;Vincular widget…</translation>
     </message>
+    <message>
+        <source>Open &amp;session…</source>
+        <translation>Abrir &amp;sessão…</translation>
+    </message>
+    <message>
+        <source>Open a recorded session folder: its history tree and playback</source>
+        <translation>Abrir a pasta de uma sessão gravada: sua árvore de histórico e reprodução</translation>
+    </message>
+    <message>
+        <source>Record s&amp;ession…</source>
+        <translation>Gravar s&amp;essão…</translation>
+    </message>
+    <message>
+        <source>Record the run from now on into a session folder (history tree, playback, branches)</source>
+        <translation>Gravar a execução a partir de agora numa pasta de sessão (árvore de histórico, reprodução, ramos)</translation>
+    </message>
+    <message>
+        <source>History</source>
+        <translation>Histórico</translation>
+    </message>
+    <message>
+        <source>Could not open the session: %1</source>
+        <translation>Não foi possível abrir a sessão: %1</translation>
+    </message>
+    <message>
+        <source>Open session</source>
+        <translation>Abrir sessão</translation>
+    </message>
+    <message>
+        <source>The session could not be opened: %1</source>
+        <translation>A sessão não pôde ser aberta: %1</translation>
+    </message>
+    <message>
+        <source>Session: %1</source>
+        <translation>Sessão: %1</translation>
+    </message>
+    <message>
+        <source>&amp;Bound widgets</source>
+        <translation>&amp;Widgets vinculados</translation>
+    </message>
+    <message>
+        <source>&amp;Save layout as scenario default</source>
+        <translation>&amp;Salvar o leiaute como padrão do cenário</translation>
+    </message>
+    <message>
+        <source>Write the panels, plots and bound widgets into the scenario's workbench.ini, for whoever opens it next</source>
+        <translation>Gravar os painéis, gráficos e widgets vinculados no workbench.ini do cenário, para quem o abrir depois</translation>
+    </message>
+    <message>
+        <source>Layout saved in %1</source>
+        <translation>Leiaute salvo em %1</translation>
+    </message>
+    <message>
+        <source>Save layout</source>
+        <translation>Salvar leiaute</translation>
+    </message>
+    <message>
+        <source>Back to the scenario's default layout, or Leme's</source>
+        <translation>Voltar ao leiaute padrão do cenário, ou ao do Leme</translation>
+    </message>
+    <message>
+        <source>Open session folder</source>
+        <translation>Abrir pasta de sessão</translation>
+    </message>
+    <message>
+        <source>%1 is not a session folder (it has no session.txt).</source>
+        <translation>%1 não é uma pasta de sessão (não tem session.txt).</translation>
+    </message>
+    <message>
+        <source>Record session into a new folder</source>
+        <translation>Gravar a sessão numa nova pasta</translation>
+    </message>
+    <message>
+        <source>Record session</source>
+        <translation>Gravar sessão</translation>
+    </message>
+    <message>
+        <source>Title of the first node:</source>
+        <translation>Título do primeiro nó:</translation>
+    </message>
+    <message>
+        <source>run</source>
+        <translation>execução</translation>
+    </message>
+    <message>
+        <source>Quit Leme</source>
+        <translation>Sair do Leme</translation>
+    </message>
+    <message>
+        <source>The note on this session's node is not saved.</source>
+        <translation>A nota do nó desta sessão não foi salva.</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::SessionController</name>
+    <message>
+        <source>Open a scenario first.</source>
+        <translation>Abra um cenário primeiro.</translation>
+    </message>
+    <message>
+        <source>Branch from the playback to record live.</source>
+        <translation>Ramifique a partir da reprodução para gravar ao vivo.</translation>
+    </message>
+    <message>
+        <source>its scenario could not be loaded</source>
+        <translation>seu cenário não pôde ser carregado</translation>
+    </message>
+    <message>
+        <source>the scenario %1 has changed since this session was recorded (models, fields or tasks differ)</source>
+        <translation>o cenário %1 mudou desde que esta sessão foi gravada (modelos, campos ou tarefas diferem)</translation>
+    </message>
+    <message>
+        <source>Choose a node and a time first.</source>
+        <translation>Escolha um nó e um instante primeiro.</translation>
+    </message>
+    <message>
+        <source>The branch failed: %1</source>
+        <translation>A ramificação falhou: %1</translation>
+    </message>
 </context>
 <context>
     <name>leme::gui::SimulationStatus</name>
@@ -441,6 +674,253 @@
     <message>
         <source>%1 (%2, %3): no widget can steer this field.</source>
         <translation>%1 (%2, %3): nenhum widget pode controlar este campo.</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::BreakpointsDialog</name>
+    <message>
+        <source>Breakpoints</source>
+        <translation>Pontos de parada</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Nome</translation>
+    </message>
+    <message>
+        <source>Rules</source>
+        <translation>Regras</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Modo</translation>
+    </message>
+    <message>
+        <source>Enabled</source>
+        <translation>Ativo</translation>
+    </message>
+    <message>
+        <source>e.g. high-rate</source>
+        <translation>p. ex. taxa-alta</translation>
+    </message>
+    <message>
+        <source>PATH OP VALUE; PATH changes; ENTRYPOINT runs</source>
+        <translation>CAMINHO OP VALOR; CAMINHO changes; PONTODEENTRADA runs</translation>
+    </message>
+    <message>
+        <source>All rules at once</source>
+        <translation>Todas as regras ao mesmo tempo</translation>
+    </message>
+    <message>
+        <source>&amp;Add</source>
+        <translation>&amp;Adicionar</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1</source>
+        <translation>Ponto de parada %1</translation>
+    </message>
+    <message>
+        <source>Re&amp;move</source>
+        <translation>Re&amp;mover</translation>
+    </message>
+    <message>
+        <source>Name:</source>
+        <translation>Nome:</translation>
+    </message>
+    <message>
+        <source>Rules:</source>
+        <translation>Regras:</translation>
+    </message>
+    <message>
+        <source>Rule refused: %1</source>
+        <translation>Regra recusada: %1</translation>
+    </message>
+    <message>
+        <source>A breakpoint needs at least one rule.</source>
+        <translation>Um ponto de parada precisa de pelo menos uma regra.</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 added</source>
+        <translation>Ponto de parada %1 adicionado</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 removed</source>
+        <translation>Ponto de parada %1 removido</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 enabled</source>
+        <translation>Ponto de parada %1 ativado</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 disabled</source>
+        <translation>Ponto de parada %1 desativado</translation>
+    </message>
+    <message>
+        <source>all</source>
+        <translation>todas</translation>
+    </message>
+    <message>
+        <source>any</source>
+        <translation>qualquer</translation>
+    </message>
+    <message>
+        <source>Hit: %1</source>
+        <translation>Disparou: %1</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::PlotDocks</name>
+    <message>
+        <source>New &amp;plot</source>
+        <translation>Novo &amp;gráfico</translation>
+    </message>
+    <message>
+        <source>Open another plot, tabbed with the first</source>
+        <translation>Abrir outro gráfico, em aba junto ao primeiro</translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation>Gráficos</translation>
+    </message>
+    <message>
+        <source>Plot %1</source>
+        <translation>Gráfico %1</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::PlotPanel</name>
+    <message>
+        <source>Time (s)</source>
+        <translation>Tempo (s)</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pausar</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>Limpar</translation>
+    </message>
+    <message>
+        <source>Export PNG…</source>
+        <translation>Exportar PNG…</translation>
+    </message>
+    <message>
+        <source>Export CSV…</source>
+        <translation>Exportar CSV…</translation>
+    </message>
+    <message>
+        <source>Export plot</source>
+        <translation>Exportar gráfico</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>Imagens PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>Export plot data</source>
+        <translation>Exportar dados do gráfico</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>Arquivos CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Follow</source>
+        <translation>Acompanhar</translation>
+    </message>
+    <message>
+        <source>Fit the axes to the data as it comes; zoom (drag a rectangle, wheel) or pan (middle button, Shift+drag) to look closer</source>
+        <translation>Ajustar os eixos aos dados conforme chegam; amplie (arraste um retângulo, roda) ou desloque (botão do meio, Shift+arrastar) para ver de perto</translation>
+    </message>
+    <message>
+        <source>Drag fields here from the model tree, or use its "Plot" action</source>
+        <translation>Arraste campos da árvore de modelos para cá, ou use sua ação "Plotar"</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::SchedulerPanel</name>
+    <message>
+        <source>Task</source>
+        <translation>Tarefa</translation>
+    </message>
+    <message>
+        <source>Entry points</source>
+        <translation>Pontos de entrada</translation>
+    </message>
+    <message>
+        <source>Period</source>
+        <translation>Período</translation>
+    </message>
+    <message>
+        <source>Next run</source>
+        <translation>Próxima execução</translation>
+    </message>
+    <message>
+        <source>Runs left</source>
+        <translation>Execuções restantes</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>Atualizar</translation>
+    </message>
+    <message>
+        <source>not scheduled</source>
+        <translation>não agendada</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>once</source>
+        <translation>uma vez</translation>
+    </message>
+    <message>
+        <source>for ever</source>
+        <translation>sempre</translation>
+    </message>
+    <message>
+        <source>Last (µs)</source>
+        <translation>Última (µs)</translation>
+    </message>
+    <message>
+        <source>Mean (µs)</source>
+        <translation>Média (µs)</translation>
+    </message>
+    <message>
+        <source>Max (µs)</source>
+        <translation>Máx. (µs)</translation>
+    </message>
+    <message>
+        <source>Load (%)</source>
+        <translation>Carga (%)</translation>
+    </message>
+    <message>
+        <source>Processing time: wall-clock time of each task's run, and the share of its period it takes at real time</source>
+        <translation>Tempo de processamento: tempo de relógio de cada execução da tarefa, e a fração do seu período que ela ocupa em tempo real</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::WorkbenchPanels</name>
+    <message>
+        <source>Attitude</source>
+        <translation>Atitude</translation>
+    </message>
+    <message>
+        <source>Orbit</source>
+        <translation>Órbita</translation>
+    </message>
+    <message>
+        <source>Scheduler</source>
+        <translation>Escalonador</translation>
+    </message>
+    <message>
+        <source>&amp;Breakpoints…</source>
+        <translation>&amp;Pontos de parada…</translation>
+    </message>
+    <message>
+        <source>No OpenGL: the 3D view is not available.</source>
+        <translation>Sem OpenGL: a vista 3D não está disponível.</translation>
     </message>
 </context>
 <context>
@@ -657,10 +1137,6 @@ Valores: true/false, números, [a,b,c], nomes de enumeração.</translation>
         <translation>Conduza uma simulação de satélite em execução.</translation>
     </message>
     <message>
-        <source>Scenario folder or .leme file (default: the baseline).</source>
-        <translation>Pasta de cenário ou arquivo .leme (padrão: o cenário de referência).</translation>
-    </message>
-    <message>
         <source>Grab the whole window to FILE and quit.</source>
         <translation>Captura a janela inteira em ARQUIVO e sai.</translation>
     </message>
@@ -668,209 +1144,9 @@ Valores: true/false, números, [a,b,c], nomes de enumeração.</translation>
         <source>Simulated seconds to run (AFAP) before the screenshot.</source>
         <translation>Segundos simulados a executar (AFAP) antes da captura.</translation>
     </message>
-</context>
-<context>
-    <name>leme::gui::panels::BreakpointsDialog</name>
     <message>
-        <source>Breakpoints</source>
-        <translation>Pontos de parada</translation>
-    </message>
-    <message>
-        <source>Name</source>
-        <translation>Nome</translation>
-    </message>
-    <message>
-        <source>Rules</source>
-        <translation>Regras</translation>
-    </message>
-    <message>
-        <source>Mode</source>
-        <translation>Modo</translation>
-    </message>
-    <message>
-        <source>Enabled</source>
-        <translation>Ativo</translation>
-    </message>
-    <message>
-        <source>e.g. high-rate</source>
-        <translation>p. ex. taxa-alta</translation>
-    </message>
-    <message>
-        <source>PATH OP VALUE; PATH changes; ENTRYPOINT runs</source>
-        <translation>CAMINHO OP VALOR; CAMINHO changes; PONTODEENTRADA runs</translation>
-    </message>
-    <message>
-        <source>All rules at once</source>
-        <translation>Todas as regras ao mesmo tempo</translation>
-    </message>
-    <message>
-        <source>&amp;Add</source>
-        <translation>&amp;Adicionar</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1</source>
-        <translation>Ponto de parada %1</translation>
-    </message>
-    <message>
-        <source>Re&amp;move</source>
-        <translation>Re&amp;mover</translation>
-    </message>
-    <message>
-        <source>Name:</source>
-        <translation>Nome:</translation>
-    </message>
-    <message>
-        <source>Rules:</source>
-        <translation>Regras:</translation>
-    </message>
-    <message>
-        <source>Rule refused: %1</source>
-        <translation>Regra recusada: %1</translation>
-    </message>
-    <message>
-        <source>A breakpoint needs at least one rule.</source>
-        <translation>Um ponto de parada precisa de pelo menos uma regra.</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1 added</source>
-        <translation>Ponto de parada %1 adicionado</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1 removed</source>
-        <translation>Ponto de parada %1 removido</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1 enabled</source>
-        <translation>Ponto de parada %1 ativado</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1 disabled</source>
-        <translation>Ponto de parada %1 desativado</translation>
-    </message>
-    <message>
-        <source>all</source>
-        <translation>todas</translation>
-    </message>
-    <message>
-        <source>any</source>
-        <translation>qualquer</translation>
-    </message>
-    <message>
-        <source>Hit: %1</source>
-        <translation>Disparou: %1</translation>
-    </message>
-</context>
-<context>
-    <name>leme::gui::panels::PlotPanel</name>
-    <message>
-        <source>Time (s)</source>
-        <translation>Tempo (s)</translation>
-    </message>
-    <message>
-        <source>Pause</source>
-        <translation>Pausar</translation>
-    </message>
-    <message>
-        <source>Clear</source>
-        <translation>Limpar</translation>
-    </message>
-    <message>
-        <source>Export PNG…</source>
-        <translation>Exportar PNG…</translation>
-    </message>
-    <message>
-        <source>Export CSV…</source>
-        <translation>Exportar CSV…</translation>
-    </message>
-    <message>
-        <source>Plot a field from the model tree&apos;s context menu</source>
-        <translation>Plote um campo pelo menu de contexto da árvore de modelos</translation>
-    </message>
-    <message>
-        <source>Export plot</source>
-        <translation>Exportar gráfico</translation>
-    </message>
-    <message>
-        <source>PNG images (*.png)</source>
-        <translation>Imagens PNG (*.png)</translation>
-    </message>
-    <message>
-        <source>Export plot data</source>
-        <translation>Exportar dados do gráfico</translation>
-    </message>
-    <message>
-        <source>CSV files (*.csv)</source>
-        <translation>Arquivos CSV (*.csv)</translation>
-    </message>
-</context>
-<context>
-    <name>leme::gui::panels::SchedulerPanel</name>
-    <message>
-        <source>Task</source>
-        <translation>Tarefa</translation>
-    </message>
-    <message>
-        <source>Entry points</source>
-        <translation>Pontos de entrada</translation>
-    </message>
-    <message>
-        <source>Period</source>
-        <translation>Período</translation>
-    </message>
-    <message>
-        <source>Next run</source>
-        <translation>Próxima execução</translation>
-    </message>
-    <message>
-        <source>Runs left</source>
-        <translation>Execuções restantes</translation>
-    </message>
-    <message>
-        <source>Refresh</source>
-        <translation>Atualizar</translation>
-    </message>
-    <message>
-        <source>not scheduled</source>
-        <translation>não agendada</translation>
-    </message>
-    <message>
-        <source>%1 s</source>
-        <translation>%1 s</translation>
-    </message>
-    <message>
-        <source>once</source>
-        <translation>uma vez</translation>
-    </message>
-    <message>
-        <source>for ever</source>
-        <translation>sempre</translation>
-    </message>
-</context>
-<context>
-    <name>leme::gui::panels::WorkbenchPanels</name>
-    <message>
-        <source>Attitude</source>
-        <translation>Atitude</translation>
-    </message>
-    <message>
-        <source>Orbit</source>
-        <translation>Órbita</translation>
-    </message>
-    <message>
-        <source>Plots</source>
-        <translation>Gráficos</translation>
-    </message>
-    <message>
-        <source>Scheduler</source>
-        <translation>Escalonador</translation>
-    </message>
-    <message>
-        <source>&amp;Breakpoints…</source>
-        <translation>&amp;Pontos de parada…</translation>
-    </message>
-    <message>
-        <source>No OpenGL: the 3D view is not available.</source>
-        <translation>Sem OpenGL: a vista 3D não está disponível.</translation>
+        <source>Scenario folder, .leme file or session folder (default: the baseline).</source>
+        <translation>Pasta de cenário, arquivo .leme ou pasta de sessão (padrão: o cenário base).</translation>
     </message>
 </context>
 </TS>

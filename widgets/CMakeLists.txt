@@ -18,3 +18,6 @@ add_library(leme_widgets STATIC
   widget_factory.cpp)
 target_include_directories(leme_widgets PUBLIC ${PROJECT_SOURCE_DIR})  # "widgets/knob_widget.h"
 target_link_libraries(leme_widgets PUBLIC Qt6::Widgets Qt6::Gui PRIVATE leme_warnings)
+# Q_SIGNALS / Q_SLOTS / Q_EMIT only, so the widgets build into programs that, like Leme, keep
+# the bare words signals, slots and emit free (they collide with other libraries' names).
+target_compile_definitions(leme_widgets PUBLIC QT_NO_KEYWORDS)

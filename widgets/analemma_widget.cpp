@@ -42,7 +42,7 @@ AnalemmaWidget::AnalemmaWidget(QWidget* parent)
 
     connect(dateTimeField_, &QDateTimeEdit::dateTimeChanged, this, [this](const QDateTime& typed) {
         applyUserEdit(typed.toUTC());
-        emit editingFinished();
+        Q_EMIT editingFinished();
     });
     dateTime_ = QDateTime(QDate(year_, 3, 20), timeOfDay_, Qt::UTC);
     recomputeCurve();
@@ -124,8 +124,8 @@ void AnalemmaWidget::applyUserEdit(const QDateTime& utc) {
         recomputeCurve();
     }
     showDateTime();
-    emit dateTimeChanged(dateTime_);
-    emit valueChanged(value());
+    Q_EMIT dateTimeChanged(dateTime_);
+    Q_EMIT valueChanged(value());
 }
 
 void AnalemmaWidget::showDateTime() {
@@ -258,7 +258,7 @@ void AnalemmaWidget::mouseMoveEvent(QMouseEvent* event) {
 void AnalemmaWidget::mouseReleaseEvent(QMouseEvent* event) {
     if (event->button() != Qt::LeftButton || !dragging_) return;
     dragging_ = false;
-    emit editingFinished();
+    Q_EMIT editingFinished();
 }
 
 }  // namespace leme::widgets

@@ -45,14 +45,14 @@ class AnalemmaWidget : public QWidget {
     QSize sizeHint() const override { return {300, 420}; }
     QSize minimumSizeHint() const override { return {200, 300}; }
 
-  public slots:
+  public Q_SLOTS:
     /// Shows the instant (switching year and clock time to it) without emitting; ignored while
     /// the user drags.
     void setDateTime(const QDateTime& utc);
     /// Shows the day whose Sun direction is nearest `position`, without emitting.
     void setValue(const leme::widgets::Vec3& position);
 
-  signals:
+  Q_SIGNALS:
     void dateTimeChanged(const QDateTime& utc);
     /// Geocentric Sun position in metres, for each user pick.
     void valueChanged(const leme::widgets::Vec3& position);

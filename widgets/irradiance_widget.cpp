@@ -38,7 +38,7 @@ IrradianceWidget::IrradianceWidget(QWidget* parent)
 
     connect(levelField_, &QDoubleSpinBox::valueChanged, this, [this](double typed) {
         applyUserLevel(typed);
-        emit editingFinished();
+        Q_EMIT editingFinished();
     });
     recompute();
 }
@@ -80,8 +80,8 @@ void IrradianceWidget::applyUserLevel(double wattsPerSquareMetre) {
     if (level == level_) return;
     level_ = level;
     showLevel();
-    emit levelChanged(level_);
-    emit valueChanged(value());
+    Q_EMIT levelChanged(level_);
+    Q_EMIT valueChanged(value());
 }
 
 QList<QDate> IrradianceWidget::datesAtLevel() const {
@@ -204,7 +204,7 @@ void IrradianceWidget::mouseMoveEvent(QMouseEvent* event) {
 void IrradianceWidget::mouseReleaseEvent(QMouseEvent* event) {
     if (event->button() != Qt::LeftButton || !dragging_) return;
     dragging_ = false;
-    emit editingFinished();
+    Q_EMIT editingFinished();
 }
 
 }  // namespace leme::widgets

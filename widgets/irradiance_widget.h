@@ -50,12 +50,12 @@ class IrradianceWidget : public QWidget {
     QSize sizeHint() const override { return {360, 300}; }
     QSize minimumSizeHint() const override { return {240, 200}; }
 
-  public slots:
+  public Q_SLOTS:
     /// Shows the distance (m) without emitting; ignored while the user drags.
     void setValue(double metres);
     void setLevel(double wattsPerSquareMetre);
 
-  signals:
+  Q_SIGNALS:
     /// Distance from the Sun (m) for each level the user picks.
     void valueChanged(double metres);
     void levelChanged(double wattsPerSquareMetre);

@@ -73,7 +73,7 @@ void KnobWidget::applyUserEdit(double value) {
     if (newValue == value_) return;
     value_ = newValue;
     update();
-    emit valueChanged(value_);
+    Q_EMIT valueChanged(value_);
 }
 
 double KnobWidget::pointerAngle(double value) const {
@@ -181,7 +181,7 @@ void KnobWidget::mouseReleaseEvent(QMouseEvent* event) {
     if (event->button() != Qt::LeftButton || !dragging_) return;
     dragging_ = false;
     update();
-    emit editingFinished();
+    Q_EMIT editingFinished();
 }
 
 void KnobWidget::wheelEvent(QWheelEvent* event) {
@@ -190,7 +190,7 @@ void KnobWidget::wheelEvent(QWheelEvent* event) {
     if (notches120 == 0) return;
     const bool fine = event->modifiers().testFlag(Qt::ShiftModifier);
     applyUserEdit(value_ + (fine ? fineStep_ : singleStep_) * notches120 / 120.0);
-    emit editingFinished();
+    Q_EMIT editingFinished();
     event->accept();
 }
 
@@ -218,7 +218,7 @@ void KnobWidget::keyPressEvent(QKeyEvent* event) {
             return;
     }
     applyUserEdit(value_ + change);
-    emit editingFinished();
+    Q_EMIT editingFinished();
 }
 
 }  // namespace leme::widgets

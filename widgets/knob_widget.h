@@ -51,11 +51,11 @@ class KnobWidget : public QWidget {
     QSize sizeHint() const override { return {140, 150}; }
     QSize minimumSizeHint() const override { return {80, 90}; }
 
-  public slots:
+  public Q_SLOTS:
     /// Shows `value` (wrapped or clamped) without emitting; ignored while the user drags.
     void setValue(double value);
 
-  signals:
+  Q_SIGNALS:
     void valueChanged(double value);
     void editingFinished();
 

@@ -126,7 +126,7 @@ void OrbitalElementsWidget::applyUserEdit(const KeplerianElements& elements) {
     elements_ = changed;
     if (!isDragging()) fitScale();
     showElements();
-    emit valueChanged(elements_);
+    Q_EMIT valueChanged(elements_);
 }
 
 void OrbitalElementsWidget::onFieldEdited(std::size_t field, double shown) {
@@ -136,7 +136,7 @@ void OrbitalElementsWidget::onFieldEdited(std::size_t field, double shown) {
                                      radians(1.0), radians(1.0), radians(1.0)};
     values[field] = shown * toSi[field];
     applyUserEdit(KeplerianElements::fromArray(values));
-    emit editingFinished();
+    Q_EMIT editingFinished();
 }
 
 void OrbitalElementsWidget::showElements() {
@@ -356,7 +356,7 @@ void OrbitalElementsWidget::mouseReleaseEvent(QMouseEvent* event) {
     drag_ = Drag::None;
     fitScale();
     update();
-    emit editingFinished();
+    Q_EMIT editingFinished();
 }
 
 void OrbitalElementsWidget::wheelEvent(QWheelEvent* event) {
@@ -367,7 +367,7 @@ void OrbitalElementsWidget::wheelEvent(QWheelEvent* event) {
     KeplerianElements changed = elements_;
     changed.eccentricity += (fine ? 0.1 : 1.0) * kEccentricityStep * notches120 / 120.0;
     applyUserEdit(changed);
-    emit editingFinished();
+    Q_EMIT editingFinished();
     event->accept();
 }
 
@@ -395,7 +395,7 @@ bool OrbitalElementsWidget::handleGesture(QGestureEvent* event) {
         event->accept(pan);
     }
     applyUserEdit(changed);
-    if (finished) emit editingFinished();
+    if (finished) Q_EMIT editingFinished();
     return true;
 }
 

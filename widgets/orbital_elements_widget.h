@@ -50,12 +50,12 @@ class OrbitalElementsWidget : public QWidget {
     QSize sizeHint() const override { return {420, 520}; }
     QSize minimumSizeHint() const override { return {320, 420}; }
 
-  public slots:
+  public Q_SLOTS:
     /// Shows the elements (angles wrapped, e clamped to [0, 0.99]) without emitting; ignored
     /// while the user drags.
     void setValue(const leme::widgets::KeplerianElements& elements);
 
-  signals:
+  Q_SIGNALS:
     void valueChanged(const leme::widgets::KeplerianElements& elements);
     void editingFinished();
 

@@ -81,14 +81,14 @@ void QuaternionWidget::applyUserEdit(const Quat& value) {
     value_ = unit;
     showValueInFields();
     update();
-    emit valueChanged(value_);
+    Q_EMIT valueChanged(value_);
 }
 
 void QuaternionWidget::onEulerEdited() {
     applyUserEdit(
         fromEuler321({radians(eulerFields_[0]->value()), radians(eulerFields_[1]->value()),
                       radians(eulerFields_[2]->value())}));
-    emit editingFinished();
+    Q_EMIT editingFinished();
 }
 
 void QuaternionWidget::onComponentEdited() {
@@ -96,7 +96,7 @@ void QuaternionWidget::onComponentEdited() {
                      componentFields_[2]->value(), componentFields_[3]->value()};
     applyUserEdit(typed);
     showValueInFields();  // a zero quaternion falls back to the identity: show it
-    emit editingFinished();
+    Q_EMIT editingFinished();
 }
 
 void QuaternionWidget::showValueInFields() {
@@ -177,7 +177,7 @@ void QuaternionWidget::mouseMoveEvent(QMouseEvent* event) {
 void QuaternionWidget::mouseReleaseEvent(QMouseEvent* event) {
     if (event->button() != Qt::LeftButton || !dragging_) return;
     dragging_ = false;
-    emit editingFinished();
+    Q_EMIT editingFinished();
 }
 
 }  // namespace leme::widgets

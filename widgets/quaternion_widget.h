@@ -36,11 +36,11 @@ class QuaternionWidget : public QWidget {
     QSize sizeHint() const override { return {300, 420}; }
     QSize minimumSizeHint() const override { return {220, 320}; }
 
-  public slots:
+  public Q_SLOTS:
     /// Shows the normalised `value` without emitting; ignored while the user drags.
     void setValue(const leme::widgets::Quat& value);
 
-  signals:
+  Q_SIGNALS:
     /// Emitted for every change the user makes (always normalised), never for setValue().
     void valueChanged(const leme::widgets::Quat& value);
     void editingFinished();

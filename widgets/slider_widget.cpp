@@ -36,7 +36,7 @@ SliderWidget::SliderWidget(QWidget* parent)
     connect(slider_, &QSlider::sliderReleased, this, &SliderWidget::editingFinished);
     connect(field_, &QDoubleSpinBox::valueChanged, this, [this](double typed) {
         applyUserEdit(typed);
-        emit editingFinished();
+        Q_EMIT editingFinished();
     });
     setRange(0.0, 100.0);
 }
@@ -85,7 +85,7 @@ void SliderWidget::applyUserEdit(double value) {
     if (newValue == value_) return;
     value_ = newValue;
     showValue();
-    emit valueChanged(value_);
+    Q_EMIT valueChanged(value_);
 }
 
 void SliderWidget::onSliderMoved(int position) {

@@ -40,11 +40,11 @@ class SliderWidget : public QWidget {
 
     QSize sizeHint() const override { return {280, 40}; }
 
-  public slots:
+  public Q_SLOTS:
     /// Shows `value` (clamped) without emitting; ignored while the user drags.
     void setValue(double value);
 
-  signals:
+  Q_SIGNALS:
     void valueChanged(double value);
     void editingFinished();
 

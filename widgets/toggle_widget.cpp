@@ -40,7 +40,7 @@ void ToggleWidget::setValue(bool value) {
 void ToggleWidget::toggleByUser() {
     value_ = !value_;
     update();
-    emit valueChanged(value_);
+    Q_EMIT valueChanged(value_);
 }
 
 void ToggleWidget::paintEvent(QPaintEvent* /*event*/) {

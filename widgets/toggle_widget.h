@@ -23,11 +23,11 @@ class ToggleWidget : public QWidget {
 
     QSize sizeHint() const override;
 
-  public slots:
+  public Q_SLOTS:
     /// Shows `value` without emitting.
     void setValue(bool value);
 
-  signals:
+  Q_SIGNALS:
     void valueChanged(bool value);
 
   protected:

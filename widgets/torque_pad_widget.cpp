@@ -69,7 +69,7 @@ void TorquePadWidget::applyUserEdit(const Vec3& torque) {
     if (torque == value_) return;
     value_ = torque;
     showReadout();
-    emit valueChanged(value_);
+    Q_EMIT valueChanged(value_);
 }
 
 void TorquePadWidget::showReadout() {
@@ -196,7 +196,7 @@ void TorquePadWidget::mouseReleaseEvent(QMouseEvent* event) {
     drag_ = Drag::None;
     if (!isLatched()) applyUserEdit({0.0, 0.0, 0.0});  // a spring: let go and the push stops
     update();
-    emit editingFinished();
+    Q_EMIT editingFinished();
 }
 
 }  // namespace leme::widgets

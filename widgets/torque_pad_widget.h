@@ -42,11 +42,11 @@ class TorquePadWidget : public QWidget {
     QSize sizeHint() const override { return {300, 300}; }
     QSize minimumSizeHint() const override { return {200, 200}; }
 
-  public slots:
+  public Q_SLOTS:
     /// Shows the torque without emitting; ignored while the user drags.
     void setValue(const leme::widgets::Vec3& torque);
 
-  signals:
+  Q_SIGNALS:
     void valueChanged(const leme::widgets::Vec3& torque);
     void editingFinished();
 

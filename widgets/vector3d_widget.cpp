@@ -102,14 +102,14 @@ void Vector3DWidget::applyUserEdit(const Vec3& direction, double magnitude) {
     value_ = newValue;
     showValueInFields();
     update();
-    emit valueChanged(value_);
+    Q_EMIT valueChanged(value_);
 }
 
 void Vector3DWidget::onFieldEdited() {
     applyUserEdit(
         directionFromAngles(radians(azimuthField_->value()), radians(elevationField_->value())),
         magnitudeField_->value());
-    emit editingFinished();
+    Q_EMIT editingFinished();
 }
 
 void Vector3DWidget::showValueInFields() {
@@ -203,7 +203,7 @@ void Vector3DWidget::mouseReleaseEvent(QMouseEvent* /*event*/) {
     const bool wasEditing = drag_ == Drag::Tip;
     drag_ = Drag::None;
     update();
-    if (wasEditing) emit editingFinished();
+    if (wasEditing) Q_EMIT editingFinished();
 }
 
 }  // namespace leme::widgets

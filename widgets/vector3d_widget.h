@@ -46,11 +46,11 @@ class Vector3DWidget : public QWidget {
     QSize sizeHint() const override { return {280, 360}; }
     QSize minimumSizeHint() const override { return {200, 260}; }
 
-  public slots:
+  public Q_SLOTS:
     /// Shows `value` without emitting; ignored while the user drags the arrow.
     void setValue(const leme::widgets::Vec3& value);
 
-  signals:
+  Q_SIGNALS:
     /// Emitted for every change the user makes, never for setValue().
     void valueChanged(const leme::widgets::Vec3& value);
     /// The user released the arrow or committed a field.

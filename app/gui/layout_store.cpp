@@ -37,6 +37,46 @@ void LayoutStore::setValue(const QString& key, const QVariant& value) const {
     if (isOpen()) QSettings().setValue(userGroup() + key, value);
 }
 
+namespace {
+QList<QVariantMap> readRecords(QSettings& settings, const QString& key) {
+    QList<QVariantMap> list;
+    const int size = settings.beginReadArray(key);
+    for (int i = 0; i < size; ++i) {
+        settings.setArrayIndex(i);
+        QVariantMap record;
+        for (const QString& name : settings.childKeys()) record[name] = settings.value(name);
+        list << record;
+    }
+    settings.endArray();
+    return list;
+}
+}  // namespace
+
+QList<QVariantMap> LayoutStore::records(const QString& key) const {
+    if (!isOpen()) return {};
+    QSettings user;
+    if (user.contains(userGroup() + key + QStringLiteral("/size"))) {
+        return readRecords(user, userGroup() + key);
+    }
+    if (!QFileInfo::exists(defaultFile())) return {};
+    QSettings scenarioDefault(defaultFile(), QSettings::IniFormat);
+    return readRecords(scenarioDefault, key);
+}
+
+void LayoutStore::setRecords(const QString& key, const QList<QVariantMap>& records) const {
+    if (!isOpen()) return;
+    QSettings user;
+    user.remove(userGroup() + key);
+    user.beginWriteArray(userGroup() + key, int(records.size()));
+    for (int i = 0; i < records.size(); ++i) {
+        user.setArrayIndex(i);
+        for (auto it = records[i].begin(); it != records[i].end(); ++it) {
+            user.setValue(it.key(), it.value());
+        }
+    }
+    user.endArray();
+}
+
 bool LayoutStore::saveAsScenarioDefault(QString* error) const {
     QSettings user;
     user.beginGroup(userGroup());

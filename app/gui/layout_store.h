@@ -7,8 +7,10 @@
 //      read as text), written by View > Save layout as scenario default and shipped with the
 //      scenario, so a colleague opening it sees the panels and widgets its author set up.
 
+#include <QList>
 #include <QString>
 #include <QVariant>
+#include <QVariantMap>
 
 namespace leme::gui {
 
@@ -21,6 +23,10 @@ class LayoutStore {
     bool isOpen() const { return !scenario_.isEmpty(); }
     QVariant value(const QString& key) const;
     void setValue(const QString& key, const QVariant& value) const;
+    // A list of records as an INI array (key/size, key/1/name=value, ...), so each record's
+    // values read as text in workbench.ini. Values come back as text (QVariant converts).
+    QList<QVariantMap> records(const QString& key) const;
+    void setRecords(const QString& key, const QList<QVariantMap>& records) const;
     // The scenario's default file (it may not exist).
     QString defaultFile() const;
     // Writes every key of the user's layout into the scenario's default file.

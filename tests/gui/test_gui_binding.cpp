@@ -74,7 +74,7 @@ class BindingTest : public QObject {
     }
 
     void init() {
-        QSettings().remove(QStringLiteral("bindings"));  // each test starts with none saved
+        QSettings().remove(QStringLiteral("layouts"));  // each test starts with no bindings saved
         window_ = std::make_unique<MainWindow>();
         window_->show();
         QVERIFY(testing::openAndWait(*window_, testing::scenarioPath("baseline")));

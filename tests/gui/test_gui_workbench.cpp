@@ -1,14 +1,26 @@
 // The workbench end to end on the small testing scenario: open, run, hold, step; edit and force
 // a field in the tree and see the kernel's value; a refused value shows its error and changes
-// nothing; the console; undo; the event log; the layout kept per scenario.
+// nothing; the console; undo; the event log; the layout kept per scenario and the scenario's
+// default layout (workbench.ini); plots that show the past from the field history, several
+// plots, drops from the tree, zoom.
 
 #include <QCompleter>
 #include <QDockWidget>
 #include <QLineEdit>
+#include <QMimeData>
 #include <QPlainTextEdit>
 #include <QTreeView>
 #include <QUndoStack>
+#include <QValueAxis>
+#include <QWheelEvent>
+#include <cmath>
 
+#include "app/gui/binding/binding_manager.h"
+#include "app/gui/layout_store.h"
+#include "app/gui/panels/plot_chart_view.h"
+#include "app/gui/panels/plot_docks.h"
+#include "app/gui/panels/plot_panel.h"
+#include "app/gui/panels/workbench_panels.h"
 #include "app/gui/simulation_status.h"
 #include "gui_test_support.h"
 #include "views/console_panel.h"
@@ -171,6 +183,114 @@ class WorkbenchTest : public QObject {
         console = window_->findChild<QDockWidget*>(QStringLiteral("ConsoleDock"));
         QVERIFY(console->isHidden());
         console->show();
+    }
+
+    // The spring's closed form x(t) = cos(2t) (k = 4 N/m, m = 1 kg) checks the plotted past.
+    void plotsShowThePastAndThereAreSeveral() {
+        SimulationWorker* worker = window_->worker();
+        worker->runUntil(secondsToNanoseconds(3.0));
+        QTRY_VERIFY(worker->frame().simulationTime >= secondsToNanoseconds(3.0) &&
+                    worker->state() != SimulatorState::Executing);
+        panels::PlotDocks* plots = window_->panels()->plotDocks();
+        QVERIFY(plots->plotField(QStringLiteral("Spring.Osc_Y_Position")));
+        panels::PlotPanel* first = plots->first();
+        // Opened late, the plot has the run from t = 0 (every 0.1 s instant) from the history.
+        const QList<QPointF> past = first->points(0);
+        QVERIFY2(past.size() >= 31, qPrintable(QString::number(past.size())));
+        QCOMPARE(past.front().x(), 0.0);
+        for (const QPointF& p : past) QVERIFY(std::abs(p.y() - std::cos(2.0 * p.x())) < 1e-12);
+        QVERIFY(std::abs(past.back().x() - 3.0) < 1e-9);
+        // A field the scenario lacks: refused.
+        QVERIFY(!plots->plotField(QStringLiteral("No.Such_Field")));
+
+        // A second plot; the tree's "Plot" goes to the plot used last.
+        plots->newPlotAction()->trigger();
+        QCOMPARE(plots->plots().size(), std::size_t(2));
+        QVERIFY(plots->plotField(QStringLiteral("Body.Spin_Y_Attitude")));
+        QCOMPARE(plots->plots()[1]->seriesCount(), 4);  // a quaternion: four series
+        QCOMPARE(first->seriesCount(), 1);
+
+        // A field dropped from the tree onto the first plot.
+        QMimeData mime;
+        mime.setData(QString::fromLatin1(views::ModelTreeModel::kFieldPathsMimeType),
+                     QByteArrayLiteral("Ticks.Cnt_Y_Count"));
+        QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &mime, Qt::LeftButton,
+                              Qt::NoModifier);
+        QApplication::sendEvent(first, &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(first, &drop);
+        QCOMPARE(first->seriesCount(), 2);
+        QCOMPARE(first->fieldPaths(), QStringList({QStringLiteral("Spring.Osc_Y_Position"),
+                                                   QStringLiteral("Ticks.Cnt_Y_Count")}));
+
+        // The wheel zooms the time axis and the plot stops following the data.
+        first->show();
+        QTRY_VERIFY(first->chartView()->width() > 100);
+        const double before = first->timeAxis()->max() - first->timeAxis()->min();
+        const QPointF centre = first->chartView()->viewport()->rect().center();
+        QWheelEvent wheel(centre, first->chartView()->viewport()->mapToGlobal(centre), QPoint(),
+                          QPoint(0, 240), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(first->chartView()->viewport(), &wheel);
+        QVERIFY(!first->isFollowing());
+        const double after = first->timeAxis()->max() - first->timeAxis()->min();
+        QVERIFY(std::abs(after - before / (1.25 * 1.25)) < 1e-6 * before);
+        first->setFollowing(true);
+
+        // The plots and their fields are part of the layout.
+        window_->close();
+        window_ = std::make_unique<MainWindow>();
+        window_->show();
+        QVERIFY(testing::openAndWait(*window_, testing::scenarioPath("testing")));
+        plots = window_->panels()->plotDocks();
+        QCOMPARE(plots->plots().size(), std::size_t(2));
+        QCOMPARE(plots->first()->seriesCount(), 2);
+        QCOMPARE(plots->plots()[1]->fieldPaths(),
+                 QStringList{QStringLiteral("Body.Spin_Y_Attitude")});
+    }
+
+    // View > Save layout as scenario default writes workbench.ini beside the scenario; someone
+    // without a layout of their own then gets its docks, plots and bound widgets.
+    void theScenarioCarriesADefaultLayout() {
+        QTemporaryDir copy;
+        const QDir root(QStringLiteral(LEME_SOURCE_DIR));
+        for (const char* folder : {"testing", "common"}) {
+            QDir(copy.path()).mkpath(QLatin1String(folder));
+            const QDir from(root.filePath(QStringLiteral("scenarios/") + QLatin1String(folder)));
+            for (const QString& file : from.entryList(QDir::Files)) {
+                QVERIFY(QFile::copy(
+                    from.filePath(file),
+                    QDir(copy.path()).filePath(QLatin1String(folder) + QLatin1Char('/') + file)));
+            }
+        }
+        const QString scenario = QDir(copy.path()).filePath(QStringLiteral("testing"));
+        window_ = std::make_unique<MainWindow>();
+        window_->show();
+        QVERIFY(testing::openAndWait(*window_, scenario));
+        window_->findChild<QDockWidget*>(QStringLiteral("ConsoleDock"))->hide();
+        QVERIFY(window_->panels()->plotDocks()->plotField(QStringLiteral("Spring.Osc_Y_Position")));
+        binding::BindingSpec spec;
+        spec.fieldPath = QStringLiteral("Spring.Osc_P_Mass");
+        spec.widgetType = QStringLiteral("Slider");
+        QVERIFY(window_->bindings()->bind(spec));
+        QString error;
+        QVERIFY2(window_->saveLayoutAsScenarioDefault(&error), qPrintable(error));
+        const QString ini = QDir(scenario).filePath(QStringLiteral("workbench.ini"));
+        QVERIFY(QFile::exists(ini));
+        QFile text(ini);
+        QVERIFY(text.open(QIODevice::ReadOnly));
+        QVERIFY(text.readAll().contains("Spring.Osc_P_Mass"));  // bindings read as text
+
+        window_->close();
+        LayoutStore(scenario).forgetUserLayout();  // a colleague: no layout of their own
+        window_ = std::make_unique<MainWindow>();
+        window_->show();
+        QVERIFY(testing::openAndWait(*window_, scenario));
+        QVERIFY(window_->findChild<QDockWidget*>(QStringLiteral("ConsoleDock"))->isHidden());
+        QCOMPARE(window_->panels()->plotDocks()->first()->fieldPaths(),
+                 QStringList{QStringLiteral("Spring.Osc_Y_Position")});
+        QCOMPARE(window_->bindings()->bindings().size(), std::size_t(1));
+        QCOMPARE(window_->bindings()->bindings().front()->spec().fieldPath, spec.fieldPath);
     }
 
   private:

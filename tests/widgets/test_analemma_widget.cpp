@@ -18,7 +18,7 @@ QDateTime utc(int year, int month, int day, int hour = 12, int minute = 0) {
 
 class AnalemmaWidgetTest : public QObject {
     Q_OBJECT
-  private slots:
+  private Q_SLOTS:
     void declinationAtTheSolsticesAndEquinoxes() {
         // 2024 solstices and equinoxes (USNO): within the formula's 0.01° plus the rounding.
         QVERIFY(std::abs(degrees(sunAt(utc(2024, 6, 20, 20, 51)).declination) - 23.44) < 0.02);

@@ -11,7 +11,7 @@ using leme::widgets::test::Recorder;
 
 class IrradianceWidgetTest : public QObject {
     Q_OBJECT
-  private slots:
+  private Q_SLOTS:
     void extremesAtPerihelionAndAphelion() {
         IrradianceWidget widget;
         widget.setYear(2024);

@@ -8,7 +8,7 @@ using leme::widgets::test::Recorder;
 
 class KnobWidgetTest : public QObject {
     Q_OBJECT
-  private slots:
+  private Q_SLOTS:
     void setValueWrapsAndDoesNotEmit() {
         KnobWidget knob;
         Recorder<double> changes;

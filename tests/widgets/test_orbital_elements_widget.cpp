@@ -19,7 +19,7 @@ KeplerianElements sunSynchronous() {
 
 class OrbitalElementsWidgetTest : public QObject {
     Q_OBJECT
-  private slots:
+  private Q_SLOTS:
     void keplerRelations() {
         QCOMPARE(trueAnomalyFromMean(1.0, 0.0), 1.0);
         QVERIFY(std::abs(trueAnomalyFromMean(std::numbers::pi, 0.5) - std::numbers::pi) < 1e-12);

@@ -30,7 +30,7 @@ Vec3 rotateByMatrices(double yaw, double pitch, double roll, const Vec3& v) {
 
 class QuaternionWidgetTest : public QObject {
     Q_OBJECT
-  private slots:
+  private Q_SLOTS:
     void setValueNormalisesAndDoesNotEmit() {
         QuaternionWidget widget;
         Recorder<Quat> changes;

@@ -30,7 +30,7 @@ QRect handleRect(QSlider* slider) {
 
 class SliderWidgetTest : public QObject {
     Q_OBJECT
-  private slots:
+  private Q_SLOTS:
     void setValueKeepsExactValuesAndDoesNotEmit() {
         SliderWidget slider;
         Recorder<double> changes;

@@ -8,7 +8,7 @@ using leme::widgets::test::Recorder;
 
 class ToggleWidgetTest : public QObject {
     Q_OBJECT
-  private slots:
+  private Q_SLOTS:
     void setValueDoesNotEmit() {
         ToggleWidget toggle;
         Recorder<bool> changes;

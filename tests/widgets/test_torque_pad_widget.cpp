@@ -9,7 +9,7 @@ using leme::widgets::test::Recorder;
 
 class TorquePadWidgetTest : public QObject {
     Q_OBJECT
-  private slots:
+  private Q_SLOTS:
     void setValueDoesNotEmit() {
         TorquePadWidget pad;
         Recorder<Vec3> changes;

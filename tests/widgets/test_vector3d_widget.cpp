@@ -10,7 +10,7 @@ using leme::widgets::test::Recorder;
 
 class Vector3DWidgetTest : public QObject {
     Q_OBJECT
-  private slots:
+  private Q_SLOTS:
     void setValueRoundTripsExactlyAndDoesNotEmit() {
         Vector3DWidget widget;
         Recorder<Vec3> changes;

@@ -9,7 +9,7 @@ using namespace leme::widgets;
 
 class WidgetFactoryTest : public QObject {
     Q_OBJECT
-  private slots:
+  private Q_SLOTS:
     void listsEveryBuiltinType() {
         const WidgetFactory factory = WidgetFactory::withBuiltinWidgets();
         QCOMPARE(factory.typeNames(),

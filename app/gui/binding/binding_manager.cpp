@@ -93,12 +93,12 @@ void BindingManager::onLoaded(bool ok) {
     }
     scenario_ = worker_.scenario();
     const LayoutStore store(scenario_);
-    const QVariantList saved = store.value(QStringLiteral("bindings/list")).toList();
+    const QList<QVariantMap> saved = store.records(QStringLiteral("bindings/list"));
     const QByteArray state = store.value(QStringLiteral("bindings/state")).toByteArray();
     nextDock_ = 1;
-    for (const QVariant& item : saved) {
+    for (const QVariantMap& item : saved) {
         QString reason;
-        if (!bind(BindingSpec::fromVariant(item.toMap()), &reason)) {
+        if (!bind(BindingSpec::fromVariant(item), &reason)) {
             qWarning("leme: a saved binding was dropped: %s", qPrintable(reason));
         }
     }
@@ -111,9 +111,9 @@ void BindingManager::onLoaded(bool ok) {
 
 void BindingManager::saveBindings() const {
     if (scenario_.isEmpty()) return;
-    QVariantList list;
+    QList<QVariantMap> list;
     for (const FieldBinding* b : bindings_) list << b->spec().toVariant();
-    LayoutStore(scenario_).setValue(QStringLiteral("bindings/list"), list);
+    LayoutStore(scenario_).setRecords(QStringLiteral("bindings/list"), list);
 }
 
 void BindingManager::saveState() const {

@@ -199,6 +199,11 @@ int PlotPanel::pointCount() const {
     return n;
 }
 
+QList<QPointF> PlotPanel::points(int series) const {
+    return series >= 0 && series < int(series_.size()) ? series_[std::size_t(series)].line->points()
+                                                       : QList<QPointF>();
+}
+
 bool PlotPanel::exportPng(const QString& file) { return view_->grab().save(file, "PNG"); }
 
 bool PlotPanel::exportCsv(const QString& file) const {

@@ -5,6 +5,8 @@
 // (plot_chart_view.h), export to PNG and CSV. Fields come from the model tree's "Plot" action or
 // are dragged from the tree onto the chart.
 
+#include <QList>
+#include <QPointF>
 #include <QString>
 #include <QStringList>
 #include <QWidget>
@@ -52,6 +54,7 @@ class PlotPanel : public QWidget {
 
     int seriesCount() const { return int(series_.size()); }
     int pointCount() const;  // all series together
+    QList<QPointF> points(int series) const;
 
   Q_SIGNALS:
     void activated();  // the user worked with this plot: the tree's "Plot" goes here next
