@@ -675,6 +675,14 @@
         <source>%1 (%2, %3): no widget can steer this field.</source>
         <translation>%1 (%2, %3): no widget can steer this field.</translation>
     </message>
+    <message>
+        <source>Fields for any widget</source>
+        <translation>Fields for any widget</translation>
+    </message>
+    <message>
+        <source>Fields a %1 can steer</source>
+        <translation>Fields a %1 can steer</translation>
+    </message>
 </context>
 <context>
     <name>leme::gui::panels::BreakpointsDialog</name>

@@ -675,6 +675,14 @@
         <source>%1 (%2, %3): no widget can steer this field.</source>
         <translation>%1 (%2, %3): nenhum widget pode controlar este campo.</translation>
     </message>
+    <message>
+        <source>Fields for any widget</source>
+        <translation>Campos para qualquer widget</translation>
+    </message>
+    <message>
+        <source>Fields a %1 can steer</source>
+        <translation>Campos que um %1 pode controlar</translation>
+    </message>
 </context>
 <context>
     <name>leme::gui::panels::BreakpointsDialog</name>

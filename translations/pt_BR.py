@@ -266,4 +266,6 @@ pt = {
     'Load (%)': 'Carga (%)',
     "Processing time: wall-clock time of each task's run, and the share of its period it takes at real time": 'Tempo de processamento: tempo de relógio de cada execução da tarefa, e a fração do seu período que ela ocupa em tempo real',
     'Scenario folder, .leme file or session folder (default: the baseline).': 'Pasta de cenário, arquivo .leme ou pasta de sessão (padrão: o cenário base).',
+    'Fields for any widget': 'Campos para qualquer widget',
+    'Fields a %1 can steer': 'Campos que um %1 pode controlar',
 }

@@ -5,6 +5,7 @@
 
 #include <QComboBox>
 #include <QDockWidget>
+#include <QListWidget>
 #include <QMouseEvent>
 #include <QStringList>
 #include <cmath>
@@ -105,6 +106,20 @@ class BindingTest : public QObject {
         QVERIFY2(types.contains(QStringLiteral("Vector3D")), qPrintable(types.join(',')));
         QVERIFY(!types.contains(QStringLiteral("Knob")));
         QCOMPARE(dialog.spec().fieldPath, QStringLiteral("Sun.Sun_Y_Position_J"));
+
+        // The other way: a widget first, then only the fields it can steer. A Quaternion takes
+        // four-element attitudes, so the spacecraft attitude is listed and the Sun vector not.
+        dialog.setFilter(QString());
+        dialog.setWidgetFilter(QStringLiteral("Quaternion"));
+        QStringList listed;
+        for (int i = 0; i < dialog.fieldList()->count(); ++i) {
+            listed << dialog.fieldList()->item(i)->text();
+        }
+        QVERIFY(listed.contains(QStringLiteral("SCDynamics.SCDyn_Y_Attitude_J")));
+        QVERIFY(!listed.contains(QStringLiteral("Sun.Sun_Y_Position_J")));
+        QVERIFY(listed.size() < int(window_->worker()->simulator()->fields().size()));
+        dialog.selectField(QStringLiteral("SCDynamics.SCDyn_Y_Attitude_J"));
+        QCOMPARE(dialog.spec().widgetType, QStringLiteral("Quaternion"));
     }
 
     void refusesIncompatibleField() {

@@ -43,6 +43,11 @@ LinkageDialog::LinkageDialog(const Simulator& simulator, const widgets::WidgetFa
     search_ = new QLineEdit(this);
     search_->setPlaceholderText(tr("Search fields"));
     search_->setClearButtonEnabled(true);
+    widgetFilter_ = new QComboBox(this);
+    widgetFilter_->addItem(tr("Fields for any widget"), QString());
+    for (const QString& name : factory.typeNames()) {
+        widgetFilter_->addItem(tr("Fields a %1 can steer").arg(name), name);
+    }
     fields_ = new QListWidget(this);
     fieldInfo_ = new QLabel(this);
     fieldInfo_->setWordWrap(true);
@@ -95,7 +100,10 @@ LinkageDialog::LinkageDialog(const Simulator& simulator, const widgets::WidgetFa
 
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(new QLabel(tr("Field"), this));
-    layout->addWidget(search_);
+    auto* filters = new QHBoxLayout;
+    filters->addWidget(search_, 1);
+    filters->addWidget(widgetFilter_);
+    layout->addLayout(filters);
     layout->addWidget(fields_, 1);
     layout->addWidget(fieldInfo_);
     layout->addLayout(form);
@@ -103,12 +111,17 @@ LinkageDialog::LinkageDialog(const Simulator& simulator, const widgets::WidgetFa
     layout->addWidget(buttons_);
 
     connect(search_, &QLineEdit::textChanged, this, &LinkageDialog::refilter);
+    connect(widgetFilter_, &QComboBox::currentIndexChanged, this, &LinkageDialog::refilter);
     connect(fields_, &QListWidget::currentTextChanged, this, &LinkageDialog::onFieldChanged);
     refilter();
     resize(520, 640);
 }
 
 void LinkageDialog::setFilter(const QString& text) { search_->setText(text); }
+
+void LinkageDialog::setWidgetFilter(const QString& widgetType) {
+    widgetFilter_->setCurrentIndex(std::max(0, widgetFilter_->findData(widgetType)));
+}
 
 void LinkageDialog::selectField(const QString& path) {
     if (!fields_->findItems(path, Qt::MatchExactly).isEmpty()) {
@@ -123,12 +136,18 @@ void LinkageDialog::selectField(const QString& path) {
 void LinkageDialog::refilter() {
     const QString current = fields_->currentItem() ? fields_->currentItem()->text() : QString();
     const QStringList words = search_->text().split(QLatin1Char(' '), Qt::SkipEmptyParts);
+    const QString widget = widgetFilter_->currentData().toString();
     fields_->clear();
     for (const QString& path : paths_) {
         const bool all = std::all_of(words.begin(), words.end(), [&](const QString& w) {
             return path.contains(w, Qt::CaseInsensitive);
         });
-        if (all) fields_->addItem(path);
+        if (!all) continue;
+        if (!widget.isEmpty()) {
+            const Field* field = simulator_.findField(path.toStdString());
+            if (!field || !factory_.isCompatible(widget, describeField(*field))) continue;
+        }
+        fields_->addItem(path);
     }
     const auto items = fields_->findItems(current, Qt::MatchExactly);
     if (!items.isEmpty()) fields_->setCurrentItem(items.front());
@@ -154,6 +173,8 @@ void LinkageDialog::onFieldChanged() {
                             : name,
                         name);
     }
+    const int chosen = types_->findData(widgetFilter_->currentData());
+    if (chosen >= 0) types_->setCurrentIndex(chosen);
     const QString shape = QString::fromStdString(fieldTypeName(field->type(), field->count()));
     const QString unit = field->meta().unit.empty() ? QStringLiteral("1")
                                                     : QString::fromStdString(field->meta().unit);

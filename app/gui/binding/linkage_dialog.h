@@ -1,6 +1,8 @@
 #pragma once
 // The linkage dialog (thesis Fig 5.19): pick a field (a search box filters the paths), a widget
-// type that can steer it, set or force, and the options of an optional steering adapter.
+// type that can steer it, set or force, and the options of an optional steering adapter. The
+// other way round works too: choose a widget type first and the list keeps only the fields it can
+// steer (type, size, unit dimension).
 
 #include <QDialog>
 #include <QStringList>
@@ -33,6 +35,8 @@ class LinkageDialog : public QDialog {
     // For the tests and for "bind this field" entry points.
     void selectField(const QString& path);
     void setFilter(const QString& text);
+    // Keeps only the fields `widgetType` can steer; empty for every field.
+    void setWidgetFilter(const QString& widgetType);
     QListWidget* fieldList() const { return fields_; }
     QComboBox* widgetTypes() const { return types_; }
 
@@ -44,6 +48,7 @@ class LinkageDialog : public QDialog {
     const widgets::WidgetFactory& factory_;
     QStringList paths_;
     QLineEdit* search_;
+    QComboBox* widgetFilter_;
     QListWidget* fields_;
     QLabel* fieldInfo_;
     QComboBox* types_;
