@@ -188,6 +188,8 @@ void MainWindow::createHistoryDock() {
     QDockWidget* dock =
         addPanel(history_, tr("History"), QStringLiteral("HistoryDock"), Qt::BottomDockWidgetArea);
     tabifyDockWidget(panels_->plotsDock(), dock);
+    // The event log stays the tab in front; File > Open session raises the history.
+    if (auto* log = findChild<QDockWidget*>(QStringLiteral("EventLogDock"))) log->raise();
     connect(sessions_, &SessionController::opened, this, [this](bool ok, const QString& message) {
         if (ok) {
             addRecent(sessions_->directory());

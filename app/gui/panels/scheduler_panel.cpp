@@ -45,6 +45,7 @@ SchedulerPanel::SchedulerPanel(Poster poster, QWidget* parent)
     table_->horizontalHeader()->setSectionResizeMode(kEntryPoints, QHeaderView::Stretch);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->verticalHeader()->hide();
+    table_->setWordWrap(false);  // one line a task; the entry points' tooltip has them all
     auto* refreshButton = new QPushButton(tr("Refresh"), this);
     connect(refreshButton, &QPushButton::clicked, this, &SchedulerPanel::refresh);
     auto* box = new QVBoxLayout(this);
@@ -104,7 +105,9 @@ void SchedulerPanel::refresh() {
                 const TaskRow& row = (*rows)[std::size_t(i)];
                 const bool scheduled = row.period >= 0;
                 table->setItem(i, kTask, new QTableWidgetItem(row.name));
-                table->setItem(i, kEntryPoints, new QTableWidgetItem(row.entryPoints));
+                auto* entries = new QTableWidgetItem(row.entryPoints);
+                entries->setToolTip(row.entryPoints);
+                table->setItem(i, kEntryPoints, entries);
                 table->setItem(
                     i, kPeriod,
                     new QTableWidgetItem(!scheduled       ? tr("not scheduled")
