@@ -60,10 +60,15 @@ class PanelsTest : public QObject {
     void attitudeDockFollowsTheFrames() {
         SimulationWorker* worker = window_->worker();
         const Nanoseconds start = worker->frame().simulationTime;
-        worker->runUntil(start + 2 * kSecond);
-        QTRY_VERIFY_WITH_TIMEOUT(worker->state() != SimulatorState::Executing &&
-                                     worker->frame().simulationTime >= start + 2 * kSecond,
-                                 60000);
+        // Two held stops more than the feeder's 100 ms apart: at AFAP a 2 s run can take less
+        // than a millisecond, so one stop could reach the 3D docks as a single frame.
+        for (int leg = 1; leg <= 2; ++leg) {
+            worker->runUntil(start + leg * kSecond);
+            QTRY_VERIFY_WITH_TIMEOUT(worker->state() != SimulatorState::Executing &&
+                                         worker->frame().simulationTime >= start + leg * kSecond,
+                                     60000);
+            QTest::qWait(250);
+        }
         // The last frame is the held state; the view shows exactly its quaternion.
         QTest::qWait(100);
         const views::FrameLayout& layout = worker->layout();
