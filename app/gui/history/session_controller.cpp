@@ -197,9 +197,10 @@ void SessionController::select(const QString& node) {
     auto shared = shared_;
     auto out = std::make_shared<SessionSnapshot>();
     const std::string id = node.toStdString();
+    const double factor = factor_;
     QPointer<SessionController> self(this);
     worker_.runTask(
-        [shared, out, id](Simulator& sim) {
+        [shared, out, id, factor](Simulator& sim) {
             if (Result r = shared->stopRecording(); !r) return r;
             shared->playback.reset();
             auto history = std::make_unique<SessionHistory>();
@@ -207,6 +208,7 @@ void SessionController::select(const QString& node) {
             if (history->empty()) return Result::failure("node " + id + " has no frames yet");
             shared->history = std::move(history);
             shared->playback = std::make_unique<Playback>(sim, *shared->history);
+            shared->playback->setFactor(factor);
             out->first = shared->history->firstTime();
             out->last = shared->history->lastTime();
             if (Result r = shared->playback->seek(out->first); !r) return r;
@@ -216,14 +218,20 @@ void SessionController::select(const QString& node) {
         },
         [self, out, node](const Result& result) {
             if (!self) return;
-            if (!result.ok) return self->fail(QString::fromStdString(result.message));
+            if (!result.ok) {
+                // The recording (if any) was ended before the history failed to open.
+                if (self->mode_ == Mode::Recording) {
+                    self->mode_ = Mode::Live;
+                    Q_EMIT self->changed();
+                }
+                return self->fail(QString::fromStdString(result.message));
+            }
             self->nodes_ = out->nodes;
             self->current_ = node;
             self->mode_ = Mode::Playback;
             self->firstTime_ = out->first;
             self->lastTime_ = out->last;
             self->playbackTime_ = out->time;
-            self->shared_->playback->setFactor(self->factor_);
             Q_EMIT self->changed();
             Q_EMIT self->playbackMoved(out->time);
         });
