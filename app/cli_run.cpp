@@ -106,7 +106,7 @@ bool scheduleJournalFile(Simulator& sim, const std::string& path,
             return false;
         }
     }
-    sim.scheduleJournal(std::move(entries));
+    sim.scheduleJournal(std::move(entries), path);
     return true;
 }
 

@@ -25,7 +25,8 @@ Result prepareBranch(const Session& session, const SessionNode& parent, Nanoseco
     std::vector<JournalEntry> history;
     if (Result r = session.composedJournal(parent.id, at, history); !r) return r;
     std::erase_if(history, [&](const JournalEntry& e) { return e.time <= keyTime; });
-    simulator.scheduleJournal(history);
+    simulator.scheduleJournal(history,
+                              session.directory() + ": composed journal of node " + parent.id);
     // Breakpoints may hold the re-run; they do not stop it short of t.
     while (simulator.simulationTime() < at) {
         if (Result r = simulator.run(at); !r)

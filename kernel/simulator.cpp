@@ -323,7 +323,8 @@ Result Simulator::execute(const SteeringCommand& command) {
     return Result::success();
 }
 
-void Simulator::scheduleJournal(std::vector<JournalEntry> entries) {
+void Simulator::scheduleJournal(std::vector<JournalEntry> entries, std::string source) {
+    replaySource_ = std::move(source);
     std::stable_sort(entries.begin(), entries.end(),
                      [](const JournalEntry& a, const JournalEntry& b) { return a.time < b.time; });
     replay_.assign(entries.begin(), entries.end());
@@ -395,7 +396,8 @@ Result Simulator::applyDueJournal(Nanoseconds instant) {
         JournalEntry entry = std::move(replay_.front());
         replay_.pop_front();
         if (Result r = execute(entry.command); !r) {
-            return Result::failure("journal line " + std::to_string(entry.line) + ": " + r.message);
+            return Result::failure(replaySource_ + ":" + std::to_string(entry.line) + ": " +
+                                   r.message);
         }
     }
     return Result::success();

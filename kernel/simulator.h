@@ -91,7 +91,8 @@ class Simulator {
     Result check(const SteeringCommand& command) const;
     const std::vector<JournalEntry>& journal() const { return journal_; }
     // Entries to apply when the clock reaches their times (replay of a recorded journal).
-    void scheduleJournal(std::vector<JournalEntry> entries);
+    // `source` names where they came from, for the message when one fails at its time.
+    void scheduleJournal(std::vector<JournalEntry> entries, std::string source = "journal");
 
     // --- Steering adapters (commands address them as "@Name") ---
     Result addAdapter(const AdapterSpec& spec);
@@ -177,6 +178,7 @@ class Simulator {
 
     std::vector<JournalEntry> journal_;
     std::deque<JournalEntry> replay_;
+    std::string replaySource_ = "journal";
     std::vector<std::function<void(Nanoseconds)>> instantObservers_;
 
     mutable std::mutex queueMutex_;

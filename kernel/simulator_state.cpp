@@ -56,6 +56,11 @@ std::uint64_t Simulator::identity() const {
         f.add("task " + task->name);
         for (const EntryPoint* ep : task->entryPoints) f.add(ep->path);
     }
+    // The wiring too: a snapshot or a session replayed with other links would not be the run
+    // that was recorded, though every field would still fit.
+    for (const FieldLink& link : links_) {
+        f.add("link " + link.source->path() + " -> " + link.destination->path());
+    }
     return f.value;
 }
 

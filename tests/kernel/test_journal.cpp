@@ -119,4 +119,20 @@ TEST(Journal, ReplayReproducesALiveSessionBitForBit) {
     EXPECT_NE(stateBytes(a), stateBytes(*plain.sim));
 }
 
+// A replayed entry refused when its time comes holds the run and names the journal and the line.
+TEST(Journal, AnEntryRefusedAtItsTimeNamesTheFileAndLine) {
+    std::vector<JournalEntry> entries;
+    std::string error;
+    ASSERT_TRUE(parseJournal("# a journal\n0.1 set A.P_Ratio 0.5\n0.3 set A.P_Ratio nonsense\n",
+                             "steps.journal", entries, error))
+        << error;
+    TwoProbes replay;
+    replay.sim->scheduleJournal(entries, "steps.journal");
+    const Result r = replay.sim->run(5 * kStep);
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.message.find("steps.journal:3: "), std::string::npos) << r.message;
+    EXPECT_NE(r.message.find("A.P_Ratio"), std::string::npos) << r.message;
+    EXPECT_EQ(replay.sim->simulationTime(), 2 * kStep);  // held before the 0.3 s instant ran
+}
+
 }  // namespace leme

@@ -177,6 +177,12 @@ TEST(Snapshots, DamagedOrForeignSnapshotsAreRefusedAndChangeNothing) {
 
     NoisySim other;
     refused(encodeSnapshot(*other.sim), "snapshot of another scenario");
+    // The same models and fields wired differently are another scenario too: replayed with
+    // other links the run would not be the one stored.
+    TwoProbes rewired;
+    ASSERT_TRUE(rewired.sim->removeLinkTo("B.U_Vector"));
+    EXPECT_NE(rewired.sim->identity(), t.sim->identity());
+    refused(encodeSnapshot(*rewired.sim), "snapshot of another scenario");
     EXPECT_FALSE(restoreSnapshotFile(*t.sim, "/nonexistent/file.snap"));
     EXPECT_EQ(stateBytes(*t.sim), before);
 }
