@@ -20,6 +20,7 @@ class ModelTreePanel : public QWidget {
     explicit ModelTreePanel(ModelTreeModel* model, QWidget* parent = nullptr);
 
     QTreeView* view() const { return view_; }
+    ModelTreeModel* model() const { return model_; }
     QLineEdit* filterEdit() const { return filter_; }
     // The tree model's index for a row of the view (through the filter).
     QModelIndex sourceIndex(const QModelIndex& viewIndex) const;

@@ -8,6 +8,8 @@
 #include <QGuiApplication>
 #include <QScreen>
 #include <QTableWidget>
+#include <QUndoStack>
+#include <Qt3DExtras/Qt3DWindow>
 
 #include "app/gui/panels/breakpoints_dialog.h"
 #include "app/gui/panels/plot_panel.h"
@@ -110,6 +112,50 @@ class PanelsTest : public QObject {
         const QString dir = qEnvironmentVariable("LEME_VIEW_SCREENSHOTS", QDir::tempPath());
         QGuiApplication::primaryScreen()->grabWindow(0).save(
             QDir(dir).filePath(QStringLiteral("gui-panels-screen.png")));
+    }
+
+    void draggingAWingHandleSteersSag1() {
+        // Fig 6.11: the edit mode's handle on SAG1's outer edge dragged 0.55 m out along the
+        // wing, on a 0.25 m grid: SAG1's width goes 1.0 -> 1.5 m in the kernel, through the
+        // steering path (journaled, undoable), and the CSS assembly takes it at the next step.
+        SimulationWorker* worker = window_->worker();
+        worker->hold();
+        QTRY_VERIFY(worker->state() != SimulatorState::Executing);
+        const double before = testing::kernelValue(*worker, "SAG1.SAG_P_Width").toDouble();
+        QCOMPARE(before, 1.0);
+        views::AttitudeView* view = window_->panels()->attitudeView();
+        view->setCameraMode(views::AttitudeView::CameraMode::Free);
+        view->setEditMode(true);
+        view->panelEditor()->setGridStep(0.25);
+        QTest::qWait(300);
+        using Dimension = views::PanelEditor::Dimension;
+        const QVector3D handle = view->panelEditor()->handlePosition(0, Dimension::Width);
+        const QVector3D along = 0.55f * view->panelEditor()->handleAxis(0, Dimension::Width);
+        const QSize size = view->window3d()->size();
+        const QPoint from = view->projectToFrame(view->bodyToWorld(handle), size).toPoint();
+        const QPoint to = view->projectToFrame(view->bodyToWorld(handle + along), size).toPoint();
+        QVERIFY2(QRect(QPoint(), size).contains(to), "the dragged handle is off the dock");
+        auto* undo = window_->findChild<QUndoStack*>();
+        QVERIFY(undo);
+        const int commands = undo->count();
+        QTest::mousePress(view->window3d(), Qt::LeftButton, {}, from);
+        QVERIFY(view->panelEditor()->dragging());
+        QTest::mouseMove(view->window3d(), to);
+        QTest::mouseRelease(view->window3d(), Qt::LeftButton, {}, to);
+        QTRY_COMPARE(testing::kernelValue(*worker, "SAG1.SAG_P_Width").toDouble(), 1.5);
+        QTRY_COMPARE(undo->count(), commands + 1);
+        // One step on, the wing's output and the CSS assembly's input follow.
+        const Nanoseconds start = worker->frame().simulationTime;
+        worker->runUntil(start + kSecond);
+        QTRY_VERIFY_WITH_TIMEOUT(worker->state() != SimulatorState::Executing &&
+                                     worker->frame().simulationTime >= start + kSecond,
+                                 30000);
+        QCOMPARE(testing::kernelValue(*worker, "CSSAsbShadow.CSS_U_SAG1Width").toDouble(), 1.5);
+        QTRY_COMPARE(view->panel(0).width, 1.5);
+        // Undone as any command: the width goes back.
+        undo->undo();
+        QTRY_COMPARE(testing::kernelValue(*worker, "SAG1.SAG_P_Width").toDouble(), 1.0);
+        view->setEditMode(false);
     }
 
     void breakpointHoldsAndIsHighlighted() {

@@ -1,12 +1,21 @@
 // The attitude view renders under Xvfb with Mesa: not blank, its panel where setPanel puts it,
-// and a shadowed sensor's Sun line drawn in the shadow style.
+// and a shadowed sensor's Sun line drawn in the shadow style; the cameras from the Sun and from a
+// sensor (Fig 6.10); a body mesh in place of the cubes; a scripted drag on a wing handle
+// (Fig 6.11) that reports the dragged amount snapped to the grid.
 
+#include <QLabel>
+#include <QSignalSpy>
 #include <QTest>
+#include <Qt3DExtras/Qt3DWindow>
+#include <Qt3DRender/QCamera>
+#include <cmath>
 
 #include "view_test_support.h"
 #include "views/3d/attitude_view.h"
 
 using leme::views::AttitudeView;
+using leme::views::MeshLoader;
+using leme::views::PanelEditor;
 using leme::views::SunSensorEntity;
 using namespace leme::views::test;
 
@@ -16,6 +25,16 @@ const QSize kFrameSize(800, 600);
 
 bool isPanelBlue(const QColor& colour) {
     return colour.blue() > colour.red() + 40 && colour.blue() > colour.green() + 20;
+}
+
+// The payload cube's gold (attitude_view.cpp), lit or in shade.
+bool isPayloadGold(const QColor& colour) {
+    return colour.red() > colour.blue() + 50 && colour.green() > colour.blue() + 30;
+}
+
+// Where a body-frame point of the view lands in its 3D window (logical pixels, as the mouse).
+QPoint inWindow(const AttitudeView& view, const QVector3D& body) {
+    return view.projectToFrame(view.bodyToWorld(body), view.window3d()->size()).toPoint();
 }
 
 }  // namespace
@@ -99,6 +118,139 @@ class AttitudeViewTest : public QObject {
                  qPrintable(QStringLiteral("lit pixels %1 -> %2").arg(litBefore).arg(litAfter)));
         QVERIFY2(shadowAfter >= 5,
                  qPrintable(QStringLiteral("dashed: %1 pixels").arg(shadowAfter)));
+    }
+
+    void cameraFromTheSunAndFromASensor() {
+        AttitudeView view;
+        const QVector3D sun = QVector3D(-1.0f, 1.0f, 0.3f).normalized();  // Fig 6.9-a: -X+Y
+        view.setSunDirection(sun);
+        view.setCameraMode(AttitudeView::CameraMode::Sun);
+        QImage frame = showAndCapture(view, kFrameSize);
+        QVERIFY(!frame.isNull());
+        saveFrame(frame, QStringLiteral("view-attitude-from-sun.png"));
+        // From the Sun the camera looks down the Sun line at the body centre: the centre of the
+        // frame is the spacecraft, and the Sun arrow (towards the camera) ends there.
+        const QVector3D position = view.camera()->position();
+        QVERIFY((position.normalized() - view.bodyToWorld(sun)).length() < 1e-4f);
+        const QPoint centre(frame.width() / 2, frame.height() / 2);
+        QVERIFY(!nearColour(frame.pixelColor(centre), view.clearColour(), 10));
+
+        // From CSS1 (+X+Y+Z vertex) along its Sun line: a wide SAG1 in the plane x = 0 (angle 0)
+        // crosses that line at y = 1.0 m, z = 0.65 m, so the wing fills the middle of the
+        // sensor's sky, as the -Y wing hides the Sun from CSS6 in Fig 6.10-a.
+        view.setPanel(0, 0.0, 0.2, 2.0, 3.0, 1);
+        view.setCameraMode(AttitudeView::CameraMode::Sensor, 0);
+        frame = nextFrame(view);
+        saveFrame(frame, QStringLiteral("view-attitude-from-css1.png"));
+        QVERIFY((view.camera()->position() - view.bodyToWorld(view.sensor(0).position())).length() <
+                0.05f);
+        int blue = 0;
+        for (int y = -20; y < 20; ++y)
+            for (int x = -20; x < 20; ++x)
+                if (isPanelBlue(frame.pixelColor(centre + QPoint(x, y)))) ++blue;
+        QVERIFY2(blue > 40 * 40 / 2, qPrintable(QString::number(blue)));
+        view.setCameraMode(AttitudeView::CameraMode::Free);
+        QCOMPARE(view.camera()->fieldOfView(), AttitudeView::kDefaultFieldOfView);
+    }
+
+    void bodyMeshReplacesTheCubes() {
+        AttitudeView view;
+        QImage frame = showAndCapture(view, kFrameSize);
+        QVERIFY(!frame.isNull());
+        // A corner of the payload cube ([-0.3, 0.3]^2 x [0.5, 1.1]) the OBJ's mast leaves empty.
+        const QVector3D corner(0.25f, 0.25f, 1.05f);
+        QVERIFY(isPayloadGold(frame.pixelColor(
+            view.projectToFrame(view.bodyToWorld(corner), frame.size()).toPoint())));
+        QVERIFY(!view.setBodyMesh(MeshLoader::load(QStringLiteral("/nonexistent/body.stl"))));
+        QVERIFY(view.bodyMeshError().contains(QStringLiteral("body.stl")));
+        QVERIFY(!view.showsBodyMesh());
+
+        QSignalSpy loaded(&view, &AttitudeView::bodyMeshLoaded);
+        view.loadBodyMesh(QStringLiteral(LEME_RESOURCE_DIR "/meshes/spacecraft_bus.obj"), 1.0f,
+                          QVector3D());
+        QVERIFY(loaded.wait(10000));
+        QVERIFY(loaded.front().front().toBool());
+        QVERIFY(view.showsBodyMesh());
+        frame = nextFrame(view);
+        saveFrame(frame, QStringLiteral("view-attitude-mesh.png"));
+        QVERIFY(!isPayloadGold(frame.pixelColor(
+            view.projectToFrame(view.bodyToWorld(corner), frame.size()).toPoint())));
+        const QPoint platform =
+            view.projectToFrame(view.bodyToWorld(QVector3D(0.5f, 0.0f, 0.0f)), frame.size())
+                .toPoint();
+        QVERIFY(!nearColour(frame.pixelColor(platform), view.clearColour(), 10));
+    }
+
+    void draggingAWidthHandleSnapsToTheGrid() {
+        AttitudeView view;
+        view.setPanel(0, 0.0, 0.7, 1.0, 1.5, 1);
+        QVERIFY(!showAndCapture(view, kFrameSize).isNull());
+        view.setEditMode(true);
+        view.panelEditor()->setGridStep(0.25);
+        QSignalSpy edited(&view, &AttitudeView::panelEdited);
+        QSignalSpy dragged(view.panelEditor(), &PanelEditor::dragged);
+
+        // SAG1's outer edge (y = offset + width = 1.7 m) dragged 0.55 m out along +Y: the width
+        // becomes 1.55 m, on a 0.25 m grid 1.5 m (a pixel of rounding is 0.01 m here).
+        const QVector3D handle =
+            view.panelEditor()->handlePosition(0, PanelEditor::Dimension::Width);
+        QVERIFY((handle - QVector3D(0.0f, 1.7f, 0.0f)).length() < 1e-5f);
+        const QPoint from = inWindow(view, handle);
+        const QPoint to = inWindow(view, handle + QVector3D(0.0f, 0.55f, 0.0f));
+        QTest::mousePress(view.window3d(), Qt::LeftButton, {}, from);
+        QVERIFY(view.panelEditor()->dragging());
+        QTest::mouseMove(view.window3d(), (from + to) / 2);
+        QTest::mouseMove(view.window3d(), to);
+        QVERIFY(!dragged.isEmpty());
+        QVERIFY2(view.statusLabel()->text().contains(QStringLiteral("1.500")),
+                 qPrintable(view.statusLabel()->text()));
+        QTest::mouseRelease(view.window3d(), Qt::LeftButton, {}, to);
+        QCOMPARE(edited.size(), 1);
+        QCOMPARE(edited.front().at(0).value<std::size_t>(), std::size_t{0});
+        QCOMPARE(edited.front().at(1).value<PanelEditor::Dimension>(),
+                 PanelEditor::Dimension::Width);
+        QCOMPARE(edited.front().at(2).toDouble(), 1.5);
+        // The wing shows the edit until the model's geometry arrives.
+        QCOMPARE(view.panel(0).width, 1.5);
+        view.setPanel(0, 0.1, 0.7, 1.0, 1.5, 1);  // a frame before the model stepped
+        QCOMPARE(view.panel(0).width, 1.5);
+        QCOMPARE(view.panel(0).angle, 0.1);
+        view.setPanel(0, 0.1, 0.7, 1.5, 1.5, 1);  // the model took it
+        QCOMPARE(view.panel(0).width, 1.5);
+        const QImage frame = nextFrame(view);
+        saveFrame(frame, QStringLiteral("view-attitude-edit.png"));
+        QVERIFY(countPixels(frame, PanelEditor::kHandleColour, 12) > 20);
+
+        // Away from every handle the press is the camera's.
+        QTest::mousePress(view.window3d(), Qt::LeftButton, {}, QPoint(5, 5));
+        QVERIFY(!view.panelEditor()->dragging());
+        QTest::mouseRelease(view.window3d(), Qt::LeftButton, {}, QPoint(5, 5));
+        QCOMPARE(edited.size(), 1);
+    }
+
+    void heightHandleMovesAlongTheTurnedWing() {
+        AttitudeView view;
+        view.setPanel(1, 0.6, 0.7, 1.0, 1.5, -1);  // SAG2 on -Y, turned 0.6 rad
+        QVERIFY(!showAndCapture(view, kFrameSize).isNull());
+        view.setEditMode(true);
+        view.panelEditor()->setGridStep(0.1);
+        // A handle 0.33 m further along the turned height axis: height 1.5 + 2 x 0.33 -> 2.2.
+        const leme::views::PanelPlacement& wing = view.panel(1);
+        const QVector3D handle =
+            view.panelEditor()->handlePosition(1, PanelEditor::Dimension::Height);
+        QCOMPARE(view.panelEditor()->valueAt(wing, PanelEditor::Dimension::Height,
+                                             handle + 0.33f * wing.heightAxis()),
+                 2.2);
+        QSignalSpy edited(&view, &AttitudeView::panelEdited);
+        const QPoint from = inWindow(view, handle);
+        const QPoint to = inWindow(view, handle + 0.33f * wing.heightAxis());
+        QTest::mousePress(view.window3d(), Qt::LeftButton, {}, from);
+        QTest::mouseMove(view.window3d(), to);
+        QTest::mouseRelease(view.window3d(), Qt::LeftButton, {}, to);
+        QCOMPARE(edited.size(), 1);
+        QCOMPARE(edited.front().at(1).value<PanelEditor::Dimension>(),
+                 PanelEditor::Dimension::Height);
+        QVERIFY(std::abs(edited.front().at(2).toDouble() - 2.2) < 1e-9);
     }
 };
 

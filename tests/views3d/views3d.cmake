@@ -11,9 +11,19 @@ foreach(view IN ITEMS attitude_view orbit_view)
     ${LEME_VIEWS3D_TEST_DIR}/test_${view}.cpp
     ${LEME_VIEWS3D_TEST_DIR}/view_test_support.cpp)
   target_link_libraries(test_${view} PRIVATE leme_views3d Qt6::Test leme_warnings)
+  target_compile_definitions(test_${view} PRIVATE
+    LEME_RESOURCE_DIR="${LEME_VIEWS3D_TEST_DIR}/../../resources")
   add_test(NAME views3d.${view}
            COMMAND ${LEME_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_${view}>)
   set_tests_properties(views3d.${view} PROPERTIES
     LABELS gui TIMEOUT 120
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")
 endforeach()
+
+# The mesh loader needs no GL: it reads the meshes shipped in resources/ with Assimp.
+add_executable(test_mesh_loader ${LEME_VIEWS3D_TEST_DIR}/test_mesh_loader.cpp)
+target_link_libraries(test_mesh_loader PRIVATE leme_views3d Qt6::Test leme_warnings)
+target_compile_definitions(test_mesh_loader PRIVATE
+  LEME_RESOURCE_DIR="${LEME_VIEWS3D_TEST_DIR}/../../resources")
+add_test(NAME views3d.mesh_loader COMMAND test_mesh_loader)
+set_tests_properties(views3d.mesh_loader PROPERTIES TIMEOUT 60)

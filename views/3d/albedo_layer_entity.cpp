@@ -20,6 +20,8 @@ constexpr double kMaxPieceDegrees = 2.0;
 
 }  // namespace
 
+const QVector4D AlbedoLayerEntity::kDarkSeenColour(0.55f, 0.55f, 0.6f, 0.35f);
+
 AlbedoLayerEntity::AlbedoLayerEntity(Qt3DCore::QNode* parent)
     : Qt3DCore::QEntity(parent), mesh_(new VertexMesh(Qt3DRender::QGeometryRenderer::Triangles)) {
     addComponent(mesh_);
@@ -46,6 +48,7 @@ void AlbedoLayerEntity::setGrid(int latitudeCount, int longitudeCount,
     reflectivity_ = reflectivity;
     if (resized) {
         sunCosines_.clear();
+        visibility_.clear();
         rebuildGeometry();
     }
     recolour();
@@ -54,7 +57,34 @@ void AlbedoLayerEntity::setGrid(int latitudeCount, int longitudeCount,
 void AlbedoLayerEntity::setSunCosines(const QList<float>& sunCosines) {
     if (sunCosines.size() != cellCount()) return;
     sunCosines_ = sunCosines;
-    if (layer_ == Layer::SimulatedAlbedo) recolour();
+    if (layer_ != Layer::Reflectivity) recolour();
+}
+
+void AlbedoLayerEntity::setVisibility(const QList<quint16>& visibility) {
+    if (visibility.size() != cellCount()) return;
+    visibility_ = visibility;
+    if (layer_ == Layer::SeenBySpacecraft || layer_ == Layer::SeenBySensor) recolour();
+}
+
+void AlbedoLayerEntity::setSensor(int sensor) {
+    sensor_ = std::clamp(sensor, 0, 14);
+    if (layer_ == Layer::SeenBySensor) recolour();
+}
+
+QVector4D AlbedoLayerEntity::cellColour(int cell) const {
+    if (cell < 0 || cell >= cellCount()) return {};
+    const float rho = reflectivity_[cell];
+    if (layer_ == Layer::Reflectivity) return falseColour(rho, opacity_);
+    const float sun = sunCosines_.size() == cellCount() ? sunCosines_[cell] : 0.0f;
+    if (layer_ != Layer::SimulatedAlbedo) {
+        const quint16 bit = layer_ == Layer::SeenBySpacecraft
+                                ? kSeenBySpacecraft
+                                : static_cast<quint16>(1u << (1 + sensor_));
+        const bool seen = visibility_.size() == cellCount() && (visibility_[cell] & bit) != 0;
+        if (!seen) return {0.0f, 0.0f, 0.0f, 0.0f};
+        if (sun <= 0.0f) return kDarkSeenColour;
+    }
+    return sun > 0.0f ? falseColour(rho * sun, opacity_) : QVector4D(0.0f, 0.0f, 0.0f, 0.0f);
 }
 
 void AlbedoLayerEntity::setLayer(Layer layer) {
@@ -105,17 +135,10 @@ void AlbedoLayerEntity::rebuildGeometry() {
 
 void AlbedoLayerEntity::recolour() {
     if (cellCount() == 0) return;
-    const bool simulated = layer_ == Layer::SimulatedAlbedo;
-    const bool haveSun = sunCosines_.size() == cellCount();
     QList<QVector4D> colours;
     colours.reserve(cellCount() * verticesPerCell_);
     for (int cell = 0; cell < cellCount(); ++cell) {
-        QVector4D colour = falseColour(reflectivity_[cell], opacity_);
-        if (simulated) {
-            const float sun = haveSun ? sunCosines_[cell] : 0.0f;
-            colour = sun > 0.0f ? falseColour(reflectivity_[cell] * sun, opacity_)
-                                : QVector4D(0.0f, 0.0f, 0.0f, 0.0f);
-        }
+        const QVector4D colour = cellColour(cell);
         for (int vertex = 0; vertex < verticesPerCell_; ++vertex) colours << colour;
     }
     mesh_->setColours(colours);

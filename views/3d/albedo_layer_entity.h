@@ -2,8 +2,10 @@
 // An albedo layer on the Earth (thesis Figs 6.47, 6.50, 6.51): the cells of the albedo grid
 // (row 0 at the South Pole, column 0 at longitude -180 deg, as models/illumination/albedo_grid.h)
 // drawn just above the surface, translucent, in false colour from blue (low) to red (high):
-// either the reflectivity table or the simulated albedo (reflectivity x cos of the Sun on lit
-// cells; dark cells left clear). Follows grid-resolution changes: setGrid rebuilds the cells.
+// the reflectivity table, the simulated albedo (reflectivity x cos of the Sun on lit cells; dark
+// cells left clear), the cells the spacecraft sees, or the cells one sensor sees (Fig 6.63):
+// those lit show the albedo they send, those dark a faint grey, so the footprint reads.
+// Follows grid-resolution changes: setGrid rebuilds the cells when their count changes.
 
 #include <QList>
 #include <QVector4D>
@@ -16,7 +18,9 @@ class VertexMesh;
 class AlbedoLayerEntity : public Qt3DCore::QEntity {
     Q_OBJECT
   public:
-    enum class Layer { Reflectivity, SimulatedAlbedo };
+    enum class Layer { Reflectivity, SimulatedAlbedo, SeenBySpacecraft, SeenBySensor };
+    static constexpr quint16 kSeenBySpacecraft = 1;  // visibility bit 0; bit 1 + i: CSS i + 1
+    static const QVector4D kDarkSeenColour;
 
     explicit AlbedoLayerEntity(Qt3DCore::QNode* parent = nullptr);
 
@@ -24,7 +28,14 @@ class AlbedoLayerEntity : public Qt3DCore::QEntity {
     void setGrid(int latitudeCount, int longitudeCount, const QList<float>& reflectivity);
     // cos of the Sun's zenith angle per cell, 0 where dark (AlbedoGrid::sunCosine).
     void setSunCosines(const QList<float>& sunCosines);
+    // Per cell kSeenBySpacecraft | (1 << (1 + sensor)) for each sensor whose plane faces it.
+    void setVisibility(const QList<quint16>& visibility);
     void setLayer(Layer layer);
+    // The sensor (0: CSS1) of Layer::SeenBySensor.
+    void setSensor(int sensor);
+    int sensor() const { return sensor_; }
+    // The colour a cell is drawn in (RGBA; alpha 0: clear), as the vertices get it.
+    QVector4D cellColour(int cell) const;
     void setOpacity(float opacity);
     Layer layer() const { return layer_; }
     int cellCount() const { return latitudeCount_ * longitudeCount_; }
@@ -41,6 +52,8 @@ class AlbedoLayerEntity : public Qt3DCore::QEntity {
     int verticesPerCell_ = 0;
     QList<float> reflectivity_;
     QList<float> sunCosines_;
+    QList<quint16> visibility_;
+    int sensor_ = 0;
     Layer layer_ = Layer::Reflectivity;
     float opacity_ = 0.6f;
     VertexMesh* mesh_;

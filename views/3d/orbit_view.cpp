@@ -1,8 +1,11 @@
 #include "views/3d/orbit_view.h"
 
+#include <QComboBox>
 #include <QFileInfo>
 #include <QImageReader>
 #include <QQuaternion>
+#include <QSpinBox>
+#include <QToolBar>
 #include <QUrl>
 #include <Qt3DCore/QTransform>
 #include <Qt3DExtras/QConeMesh>
@@ -18,6 +21,8 @@
 #include <numbers>
 
 #include "views/3d/earth_sphere_geometry.h"
+#include "views/3d/orbit_tube_geometry.h"
+#include "views/3d/triangle_mesh.h"
 #include "views/3d/unlit_material.h"
 #include "views/3d/vertex_mesh.h"
 
@@ -71,7 +76,7 @@ OrbitView::OrbitView(QWidget* parent)
       sunLine_(new VertexMesh(Qt3DRender::QGeometryRenderer::Lines)),
       sunMarkerTransform_(nullptr),
       shadowConeTransform_(new Qt3DCore::QTransform),
-      orbitLine_(new VertexMesh(Qt3DRender::QGeometryRenderer::LineStrip)),
+      orbitTube_(new TriangleMesh),
       spacecraftTransform_(nullptr) {
     setClearColour(QColor(8, 10, 20));
     auto* light = new Qt3DCore::QEntity(sceneRoot());
@@ -81,7 +86,10 @@ OrbitView::OrbitView(QWidget* parent)
     buildShadowCone();
     makeLineEntity(sceneRoot(), sunLine_, kSunColour, 2.0f);
     sunMarkerTransform_ = makeMarker(sceneRoot(), 0.15f, kSunColour);
-    makeLineEntity(sceneRoot(), orbitLine_, kOrbitColour, 2.0f);
+    // Unlit, so the orbit reads as an annotation in one colour on the night side too.
+    auto* tube = new Qt3DCore::QEntity(sceneRoot());
+    tube->addComponent(orbitTube_);
+    tube->addComponent(new UnlitMaterial(kOrbitColour));
     spacecraftTransform_ = makeMarker(sceneRoot(), 0.06f, kSpacecraftColour);
     camera()->lens()->setPerspectiveProjection(40.0f, 4.0f / 3.0f, 0.01f, 200.0f);
     setHomeView(QVector3D(5.5f, -3.5f, 2.8f), QVector3D(), QVector3D(0.0f, 0.0f, 1.0f));
@@ -89,8 +97,52 @@ OrbitView::OrbitView(QWidget* parent)
     setSunDirection(sunDirection_);
     setSpacecraftPosition(QVector3D(static_cast<float>(kEarthRadius + 700e3), 0.0f, 0.0f));
     setAlbedoLayerVisible(false);
+    buildToolBar();
     sortTranslucentEntities();
 }
+
+void OrbitView::buildToolBar() {
+    auto* layers = new QComboBox(this);
+    layers->setObjectName(QStringLiteral("AlbedoLayerChoice"));
+    layers->setToolTip(tr("Albedo layer drawn on the Earth"));
+    layers->addItem(tr("No albedo layer"));
+    layers->addItem(tr("Reflectivity"));
+    layers->addItem(tr("Simulated albedo"));
+    layers->addItem(tr("Cells the spacecraft sees"));
+    for (int i = 1; i <= 8; ++i) layers->addItem(tr("Cells CSS%1 sees").arg(i));
+    connect(layers, &QComboBox::currentIndexChanged, this, [this](int index) {
+        using Layer = AlbedoLayerEntity::Layer;
+        if (index <= 0)
+            setAlbedoLayerVisible(false);
+        else if (index == 1)
+            showAlbedoLayer(Layer::Reflectivity);
+        else if (index == 2)
+            showAlbedoLayer(Layer::SimulatedAlbedo);
+        else if (index == 3)
+            showAlbedoLayer(Layer::SeenBySpacecraft);
+        else
+            showAlbedoLayer(Layer::SeenBySensor, index - 4);
+    });
+    toolBar()->addWidget(layers);
+    auto* opacity = new QSpinBox(this);
+    opacity->setToolTip(tr("Opacity of the albedo layer"));
+    opacity->setRange(5, 100);
+    opacity->setSingleStep(5);
+    opacity->setValue(60);
+    opacity->setSuffix(tr(" %"));
+    connect(opacity, &QSpinBox::valueChanged, this, [this](int percent) {
+        albedoLayer_->setOpacity(static_cast<float>(percent) / 100.0f);
+    });
+    toolBar()->addWidget(opacity);
+}
+
+void OrbitView::showAlbedoLayer(AlbedoLayerEntity::Layer layer, int sensor) {
+    albedoLayer_->setSensor(sensor);
+    albedoLayer_->setLayer(layer);
+    setAlbedoLayerVisible(true);
+}
+
+bool OrbitView::albedoLayerVisible() const { return albedoLayer_->isEnabled(); }
 
 QVector3D OrbitView::toScene(const QVector3D& positionMetres) {
     return positionMetres / static_cast<float>(kEarthRadius);
@@ -176,8 +228,10 @@ void OrbitView::setOrbit(const QList<QVector3D>& positionsMetres) {
     QList<QVector3D> points;
     points.reserve(positionsMetres.size());
     for (const QVector3D& position : positionsMetres) points << toScene(position);
-    orbitLine_->setPositions(points);
+    orbitTube_->setData(orbitTube(points, kOrbitTubeRadius));
 }
+
+int OrbitView::orbitTriangleCount() const { return orbitTube_->triangleCount(); }
 
 void OrbitView::setSpacecraftPosition(const QVector3D& positionMetres) {
     spacecraftPosition_ = toScene(positionMetres);
@@ -204,6 +258,10 @@ void OrbitView::setGmst(double gmst) {
     earthTransform_->setRotation(QQuaternion::fromAxisAndAngle(0.0f, 0.0f, 1.0f, degrees));
 }
 
-void OrbitView::setAlbedoLayerVisible(bool visible) { albedoLayer_->setEnabled(visible); }
+void OrbitView::setAlbedoLayerVisible(bool visible) {
+    const bool changed = visible != albedoLayer_->isEnabled();
+    albedoLayer_->setEnabled(visible);
+    if (changed) Q_EMIT albedoLayerVisibilityChanged(visible);
+}
 
 }  // namespace leme::views

@@ -1,13 +1,16 @@
 #include "views/3d/scene_3d_widget.h"
 
+#include <QAction>
 #include <QEventLoop>
+#include <QFileDialog>
+#include <QLabel>
 #include <QMatrix4x4>
 #include <QTimer>
+#include <QToolBar>
 #include <QVBoxLayout>
 #include <Qt3DCore/QEntity>
 #include <Qt3DExtras/QOrbitCameraController>
 #include <Qt3DExtras/Qt3DWindow>
-#include <Qt3DRender/QRenderSettings>
 #include <Qt3DRender/QCamera>
 #include <Qt3DRender/QCameraSelector>
 #include <Qt3DRender/QClearBuffers>
@@ -15,10 +18,12 @@
 #include <Qt3DRender/QLayer>
 #include <Qt3DRender/QLayerFilter>
 #include <Qt3DRender/QRenderCapture>
+#include <Qt3DRender/QRenderSettings>
 #include <Qt3DRender/QRenderSurfaceSelector>
 #include <Qt3DRender/QSortPolicy>
 #include <Qt3DRender/QTechniqueFilter>
 #include <Qt3DRender/QViewport>
+#include <algorithm>
 #include <memory>
 
 #include "views/3d/unlit_material.h"
@@ -45,7 +50,9 @@ Scene3DWidget::Scene3DWidget(QWidget* parent)
       controller_(new Qt3DExtras::QOrbitCameraController(root_)),
       clearBuffers_(nullptr),
       capture_(nullptr),
-      translucentLayer_(new Qt3DRender::QLayer(root_)) {
+      translucentLayer_(new Qt3DRender::QLayer(root_)),
+      toolBar_(new QToolBar(this)),
+      status_(new QLabel(this)) {
     // Our own frame graph instead of QForwardRenderer's: the forward pass for the opaque scene,
     // then the translucent layer sorted back to front, then the capture of the finished frame.
     auto* surface = new Qt3DRender::QRenderSurfaceSelector;
@@ -77,21 +84,32 @@ Scene3DWidget::Scene3DWidget(QWidget* parent)
     window_->renderSettings()->setRenderPolicy(Qt3DRender::QRenderSettings::OnDemand);
 
     window_->setRootEntity(root_);
-    camera_->lens()->setPerspectiveProjection(40.0f, 4.0f / 3.0f, 0.05f, 1000.0f);
+    camera_->lens()->setPerspectiveProjection(kDefaultFieldOfView, 4.0f / 3.0f, 0.05f, 1000.0f);
     controller_->setCamera(camera_);
     resetView();
 
+    toolBar_->setIconSize(QSize(16, 16));
+    toolBar_->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    toolBar_->addAction(tr("Reset view"), this, &Scene3DWidget::resetView);
+    toolBar_->addAction(tr("Screenshot…"), this, &Scene3DWidget::chooseScreenshotFile);
+    status_->setContentsMargins(4, 0, 4, 0);
+    status_->hide();
+
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(0);
+    layout->addWidget(toolBar_);
     QWidget* container = QWidget::createWindowContainer(window_, this);
     container->setMinimumSize(160, 120);
     container->setFocusPolicy(Qt::StrongFocus);
-    layout->addWidget(container);
+    layout->addWidget(container, 1);
+    layout->addWidget(status_);
 }
 
 Scene3DWidget::~Scene3DWidget() = default;
 
 void Scene3DWidget::resetView() {
+    setFieldOfView(kDefaultFieldOfView);
     camera_->setUpVector(homeUp_);
     camera_->setPosition(homePosition_);
     camera_->setViewCenter(homeViewCentre_);
@@ -113,6 +131,32 @@ void Scene3DWidget::setClearColour(const QColor& colour) {
 void Scene3DWidget::setCameraSpeeds(float linear, float look) {
     controller_->setLinearSpeed(linear);
     controller_->setLookSpeed(look);
+}
+
+void Scene3DWidget::setCameraControlEnabled(bool enabled) { controller_->setEnabled(enabled); }
+
+void Scene3DWidget::setFieldOfView(float degrees) { camera_->lens()->setFieldOfView(degrees); }
+
+void Scene3DWidget::chooseScreenshotFile() {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save the view"), QString(),
+                                                      tr("PNG images (*.png)"));
+    if (path.isEmpty()) return;
+    status_->setText(saveScreenshot(path) ? tr("Saved %1").arg(path)
+                                          : tr("Cannot save %1").arg(path));
+    status_->show();
+}
+
+void Scene3DWidget::rayThrough(const QPointF& windowPoint, QVector3D& origin,
+                               QVector3D& direction) const {
+    const QMatrix4x4 inverse = (camera_->projectionMatrix() * camera_->viewMatrix()).inverted();
+    const auto w = static_cast<float>(std::max(1, window_->width()));
+    const auto h = static_cast<float>(std::max(1, window_->height()));
+    const float x = 2.0f * static_cast<float>(windowPoint.x()) / w - 1.0f;
+    const float y = 1.0f - 2.0f * static_cast<float>(windowPoint.y()) / h;
+    const QVector3D nearPoint = inverse.map(QVector3D(x, y, -1.0f));
+    const QVector3D farPoint = inverse.map(QVector3D(x, y, 1.0f));
+    origin = nearPoint;
+    direction = (farPoint - nearPoint).normalized();
 }
 
 void Scene3DWidget::sortTranslucentEntities() {

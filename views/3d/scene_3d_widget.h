@@ -10,6 +10,9 @@
 #include <QVector3D>
 #include <QWidget>
 
+class QLabel;
+class QToolBar;
+
 namespace Qt3DCore {
 class QEntity;
 }
@@ -30,6 +33,8 @@ namespace leme::views {
 class Scene3DWidget : public QWidget {
     Q_OBJECT
   public:
+    static constexpr float kDefaultFieldOfView = 40.0f;  // deg, vertical
+
     explicit Scene3DWidget(QWidget* parent = nullptr);
     ~Scene3DWidget() override;
 
@@ -47,12 +52,23 @@ class Scene3DWidget : public QWidget {
     bool saveScreenshot(const QString& path, int timeoutMilliseconds = 10000);
     // Where a scene point (world frame) lands in a captured frame, in its pixels.
     QPointF projectToFrame(const QVector3D& world, const QSize& frameSize) const;
+    // The ray (origin, unit direction; world frame) under a point of the 3D window, in its
+    // logical pixels: what a mouse drag follows.
+    void rayThrough(const QPointF& windowPoint, QVector3D& origin, QVector3D& direction) const;
+    QToolBar* toolBar() const { return toolBar_; }
+    // The line under the scene: exact values while dragging, the screenshot's file.
+    QLabel* statusLabel() const { return status_; }
+    // Asks for a PNG file name and saves the next frame there.
+    void chooseScreenshotFile();
 
   protected:
     Qt3DCore::QEntity* sceneRoot() const { return root_; }
     void setHomeView(const QVector3D& position, const QVector3D& viewCentre, const QVector3D& up);
     void setClearColour(const QColor& colour);
     void setCameraSpeeds(float linear, float look);
+    // Off while a handle is dragged or the camera is tied to a sensor or the Sun.
+    void setCameraControlEnabled(bool enabled);
+    void setFieldOfView(float degrees);
     // Puts every entity drawn with a translucent UnlitMaterial into the second, blended pass;
     // the views call it once their scene is built.
     void sortTranslucentEntities();
@@ -65,6 +81,8 @@ class Scene3DWidget : public QWidget {
     Qt3DRender::QClearBuffers* clearBuffers_;
     Qt3DRender::QRenderCapture* capture_;
     Qt3DRender::QLayer* translucentLayer_;
+    QToolBar* toolBar_;
+    QLabel* status_;
     QColor clearColour_{18, 22, 34};
     QVector3D homePosition_{5.0f, 5.0f, 5.0f};
     QVector3D homeViewCentre_;

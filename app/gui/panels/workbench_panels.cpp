@@ -5,6 +5,8 @@
 #include <QLabel>
 #include <QMainWindow>
 #include <QOpenGLContext>
+#include <QRegularExpression>
+#include <array>
 
 #include "app/gui/panels/breakpoints_dialog.h"
 #include "app/gui/panels/plot_panel.h"
@@ -14,13 +16,14 @@
 #include "app/gui/simulation_worker.h"
 #include "views/3d/attitude_view.h"
 #include "views/3d/orbit_view.h"
+#include "views/model_tree_model.h"
 #include "views/model_tree_panel.h"
 
 namespace leme::gui::panels {
 
 WorkbenchPanels::WorkbenchPanels(QMainWindow* window, SimulationWorker* worker,
                                  views::ModelTreePanel* tree)
-    : QObject(window), window_(window), worker_(worker) {
+    : QObject(window), window_(window), worker_(worker), tree_(tree) {
     auto poster = [worker](SimulationWorker::Task task, views::CommandSender::Answer answer) {
         if (worker->isReady()) worker->runTask(std::move(task), std::move(answer));
     };
@@ -43,6 +46,22 @@ WorkbenchPanels::WorkbenchPanels(QMainWindow* window, SimulationWorker* worker,
                                  Qt::RightDockWidgetArea);
     window->splitDockWidget(attitude, orbit, Qt::Vertical);
     window->resizeDocks({attitude}, {480}, Qt::Horizontal);
+    if (attitude_) {
+        connect(attitude_, &views::AttitudeView::panelEdited, this,
+                [this](std::size_t panel, views::PanelEditor::Dimension dimension, double value) {
+                    steerPanel(panel, static_cast<int>(dimension), value);
+                });
+        // A refused edit: the wing shows the model's geometry again.
+        connect(tree_->model(), &views::ModelTreeModel::steeringAnswered, this,
+                [this](const SteeringCommand& command, bool ok, const QString&) {
+                    const auto match = QRegularExpression(QStringLiteral("SAG(\\d)"))
+                                           .match(QString::fromStdString(command.target));
+                    if (ok || !match.hasMatch()) return;
+                    const int panel = match.captured(1).toInt() - 1;
+                    if (panel >= 0 && panel < 2)
+                        attitude_->clearPanelPreview(static_cast<std::size_t>(panel));
+                });
+    }
     // Closed by default: without a GPU, Mesa renders them in software on this machine's few
     // cores, which an AFAP run needs; View > Attitude / Orbit opens them.
     attitude->hide();
@@ -80,6 +99,30 @@ WorkbenchPanels::WorkbenchPanels(QMainWindow* window, SimulationWorker* worker,
             plotsDock_->raise();
         }
     });
+}
+
+void WorkbenchPanels::steerPanel(std::size_t panel, int dimension, double value) {
+    static const std::array<const char*, 3> names{"Offset", "Width", "Height"};
+    const QString name = QLatin1String(names[static_cast<std::size_t>(dimension)]);
+    views::ModelTreeModel* model = tree_->model();
+    // The wing's parameter on its SAG; the CSS assembly takes it through the scenario's link
+    // SAG_Y_* -> CSS_U_SAG*. A scenario with the CSS assembly but no SAG gets its input set.
+    QString path = QStringLiteral("SAG%1.SAG_P_%2").arg(panel + 1).arg(name);
+    if (!model->indexOfPath(path).isValid() && worker_->isReady()) {
+        const std::string suffix = ".CSS_U_SAG" + std::to_string(panel + 1) + name.toStdString();
+        const views::FrameLayout& layout = worker_->layout();
+        for (std::size_t i = 0; i < layout.fieldCount(); ++i) {
+            const std::string& field = layout.field(i).path();
+            if (field.size() > suffix.size() && field.ends_with(suffix))
+                path = QString::fromStdString(field);
+        }
+    }
+    const QModelIndex index = model->indexOfPath(path);
+    if (!index.isValid()) {
+        attitude_->clearPanelPreview(panel);
+        return;
+    }
+    model->steer(index, SteeringAction::Set, QString::number(value, 'g', 17));
 }
 
 QDockWidget* WorkbenchPanels::addDock(QWidget* panel, const QString& title,

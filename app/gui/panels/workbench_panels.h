@@ -48,11 +48,15 @@ class WorkbenchPanels : public QObject {
     QDockWidget* plotsDock() const { return plotsDock_; }
 
   private:
+    // A wing dimension dragged in the attitude view, sent as the model tree sends a set (so it
+    // is journaled and undoable).
+    void steerPanel(std::size_t panel, int dimension, double value);
     QDockWidget* addDock(QWidget* panel, const QString& title, const QString& objectName,
                          Qt::DockWidgetArea area);
 
     QMainWindow* window_;
     SimulationWorker* worker_;
+    views::ModelTreePanel* tree_;
     views::AttitudeView* attitude_;
     views::OrbitView* orbit_;
     Views3DFeeder* feeder_;

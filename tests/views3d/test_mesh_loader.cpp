@@ -1,0 +1,84 @@
+// The body mesh loader (issue 8): Assimp reads the small glTF and OBJ shipped in resources/meshes
+// with their node transforms, scale and offset, and refuses a broken or missing file with a
+// message that names it.
+
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "views/3d/mesh_loader.h"
+
+using leme::views::MeshData;
+using leme::views::MeshLoader;
+
+namespace {
+
+QString resource(const char* name) {
+    return QStringLiteral(LEME_RESOURCE_DIR "/meshes/") + QLatin1String(name);
+}
+
+// Smallest and largest corner of the mesh's box.
+std::pair<QVector3D, QVector3D> bounds(const MeshData& mesh) {
+    QVector3D low(1e9f, 1e9f, 1e9f), high(-1e9f, -1e9f, -1e9f);
+    for (const QVector3D& p : mesh.positions) {
+        for (int i = 0; i < 3; ++i) {
+            low[i] = std::min(low[i], p[i]);
+            high[i] = std::max(high[i], p[i]);
+        }
+    }
+    return {low, high};
+}
+
+bool near(const QVector3D& a, const QVector3D& b) { return (a - b).length() < 1e-5f; }
+
+}  // namespace
+
+class MeshLoaderTest : public QObject {
+    Q_OBJECT
+  private Q_SLOTS:
+    void readsTheGltf() {
+        // Platform [-0.5, 0.5]^3 and payload 0.6 m on +Z, as css_assembly_shadow.h: 2 x 12 faces.
+        const MeshData mesh = MeshLoader::load(resource("spacecraft_body.gltf"));
+        QVERIFY2(mesh.ok(), qPrintable(mesh.error));
+        QCOMPARE(mesh.positions.size(), 2 * 12 * 3);
+        QCOMPARE(mesh.normals.size(), mesh.positions.size());
+        const auto [low, high] = bounds(mesh);
+        QVERIFY(near(low, QVector3D(-0.5f, -0.5f, -0.5f)));
+        QVERIFY(near(high, QVector3D(0.5f, 0.5f, 1.1f)));
+        for (const QVector3D& n : mesh.normals) QVERIFY(std::abs(n.length() - 1.0f) < 1e-4f);
+    }
+
+    void readsTheObjWithScaleAndOffset() {
+        // The 1 m bus (6 quads, 12 triangles) and its 4-sided mast (apex at z = 1).
+        const MeshData plain = MeshLoader::load(resource("spacecraft_bus.obj"));
+        QVERIFY2(plain.ok(), qPrintable(plain.error));
+        QCOMPARE(plain.positions.size(), (12 + 4) * 3);
+        const MeshData moved =
+            MeshLoader::load(resource("spacecraft_bus.obj"), 0.5f, QVector3D(1.0f, 0.0f, -0.25f));
+        QVERIFY(moved.ok());
+        const auto [low, high] = bounds(moved);
+        QVERIFY(near(low, QVector3D(0.75f, -0.25f, -0.5f)));
+        QVERIFY(near(high, QVector3D(1.25f, 0.25f, 0.25f)));
+    }
+
+    void refusesABrokenFile() {
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString path = dir.filePath(QStringLiteral("broken-body.gltf"));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(R"({"asset": {"version": "2.0"}, "meshes": [{"primitives": [)");
+        file.close();
+        const MeshData mesh = MeshLoader::load(path);
+        QVERIFY(!mesh.ok());
+        QVERIFY(mesh.positions.isEmpty());
+        QVERIFY2(mesh.error.contains(QStringLiteral("broken-body.gltf")), qPrintable(mesh.error));
+
+        const MeshData missing = MeshLoader::load(dir.filePath(QStringLiteral("none.obj")));
+        QVERIFY(!missing.ok());
+        QVERIFY2(missing.error.contains(QStringLiteral("none.obj")), qPrintable(missing.error));
+    }
+};
+
+QTEST_GUILESS_MAIN(MeshLoaderTest)
+#include "test_mesh_loader.moc"

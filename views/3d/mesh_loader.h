@@ -1,0 +1,26 @@
+#pragma once
+// Reads a spacecraft mesh with Assimp (glTF, OBJ, STL and whatever else it knows) into one flat
+// triangle list in the body frame: every node's transform applied, then `scale` and `offset`
+// (so a CAD model in millimetres or with its origin elsewhere sits on the body centre). Pure
+// CPU work without Qt 3D, so it can run off the GUI thread.
+
+#include <QList>
+#include <QString>
+#include <QVector3D>
+
+namespace leme::views {
+
+struct MeshData {
+    QList<QVector3D> positions;  // three per triangle, m
+    QList<QVector3D> normals;    // one per position, unit
+    QString error;               // empty when the file was read
+    bool ok() const { return error.isEmpty() && !positions.isEmpty(); }
+};
+
+class MeshLoader {
+  public:
+    static MeshData load(const QString& path, float scale = 1.0f,
+                         const QVector3D& offset = QVector3D());
+};
+
+}  // namespace leme::views
