@@ -2,6 +2,21 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en_US">
 <context>
+    <name>MeshLoader</name>
+    <message>
+        <source>Cannot read the mesh %1: no such file</source>
+        <translation>Cannot read the mesh %1: no such file</translation>
+    </message>
+    <message>
+        <source>Cannot read the mesh %1: %2</source>
+        <translation>Cannot read the mesh %1: %2</translation>
+    </message>
+    <message>
+        <source>Cannot read the mesh %1: it holds no triangles</source>
+        <translation>Cannot read the mesh %1: it holds no triangles</translation>
+    </message>
+</context>
+<context>
     <name>leme::gui::MainWindow</name>
     <message>
         <source>Leme</source>
@@ -444,6 +459,285 @@
     </message>
 </context>
 <context>
+    <name>leme::gui::panels::BreakpointsDialog</name>
+    <message>
+        <source>Breakpoints</source>
+        <translation>Breakpoints</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Rules</source>
+        <translation>Rules</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Mode</translation>
+    </message>
+    <message>
+        <source>Enabled</source>
+        <translation>Enabled</translation>
+    </message>
+    <message>
+        <source>e.g. high-rate</source>
+        <translation>e.g. high-rate</translation>
+    </message>
+    <message>
+        <source>PATH OP VALUE; PATH changes; ENTRYPOINT runs</source>
+        <translation>PATH OP VALUE; PATH changes; ENTRYPOINT runs</translation>
+    </message>
+    <message>
+        <source>All rules at once</source>
+        <translation>All rules at once</translation>
+    </message>
+    <message>
+        <source>&amp;Add</source>
+        <translation>&amp;Add</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1</source>
+        <translation>Breakpoint %1</translation>
+    </message>
+    <message>
+        <source>Re&amp;move</source>
+        <translation>Re&amp;move</translation>
+    </message>
+    <message>
+        <source>Name:</source>
+        <translation>Name:</translation>
+    </message>
+    <message>
+        <source>Rules:</source>
+        <translation>Rules:</translation>
+    </message>
+    <message>
+        <source>Rule refused: %1</source>
+        <translation>Rule refused: %1</translation>
+    </message>
+    <message>
+        <source>A breakpoint needs at least one rule.</source>
+        <translation>A breakpoint needs at least one rule.</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 added</source>
+        <translation>Breakpoint %1 added</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 removed</source>
+        <translation>Breakpoint %1 removed</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 enabled</source>
+        <translation>Breakpoint %1 enabled</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 disabled</source>
+        <translation>Breakpoint %1 disabled</translation>
+    </message>
+    <message>
+        <source>all</source>
+        <translation>all</translation>
+    </message>
+    <message>
+        <source>any</source>
+        <translation>any</translation>
+    </message>
+    <message>
+        <source>Hit: %1</source>
+        <translation>Hit: %1</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::PlotPanel</name>
+    <message>
+        <source>Time (s)</source>
+        <translation>Time (s)</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>Clear</translation>
+    </message>
+    <message>
+        <source>Export PNG…</source>
+        <translation>Export PNG…</translation>
+    </message>
+    <message>
+        <source>Export CSV…</source>
+        <translation>Export CSV…</translation>
+    </message>
+    <message>
+        <source>Plot a field from the model tree's context menu</source>
+        <translation>Plot a field from the model tree's context menu</translation>
+    </message>
+    <message>
+        <source>Export plot</source>
+        <translation>Export plot</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>PNG images (*.png)</translation>
+    </message>
+    <message>
+        <source>Export plot data</source>
+        <translation>Export plot data</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV files (*.csv)</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::SchedulerPanel</name>
+    <message>
+        <source>Task</source>
+        <translation>Task</translation>
+    </message>
+    <message>
+        <source>Entry points</source>
+        <translation>Entry points</translation>
+    </message>
+    <message>
+        <source>Period</source>
+        <translation>Period</translation>
+    </message>
+    <message>
+        <source>Next run</source>
+        <translation>Next run</translation>
+    </message>
+    <message>
+        <source>Runs left</source>
+        <translation>Runs left</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>Refresh</translation>
+    </message>
+    <message>
+        <source>not scheduled</source>
+        <translation>not scheduled</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>once</source>
+        <translation>once</translation>
+    </message>
+    <message>
+        <source>for ever</source>
+        <translation>for ever</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::WorkbenchPanels</name>
+    <message>
+        <source>Attitude</source>
+        <translation>Attitude</translation>
+    </message>
+    <message>
+        <source>Orbit</source>
+        <translation>Orbit</translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation>Plots</translation>
+    </message>
+    <message>
+        <source>Scheduler</source>
+        <translation>Scheduler</translation>
+    </message>
+    <message>
+        <source>&amp;Breakpoints…</source>
+        <translation>&amp;Breakpoints…</translation>
+    </message>
+    <message>
+        <source>No OpenGL: the 3D view is not available.</source>
+        <translation>No OpenGL: the 3D view is not available.</translation>
+    </message>
+</context>
+<context>
+    <name>leme::views::AttitudeView</name>
+    <message>
+        <source>Where the camera looks from</source>
+        <translation>Where the camera looks from</translation>
+    </message>
+    <message>
+        <source>Free camera</source>
+        <translation>Free camera</translation>
+    </message>
+    <message>
+        <source>From the Sun</source>
+        <translation>From the Sun</translation>
+    </message>
+    <message>
+        <source>From CSS%1</source>
+        <translation>From CSS%1</translation>
+    </message>
+    <message>
+        <source>Edit panels</source>
+        <translation>Edit panels</translation>
+    </message>
+    <message>
+        <source>Drag the green handles to change the wings' offset, width and height</source>
+        <translation>Drag the green handles to change the wings' offset, width and height</translation>
+    </message>
+    <message>
+        <source>Grid step the handles snap to</source>
+        <translation>Grid step the handles snap to</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source>Body mesh…</source>
+        <translation>Body mesh…</translation>
+    </message>
+    <message>
+        <source>Body mesh</source>
+        <translation>Body mesh</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Browse…</translation>
+    </message>
+    <message>
+        <source>Meshes (*.gltf *.glb *.obj *.stl);;All files (*)</source>
+        <translation>Meshes (*.gltf *.glb *.obj *.stl);;All files (*)</translation>
+    </message>
+    <message>
+        <source>File (empty: the cubes)</source>
+        <translation>File (empty: the cubes)</translation>
+    </message>
+    <message>
+        <source>Scale</source>
+        <translation>Scale</translation>
+    </message>
+    <message>
+        <source>Offset (x, y, z)</source>
+        <translation>Offset (x, y, z)</translation>
+    </message>
+    <message>
+        <source>Body mesh shown</source>
+        <translation>Body mesh shown</translation>
+    </message>
+    <message>
+        <source>Edit mode: drag a green handle; it snaps to %1 m</source>
+        <translation>Edit mode: drag a green handle; it snaps to %1 m</translation>
+    </message>
+    <message>
+        <source>SAG%1 %2: %3 m</source>
+        <translation>SAG%1 %2: %3 m</translation>
+    </message>
+</context>
+<context>
     <name>leme::views::ConsolePanel</name>
     <message>
         <source>set|force|unforce|trigger PATH [VALUE]   (help)</source>
@@ -651,6 +945,83 @@ Values: true/false, numbers, [a,b,c], enum names.</translation>
     </message>
 </context>
 <context>
+    <name>leme::views::OrbitView</name>
+    <message>
+        <source>Albedo layer drawn on the Earth</source>
+        <translation>Albedo layer drawn on the Earth</translation>
+    </message>
+    <message>
+        <source>No albedo layer</source>
+        <translation>No albedo layer</translation>
+    </message>
+    <message>
+        <source>Reflectivity</source>
+        <translation>Reflectivity</translation>
+    </message>
+    <message>
+        <source>Simulated albedo</source>
+        <translation>Simulated albedo</translation>
+    </message>
+    <message>
+        <source>Cells the spacecraft sees</source>
+        <translation>Cells the spacecraft sees</translation>
+    </message>
+    <message>
+        <source>Cells CSS%1 sees</source>
+        <translation>Cells CSS%1 sees</translation>
+    </message>
+    <message>
+        <source>Opacity of the albedo layer</source>
+        <translation>Opacity of the albedo layer</translation>
+    </message>
+    <message>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+</context>
+<context>
+    <name>leme::views::PanelEditor</name>
+    <message>
+        <source>offset</source>
+        <translation>offset</translation>
+    </message>
+    <message>
+        <source>width</source>
+        <translation>width</translation>
+    </message>
+    <message>
+        <source>height</source>
+        <translation>height</translation>
+    </message>
+</context>
+<context>
+    <name>leme::views::Scene3DWidget</name>
+    <message>
+        <source>Reset view</source>
+        <translation>Reset view</translation>
+    </message>
+    <message>
+        <source>Screenshot…</source>
+        <translation>Screenshot…</translation>
+    </message>
+    <message>
+        <source>Save the view</source>
+        <translation>Save the view</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>PNG images (*.png)</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>Saved %1</translation>
+    </message>
+    <message>
+        <source>Cannot save %1</source>
+        <translation>Cannot save %1</translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
         <source>Steer a running spacecraft simulation.</source>
@@ -667,210 +1038,6 @@ Values: true/false, numbers, [a,b,c], enum names.</translation>
     <message>
         <source>Simulated seconds to run (AFAP) before the screenshot.</source>
         <translation>Simulated seconds to run (AFAP) before the screenshot.</translation>
-    </message>
-</context>
-<context>
-    <name>leme::gui::panels::BreakpointsDialog</name>
-    <message>
-        <source>Breakpoints</source>
-        <translation>Breakpoints</translation>
-    </message>
-    <message>
-        <source>Name</source>
-        <translation>Name</translation>
-    </message>
-    <message>
-        <source>Rules</source>
-        <translation>Rules</translation>
-    </message>
-    <message>
-        <source>Mode</source>
-        <translation>Mode</translation>
-    </message>
-    <message>
-        <source>Enabled</source>
-        <translation>Enabled</translation>
-    </message>
-    <message>
-        <source>e.g. high-rate</source>
-        <translation>e.g. high-rate</translation>
-    </message>
-    <message>
-        <source>PATH OP VALUE; PATH changes; ENTRYPOINT runs</source>
-        <translation>PATH OP VALUE; PATH changes; ENTRYPOINT runs</translation>
-    </message>
-    <message>
-        <source>All rules at once</source>
-        <translation>All rules at once</translation>
-    </message>
-    <message>
-        <source>&amp;Add</source>
-        <translation>&amp;Add</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1</source>
-        <translation>Breakpoint %1</translation>
-    </message>
-    <message>
-        <source>Re&amp;move</source>
-        <translation>Re&amp;move</translation>
-    </message>
-    <message>
-        <source>Name:</source>
-        <translation>Name:</translation>
-    </message>
-    <message>
-        <source>Rules:</source>
-        <translation>Rules:</translation>
-    </message>
-    <message>
-        <source>Rule refused: %1</source>
-        <translation>Rule refused: %1</translation>
-    </message>
-    <message>
-        <source>A breakpoint needs at least one rule.</source>
-        <translation>A breakpoint needs at least one rule.</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1 added</source>
-        <translation>Breakpoint %1 added</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1 removed</source>
-        <translation>Breakpoint %1 removed</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1 enabled</source>
-        <translation>Breakpoint %1 enabled</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1 disabled</source>
-        <translation>Breakpoint %1 disabled</translation>
-    </message>
-    <message>
-        <source>all</source>
-        <translation>all</translation>
-    </message>
-    <message>
-        <source>any</source>
-        <translation>any</translation>
-    </message>
-    <message>
-        <source>Hit: %1</source>
-        <translation>Hit: %1</translation>
-    </message>
-</context>
-<context>
-    <name>leme::gui::panels::PlotPanel</name>
-    <message>
-        <source>Time (s)</source>
-        <translation>Time (s)</translation>
-    </message>
-    <message>
-        <source>Pause</source>
-        <translation>Pause</translation>
-    </message>
-    <message>
-        <source>Clear</source>
-        <translation>Clear</translation>
-    </message>
-    <message>
-        <source>Export PNG…</source>
-        <translation>Export PNG…</translation>
-    </message>
-    <message>
-        <source>Export CSV…</source>
-        <translation>Export CSV…</translation>
-    </message>
-    <message>
-        <source>Plot a field from the model tree&apos;s context menu</source>
-        <translation>Plot a field from the model tree&apos;s context menu</translation>
-    </message>
-    <message>
-        <source>Export plot</source>
-        <translation>Export plot</translation>
-    </message>
-    <message>
-        <source>PNG images (*.png)</source>
-        <translation>PNG images (*.png)</translation>
-    </message>
-    <message>
-        <source>Export plot data</source>
-        <translation>Export plot data</translation>
-    </message>
-    <message>
-        <source>CSV files (*.csv)</source>
-        <translation>CSV files (*.csv)</translation>
-    </message>
-</context>
-<context>
-    <name>leme::gui::panels::SchedulerPanel</name>
-    <message>
-        <source>Task</source>
-        <translation>Task</translation>
-    </message>
-    <message>
-        <source>Entry points</source>
-        <translation>Entry points</translation>
-    </message>
-    <message>
-        <source>Period</source>
-        <translation>Period</translation>
-    </message>
-    <message>
-        <source>Next run</source>
-        <translation>Next run</translation>
-    </message>
-    <message>
-        <source>Runs left</source>
-        <translation>Runs left</translation>
-    </message>
-    <message>
-        <source>Refresh</source>
-        <translation>Refresh</translation>
-    </message>
-    <message>
-        <source>not scheduled</source>
-        <translation>not scheduled</translation>
-    </message>
-    <message>
-        <source>%1 s</source>
-        <translation>%1 s</translation>
-    </message>
-    <message>
-        <source>once</source>
-        <translation>once</translation>
-    </message>
-    <message>
-        <source>for ever</source>
-        <translation>for ever</translation>
-    </message>
-</context>
-<context>
-    <name>leme::gui::panels::WorkbenchPanels</name>
-    <message>
-        <source>Attitude</source>
-        <translation>Attitude</translation>
-    </message>
-    <message>
-        <source>Orbit</source>
-        <translation>Orbit</translation>
-    </message>
-    <message>
-        <source>Plots</source>
-        <translation>Plots</translation>
-    </message>
-    <message>
-        <source>Scheduler</source>
-        <translation>Scheduler</translation>
-    </message>
-    <message>
-        <source>&amp;Breakpoints…</source>
-        <translation>&amp;Breakpoints…</translation>
-    </message>
-    <message>
-        <source>No OpenGL: the 3D view is not available.</source>
-        <translation>No OpenGL: the 3D view is not available.</translation>
     </message>
 </context>
 </TS>

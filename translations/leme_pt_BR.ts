@@ -2,6 +2,21 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="pt_BR">
 <context>
+    <name>MeshLoader</name>
+    <message>
+        <source>Cannot read the mesh %1: no such file</source>
+        <translation>Não foi possível ler a malha %1: arquivo inexistente</translation>
+    </message>
+    <message>
+        <source>Cannot read the mesh %1: %2</source>
+        <translation>Não foi possível ler a malha %1: %2</translation>
+    </message>
+    <message>
+        <source>Cannot read the mesh %1: it holds no triangles</source>
+        <translation>Não foi possível ler a malha %1: ela não contém triângulos</translation>
+    </message>
+</context>
+<context>
     <name>leme::gui::MainWindow</name>
     <message>
         <source>Leme</source>
@@ -444,6 +459,285 @@
     </message>
 </context>
 <context>
+    <name>leme::gui::panels::BreakpointsDialog</name>
+    <message>
+        <source>Breakpoints</source>
+        <translation>Pontos de parada</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Nome</translation>
+    </message>
+    <message>
+        <source>Rules</source>
+        <translation>Regras</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Modo</translation>
+    </message>
+    <message>
+        <source>Enabled</source>
+        <translation>Ativo</translation>
+    </message>
+    <message>
+        <source>e.g. high-rate</source>
+        <translation>p. ex. alta-taxa</translation>
+    </message>
+    <message>
+        <source>PATH OP VALUE; PATH changes; ENTRYPOINT runs</source>
+        <translation>CAMINHO OP VALOR; CAMINHO changes; PONTO_DE_ENTRADA runs</translation>
+    </message>
+    <message>
+        <source>All rules at once</source>
+        <translation>Todas as regras ao mesmo tempo</translation>
+    </message>
+    <message>
+        <source>&amp;Add</source>
+        <translation>&amp;Adicionar</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1</source>
+        <translation>Ponto de parada %1</translation>
+    </message>
+    <message>
+        <source>Re&amp;move</source>
+        <translation>Re&amp;mover</translation>
+    </message>
+    <message>
+        <source>Name:</source>
+        <translation>Nome:</translation>
+    </message>
+    <message>
+        <source>Rules:</source>
+        <translation>Regras:</translation>
+    </message>
+    <message>
+        <source>Rule refused: %1</source>
+        <translation>Regra recusada: %1</translation>
+    </message>
+    <message>
+        <source>A breakpoint needs at least one rule.</source>
+        <translation>Um ponto de parada precisa de ao menos uma regra.</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 added</source>
+        <translation>Ponto de parada %1 adicionado</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 removed</source>
+        <translation>Ponto de parada %1 removido</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 enabled</source>
+        <translation>Ponto de parada %1 ativado</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 disabled</source>
+        <translation>Ponto de parada %1 desativado</translation>
+    </message>
+    <message>
+        <source>all</source>
+        <translation>todas</translation>
+    </message>
+    <message>
+        <source>any</source>
+        <translation>qualquer</translation>
+    </message>
+    <message>
+        <source>Hit: %1</source>
+        <translation>Atingido: %1</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::PlotPanel</name>
+    <message>
+        <source>Time (s)</source>
+        <translation>Tempo (s)</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pausar</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>Limpar</translation>
+    </message>
+    <message>
+        <source>Export PNG…</source>
+        <translation>Exportar PNG…</translation>
+    </message>
+    <message>
+        <source>Export CSV…</source>
+        <translation>Exportar CSV…</translation>
+    </message>
+    <message>
+        <source>Plot a field from the model tree's context menu</source>
+        <translation>Plote um campo pelo menu de contexto da árvore de modelos</translation>
+    </message>
+    <message>
+        <source>Export plot</source>
+        <translation>Exportar gráfico</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>Imagens PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>Export plot data</source>
+        <translation>Exportar dados do gráfico</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>Arquivos CSV (*.csv)</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::SchedulerPanel</name>
+    <message>
+        <source>Task</source>
+        <translation>Tarefa</translation>
+    </message>
+    <message>
+        <source>Entry points</source>
+        <translation>Pontos de entrada</translation>
+    </message>
+    <message>
+        <source>Period</source>
+        <translation>Período</translation>
+    </message>
+    <message>
+        <source>Next run</source>
+        <translation>Próxima execução</translation>
+    </message>
+    <message>
+        <source>Runs left</source>
+        <translation>Execuções restantes</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>Atualizar</translation>
+    </message>
+    <message>
+        <source>not scheduled</source>
+        <translation>não agendada</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>once</source>
+        <translation>uma vez</translation>
+    </message>
+    <message>
+        <source>for ever</source>
+        <translation>para sempre</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::WorkbenchPanels</name>
+    <message>
+        <source>Attitude</source>
+        <translation>Atitude</translation>
+    </message>
+    <message>
+        <source>Orbit</source>
+        <translation>Órbita</translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation>Gráficos</translation>
+    </message>
+    <message>
+        <source>Scheduler</source>
+        <translation>Escalonador</translation>
+    </message>
+    <message>
+        <source>&amp;Breakpoints…</source>
+        <translation>&amp;Pontos de parada…</translation>
+    </message>
+    <message>
+        <source>No OpenGL: the 3D view is not available.</source>
+        <translation>Sem OpenGL: a vista 3D não está disponível.</translation>
+    </message>
+</context>
+<context>
+    <name>leme::views::AttitudeView</name>
+    <message>
+        <source>Where the camera looks from</source>
+        <translation>De onde a câmera olha</translation>
+    </message>
+    <message>
+        <source>Free camera</source>
+        <translation>Câmera livre</translation>
+    </message>
+    <message>
+        <source>From the Sun</source>
+        <translation>Do Sol</translation>
+    </message>
+    <message>
+        <source>From CSS%1</source>
+        <translation>Do CSS%1</translation>
+    </message>
+    <message>
+        <source>Edit panels</source>
+        <translation>Editar painéis</translation>
+    </message>
+    <message>
+        <source>Drag the green handles to change the wings' offset, width and height</source>
+        <translation>Arraste as alças verdes para mudar o afastamento, a largura e a altura das asas</translation>
+    </message>
+    <message>
+        <source>Grid step the handles snap to</source>
+        <translation>Passo da grade ao qual as alças se ajustam</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source>Body mesh…</source>
+        <translation>Malha do corpo…</translation>
+    </message>
+    <message>
+        <source>Body mesh</source>
+        <translation>Malha do corpo</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Procurar…</translation>
+    </message>
+    <message>
+        <source>Meshes (*.gltf *.glb *.obj *.stl);;All files (*)</source>
+        <translation>Malhas (*.gltf *.glb *.obj *.stl);;Todos os arquivos (*)</translation>
+    </message>
+    <message>
+        <source>File (empty: the cubes)</source>
+        <translation>Arquivo (vazio: os cubos)</translation>
+    </message>
+    <message>
+        <source>Scale</source>
+        <translation>Escala</translation>
+    </message>
+    <message>
+        <source>Offset (x, y, z)</source>
+        <translation>Deslocamento (x, y, z)</translation>
+    </message>
+    <message>
+        <source>Body mesh shown</source>
+        <translation>Malha do corpo exibida</translation>
+    </message>
+    <message>
+        <source>Edit mode: drag a green handle; it snaps to %1 m</source>
+        <translation>Modo de edição: arraste uma alça verde; ela se ajusta a %1 m</translation>
+    </message>
+    <message>
+        <source>SAG%1 %2: %3 m</source>
+        <translation>SAG%1 %2: %3 m</translation>
+    </message>
+</context>
+<context>
     <name>leme::views::ConsolePanel</name>
     <message>
         <source>set|force|unforce|trigger PATH [VALUE]   (help)</source>
@@ -651,6 +945,83 @@ Valores: true/false, números, [a,b,c], nomes de enumeração.</translation>
     </message>
 </context>
 <context>
+    <name>leme::views::OrbitView</name>
+    <message>
+        <source>Albedo layer drawn on the Earth</source>
+        <translation>Camada de albedo desenhada sobre a Terra</translation>
+    </message>
+    <message>
+        <source>No albedo layer</source>
+        <translation>Sem camada de albedo</translation>
+    </message>
+    <message>
+        <source>Reflectivity</source>
+        <translation>Refletividade</translation>
+    </message>
+    <message>
+        <source>Simulated albedo</source>
+        <translation>Albedo simulado</translation>
+    </message>
+    <message>
+        <source>Cells the spacecraft sees</source>
+        <translation>Células que o satélite vê</translation>
+    </message>
+    <message>
+        <source>Cells CSS%1 sees</source>
+        <translation>Células que o CSS%1 vê</translation>
+    </message>
+    <message>
+        <source>Opacity of the albedo layer</source>
+        <translation>Opacidade da camada de albedo</translation>
+    </message>
+    <message>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+</context>
+<context>
+    <name>leme::views::PanelEditor</name>
+    <message>
+        <source>offset</source>
+        <translation>afastamento</translation>
+    </message>
+    <message>
+        <source>width</source>
+        <translation>largura</translation>
+    </message>
+    <message>
+        <source>height</source>
+        <translation>altura</translation>
+    </message>
+</context>
+<context>
+    <name>leme::views::Scene3DWidget</name>
+    <message>
+        <source>Reset view</source>
+        <translation>Restaurar vista</translation>
+    </message>
+    <message>
+        <source>Screenshot…</source>
+        <translation>Captura de tela…</translation>
+    </message>
+    <message>
+        <source>Save the view</source>
+        <translation>Salvar a vista</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>Imagens PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 salvo</translation>
+    </message>
+    <message>
+        <source>Cannot save %1</source>
+        <translation>Não foi possível salvar %1</translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
         <source>Steer a running spacecraft simulation.</source>
@@ -667,210 +1038,6 @@ Valores: true/false, números, [a,b,c], nomes de enumeração.</translation>
     <message>
         <source>Simulated seconds to run (AFAP) before the screenshot.</source>
         <translation>Segundos simulados a executar (AFAP) antes da captura.</translation>
-    </message>
-</context>
-<context>
-    <name>leme::gui::panels::BreakpointsDialog</name>
-    <message>
-        <source>Breakpoints</source>
-        <translation>Pontos de parada</translation>
-    </message>
-    <message>
-        <source>Name</source>
-        <translation>Nome</translation>
-    </message>
-    <message>
-        <source>Rules</source>
-        <translation>Regras</translation>
-    </message>
-    <message>
-        <source>Mode</source>
-        <translation>Modo</translation>
-    </message>
-    <message>
-        <source>Enabled</source>
-        <translation>Ativo</translation>
-    </message>
-    <message>
-        <source>e.g. high-rate</source>
-        <translation>p. ex. taxa-alta</translation>
-    </message>
-    <message>
-        <source>PATH OP VALUE; PATH changes; ENTRYPOINT runs</source>
-        <translation>CAMINHO OP VALOR; CAMINHO changes; PONTODEENTRADA runs</translation>
-    </message>
-    <message>
-        <source>All rules at once</source>
-        <translation>Todas as regras ao mesmo tempo</translation>
-    </message>
-    <message>
-        <source>&amp;Add</source>
-        <translation>&amp;Adicionar</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1</source>
-        <translation>Ponto de parada %1</translation>
-    </message>
-    <message>
-        <source>Re&amp;move</source>
-        <translation>Re&amp;mover</translation>
-    </message>
-    <message>
-        <source>Name:</source>
-        <translation>Nome:</translation>
-    </message>
-    <message>
-        <source>Rules:</source>
-        <translation>Regras:</translation>
-    </message>
-    <message>
-        <source>Rule refused: %1</source>
-        <translation>Regra recusada: %1</translation>
-    </message>
-    <message>
-        <source>A breakpoint needs at least one rule.</source>
-        <translation>Um ponto de parada precisa de pelo menos uma regra.</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1 added</source>
-        <translation>Ponto de parada %1 adicionado</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1 removed</source>
-        <translation>Ponto de parada %1 removido</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1 enabled</source>
-        <translation>Ponto de parada %1 ativado</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1 disabled</source>
-        <translation>Ponto de parada %1 desativado</translation>
-    </message>
-    <message>
-        <source>all</source>
-        <translation>todas</translation>
-    </message>
-    <message>
-        <source>any</source>
-        <translation>qualquer</translation>
-    </message>
-    <message>
-        <source>Hit: %1</source>
-        <translation>Disparou: %1</translation>
-    </message>
-</context>
-<context>
-    <name>leme::gui::panels::PlotPanel</name>
-    <message>
-        <source>Time (s)</source>
-        <translation>Tempo (s)</translation>
-    </message>
-    <message>
-        <source>Pause</source>
-        <translation>Pausar</translation>
-    </message>
-    <message>
-        <source>Clear</source>
-        <translation>Limpar</translation>
-    </message>
-    <message>
-        <source>Export PNG…</source>
-        <translation>Exportar PNG…</translation>
-    </message>
-    <message>
-        <source>Export CSV…</source>
-        <translation>Exportar CSV…</translation>
-    </message>
-    <message>
-        <source>Plot a field from the model tree&apos;s context menu</source>
-        <translation>Plote um campo pelo menu de contexto da árvore de modelos</translation>
-    </message>
-    <message>
-        <source>Export plot</source>
-        <translation>Exportar gráfico</translation>
-    </message>
-    <message>
-        <source>PNG images (*.png)</source>
-        <translation>Imagens PNG (*.png)</translation>
-    </message>
-    <message>
-        <source>Export plot data</source>
-        <translation>Exportar dados do gráfico</translation>
-    </message>
-    <message>
-        <source>CSV files (*.csv)</source>
-        <translation>Arquivos CSV (*.csv)</translation>
-    </message>
-</context>
-<context>
-    <name>leme::gui::panels::SchedulerPanel</name>
-    <message>
-        <source>Task</source>
-        <translation>Tarefa</translation>
-    </message>
-    <message>
-        <source>Entry points</source>
-        <translation>Pontos de entrada</translation>
-    </message>
-    <message>
-        <source>Period</source>
-        <translation>Período</translation>
-    </message>
-    <message>
-        <source>Next run</source>
-        <translation>Próxima execução</translation>
-    </message>
-    <message>
-        <source>Runs left</source>
-        <translation>Execuções restantes</translation>
-    </message>
-    <message>
-        <source>Refresh</source>
-        <translation>Atualizar</translation>
-    </message>
-    <message>
-        <source>not scheduled</source>
-        <translation>não agendada</translation>
-    </message>
-    <message>
-        <source>%1 s</source>
-        <translation>%1 s</translation>
-    </message>
-    <message>
-        <source>once</source>
-        <translation>uma vez</translation>
-    </message>
-    <message>
-        <source>for ever</source>
-        <translation>sempre</translation>
-    </message>
-</context>
-<context>
-    <name>leme::gui::panels::WorkbenchPanels</name>
-    <message>
-        <source>Attitude</source>
-        <translation>Atitude</translation>
-    </message>
-    <message>
-        <source>Orbit</source>
-        <translation>Órbita</translation>
-    </message>
-    <message>
-        <source>Plots</source>
-        <translation>Gráficos</translation>
-    </message>
-    <message>
-        <source>Scheduler</source>
-        <translation>Escalonador</translation>
-    </message>
-    <message>
-        <source>&amp;Breakpoints…</source>
-        <translation>&amp;Pontos de parada…</translation>
-    </message>
-    <message>
-        <source>No OpenGL: the 3D view is not available.</source>
-        <translation>Sem OpenGL: a vista 3D não está disponível.</translation>
     </message>
 </context>
 </TS>

@@ -12,7 +12,7 @@ add_library(leme_gui STATIC
   translations.cpp
 )
 # Extra docks and dialogs: 3D views, breakpoints, plots, scheduler.
-target_sources(leme_gui PRIVATE panels/breakpoints_dialog.cpp panels/frame_fields.cpp
+target_sources(leme_gui PRIVATE panels/albedo_layer_source.cpp panels/breakpoints_dialog.cpp panels/frame_fields.cpp
   panels/plot_panel.cpp panels/scheduler_panel.cpp panels/views_3d_feeder.cpp
   panels/view_3d_holder.cpp panels/workbench_panels.cpp)
 target_link_libraries(leme_gui PUBLIC leme_views3d Qt6::Charts)
@@ -29,7 +29,8 @@ file(GLOB LEME_TRANSLATED_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/app/gui/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/*.h
      ${PROJECT_SOURCE_DIR}/app/gui/panels/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/panels/*.h
      ${PROJECT_SOURCE_DIR}/app/gui/binding/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/binding/*.h
-     ${PROJECT_SOURCE_DIR}/views/*.cpp ${PROJECT_SOURCE_DIR}/views/*.h)
+     ${PROJECT_SOURCE_DIR}/views/*.cpp ${PROJECT_SOURCE_DIR}/views/*.h
+     ${PROJECT_SOURCE_DIR}/views/3d/*.cpp ${PROJECT_SOURCE_DIR}/views/3d/*.h)
 qt_add_translations(leme
   TS_FILES ${PROJECT_SOURCE_DIR}/translations/leme_en.ts
            ${PROJECT_SOURCE_DIR}/translations/leme_pt_BR.ts

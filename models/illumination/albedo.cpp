@@ -207,4 +207,12 @@ void Albedo::albedoSC() {
     }
 }
 
+Eigen::Vector3d Albedo::sensorNormalEarthFixed(std::size_t sensor) const {
+    if (sensor >= kSensorCount) return Eigen::Vector3d::Zero();
+    const Eigen::Vector3d n(sensorNormals_[3 * sensor], sensorNormals_[3 * sensor + 1],
+                            sensorNormals_[3 * sensor + 2]);
+    if (n.norm() <= 0.0) return Eigen::Vector3d::Zero();
+    return j2000ToEarthFixed_ * attitude_.normalized().toRotationMatrix() * n.normalized();
+}
+
 }  // namespace leme::models

@@ -34,6 +34,13 @@ class Albedo : public Model {
     void albedoSC();
 
     const AlbedoGrid& grid() const { return grid_; }
+    // For the 3D view's layers (issue 8), as of the last entry point: the spacecraft and each
+    // sensor's normal in the grid's Earth-fixed frame (zero for a sensor without a normal).
+    Eigen::Vector3d spacecraftEarthFixed() const {
+        return j2000ToEarthFixed_ * spacecraftPosition_;
+    }
+    Eigen::Vector3d sensorNormalEarthFixed(std::size_t sensor) const;
+    static constexpr std::size_t kSensorCount = 8;
 
   private:
     struct BuiltWith {

@@ -11,12 +11,14 @@
 #include <QUndoStack>
 #include <Qt3DExtras/Qt3DWindow>
 
+#include "app/gui/panels/albedo_layer_source.h"
 #include "app/gui/panels/breakpoints_dialog.h"
 #include "app/gui/panels/plot_panel.h"
 #include "app/gui/panels/scheduler_panel.h"
 #include "app/gui/panels/views_3d_feeder.h"
 #include "app/gui/panels/workbench_panels.h"
 #include "gui_test_support.h"
+#include "kernel/literal.h"
 #include "views/3d/attitude_view.h"
 #include "views/3d/orbit_view.h"
 
@@ -156,6 +158,58 @@ class PanelsTest : public QObject {
         undo->undo();
         QTRY_COMPARE(testing::kernelValue(*worker, "SAG1.SAG_P_Width").toDouble(), 1.0);
         view->setEditMode(false);
+    }
+
+    void albedoLayersFollowTheModel() {
+        // Figs 6.50, 6.51, 6.63: the cells the spacecraft sees, and those one sensor sees (a
+        // subset: in front of its plane too), copied from the Albedo model; a new longitude
+        // resolution rebuilds the layer (baseline 1 x 5 deg: 180 x 72 cells).
+        views::OrbitView* orbit = window_->panels()->orbitView();
+        AlbedoLayerSource* source = window_->panels()->albedoSource();
+        QSignalSpy refreshed(source, &AlbedoLayerSource::refreshed);
+        orbit->showAlbedoLayer(views::AlbedoLayerEntity::Layer::SeenBySpacecraft);
+        QVERIFY2(refreshed.wait(10000), qPrintable(source->lastProblem()));
+        views::AlbedoLayerEntity* layer = orbit->albedoLayer();
+        QCOMPARE(layer->latitudeCount(), 180);
+        QCOMPARE(layer->longitudeCount(), 72);
+        int seen = 0, seenByCss1 = 0, css1Only = 0;
+        for (quint16 flags : layer->visibility()) {
+            const bool spacecraft = flags & views::AlbedoLayerEntity::kSeenBySpacecraft;
+            const bool css1 = flags & (1u << 1);
+            seen += spacecraft;
+            seenByCss1 += css1;
+            css1Only += css1 && !spacecraft;
+        }
+        // From 700 km the horizon is 25.4 deg away (acos(R/(R+h))): about 5 % of the sphere.
+        const double fraction = double(seen) / layer->cellCount();
+        QVERIFY2(fraction > 0.02 && fraction < 0.08, qPrintable(QString::number(fraction)));
+        QVERIFY(seenByCss1 <= seen);
+        QCOMPARE(css1Only, 0);
+        const QString dir = qEnvironmentVariable("LEME_VIEW_SCREENSHOTS", QDir::tempPath());
+        orbit->captureFrame();
+        orbit->captureFrame().save(QDir(dir).filePath(QStringLiteral("view-orbit-seen.png")));
+
+        SimulationWorker* worker = window_->worker();
+        worker->hold();
+        QTRY_VERIFY(worker->state() != SimulatorState::Executing);
+        SteeringCommand coarser;
+        coarser.target = "Albedo.Albedo_P_LonResolution";
+        coarser.value = *parseLiteral("0.17453292519943295");  // 10 deg
+        bool answered = false;
+        worker->send(coarser, [&answered](const Result& r) { answered = r.ok; });
+        QTRY_VERIFY(answered);
+        const Nanoseconds start = worker->frame().simulationTime;
+        worker->runUntil(start + kSecond);
+        QTRY_VERIFY_WITH_TIMEOUT(worker->state() != SimulatorState::Executing &&
+                                     worker->frame().simulationTime >= start + kSecond,
+                                 30000);
+        QTRY_COMPARE_WITH_TIMEOUT(layer->longitudeCount(), 36, 5000);
+        QCOMPARE(layer->cellCount(), 180 * 36);
+        coarser.value = *parseLiteral("0.087266462599716474");  // back to 5 deg
+        answered = false;
+        worker->send(coarser, [&answered](const Result& r) { answered = r.ok; });
+        QTRY_VERIFY(answered);
+        orbit->setAlbedoLayerVisible(false);
     }
 
     void breakpointHoldsAndIsHighlighted() {

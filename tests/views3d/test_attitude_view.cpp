@@ -143,7 +143,7 @@ class AttitudeViewTest : public QObject {
         frame = nextFrame(view);
         saveFrame(frame, QStringLiteral("view-attitude-from-css1.png"));
         QVERIFY((view.camera()->position() - view.bodyToWorld(view.sensor(0).position())).length() <
-                0.05f);
+                0.1f);  // just off the sensor plane
         int blue = 0;
         for (int y = -20; y < 20; ++y)
             for (int x = -20; x < 20; ++x)

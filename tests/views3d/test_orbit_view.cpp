@@ -121,6 +121,76 @@ class OrbitViewTest : public QObject {
             view.projectToFrame(QVector3D(0.98f, -0.2f, 0.0f), layered.size()).toPoint());
         QVERIFY2(equator.blue() > equator.red() + 40, qPrintable(equator.name()));
     }
+
+    void seenCellLayersShowOnlyTheirCells() {
+        // Figs 6.51, 6.63: the cells the spacecraft sees, and those one sensor sees. Cells
+        // 10 x 10 deg; the spacecraft sees the band of longitudes -20..20 deg, CSS3 (bit 3) only
+        // its eastern half. Sun overhead at longitude 0: every cell there is lit.
+        OrbitView view;
+        view.setSunDirection(QVector3D(1.0f, -0.2f, 0.1f));
+        view.setGmst(0.0);
+        const int rows = 18;
+        const int columns = 36;
+        QList<float> reflectivity, sun;
+        QList<quint16> visibility;
+        for (int row = 0; row < rows; ++row) {
+            for (int column = 0; column < columns; ++column) {
+                const double longitude = -175.0 + 10.0 * column;  // cell centre, deg
+                const double latitude = -85.0 + 10.0 * row;
+                reflectivity << 0.9f;  // red where drawn
+                sun << static_cast<float>(
+                    std::max(0.0, std::cos(longitude * std::numbers::pi / 180) *
+                                      std::cos(latitude * std::numbers::pi / 180)));
+                quint16 flags = 0;
+                if (std::abs(longitude) < 20.0 && std::abs(latitude) < 40.0) {
+                    flags = AlbedoLayerEntity::kSeenBySpacecraft;
+                    if (longitude > 0.0) flags |= 1u << (1 + 2);
+                }
+                visibility << flags;
+            }
+        }
+        const QImage plain = showAndCapture(view, kFrameSize);
+        QVERIFY(!plain.isNull());
+        AlbedoLayerEntity* layer = view.albedoLayer();
+        layer->setGrid(rows, columns, reflectivity);
+        layer->setCellState(sun, visibility);
+        layer->setOpacity(0.9f);
+        view.showAlbedoLayer(AlbedoLayerEntity::Layer::SeenBySpacecraft);
+        QImage frame = nextFrame(view);
+        saveFrame(frame, QStringLiteral("view-orbit-seen-cells.png"));
+        // On the surface (radius 1) at latitude 15 deg (clear of the spacecraft marker over
+        // 0, 0): longitude -5 and +5 deg are seen, -60 deg not.
+        const auto at = [&view, &frame](double longitudeDegrees) {
+            const double l = longitudeDegrees * std::numbers::pi / 180;
+            const double b = 15.0 * std::numbers::pi / 180;
+            return view
+                .projectToFrame(QVector3D(static_cast<float>(std::cos(b) * std::cos(l)),
+                                          static_cast<float>(std::cos(b) * std::sin(l)),
+                                          static_cast<float>(std::sin(b))),
+                                frame.size())
+                .toPoint();
+        };
+        const auto isRed = [](const QColor& c) {
+            return c.red() > c.blue() + 80 && c.red() > c.green() + 40;
+        };
+        QVERIFY2(isRed(frame.pixelColor(at(-5))), qPrintable(frame.pixelColor(at(-5)).name()));
+        QVERIFY2(isRed(frame.pixelColor(at(5))), qPrintable(frame.pixelColor(at(5)).name()));
+        QVERIFY(nearColour(frame.pixelColor(at(-60)), plain.pixelColor(at(-60)), 10));
+
+        view.showAlbedoLayer(AlbedoLayerEntity::Layer::SeenBySensor, 2);  // CSS3
+        frame = nextFrame(view);
+        saveFrame(frame, QStringLiteral("view-orbit-css3-cells.png"));
+        QVERIFY(isRed(frame.pixelColor(at(5))));
+        QVERIFY(nearColour(frame.pixelColor(at(-5)), plain.pixelColor(at(-5)), 10));
+    }
+
+    void orbitIsATube() {
+        OrbitView view;
+        const QList<QVector3D> orbit = baselineOrbit(240);
+        view.setOrbit(orbit);
+        // Six faces of two triangles along each of the 240 segments.
+        QCOMPARE(view.orbitTriangleCount(), 240 * 6 * 2);
+    }
 };
 
 QTEST_MAIN(OrbitViewTest)

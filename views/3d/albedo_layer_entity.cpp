@@ -43,6 +43,7 @@ void AlbedoLayerEntity::setGrid(int latitudeCount, int longitudeCount,
         reflectivity.size() != qsizetype{latitudeCount} * longitudeCount)
         return;
     const bool resized = latitudeCount != latitudeCount_ || longitudeCount != longitudeCount_;
+    if (!resized && reflectivity == reflectivity_) return;  // a refresh of the same table
     latitudeCount_ = latitudeCount;
     longitudeCount_ = longitudeCount;
     reflectivity_ = reflectivity;
@@ -64,6 +65,14 @@ void AlbedoLayerEntity::setVisibility(const QList<quint16>& visibility) {
     if (visibility.size() != cellCount()) return;
     visibility_ = visibility;
     if (layer_ == Layer::SeenBySpacecraft || layer_ == Layer::SeenBySensor) recolour();
+}
+
+void AlbedoLayerEntity::setCellState(const QList<float>& sunCosines,
+                                     const QList<quint16>& visibility) {
+    if (sunCosines.size() != cellCount() || visibility.size() != cellCount()) return;
+    sunCosines_ = sunCosines;
+    visibility_ = visibility;
+    if (layer_ != Layer::Reflectivity) recolour();
 }
 
 void AlbedoLayerEntity::setSensor(int sensor) {

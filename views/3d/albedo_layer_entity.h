@@ -30,6 +30,8 @@ class AlbedoLayerEntity : public Qt3DCore::QEntity {
     void setSunCosines(const QList<float>& sunCosines);
     // Per cell kSeenBySpacecraft | (1 << (1 + sensor)) for each sensor whose plane faces it.
     void setVisibility(const QList<quint16>& visibility);
+    // Both at once, recoloured once: what a refresh from the model brings.
+    void setCellState(const QList<float>& sunCosines, const QList<quint16>& visibility);
     void setLayer(Layer layer);
     // The sensor (0: CSS1) of Layer::SeenBySensor.
     void setSensor(int sensor);
@@ -39,6 +41,9 @@ class AlbedoLayerEntity : public Qt3DCore::QEntity {
     void setOpacity(float opacity);
     Layer layer() const { return layer_; }
     int cellCount() const { return latitudeCount_ * longitudeCount_; }
+    int latitudeCount() const { return latitudeCount_; }
+    int longitudeCount() const { return longitudeCount_; }
+    const QList<quint16>& visibility() const { return visibility_; }
 
     // The false-colour scale: 0 blue, 0.5 green, 1 red.
     static QVector4D falseColour(float value, float alpha);

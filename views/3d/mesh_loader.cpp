@@ -9,19 +9,13 @@
 
 namespace leme::views {
 
-namespace {
-
-QString tr(const char* text) {
-    return QCoreApplication::translate("leme::views::MeshLoader", text);
-}
-
-}  // namespace
-
 MeshData MeshLoader::load(const QString& path, float scale, const QVector3D& offset) {
     MeshData data;
     const QString name = QFileInfo(path).fileName();
     if (!QFileInfo(path).isReadable()) {
-        data.error = tr("Cannot read the mesh %1: no such file").arg(name);
+        data.error =
+            QCoreApplication::translate("MeshLoader", "Cannot read the mesh %1: no such file")
+                .arg(name);
         return data;
     }
     Assimp::Importer importer;
@@ -33,7 +27,7 @@ MeshData MeshLoader::load(const QString& path, float scale, const QVector3D& off
             aiProcess_SortByPType | aiProcess_ValidateDataStructure);
     if (scene == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 ||
         scene->mRootNode == nullptr) {
-        data.error = tr("Cannot read the mesh %1: %2")
+        data.error = QCoreApplication::translate("MeshLoader", "Cannot read the mesh %1: %2")
                          .arg(name, QString::fromLocal8Bit(importer.GetErrorString()));
         return data;
     }
@@ -57,7 +51,9 @@ MeshData MeshLoader::load(const QString& path, float scale, const QVector3D& off
         }
     }
     if (data.positions.isEmpty())
-        data.error = tr("Cannot read the mesh %1: it holds no triangles").arg(name);
+        data.error = QCoreApplication::translate("MeshLoader",
+                                                 "Cannot read the mesh %1: it holds no triangles")
+                         .arg(name);
     return data;
 }
 

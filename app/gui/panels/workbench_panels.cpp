@@ -8,6 +8,7 @@
 #include <QRegularExpression>
 #include <array>
 
+#include "app/gui/panels/albedo_layer_source.h"
 #include "app/gui/panels/breakpoints_dialog.h"
 #include "app/gui/panels/plot_panel.h"
 #include "app/gui/panels/scheduler_panel.h"
@@ -34,6 +35,7 @@ WorkbenchPanels::WorkbenchPanels(QMainWindow* window, SimulationWorker* worker,
     attitude_ = hasGl ? new views::AttitudeView(window) : nullptr;
     orbit_ = hasGl ? new views::OrbitView(window) : nullptr;
     feeder_ = new Views3DFeeder(attitude_, orbit_, this);
+    albedoSource_ = new AlbedoLayerSource(worker_, orbit_, this);
     auto orNotice = [this](views::Scene3DWidget* view) -> QWidget* {
         if (view) return new View3DHolder(view, window_);
         auto* notice = new QLabel(tr("No OpenGL: the 3D view is not available."), window_);
@@ -146,6 +148,7 @@ void WorkbenchPanels::scenarioLoaded() {
     plots_->setFrameLayout(&worker_->layout());
     scheduler_->setActive(true);
     breakpoints_->refresh();
+    albedoSource_->refresh();
     showFrame(worker_->frame());
 }
 

@@ -23,6 +23,7 @@ class SimulationWorker;
 
 namespace leme::gui::panels {
 
+class AlbedoLayerSource;
 class BreakpointsDialog;
 class PlotPanel;
 class SchedulerPanel;
@@ -42,6 +43,7 @@ class WorkbenchPanels : public QObject {
     views::AttitudeView* attitudeView() const { return attitude_; }
     views::OrbitView* orbitView() const { return orbit_; }
     Views3DFeeder* feeder() const { return feeder_; }
+    AlbedoLayerSource* albedoSource() const { return albedoSource_; }
     BreakpointsDialog* breakpoints() const { return breakpoints_; }
     PlotPanel* plots() const { return plots_; }
     SchedulerPanel* scheduler() const { return scheduler_; }
@@ -60,6 +62,7 @@ class WorkbenchPanels : public QObject {
     views::AttitudeView* attitude_;
     views::OrbitView* orbit_;
     Views3DFeeder* feeder_;
+    AlbedoLayerSource* albedoSource_;
     BreakpointsDialog* breakpoints_;
     PlotPanel* plots_;
     SchedulerPanel* scheduler_;
