@@ -1039,5 +1039,9 @@ Values: true/false, numbers, [a,b,c], enum names.</translation>
         <source>Simulated seconds to run (AFAP) before the screenshot.</source>
         <translation>Simulated seconds to run (AFAP) before the screenshot.</translation>
     </message>
+    <message>
+        <source>Open the attitude and orbit docks (closed by default: without a GPU they are drawn in software).</source>
+        <translation>Open the attitude and orbit docks (closed by default: without a GPU they are drawn in software).</translation>
+    </message>
 </context>
 </TS>

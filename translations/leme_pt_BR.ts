@@ -1039,5 +1039,9 @@ Valores: true/false, números, [a,b,c], nomes de enumeração.</translation>
         <source>Simulated seconds to run (AFAP) before the screenshot.</source>
         <translation>Segundos simulados a executar (AFAP) antes da captura.</translation>
     </message>
+    <message>
+        <source>Open the attitude and orbit docks (closed by default: without a GPU they are drawn in software).</source>
+        <translation>Abre os painéis de atitude e de órbita (fechados por padrão: sem GPU são desenhados em software).</translation>
+    </message>
 </context>
 </TS>

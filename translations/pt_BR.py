@@ -239,4 +239,5 @@ pt = {
     'Save the view': 'Salvar a vista',
     'Saved %1': '%1 salvo',
     'Cannot save %1': 'Não foi possível salvar %1',
+    'Open the attitude and orbit docks (closed by default: without a GPU they are drawn in software).': 'Abre os painéis de atitude e de órbita (fechados por padrão: sem GPU são desenhados em software).',
 }

@@ -1,8 +1,10 @@
-// leme: the steering workbench. `leme [SCENARIO] [--screenshot FILE --after SECONDS]`.
+// leme: the steering workbench.
+// `leme [SCENARIO] [--with-3d] [--screenshot FILE --after SECONDS]`.
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
+#include <QDockWidget>
 #include <QTimer>
 #include <iostream>
 
@@ -34,8 +36,14 @@ int main(int argc, char* argv[]) {
         QStringLiteral("after"),
         QApplication::translate("main", "Simulated seconds to run (AFAP) before the screenshot."),
         QStringLiteral("SECONDS"), QStringLiteral("0"));
+    const QCommandLineOption with3d(
+        QStringLiteral("with-3d"),
+        QApplication::translate("main",
+                                "Open the attitude and orbit docks (closed by default: without a "
+                                "GPU they are drawn in software)."));
     parser.addOption(screenshot);
     parser.addOption(after);
+    parser.addOption(with3d);
     parser.process(application);
 
     const QStringList positional = parser.positionalArguments();
@@ -61,6 +69,14 @@ int main(int argc, char* argv[]) {
                                      leme::secondsToNanoseconds(afterSeconds));
     }
     window.show();
+    if (parser.isSet(with3d)) {
+        // After each load: opening a scenario restores its saved layout.
+        QObject::connect(&window, &leme::gui::MainWindow::scenarioLoaded, &window, [&window] {
+            for (const char* name : {"AttitudeDock", "OrbitDock"}) {
+                if (auto* dock = window.findChild<QDockWidget*>(QLatin1String(name))) dock->show();
+            }
+        });
+    }
     QTimer::singleShot(0, &window, [&window, scenario] { window.openScenario(scenario); });
     return QApplication::exec();
 }

@@ -4,8 +4,10 @@
 #include <QPixmap>
 #include <QTimer>
 #include <iostream>
+#include <memory>
 
 #include "app/gui/main_window.h"
+#include "app/gui/panels/view_3d_holder.h"
 #include "app/gui/simulation_worker.h"
 
 namespace leme::gui {
@@ -14,6 +16,8 @@ namespace {
 constexpr int kExitError = 2;
 constexpr qint64 kGiveUpMs = 10 * 60 * 1000;  // a run that cannot reach the time still ends
 constexpr int kRepaintMs = 300;
+constexpr int kViewsGiveUpMs = 10000;
+constexpr int kFreshFrames = 3;
 }  // namespace
 
 ScreenshotRun::ScreenshotRun(MainWindow& window, QString file, Nanoseconds after)
@@ -47,7 +51,33 @@ void ScreenshotRun::check() {
                   << " s before " << formatSeconds(after_) << " s; grabbing anyway\n";
     }
     grabbing_ = true;
-    QTimer::singleShot(kRepaintMs, this, &ScreenshotRun::grab);
+    QTimer::singleShot(kRepaintMs, this, &ScreenshotRun::refreshViews);
+}
+
+void ScreenshotRun::refreshViews() {
+    for (panels::View3DHolder* holder : window_.findChildren<panels::View3DHolder*>()) {
+        if (!holder->isVisible()) continue;
+        ++viewsPending_;
+        // A few frames, as tests/views3d does: the first ones may lack meshes and textures.
+        auto left = std::make_shared<int>(kFreshFrames);
+        connect(holder, &panels::View3DHolder::frameCaptured, this, [this, holder, left] {
+            if (--*left > 0) {
+                holder->captureNow();
+                return;
+            }
+            disconnect(holder, &panels::View3DHolder::frameCaptured, this, nullptr);
+            if (--viewsPending_ == 0) QTimer::singleShot(kRepaintMs, this, &ScreenshotRun::grab);
+        });
+        holder->captureNow();
+    }
+    if (viewsPending_ == 0) {
+        grab();
+        return;
+    }
+    // Software GL may be slow, but the screenshot is taken in any case.
+    QTimer::singleShot(kViewsGiveUpMs, this, [this] {
+        if (viewsPending_ > 0) grab();
+    });
 }
 
 void ScreenshotRun::grab() {

@@ -1,7 +1,8 @@
 #pragma once
 // `leme SCENARIO --screenshot FILE --after SECONDS`: once the scenario is loaded, runs AFAP to the
-// first instant at or after SECONDS, lets the window repaint, grabs the whole window to FILE and
-// quits (exit 0; 2 when the scenario does not load or the file cannot be written).
+// first instant at or after SECONDS, lets the window repaint (and the shown 3D docks render a
+// fresh frame), grabs the whole window to FILE and quits (exit 0; 2 when the scenario does not load
+// or the file cannot be written).
 
 #include <QElapsedTimer>
 #include <QObject>
@@ -21,12 +22,15 @@ class ScreenshotRun : public QObject {
   private:
     void started(bool ok);
     void check();
+    // A fresh frame from every shown 3D dock first (their copies are a second old at most).
+    void refreshViews();
     void grab();
 
     MainWindow& window_;
     QString file_;
     Nanoseconds after_;
     bool grabbing_ = false;
+    int viewsPending_ = 0;
     QElapsedTimer sinceStart_;
 };
 

@@ -99,10 +99,10 @@ Scene3DWidget::Scene3DWidget(QWidget* parent)
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
     layout->addWidget(toolBar_);
-    QWidget* container = QWidget::createWindowContainer(window_, this);
-    container->setMinimumSize(160, 120);
-    container->setFocusPolicy(Qt::StrongFocus);
-    layout->addWidget(container, 1);
+    container_ = QWidget::createWindowContainer(window_, this);
+    container_->setMinimumSize(160, 120);
+    container_->setFocusPolicy(Qt::StrongFocus);
+    layout->addWidget(container_, 1);
     layout->addWidget(status_);
 }
 

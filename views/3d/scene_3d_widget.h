@@ -56,6 +56,8 @@ class Scene3DWidget : public QWidget {
     // logical pixels: what a mouse drag follows.
     void rayThrough(const QPointF& windowPoint, QVector3D& origin, QVector3D& direction) const;
     QToolBar* toolBar() const { return toolBar_; }
+    // The widget that holds the native 3D window, where the rendered frame appears.
+    QWidget* surfaceWidget() const { return container_; }
     // The line under the scene: exact values while dragging, the screenshot's file.
     QLabel* statusLabel() const { return status_; }
     // Asks for a PNG file name and saves the next frame there.
@@ -83,6 +85,7 @@ class Scene3DWidget : public QWidget {
     Qt3DRender::QLayer* translucentLayer_;
     QToolBar* toolBar_;
     QLabel* status_;
+    QWidget* container_ = nullptr;
     QColor clearColour_{18, 22, 34};
     QVector3D homePosition_{5.0f, 5.0f, 5.0f};
     QVector3D homeViewCentre_;

@@ -21,6 +21,8 @@ View3DHolder::View3DHolder(views::Scene3DWidget* view, QWidget* parent)
     if (QCoreApplication::instance()->property("leme.screenshot").toBool()) timer_->start();
 }
 
+void View3DHolder::captureNow() { capture(); }
+
 void View3DHolder::capture() {
     if (pending_ || !isVisible() || view_->width() < 2 || view_->height() < 2) return;
     pending_ = view_->requestCapture();
@@ -30,13 +32,17 @@ void View3DHolder::capture() {
         pending_->deleteLater();
         pending_ = nullptr;
         update();
+        Q_EMIT frameCaptured();
     });
 }
 
 void View3DHolder::paintEvent(QPaintEvent*) {
     if (lastFrame_.isNull()) return;
+    // Where the native surface sits (under the view's toolbar), so the copy lines up with it.
+    QWidget* surface = view_->surfaceWidget();
+    const QRect target(surface->mapTo(this, QPoint()), surface->size());
     QPainter painter(this);
-    painter.drawImage(rect(), lastFrame_);
+    painter.drawImage(target, lastFrame_);
 }
 
 }  // namespace leme::gui::panels

@@ -23,6 +23,11 @@ class View3DHolder : public QWidget {
     static constexpr int kCaptureMs = 1000;
     View3DHolder(views::Scene3DWidget* view, QWidget* parent = nullptr);
     const QImage& lastFrame() const { return lastFrame_; }
+    // Asks for a frame now (a screenshot wants the latest); frameCaptured() when it came.
+    void captureNow();
+
+  Q_SIGNALS:
+    void frameCaptured();
 
   protected:
     void paintEvent(QPaintEvent* event) override;
