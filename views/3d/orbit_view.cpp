@@ -134,6 +134,11 @@ void OrbitView::buildToolBar() {
         albedoLayer_->setOpacity(static_cast<float>(percent) / 100.0f);
     });
     toolBar()->addWidget(opacity);
+    // Without the xplanet map the Earth is the reflectivity table, opaque, once it is fed.
+    if (!earthTextured_) {
+        opacity->setValue(100);
+        layers->setCurrentIndex(1);
+    }
 }
 
 void OrbitView::showAlbedoLayer(AlbedoLayerEntity::Layer layer, int sensor) {

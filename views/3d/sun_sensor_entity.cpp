@@ -129,6 +129,8 @@ void SunSensorEntity::rebuildSunLine() {
 
 void SunSensorEntity::setMask(std::size_t index, const SensorMask& mask) {
     if (index >= kMaskCount) return;
+    if (masks_[index] == mask) return;  // fed at 10 Hz; rebuilt only when it changes
+    masks_[index] = mask;
     double azimuthMin = mask.azimuthMin;
     double azimuthMax = mask.azimuthMax;
     if (azimuthMin > azimuthMax) azimuthMax += 2.0 * std::numbers::pi;  // wraps through 180 deg

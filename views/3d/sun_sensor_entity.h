@@ -9,6 +9,7 @@
 #include <QVector3D>
 #include <Qt3DCore/QEntity>
 #include <array>
+#include <optional>
 
 namespace Qt3DCore {
 class QTransform;
@@ -25,6 +26,7 @@ struct SensorMask {
     double elevationMin = 0.0;  // rad from the sensor plane
     double elevationMax = 0.0;
     bool enabled = false;
+    bool operator==(const SensorMask&) const = default;
 };
 
 class SunSensorEntity : public Qt3DCore::QEntity {
@@ -63,6 +65,7 @@ class SunSensorEntity : public Qt3DCore::QEntity {
     UnlitMaterial* sunLineMaterial_;
     std::array<Qt3DCore::QEntity*, kMaskCount> maskEntities_{};
     std::array<VertexMesh*, kMaskCount> maskMeshes_{};
+    std::array<std::optional<SensorMask>, kMaskCount> masks_{};  // as last drawn
     Qt3DCore::QTransform* labelTransform_;
 };
 

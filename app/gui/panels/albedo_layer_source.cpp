@@ -75,6 +75,7 @@ AlbedoLayerSource::AlbedoLayerSource(SimulationWorker* worker, views::OrbitView*
             timer_.stop();
         }
     });
+    if (orbit_->albedoLayerVisible()) timer_.start();  // shown from the start (no Earth map)
 }
 
 void AlbedoLayerSource::refresh() {

@@ -27,6 +27,7 @@ void Views3DFeeder::setLayout(const views::FrameLayout* layout, TaiNanoseconds e
         std::nullopt;
     panels_ = {};
     shadows_ = {};
+    masks_ = {};
     if (!layout_) return;
     auto find = [this](const char* path, std::size_t minCount) -> Index {
         Index index = findFieldIndex(*layout_, path);
@@ -44,13 +45,25 @@ void Views3DFeeder::setLayout(const views::FrameLayout* layout, TaiNanoseconds e
                       find((sag + "Width").c_str(), 1), find((sag + "Height").c_str(), 1),
                       find((sag + "Side").c_str(), 1)};
     }
-    // "CSSAsbShadow/CSS3.CSS_Y_Shadow" (or a flat "CSS3.CSS_Y_Shadow"): sensor 3.
-    static const QRegularExpression sensorPath(QStringLiteral("(?:^|/)CSS(\\d+)\\.CSS_Y_Shadow$"));
+    // "CSSAsbShadow/CSS3.CSS_Y_Shadow" (or a flat "CSS3.CSS_Y_Shadow"): sensor 3; likewise its
+    // masks CSS_P_Mask1, CSS_P_Mask1Enabled, CSS_P_Mask2...
+    static const QRegularExpression sensorPath(
+        QStringLiteral("(?:^|/)CSS(\\d+)\\.CSS_(Y_Shadow|P_Mask([12])(Enabled)?)$"));
     for (std::size_t i = 0; i < layout_->fieldCount(); ++i) {
         const auto match = sensorPath.match(QString::fromStdString(layout_->field(i).path()));
         if (!match.hasMatch()) continue;
         const int n = match.captured(1).toInt();
-        if (n >= 1 && n <= static_cast<int>(shadows_.size())) shadows_[std::size_t(n - 1)] = i;
+        if (n < 1 || n > static_cast<int>(shadows_.size())) continue;
+        const auto sensor = static_cast<std::size_t>(n - 1);
+        if (match.captured(2) == QLatin1String("Y_Shadow")) {
+            shadows_[sensor] = i;
+            continue;
+        }
+        const auto mask = static_cast<std::size_t>(match.captured(3).toInt() - 1);
+        if (!match.captured(4).isEmpty())
+            masks_[sensor].enabled[mask] = i;
+        else if (layout_->field(i).count() >= 4)
+            masks_[sensor].box[mask] = i;
     }
 }
 
@@ -101,6 +114,16 @@ void Views3DFeeder::feed(const views::SimulationFrame& frame) {
     }
     for (std::size_t i = 0; i < shadows_.size(); ++i) {
         if (shadows_[i]) attitude_->setSensorShadowed(i, scalar(frame, shadows_[i]) != 0.0);
+        for (std::size_t m = 0; m < 2; ++m) {
+            const Index& box = masks_[i].box[m];
+            if (!box) continue;
+            const auto element = [&](std::size_t k) {
+                return layout_->elementAsDouble(frame, *box, k);
+            };
+            const bool enabled =
+                !masks_[i].enabled[m] || scalar(frame, masks_[i].enabled[m]) != 0.0;
+            attitude_->setSensorMask(i, m, element(0), element(1), element(2), element(3), enabled);
+        }
     }
 
     if (sunDirectionField_) orbit_->setSunDirection(vector3(frame, *sunDirectionField_));

@@ -3,9 +3,9 @@
 #include <QElapsedTimer>
 #include <QTimer>
 // Feeds the Qt 3D attitude and orbit views (issue 8) from the frames: the attitude, the simulated
-// and determined Sun, the solar array wings and the sensor shadows; the orbit trail (accumulated
-// frame by frame), the spacecraft, the Sun direction and the sidereal angle of the frame's epoch.
-// Fields a scenario lacks are simply not fed, so the views keep their default scene.
+// and determined Sun, the solar array wings, the sensor shadows and fixed masks; the orbit trail
+// (accumulated frame by frame), the spacecraft, the Sun direction and the sidereal angle of the
+// frame's epoch. Fields a scenario lacks are simply not fed, so the views keep their default scene.
 
 #include <QList>
 #include <QObject>
@@ -52,6 +52,10 @@ class Views3DFeeder : public QObject {
     };
     std::array<Panel, 2> panels_{};
     std::array<Index, 8> shadows_{};
+    struct Masks {
+        std::array<Index, 2> box, enabled;  // CSS_P_Mask1/2 (az min, max, el min, max), ...Enabled
+    };
+    std::array<Masks, 8> masks_{};
     QList<QVector3D> trail_;
     Nanoseconds lastTime_ = -1;
     void feed(const views::SimulationFrame& frame);
