@@ -41,7 +41,7 @@ SolarPanelEntity::SolarPanelEntity(Qt3DCore::QNode* parent)
     auto* material = new Qt3DExtras::QDiffuseSpecularMaterial(plate);
     material->setAmbient(kPanelColour.darker(200));
     material->setDiffuse(kPanelColour);
-    material->setSpecular(QColor(90, 90, 120));
+    material->setSpecular(QColor(25, 25, 35));  // faint: seen along the light it must stay blue
     material->setShininess(40.0f);
     plate->addComponent(plate_);
     plate->addComponent(plateTransform_);
