@@ -1,6 +1,6 @@
 // The body mesh loader (issue 8): Assimp reads the small glTF and OBJ shipped in resources/meshes
-// with their node transforms, scale and offset, and refuses a broken or missing file with a
-// message that names it.
+// and an STL, with their node transforms, scale and offset, and refuses a broken or missing file
+// with a message that names it.
 
 #include <QFile>
 #include <QTemporaryDir>
@@ -59,6 +59,26 @@ class MeshLoaderTest : public QObject {
         const auto [low, high] = bounds(moved);
         QVERIFY(near(low, QVector3D(0.75f, -0.25f, -0.5f)));
         QVERIFY(near(high, QVector3D(1.25f, 0.25f, 0.25f)));
+    }
+
+    void readsAnAsciiStl() {
+        // One facet of an ASCII STL in millimetres, brought to metres by the scale.
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString path = dir.filePath(QStringLiteral("fin.stl"));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(
+            "solid fin\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n"
+            "   vertex 1000 0 0\n   vertex 0 500 0\n  endloop\n endfacet\nendsolid fin\n");
+        file.close();
+        const MeshData mesh = MeshLoader::load(path, 0.001f);
+        QVERIFY2(mesh.ok(), qPrintable(mesh.error));
+        QCOMPARE(mesh.positions.size(), 3);
+        const auto [low, high] = bounds(mesh);
+        QVERIFY(near(low, QVector3D(0.0f, 0.0f, 0.0f)));
+        QVERIFY(near(high, QVector3D(1.0f, 0.5f, 0.0f)));
+        QVERIFY(near(mesh.normals.front(), QVector3D(0.0f, 0.0f, 1.0f)));
     }
 
     void refusesABrokenFile() {
