@@ -67,8 +67,8 @@ class PanelsTest : public QObject {
         QTRY_VERIFY_WITH_TIMEOUT(worker->state() != SimulatorState::Executing &&
                                      worker->frame().simulationTime >= start + 2 * kSecond,
                                  60000);
-        // The last frame is the held state; the view shows exactly its quaternion.
-        QTest::qWait(100);
+        // The last frame is the held state; the view shows exactly its quaternion once the
+        // feeder's trailing feed (at most 100 ms after it, later on a loaded machine) ran.
         const views::FrameLayout& layout = worker->layout();
         std::optional<std::size_t> q;
         for (std::size_t i = 0; i < layout.fieldCount(); ++i) {
@@ -80,15 +80,13 @@ class PanelsTest : public QObject {
                                    float(layout.elementAsDouble(frame, *q, 0)),
                                    float(layout.elementAsDouble(frame, *q, 1)),
                                    float(layout.elementAsDouble(frame, *q, 2)));
-        const QQuaternion shown = window_->panels()->attitudeView()->attitude();
-        QVERIFY2(
-            qFuzzyCompare(shown.normalized().toVector4D(), expected.normalized().toVector4D()) ||
-                qFuzzyCompare(shown.normalized().toVector4D(), -expected.normalized().toVector4D()),
-            qPrintable(QStringLiteral("shown %1 %2 %3 %4")
-                           .arg(shown.scalar())
-                           .arg(shown.x())
-                           .arg(shown.y())
-                           .arg(shown.z())));
+        const auto shows = [this, &expected] {
+            const QVector4D shown =
+                window_->panels()->attitudeView()->attitude().normalized().toVector4D();
+            const QVector4D wanted = expected.normalized().toVector4D();
+            return qFuzzyCompare(shown, wanted) || qFuzzyCompare(shown, -wanted);
+        };
+        QTRY_VERIFY_WITH_TIMEOUT(shows(), 3000);
         // The orbit dock accumulated a trail and placed the spacecraft in Earth radii.
         QVERIFY(window_->panels()->feeder()->trailSize() > 1);
         const float r = window_->panels()->orbitView()->spacecraftScenePosition().length();
@@ -158,6 +156,39 @@ class PanelsTest : public QObject {
         undo->undo();
         QTRY_COMPARE(testing::kernelValue(*worker, "SAG1.SAG_P_Width").toDouble(), 1.0);
         view->setEditMode(false);
+    }
+
+    void sensorMasksFollowTheFrames() {
+        // Fig 6.8: the CSS fixed masks drawn on the sensors are the model's CSS_P_Mask* values.
+        SimulationWorker* worker = window_->worker();
+        worker->hold();
+        QTRY_VERIFY(worker->state() != SimulatorState::Executing);
+        const views::FrameLayout& layout = worker->layout();
+        std::string box, enabled;
+        for (std::size_t i = 0; i < layout.fieldCount(); ++i) {
+            const std::string& path = layout.field(i).path();
+            if (path.ends_with("CSS1.CSS_P_Mask1")) box = path;
+            if (path.ends_with("CSS1.CSS_P_Mask1Enabled")) enabled = path;
+        }
+        QVERIFY(!box.empty() && !enabled.empty());
+        int answers = 0;
+        for (const auto& [target, value] : {std::pair{box, std::string("[-0.5,0.5,0.1,0.9]")},
+                                            std::pair{enabled, std::string("true")}}) {
+            SteeringCommand command;
+            command.target = target;
+            command.value = *parseLiteral(value);
+            worker->send(command, [&answers](const Result& r) { answers += r.ok ? 1 : 100; });
+        }
+        QTRY_COMPARE(answers, 2);
+        const Nanoseconds start = worker->frame().simulationTime;
+        worker->runUntil(start + kSecond);
+        QTRY_VERIFY_WITH_TIMEOUT(worker->state() != SimulatorState::Executing &&
+                                     worker->frame().simulationTime >= start + kSecond,
+                                 30000);
+        const views::SunSensorEntity& css1 = window_->panels()->attitudeView()->sensor(0);
+        QTRY_VERIFY(css1.mask(0) && css1.mask(0)->enabled);
+        QCOMPARE(css1.mask(0)->azimuthMin, -0.5);
+        QCOMPARE(css1.mask(0)->elevationMax, 0.9);
     }
 
     void albedoLayersFollowTheModel() {

@@ -44,6 +44,10 @@ class SunSensorEntity : public Qt3DCore::QEntity {
     void setShadowed(bool shadowed);
     bool shadowed() const { return shadowed_; }
     void setMask(std::size_t index, const SensorMask& mask);
+    // The mask as last set (nothing before the first setMask).
+    std::optional<SensorMask> mask(std::size_t index) const {
+        return index < kMaskCount ? masks_[index] : std::nullopt;
+    }
     // Rotation of the number label in the body frame (so it can face the camera).
     void setLabelRotation(const QQuaternion& rotation);
 
