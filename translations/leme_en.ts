@@ -9,6 +9,21 @@
     </message>
 </context>
 <context>
+    <name>MeshLoader</name>
+    <message>
+        <source>Cannot read the mesh %1: no such file</source>
+        <translation>Cannot read the mesh %1: no such file</translation>
+    </message>
+    <message>
+        <source>Cannot read the mesh %1: %2</source>
+        <translation>Cannot read the mesh %1: %2</translation>
+    </message>
+    <message>
+        <source>Cannot read the mesh %1: it holds no triangles</source>
+        <translation>Cannot read the mesh %1: it holds no triangles</translation>
+    </message>
+</context>
+<context>
     <name>leme::gui::HistoryPanel</name>
     <message>
         <source>Node</source>
@@ -932,6 +947,81 @@
     </message>
 </context>
 <context>
+    <name>leme::views::AttitudeView</name>
+    <message>
+        <source>Where the camera looks from</source>
+        <translation>Where the camera looks from</translation>
+    </message>
+    <message>
+        <source>Free camera</source>
+        <translation>Free camera</translation>
+    </message>
+    <message>
+        <source>From the Sun</source>
+        <translation>From the Sun</translation>
+    </message>
+    <message>
+        <source>From CSS%1</source>
+        <translation>From CSS%1</translation>
+    </message>
+    <message>
+        <source>Edit panels</source>
+        <translation>Edit panels</translation>
+    </message>
+    <message>
+        <source>Drag the green handles to change the wings' offset, width and height</source>
+        <translation>Drag the green handles to change the wings' offset, width and height</translation>
+    </message>
+    <message>
+        <source>Grid step the handles snap to</source>
+        <translation>Grid step the handles snap to</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source>Body mesh…</source>
+        <translation>Body mesh…</translation>
+    </message>
+    <message>
+        <source>Body mesh</source>
+        <translation>Body mesh</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Browse…</translation>
+    </message>
+    <message>
+        <source>Meshes (*.gltf *.glb *.obj *.stl);;All files (*)</source>
+        <translation>Meshes (*.gltf *.glb *.obj *.stl);;All files (*)</translation>
+    </message>
+    <message>
+        <source>File (empty: the cubes)</source>
+        <translation>File (empty: the cubes)</translation>
+    </message>
+    <message>
+        <source>Scale</source>
+        <translation>Scale</translation>
+    </message>
+    <message>
+        <source>Offset (x, y, z)</source>
+        <translation>Offset (x, y, z)</translation>
+    </message>
+    <message>
+        <source>Body mesh shown</source>
+        <translation>Body mesh shown</translation>
+    </message>
+    <message>
+        <source>Edit mode: drag a green handle; it snaps to %1 m</source>
+        <translation>Edit mode: drag a green handle; it snaps to %1 m</translation>
+    </message>
+    <message>
+        <source>SAG%1 %2: %3 m</source>
+        <translation>SAG%1 %2: %3 m</translation>
+    </message>
+</context>
+<context>
     <name>leme::views::ConsolePanel</name>
     <message>
         <source>set|force|unforce|trigger PATH [VALUE]   (help)</source>
@@ -1139,6 +1229,83 @@ Values: true/false, numbers, [a,b,c], enum names.</translation>
     </message>
 </context>
 <context>
+    <name>leme::views::OrbitView</name>
+    <message>
+        <source>Albedo layer drawn on the Earth</source>
+        <translation>Albedo layer drawn on the Earth</translation>
+    </message>
+    <message>
+        <source>No albedo layer</source>
+        <translation>No albedo layer</translation>
+    </message>
+    <message>
+        <source>Reflectivity</source>
+        <translation>Reflectivity</translation>
+    </message>
+    <message>
+        <source>Simulated albedo</source>
+        <translation>Simulated albedo</translation>
+    </message>
+    <message>
+        <source>Cells the spacecraft sees</source>
+        <translation>Cells the spacecraft sees</translation>
+    </message>
+    <message>
+        <source>Cells CSS%1 sees</source>
+        <translation>Cells CSS%1 sees</translation>
+    </message>
+    <message>
+        <source>Opacity of the albedo layer</source>
+        <translation>Opacity of the albedo layer</translation>
+    </message>
+    <message>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+</context>
+<context>
+    <name>leme::views::PanelEditor</name>
+    <message>
+        <source>offset</source>
+        <translation>offset</translation>
+    </message>
+    <message>
+        <source>width</source>
+        <translation>width</translation>
+    </message>
+    <message>
+        <source>height</source>
+        <translation>height</translation>
+    </message>
+</context>
+<context>
+    <name>leme::views::Scene3DWidget</name>
+    <message>
+        <source>Reset view</source>
+        <translation>Reset view</translation>
+    </message>
+    <message>
+        <source>Screenshot…</source>
+        <translation>Screenshot…</translation>
+    </message>
+    <message>
+        <source>Save the view</source>
+        <translation>Save the view</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>PNG images (*.png)</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>Saved %1</translation>
+    </message>
+    <message>
+        <source>Cannot save %1</source>
+        <translation>Cannot save %1</translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
         <source>Steer a running spacecraft simulation.</source>
@@ -1151,6 +1318,10 @@ Values: true/false, numbers, [a,b,c], enum names.</translation>
     <message>
         <source>Simulated seconds to run (AFAP) before the screenshot.</source>
         <translation>Simulated seconds to run (AFAP) before the screenshot.</translation>
+    </message>
+    <message>
+        <source>Open the attitude and orbit docks (closed by default: without a GPU they are drawn in software).</source>
+        <translation>Open the attitude and orbit docks (closed by default: without a GPU they are drawn in software).</translation>
     </message>
     <message>
         <source>Scenario folder, .leme file or session folder (default: the baseline).</source>

@@ -9,6 +9,21 @@
     </message>
 </context>
 <context>
+    <name>MeshLoader</name>
+    <message>
+        <source>Cannot read the mesh %1: no such file</source>
+        <translation>Não foi possível ler a malha %1: arquivo inexistente</translation>
+    </message>
+    <message>
+        <source>Cannot read the mesh %1: %2</source>
+        <translation>Não foi possível ler a malha %1: %2</translation>
+    </message>
+    <message>
+        <source>Cannot read the mesh %1: it holds no triangles</source>
+        <translation>Não foi possível ler a malha %1: ela não contém triângulos</translation>
+    </message>
+</context>
+<context>
     <name>leme::gui::HistoryPanel</name>
     <message>
         <source>Node</source>
@@ -932,6 +947,81 @@
     </message>
 </context>
 <context>
+    <name>leme::views::AttitudeView</name>
+    <message>
+        <source>Where the camera looks from</source>
+        <translation>De onde a câmera olha</translation>
+    </message>
+    <message>
+        <source>Free camera</source>
+        <translation>Câmera livre</translation>
+    </message>
+    <message>
+        <source>From the Sun</source>
+        <translation>Do Sol</translation>
+    </message>
+    <message>
+        <source>From CSS%1</source>
+        <translation>Do CSS%1</translation>
+    </message>
+    <message>
+        <source>Edit panels</source>
+        <translation>Editar painéis</translation>
+    </message>
+    <message>
+        <source>Drag the green handles to change the wings' offset, width and height</source>
+        <translation>Arraste as alças verdes para mudar o afastamento, a largura e a altura das asas</translation>
+    </message>
+    <message>
+        <source>Grid step the handles snap to</source>
+        <translation>Passo da grade ao qual as alças se ajustam</translation>
+    </message>
+    <message>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <source>Body mesh…</source>
+        <translation>Malha do corpo…</translation>
+    </message>
+    <message>
+        <source>Body mesh</source>
+        <translation>Malha do corpo</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Procurar…</translation>
+    </message>
+    <message>
+        <source>Meshes (*.gltf *.glb *.obj *.stl);;All files (*)</source>
+        <translation>Malhas (*.gltf *.glb *.obj *.stl);;Todos os arquivos (*)</translation>
+    </message>
+    <message>
+        <source>File (empty: the cubes)</source>
+        <translation>Arquivo (vazio: os cubos)</translation>
+    </message>
+    <message>
+        <source>Scale</source>
+        <translation>Escala</translation>
+    </message>
+    <message>
+        <source>Offset (x, y, z)</source>
+        <translation>Deslocamento (x, y, z)</translation>
+    </message>
+    <message>
+        <source>Body mesh shown</source>
+        <translation>Malha do corpo exibida</translation>
+    </message>
+    <message>
+        <source>Edit mode: drag a green handle; it snaps to %1 m</source>
+        <translation>Modo de edição: arraste uma alça verde; ela se ajusta a %1 m</translation>
+    </message>
+    <message>
+        <source>SAG%1 %2: %3 m</source>
+        <translation>SAG%1 %2: %3 m</translation>
+    </message>
+</context>
+<context>
     <name>leme::views::ConsolePanel</name>
     <message>
         <source>set|force|unforce|trigger PATH [VALUE]   (help)</source>
@@ -1139,6 +1229,83 @@ Valores: true/false, números, [a,b,c], nomes de enumeração.</translation>
     </message>
 </context>
 <context>
+    <name>leme::views::OrbitView</name>
+    <message>
+        <source>Albedo layer drawn on the Earth</source>
+        <translation>Camada de albedo desenhada sobre a Terra</translation>
+    </message>
+    <message>
+        <source>No albedo layer</source>
+        <translation>Sem camada de albedo</translation>
+    </message>
+    <message>
+        <source>Reflectivity</source>
+        <translation>Refletividade</translation>
+    </message>
+    <message>
+        <source>Simulated albedo</source>
+        <translation>Albedo simulado</translation>
+    </message>
+    <message>
+        <source>Cells the spacecraft sees</source>
+        <translation>Células que o satélite vê</translation>
+    </message>
+    <message>
+        <source>Cells CSS%1 sees</source>
+        <translation>Células que o CSS%1 vê</translation>
+    </message>
+    <message>
+        <source>Opacity of the albedo layer</source>
+        <translation>Opacidade da camada de albedo</translation>
+    </message>
+    <message>
+        <source> %</source>
+        <translation> %</translation>
+    </message>
+</context>
+<context>
+    <name>leme::views::PanelEditor</name>
+    <message>
+        <source>offset</source>
+        <translation>afastamento</translation>
+    </message>
+    <message>
+        <source>width</source>
+        <translation>largura</translation>
+    </message>
+    <message>
+        <source>height</source>
+        <translation>altura</translation>
+    </message>
+</context>
+<context>
+    <name>leme::views::Scene3DWidget</name>
+    <message>
+        <source>Reset view</source>
+        <translation>Restaurar vista</translation>
+    </message>
+    <message>
+        <source>Screenshot…</source>
+        <translation>Captura de tela…</translation>
+    </message>
+    <message>
+        <source>Save the view</source>
+        <translation>Salvar a vista</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>Imagens PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 salvo</translation>
+    </message>
+    <message>
+        <source>Cannot save %1</source>
+        <translation>Não foi possível salvar %1</translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
         <source>Steer a running spacecraft simulation.</source>
@@ -1151,6 +1318,10 @@ Valores: true/false, números, [a,b,c], nomes de enumeração.</translation>
     <message>
         <source>Simulated seconds to run (AFAP) before the screenshot.</source>
         <translation>Segundos simulados a executar (AFAP) antes da captura.</translation>
+    </message>
+    <message>
+        <source>Open the attitude and orbit docks (closed by default: without a GPU they are drawn in software).</source>
+        <translation>Abre os painéis de atitude e de órbita (fechados por padrão: sem GPU são desenhados em software).</translation>
     </message>
     <message>
         <source>Scenario folder, .leme file or session folder (default: the baseline).</source>

@@ -1,8 +1,9 @@
 #pragma once
 // `leme SCENARIO --screenshot FILE --after SECONDS`: once the scenario is loaded, runs AFAP to the
-// first instant at or after SECONDS, lets the window repaint, grabs the whole window to FILE and
-// quits (exit 0; 2 when the scenario does not load or the file cannot be written). With a
-// session folder, the playback of its root node seeks to SECONDS instead of running.
+// first instant at or after SECONDS, lets the window repaint (and the shown 3D docks render a
+// fresh frame), grabs the whole window to FILE and quits (exit 0; 2 when the scenario does not load
+// or the file cannot be written). With a session folder, the playback of its root node seeks to
+// SECONDS instead of running.
 
 #include <QElapsedTimer>
 #include <QObject>
@@ -23,6 +24,8 @@ class ScreenshotRun : public QObject {
     void started(bool ok);
     void seekPlayback();
     void check();
+    // A fresh frame from every shown 3D dock first (their copies are a second old at most).
+    void refreshViews();
     void grab();
 
     MainWindow& window_;
@@ -30,6 +33,7 @@ class ScreenshotRun : public QObject {
     Nanoseconds after_;
     bool grabbing_ = false;
     bool sought_ = false;
+    int viewsPending_ = 0;
     QElapsedTimer sinceStart_;
 };
 

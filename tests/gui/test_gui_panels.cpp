@@ -8,14 +8,18 @@
 #include <QGuiApplication>
 #include <QScreen>
 #include <QTableWidget>
+#include <QUndoStack>
+#include <Qt3DExtras/Qt3DWindow>
 #include <algorithm>
 
+#include "app/gui/panels/albedo_layer_source.h"
 #include "app/gui/panels/breakpoints_dialog.h"
 #include "app/gui/panels/plot_panel.h"
 #include "app/gui/panels/scheduler_panel.h"
 #include "app/gui/panels/views_3d_feeder.h"
 #include "app/gui/panels/workbench_panels.h"
 #include "gui_test_support.h"
+#include "kernel/literal.h"
 #include "views/3d/attitude_view.h"
 #include "views/3d/orbit_view.h"
 
@@ -69,8 +73,8 @@ class PanelsTest : public QObject {
                                      60000);
             QTest::qWait(250);
         }
-        // The last frame is the held state; the view shows exactly its quaternion.
-        QTest::qWait(100);
+        // The last frame is the held state; the view shows exactly its quaternion once the
+        // feeder's trailing feed (at most 100 ms after it, later on a loaded machine) ran.
         const views::FrameLayout& layout = worker->layout();
         std::optional<std::size_t> q;
         for (std::size_t i = 0; i < layout.fieldCount(); ++i) {
@@ -82,15 +86,13 @@ class PanelsTest : public QObject {
                                    float(layout.elementAsDouble(frame, *q, 0)),
                                    float(layout.elementAsDouble(frame, *q, 1)),
                                    float(layout.elementAsDouble(frame, *q, 2)));
-        const QQuaternion shown = window_->panels()->attitudeView()->attitude();
-        QVERIFY2(
-            qFuzzyCompare(shown.normalized().toVector4D(), expected.normalized().toVector4D()) ||
-                qFuzzyCompare(shown.normalized().toVector4D(), -expected.normalized().toVector4D()),
-            qPrintable(QStringLiteral("shown %1 %2 %3 %4")
-                           .arg(shown.scalar())
-                           .arg(shown.x())
-                           .arg(shown.y())
-                           .arg(shown.z())));
+        const auto shows = [this, &expected] {
+            const QVector4D shown =
+                window_->panels()->attitudeView()->attitude().normalized().toVector4D();
+            const QVector4D wanted = expected.normalized().toVector4D();
+            return qFuzzyCompare(shown, wanted) || qFuzzyCompare(shown, -wanted);
+        };
+        QTRY_VERIFY_WITH_TIMEOUT(shows(), 3000);
         // The orbit dock accumulated a trail and placed the spacecraft in Earth radii.
         QVERIFY(window_->panels()->feeder()->trailSize() > 1);
         const float r = window_->panels()->orbitView()->spacecraftScenePosition().length();
@@ -116,6 +118,135 @@ class PanelsTest : public QObject {
         const QString dir = qEnvironmentVariable("LEME_VIEW_SCREENSHOTS", QDir::tempPath());
         QGuiApplication::primaryScreen()->grabWindow(0).save(
             QDir(dir).filePath(QStringLiteral("gui-panels-screen.png")));
+    }
+
+    void draggingAWingHandleSteersSag1() {
+        // Fig 6.11: the edit mode's handle on SAG1's outer edge dragged 0.55 m out along the
+        // wing, on a 0.25 m grid: SAG1's width goes 1.0 -> 1.5 m in the kernel, through the
+        // steering path (journaled, undoable), and the CSS assembly takes it at the next step.
+        SimulationWorker* worker = window_->worker();
+        worker->hold();
+        QTRY_VERIFY(worker->state() != SimulatorState::Executing);
+        const double before = testing::kernelValue(*worker, "SAG1.SAG_P_Width").toDouble();
+        QCOMPARE(before, 1.0);
+        views::AttitudeView* view = window_->panels()->attitudeView();
+        view->setCameraMode(views::AttitudeView::CameraMode::Free);
+        view->setEditMode(true);
+        view->panelEditor()->setGridStep(0.25);
+        QTest::qWait(300);
+        using Dimension = views::PanelEditor::Dimension;
+        const QVector3D handle = view->panelEditor()->handlePosition(0, Dimension::Width);
+        const QVector3D along = 0.55f * view->panelEditor()->handleAxis(0, Dimension::Width);
+        const QSize size = view->window3d()->size();
+        const QPoint from = view->projectToFrame(view->bodyToWorld(handle), size).toPoint();
+        const QPoint to = view->projectToFrame(view->bodyToWorld(handle + along), size).toPoint();
+        QVERIFY2(QRect(QPoint(), size).contains(to), "the dragged handle is off the dock");
+        auto* undo = window_->findChild<QUndoStack*>();
+        QVERIFY(undo);
+        const int commands = undo->count();
+        QTest::mousePress(view->window3d(), Qt::LeftButton, {}, from);
+        QVERIFY(view->panelEditor()->dragging());
+        QTest::mouseMove(view->window3d(), to);
+        QTest::mouseRelease(view->window3d(), Qt::LeftButton, {}, to);
+        QTRY_COMPARE(testing::kernelValue(*worker, "SAG1.SAG_P_Width").toDouble(), 1.5);
+        QTRY_COMPARE(undo->count(), commands + 1);
+        // One step on, the wing's output and the CSS assembly's input follow.
+        const Nanoseconds start = worker->frame().simulationTime;
+        worker->runUntil(start + kSecond);
+        QTRY_VERIFY_WITH_TIMEOUT(worker->state() != SimulatorState::Executing &&
+                                     worker->frame().simulationTime >= start + kSecond,
+                                 30000);
+        QCOMPARE(testing::kernelValue(*worker, "CSSAsbShadow.CSS_U_SAG1Width").toDouble(), 1.5);
+        QTRY_COMPARE(view->panel(0).width, 1.5);
+        // Undone as any command: the width goes back.
+        undo->undo();
+        QTRY_COMPARE(testing::kernelValue(*worker, "SAG1.SAG_P_Width").toDouble(), 1.0);
+        view->setEditMode(false);
+    }
+
+    void sensorMasksFollowTheFrames() {
+        // Fig 6.8: the CSS fixed masks drawn on the sensors are the model's CSS_P_Mask* values.
+        SimulationWorker* worker = window_->worker();
+        worker->hold();
+        QTRY_VERIFY(worker->state() != SimulatorState::Executing);
+        const views::FrameLayout& layout = worker->layout();
+        std::string box, enabled;
+        for (std::size_t i = 0; i < layout.fieldCount(); ++i) {
+            const std::string& path = layout.field(i).path();
+            if (path.ends_with("CSS1.CSS_P_Mask1")) box = path;
+            if (path.ends_with("CSS1.CSS_P_Mask1Enabled")) enabled = path;
+        }
+        QVERIFY(!box.empty() && !enabled.empty());
+        int answers = 0;
+        for (const auto& [target, value] : {std::pair{box, std::string("[-0.5,0.5,0.1,0.9]")},
+                                            std::pair{enabled, std::string("true")}}) {
+            SteeringCommand command;
+            command.target = target;
+            command.value = *parseLiteral(value);
+            worker->send(command, [&answers](const Result& r) { answers += r.ok ? 1 : 100; });
+        }
+        QTRY_COMPARE(answers, 2);
+        const Nanoseconds start = worker->frame().simulationTime;
+        worker->runUntil(start + kSecond);
+        QTRY_VERIFY_WITH_TIMEOUT(worker->state() != SimulatorState::Executing &&
+                                     worker->frame().simulationTime >= start + kSecond,
+                                 30000);
+        const views::SunSensorEntity& css1 = window_->panels()->attitudeView()->sensor(0);
+        QTRY_VERIFY(css1.mask(0) && css1.mask(0)->enabled);
+        QCOMPARE(css1.mask(0)->azimuthMin, -0.5);
+        QCOMPARE(css1.mask(0)->elevationMax, 0.9);
+    }
+
+    void albedoLayersFollowTheModel() {
+        // Figs 6.50, 6.51, 6.63: the cells the spacecraft sees, and those one sensor sees (a
+        // subset: in front of its plane too), copied from the Albedo model; a new longitude
+        // resolution rebuilds the layer (baseline 1 x 5 deg: 180 x 72 cells).
+        views::OrbitView* orbit = window_->panels()->orbitView();
+        AlbedoLayerSource* source = window_->panels()->albedoSource();
+        QSignalSpy refreshed(source, &AlbedoLayerSource::refreshed);
+        orbit->showAlbedoLayer(views::AlbedoLayerEntity::Layer::SeenBySpacecraft);
+        QVERIFY2(refreshed.wait(10000), qPrintable(source->lastProblem()));
+        views::AlbedoLayerEntity* layer = orbit->albedoLayer();
+        QCOMPARE(layer->latitudeCount(), 180);
+        QCOMPARE(layer->longitudeCount(), 72);
+        int seen = 0, seenByCss1 = 0, css1Only = 0;
+        for (quint16 flags : layer->visibility()) {
+            const bool spacecraft = flags & views::AlbedoLayerEntity::kSeenBySpacecraft;
+            const bool css1 = flags & (1u << 1);
+            seen += spacecraft;
+            seenByCss1 += css1;
+            css1Only += css1 && !spacecraft;
+        }
+        // From 700 km the horizon is 25.4 deg away (acos(R/(R+h))): about 5 % of the sphere.
+        const double fraction = double(seen) / layer->cellCount();
+        QVERIFY2(fraction > 0.02 && fraction < 0.08, qPrintable(QString::number(fraction)));
+        QVERIFY(seenByCss1 <= seen);
+        QCOMPARE(css1Only, 0);
+        const QString dir = qEnvironmentVariable("LEME_VIEW_SCREENSHOTS", QDir::tempPath());
+        orbit->captureFrame();
+        orbit->captureFrame().save(QDir(dir).filePath(QStringLiteral("view-orbit-seen.png")));
+
+        SimulationWorker* worker = window_->worker();
+        worker->hold();
+        QTRY_VERIFY(worker->state() != SimulatorState::Executing);
+        SteeringCommand coarser;
+        coarser.target = "Albedo.Albedo_P_LonResolution";
+        coarser.value = *parseLiteral("0.17453292519943295");  // 10 deg
+        bool answered = false;
+        worker->send(coarser, [&answered](const Result& r) { answered = r.ok; });
+        QTRY_VERIFY(answered);
+        const Nanoseconds start = worker->frame().simulationTime;
+        worker->runUntil(start + kSecond);
+        QTRY_VERIFY_WITH_TIMEOUT(worker->state() != SimulatorState::Executing &&
+                                     worker->frame().simulationTime >= start + kSecond,
+                                 30000);
+        QTRY_COMPARE_WITH_TIMEOUT(layer->longitudeCount(), 36, 5000);
+        QCOMPARE(layer->cellCount(), 180 * 36);
+        coarser.value = *parseLiteral("0.087266462599716474");  // back to 5 deg
+        answered = false;
+        worker->send(coarser, [&answered](const Result& r) { answered = r.ok; });
+        QTRY_VERIFY(answered);
+        orbit->setAlbedoLayerVisible(false);
     }
 
     void breakpointHoldsAndIsHighlighted() {

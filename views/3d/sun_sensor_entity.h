@@ -9,6 +9,7 @@
 #include <QVector3D>
 #include <Qt3DCore/QEntity>
 #include <array>
+#include <optional>
 
 namespace Qt3DCore {
 class QTransform;
@@ -25,6 +26,7 @@ struct SensorMask {
     double elevationMin = 0.0;  // rad from the sensor plane
     double elevationMax = 0.0;
     bool enabled = false;
+    bool operator==(const SensorMask&) const = default;
 };
 
 class SunSensorEntity : public Qt3DCore::QEntity {
@@ -42,6 +44,10 @@ class SunSensorEntity : public Qt3DCore::QEntity {
     void setShadowed(bool shadowed);
     bool shadowed() const { return shadowed_; }
     void setMask(std::size_t index, const SensorMask& mask);
+    // The mask as last set (nothing before the first setMask).
+    std::optional<SensorMask> mask(std::size_t index) const {
+        return index < kMaskCount ? masks_[index] : std::nullopt;
+    }
     // Rotation of the number label in the body frame (so it can face the camera).
     void setLabelRotation(const QQuaternion& rotation);
 
@@ -63,6 +69,7 @@ class SunSensorEntity : public Qt3DCore::QEntity {
     UnlitMaterial* sunLineMaterial_;
     std::array<Qt3DCore::QEntity*, kMaskCount> maskEntities_{};
     std::array<VertexMesh*, kMaskCount> maskMeshes_{};
+    std::array<std::optional<SensorMask>, kMaskCount> masks_{};  // as last drawn
     Qt3DCore::QTransform* labelTransform_;
 };
 

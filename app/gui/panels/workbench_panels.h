@@ -23,6 +23,7 @@ class SimulationWorker;
 
 namespace leme::gui::panels {
 
+class AlbedoLayerSource;
 class BreakpointsDialog;
 class PlotDocks;
 class PlotPanel;
@@ -43,6 +44,7 @@ class WorkbenchPanels : public QObject {
     views::AttitudeView* attitudeView() const { return attitude_; }
     views::OrbitView* orbitView() const { return orbit_; }
     Views3DFeeder* feeder() const { return feeder_; }
+    AlbedoLayerSource* albedoSource() const { return albedoSource_; }
     BreakpointsDialog* breakpoints() const { return breakpoints_; }
     PlotPanel* plots() const;  // the first plot
     PlotDocks* plotDocks() const { return plotDocks_; }
@@ -50,14 +52,19 @@ class WorkbenchPanels : public QObject {
     QDockWidget* plotsDock() const;
 
   private:
+    // A wing dimension dragged in the attitude view, sent as the model tree sends a set (so it
+    // is journaled and undoable).
+    void steerPanel(std::size_t panel, int dimension, double value);
     QDockWidget* addDock(QWidget* panel, const QString& title, const QString& objectName,
                          Qt::DockWidgetArea area);
 
     QMainWindow* window_;
     SimulationWorker* worker_;
+    views::ModelTreePanel* tree_;
     views::AttitudeView* attitude_;
     views::OrbitView* orbit_;
     Views3DFeeder* feeder_;
+    AlbedoLayerSource* albedoSource_;
     BreakpointsDialog* breakpoints_;
     PlotDocks* plotDocks_;
     SchedulerPanel* scheduler_;
