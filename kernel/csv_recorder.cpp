@@ -2,7 +2,18 @@
 
 #include <cstring>
 
+#include "kernel/field_string.h"
+
 namespace leme {
+
+namespace {
+// RFC 4180 quoting, so a string with a comma stays one column.
+std::string csvText(std::string_view text) {
+    std::string out = "\"";
+    for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return out + "\"";
+}
+}  // namespace
 
 CsvRecorder::CsvRecorder(std::vector<const Field*> fields, Nanoseconds every)
     : fields_(std::move(fields)), every_(every) {}
@@ -34,6 +45,12 @@ std::string CsvRecorder::row(Nanoseconds time, const std::vector<const Field*>& 
         for (std::size_t i = 0; i < f->count(); ++i) {
             text += ",";
             // Booleans as 0/1 so every column plots as a number.
+            if (f->elementKind() == ElementKind::Text) {
+                FieldString v;
+                std::memcpy(&v, f->effectiveElement(i), sizeof v);
+                text += csvText(v.view());
+                continue;
+            }
             text += f->elementKind() == ElementKind::Bool ? (f->elementAsDouble(i) != 0 ? "1" : "0")
                                                           : f->elementText(i);
         }
@@ -73,6 +90,12 @@ std::string CsvRecorder::row(Nanoseconds time, const std::vector<const Field*>& 
                     double v;
                     std::memcpy(&v, p, sizeof v);
                     text += formatDouble(v);
+                    break;
+                }
+                case ElementKind::Text: {
+                    FieldString v;
+                    std::memcpy(&v, p, sizeof v);
+                    text += csvText(v.view());
                     break;
                 }
             }

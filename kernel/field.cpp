@@ -6,6 +6,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "kernel/field_string.h"
+
 namespace leme {
 
 namespace {
@@ -124,6 +126,18 @@ Result Field::convertItem(const std::string& item, std::size_t element, std::byt
             store<double>(out, value);
             return Result::success();
         }
+        case ElementKind::Text: {
+            if (item.size() > FieldString::kMaxLength) {
+                return Result::failure(where + ": the string has " + std::to_string(item.size()) +
+                                       " characters, more than the " +
+                                       std::to_string(FieldString::kMaxLength) + " a string holds");
+            }
+            if (item.find('\0') != std::string::npos) {
+                return Result::failure(where + ": a string cannot hold a NUL character");
+            }
+            store<FieldString>(out, FieldString(item));
+            return Result::success();
+        }
     }
     return Result::failure(where + ": unsupported type");
 }
@@ -172,9 +186,19 @@ Result Field::check(const Literal& value, std::optional<std::size_t> element) co
     return convert(value, element, bytes);
 }
 
+Result Field::refusedNow() const {
+    if (meta_.refusal) {
+        if (std::string why = meta_.refusal(); !why.empty()) {
+            return Result::failure(path_ + ": " + why);
+        }
+    }
+    return Result::success();
+}
+
 Result Field::set(const Literal& value, std::optional<std::size_t> element) {
     std::vector<std::byte> bytes;
     if (Result r = convert(value, element, bytes); !r) return r;
+    if (Result r = refusedNow(); !r) return r;
     const std::size_t first = element.value_or(0);
     const std::size_t n = element ? 1 : count_;
     for (std::size_t i = first; i < first + n; ++i) {
@@ -190,6 +214,7 @@ Result Field::set(const Literal& value, std::optional<std::size_t> element) {
 Result Field::force(const Literal& value, std::optional<std::size_t> element) {
     std::vector<std::byte> bytes;
     if (Result r = convert(value, element, bytes); !r) return r;
+    if (Result r = refusedNow(); !r) return r;
     const std::size_t first = element.value_or(0);
     const std::size_t n = element ? 1 : count_;
     for (std::size_t i = first; i < first + n; ++i) {
@@ -278,6 +303,8 @@ double Field::elementAsDouble(std::size_t element) const {
             return static_cast<double>(load<std::int64_t>(p));
         case ElementKind::Double:
             return load<double>(p);
+        case ElementKind::Text:
+            return 0.0;  // a string has no numeric value; plots and breakpoints see 0
     }
     return 0.0;
 }
@@ -293,6 +320,8 @@ std::string Field::elementText(std::size_t element) const {
             return std::to_string(load<std::int64_t>(p));
         case ElementKind::Double:
             return formatDouble(load<double>(p));
+        case ElementKind::Text:
+            return quoteString(load<FieldString>(p).view());
     }
     return {};
 }

@@ -76,6 +76,7 @@ class Field {
                    std::vector<std::byte>& bytes) const;
     Result convertItem(const std::string& item, std::size_t element, std::byte* out) const;
     void notifyForcing();
+    Result refusedNow() const;  // meta().refusal's answer, naming the field
 
     std::string name_;
     std::string path_;

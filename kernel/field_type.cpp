@@ -2,6 +2,8 @@
 
 #include <cstdint>
 
+#include "kernel/field_string.h"
+
 namespace leme {
 
 ElementKind elementKindOf(FieldType type) {
@@ -18,6 +20,8 @@ ElementKind elementKindOf(FieldType type) {
         case FieldType::Quaternion:
         case FieldType::DoubleArray:
             return ElementKind::Double;
+        case FieldType::String:
+            return ElementKind::Text;
     }
     return ElementKind::Double;
 }
@@ -32,6 +36,8 @@ std::size_t elementSize(ElementKind kind) {
             return sizeof(std::int64_t);
         case ElementKind::Double:
             return sizeof(double);
+        case ElementKind::Text:
+            return sizeof(FieldString);
     }
     return sizeof(double);
 }
@@ -66,6 +72,8 @@ std::string fieldTypeName(FieldType type, std::size_t count) {
             return "double[" + std::to_string(count) + "]";
         case FieldType::Enum:
             return "enum";
+        case FieldType::String:
+            return "string";
     }
     return "double";
 }

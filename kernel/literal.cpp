@@ -10,8 +10,9 @@ namespace leme {
 namespace {
 
 bool isTokenChar(char c) {
+    // '/' lets a device or file path stand bare where a string field takes it.
     return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '+' ||
-           c == '_';
+           c == '_' || c == '/';
 }
 
 std::size_t skipSpaces(std::string_view text, std::size_t i) {
@@ -21,7 +22,17 @@ std::size_t skipSpaces(std::string_view text, std::size_t i) {
 
 }  // namespace
 
+std::string quoteString(std::string_view text) {
+    std::string out = "\"";
+    for (char c : text) {
+        if (c == '"' || c == '\\') out += '\\';
+        out += c;
+    }
+    return out + "\"";
+}
+
 std::string Literal::toText() const {
+    if (isString && !items.empty()) return quoteString(items.front());
     if (!isList) return items.empty() ? std::string() : items.front();
     std::string text = "[";
     for (std::size_t i = 0; i < items.size(); ++i) {
@@ -68,6 +79,22 @@ std::optional<Literal> parseLiteral(std::string_view text, LiteralError* error) 
                 return fail(i, "expected ',' or ']' in the list");
             }
         }
+    } else if (text[i] == '"') {
+        const std::size_t open = i++;
+        std::string item;
+        while (i < text.size() && text[i] != '"') {
+            if (text[i] == '\\') {
+                if (i + 1 >= text.size() || (text[i + 1] != '"' && text[i + 1] != '\\')) {
+                    return fail(i, "unknown escape in the string (only \\\" and \\\\)");
+                }
+                ++i;
+            }
+            item += text[i++];
+        }
+        if (i >= text.size()) return fail(open, "the string has no closing quote");
+        ++i;
+        literal.isString = true;
+        literal.items.push_back(std::move(item));
     } else {
         std::string item;
         if (!readToken(i, item)) return fail(i, "expected a value");

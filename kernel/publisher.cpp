@@ -50,6 +50,10 @@ void Publisher::enumeration(const std::string& name, std::int32_t& value, FieldM
     add(name, FieldType::Enum, 1, &value, std::move(meta));
 }
 
+void Publisher::field(const std::string& name, FieldString& value, FieldMeta meta) {
+    add(name, FieldType::String, 1, &value, std::move(meta));
+}
+
 void Publisher::entryPoint(const std::string& name, std::function<void()> body,
                            std::string description) {
     for (const auto& f : model_.fields_) {

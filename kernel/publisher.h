@@ -10,6 +10,7 @@
 #include <span>
 #include <string>
 
+#include "kernel/field_string.h"
 #include "kernel/field_type.h"
 
 namespace leme {
@@ -30,6 +31,8 @@ class Publisher {
     void array(const std::string& name, std::span<double> values, FieldMeta meta);
     // meta.enumNames names the values 0..n-1.
     void enumeration(const std::string& name, std::int32_t& value, FieldMeta meta);
+    // A string of up to FieldString::kMaxLength characters (device names, file paths).
+    void field(const std::string& name, FieldString& value, FieldMeta meta);
 
     void entryPoint(const std::string& name, std::function<void()> body, std::string description);
 

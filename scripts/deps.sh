@@ -10,6 +10,7 @@ LEME_PACKAGES=(
   xplanet-images
   libgl-dev libeigen3-dev libsundials-dev libassimp-dev libserialport-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
   xvfb xauth
 )
 

@@ -13,7 +13,8 @@ endfunction()
 
 leme_test(test_kernel_values unit kernel/test_sim_time.cpp kernel/test_literal.cpp
           kernel/test_calendar.cpp)
-leme_test(test_kernel_fields unit kernel/test_field.cpp kernel/test_forcing.cpp)
+leme_test(test_kernel_fields unit kernel/test_field.cpp kernel/test_forcing.cpp
+          kernel/test_string_field.cpp)
 leme_test(test_kernel_scheduler unit kernel/test_scheduler.cpp kernel/test_time_modes.cpp)
 leme_test(test_kernel_journal unit kernel/test_journal.cpp)
 leme_test(test_scenario_errors scenario scenario/test_scenario_errors.cpp)

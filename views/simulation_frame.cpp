@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "kernel/field.h"
+#include "kernel/field_string.h"
 #include "kernel/simulator.h"
 
 namespace leme::views {
@@ -82,6 +83,8 @@ QString FrameLayout::elementText(const SimulationFrame& frame, std::size_t field
             return QString::number(load<std::int64_t>(p));
         case ElementKind::Double:
             return QString::fromStdString(formatDouble(load<double>(p)));
+        case ElementKind::Text:
+            return QString::fromStdString(quoteString(load<FieldString>(p).view()));
     }
     return {};
 }
@@ -107,6 +110,8 @@ double FrameLayout::elementAsDouble(const SimulationFrame& frame, std::size_t fi
             return static_cast<double>(load<std::int64_t>(p));
         case ElementKind::Double:
             return load<double>(p);
+        case ElementKind::Text:
+            return 0.0;  // as Field::elementAsDouble
     }
     return 0.0;
 }

@@ -160,6 +160,10 @@ widgets::ValueDescription describeField(const Field& field) {
         case FieldType::DoubleArray:
             d.kind = widgets::ValueKind::DoubleArray;
             break;
+        case FieldType::String:
+            // The steering widgets show numbers; no widget accepts a value of no elements.
+            d.size = 0;
+            break;
     }
     return d;
 }
