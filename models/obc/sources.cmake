@@ -42,3 +42,20 @@ target_sources(leme_models PRIVATE
   obc/fdir_monitor.cpp
 )
 target_link_libraries(leme_models PRIVATE leme_flight)
+
+# The serial protocol (docs/obc-protocol.md), plain C11, shared by leme-obc, the firmware and the
+# simulator's ObcIF model (models/hitl/).
+set(LEME_OBC_LINK_SOURCES obc/link/obc_crc16.c obc/link/obc_frame.c obc/link/obc_parser.c)
+add_library(leme_obc_link STATIC ${LEME_OBC_LINK_SOURCES})
+set_target_properties(leme_obc_link PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON
+                                               C_EXTENSIONS OFF)
+target_compile_options(leme_obc_link PRIVATE ${LEME_FLIGHT_WARNINGS})
+target_include_directories(leme_obc_link PUBLIC ${PROJECT_SOURCE_DIR})
+
+# leme-obc: the on-board computer as a host program, the flight core in single precision.
+add_executable(leme-obc obc/computer/leme_obc.c obc/computer/obc_app.c ${LEME_FLIGHT_SOURCES})
+set_target_properties(leme-obc PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_definitions(leme-obc PRIVATE FLIGHT_REAL=float)
+target_compile_options(leme-obc PRIVATE ${LEME_FLIGHT_WARNINGS})
+target_include_directories(leme-obc PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(leme-obc PRIVATE leme_obc_link m)
