@@ -24,6 +24,7 @@ void registerAllModels(ModelRegistry& registry) {
     registerEnvironmentModels(registry);
     registerIlluminationModels(registry);
     registerObcModels(registry);
+    registerHitlModels(registry);
 }
 
 }  // namespace leme::models

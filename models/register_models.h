@@ -12,6 +12,7 @@ void registerDynamicsModels(ModelRegistry& registry);      // models/dynamics
 void registerEnvironmentModels(ModelRegistry& registry);   // models/environment
 void registerIlluminationModels(ModelRegistry& registry);  // models/illumination
 void registerObcModels(ModelRegistry& registry);           // models/obc
+void registerHitlModels(ModelRegistry& registry);          // models/hitl
 void registerAllModels(ModelRegistry& registry);
 
 }  // namespace leme::models
