@@ -71,6 +71,7 @@ static int open_device(const char* path, speed_t speed) {
         close(fd);
         return -1;
     }
+    tcflush(fd, TCIOFLUSH); /* a restarted OBC does not act on bytes queued while it was down */
     return fd;
 }
 
