@@ -1,0 +1,179 @@
+// scenarios/hitl with leme-obc on a pseudo-terminal, both as separate processes, run accelerated
+// ten times with the OBC's cycle divided by ten (docs/obc-protocol.md, "Time"), so the OBC still
+// cycles once per simulated second.
+// References: the initial geometry (60 deg off the Sun by construction of the scenario); the SVF
+// run (the same spacecraft with the on-board models in the simulator) for the final pointing
+// error, within the 0.5 deg; the OBC's 1 Hz cycle for the torque staircase; the 5 s
+// timeout for the link fault.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "tests/hitl/child_process.h"
+#include "tests/hitl/pty_pair.h"
+
+namespace leme {
+
+namespace {
+
+using namespace std::chrono_literals;
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+struct Csv {
+    std::map<std::string, std::size_t> column;
+    std::vector<std::vector<double>> rows;
+    double at(std::size_t row, const std::string& name) const { return rows[row][column.at(name)]; }
+};
+
+Csv readCsv(const std::string& path) {
+    Csv csv;
+    std::ifstream in(path);
+    std::string line;
+    std::getline(in, line);
+    std::stringstream header(line);
+    std::string name;
+    for (std::size_t i = 0; std::getline(header, name, ','); ++i) csv.column[name] = i;
+    while (std::getline(in, line)) {
+        std::vector<double> row;
+        std::stringstream cells(line);
+        std::string cell;
+        while (std::getline(cells, cell, ',')) row.push_back(std::stod(cell));
+        csv.rows.push_back(row);
+    }
+    return csv;
+}
+
+std::string tempPath(const std::string& name) {
+    return ::testing::TempDir() + "leme_hitl_" + std::to_string(::getpid()) + "_" + name;
+}
+
+double finalValue(const std::string& output, const std::string& path) {
+    const auto at = output.find(path + " = ");
+    if (at == std::string::npos) return NAN;
+    return std::stod(output.substr(at + path.size() + 3));
+}
+
+const std::string kFields =
+    "ObcIF.ObcIF_Y_Torque_B,ObcIF.ObcIF_Y_LinkFault,ObcIF.ObcIF_Y_ObcCycle,"
+    "Monitor.Mon_Y_SunPointingError";
+
+std::vector<std::string> hitlRun(const std::string& device, const std::string& until,
+                                 const std::string& csv) {
+    return {LEME_CLI,
+            "run",
+            std::string(LEME_SOURCE_DIR) + "/scenarios/hitl",
+            "--until",
+            until,
+            "--mode",
+            "accelerated:10",
+            "--set",
+            "ObcIF.ObcIF_P_Device=" + device,
+            "--record",
+            csv,
+            "--fields",
+            kFields,
+            "--print-final",
+            "Monitor.Mon_Y_SunPointingError,ObcIF.ObcIF_Y_LinkFault"};
+}
+
+std::vector<std::string> obc(const std::string& device) {
+    return {LEME_OBC, "--device", device, "--cycle", "0.1"};
+}
+
+bool torqueChanged(const Csv& c, std::size_t i) {
+    for (const char* axis : {"[0]", "[1]", "[2]"}) {
+        const std::string name = std::string("ObcIF.ObcIF_Y_Torque_B") + axis;
+        if (c.at(i, name) != c.at(i - 1, name)) return true;
+    }
+    return false;
+}
+
+}  // namespace
+
+TEST(HitlScenario, SunPointingConvergesOnTheObcStaircaseAsInTheSvf) {
+    testing::PtyPair pty;
+    testing::ChildProcess board(obc(pty.pathB()), tempPath("obc.log"));
+    const std::string csvPath = tempPath("converge.csv");
+    testing::ChildProcess sim(hitlRun(pty.pathA(), "60", csvPath), tempPath("sim.log"));
+    ASSERT_EQ(sim.wait(), 0) << sim.output();
+    const std::string hitl = sim.output();
+
+    // The SVF: the baseline's on-board models with the hitl scenario's initial conditions.
+    testing::ChildProcess svf(
+        {LEME_CLI, "run", std::string(LEME_SOURCE_DIR) + "/scenarios/baseline", "--until", "60",
+         "--set", "SCDynamics.SCDyn_Y_Attitude_J=[0,0,0.5,0.8660254037844386]", "--set",
+         "Controller.Ctrl_P_Mode=SunPointing", "--print-final", "Monitor.Mon_Y_SunPointingError"},
+        tempPath("svf.log"));
+    ASSERT_EQ(svf.wait(), 0) << svf.output();
+
+    const Csv c = readCsv(csvPath);
+    ASSERT_GT(c.rows.size(), 500U);
+    EXPECT_NEAR(c.at(0, "Monitor.Mon_Y_SunPointingError"), 60 * kDeg, 1 * kDeg);
+    const double hitlFinal = finalValue(hitl, "Monitor.Mon_Y_SunPointingError");
+    const double svfFinal = finalValue(svf.output(), "Monitor.Mon_Y_SunPointingError");
+    EXPECT_LT(hitlFinal, 6 * kDeg);  // converged (the CSS see the albedo: ~4 deg in both)
+    EXPECT_NEAR(hitlFinal, svfFinal, 0.5 * kDeg);
+
+    // The staircase: the torque changes only when an OBC cycle's frame arrives, about once per
+    // simulated second (wall-clock jitter moves an arrival by a step or two).
+    std::vector<double> changes;
+    for (std::size_t i = 1; i < c.rows.size(); ++i) {
+        if (torqueChanged(c, i)) changes.push_back(c.at(i, "time"));
+        EXPECT_EQ(c.at(i, "ObcIF.ObcIF_Y_LinkFault"), 0) << "at t=" << c.at(i, "time");
+    }
+    ASSERT_GE(changes.size(), 45U);
+    EXPECT_LE(changes.size(), 62U);
+    for (std::size_t k = 1; k < changes.size(); ++k) {
+        EXPECT_GE(changes[k] - changes[k - 1], 0.6 - 1e-9) << "at t=" << changes[k];
+    }
+}
+
+TEST(HitlScenario, KillingTheObcRaisesTheFaultAndRestartingItClearsIt) {
+    testing::PtyPair pty;
+    auto board = std::make_unique<testing::ChildProcess>(obc(pty.pathB()), tempPath("obc1.log"));
+    const std::string csvPath = tempPath("kill.csv");
+    testing::ChildProcess sim(hitlRun(pty.pathA(), "40", csvPath), tempPath("simk.log"));
+    std::this_thread::sleep_for(1200ms);  // about 12 s of simulation
+    board->kill();
+    std::this_thread::sleep_for(1000ms);  // 10 s without the OBC: longer than the 5 s timeout
+    board = std::make_unique<testing::ChildProcess>(obc(pty.pathB()), tempPath("obc2.log"));
+    ASSERT_EQ(sim.wait(), 0) << sim.output();
+    EXPECT_NE(sim.output().find("link fault"), std::string::npos) << sim.output();
+
+    const Csv c = readCsv(csvPath);
+    // The simulation kept running: every 0.1 s step up to 40 s is there.
+    ASSERT_EQ(c.rows.size(), 401U);
+    std::size_t raised = 0;
+    for (std::size_t i = 1; i < c.rows.size() && !raised; ++i) {
+        if (c.at(i, "ObcIF.ObcIF_Y_LinkFault") != 0) raised = i;
+    }
+    ASSERT_GT(raised, 0U) << "the fault never rose";
+    std::size_t lastCommand = raised;
+    while (lastCommand > 1 && c.at(lastCommand, "ObcIF.ObcIF_Y_ObcCycle") ==
+                                  c.at(lastCommand - 1, "ObcIF.ObcIF_Y_ObcCycle")) {
+        --lastCommand;
+    }
+    const double silence = c.at(raised, "time") - c.at(lastCommand, "time");
+    EXPECT_GT(silence, 5.0);
+    EXPECT_LE(silence, 5.0 + 0.1 + 1e-6);  // raised at the first step past the timeout
+    std::size_t cleared = 0;
+    for (std::size_t i = raised; i < c.rows.size(); ++i) {
+        if (c.at(i, "ObcIF.ObcIF_Y_LinkFault") == 0) {
+            cleared = i;
+            break;
+        }
+        // Held: the torque of the last command frame.
+        EXPECT_FALSE(torqueChanged(c, i)) << "at t=" << c.at(i, "time");
+    }
+    ASSERT_GT(cleared, raised) << "the fault never cleared";
+    // The new OBC process counts its cycles from 1 again.
+    EXPECT_LT(c.at(cleared, "ObcIF.ObcIF_Y_ObcCycle"), c.at(lastCommand, "ObcIF.ObcIF_Y_ObcCycle"));
+    EXPECT_NE(sim.output().find("ObcIF.ObcIF_Y_LinkFault = false"), std::string::npos);
+}
+
+}  // namespace leme
