@@ -119,18 +119,26 @@ TEST(HitlScenario, SunPointingConvergesOnTheObcStaircaseAsInTheSvf) {
     EXPECT_LT(hitlFinal, 6 * kDeg);  // converged (the CSS see the albedo: ~4 deg in both)
     EXPECT_NEAR(hitlFinal, svfFinal, 0.5 * kDeg);
 
-    // The staircase: the torque changes only when an OBC cycle's frame arrives, about once per
-    // simulated second (wall-clock jitter moves an arrival by a step or two).
-    std::vector<double> changes;
+    // The staircase: the torque changes only when a new OBC cycle's frame arrives, and the
+    // cycles come about once per simulated second. Wall-clock jitter (a loaded machine) moves
+    // single arrivals by a few steps, so the rate is checked over the whole run.
+    std::size_t changes = 0;
     for (std::size_t i = 1; i < c.rows.size(); ++i) {
-        if (torqueChanged(c, i)) changes.push_back(c.at(i, "time"));
         EXPECT_EQ(c.at(i, "ObcIF.ObcIF_Y_LinkFault"), 0) << "at t=" << c.at(i, "time");
+        if (!torqueChanged(c, i)) continue;
+        ++changes;
+        EXPECT_GT(c.at(i, "ObcIF.ObcIF_Y_ObcCycle"), c.at(i - 1, "ObcIF.ObcIF_Y_ObcCycle"))
+            << "the torque changed without an OBC cycle at t=" << c.at(i, "time");
     }
-    ASSERT_GE(changes.size(), 45U);
-    EXPECT_LE(changes.size(), 62U);
-    for (std::size_t k = 1; k < changes.size(); ++k) {
-        EXPECT_GE(changes[k] - changes[k - 1], 0.6 - 1e-9) << "at t=" << changes[k];
-    }
+    std::size_t first = 0;
+    while (first < c.rows.size() && c.at(first, "ObcIF.ObcIF_Y_ObcCycle") == 0) ++first;
+    ASSERT_LT(first, c.rows.size());
+    const std::size_t last = c.rows.size() - 1;
+    const double cycles =
+        c.at(last, "ObcIF.ObcIF_Y_ObcCycle") - c.at(first, "ObcIF.ObcIF_Y_ObcCycle");
+    const double period = (c.at(last, "time") - c.at(first, "time")) / cycles;
+    EXPECT_NEAR(period, 1.0, 0.2);                          // simulated seconds per OBC cycle
+    EXPECT_GE(static_cast<double>(changes), 0.8 * cycles);  // (a cycle may repeat a torque)
 }
 
 TEST(HitlScenario, KillingTheObcRaisesTheFaultAndRestartingItClearsIt) {
