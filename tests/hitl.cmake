@@ -7,6 +7,15 @@ target_link_libraries(test_obc_link PRIVATE leme_obc_link)
 
 # scenarios/hitl with leme-obc, both as processes on a pseudo-terminal pair.
 leme_test(test_hitl_scenario scenario hitl/test_hitl_scenario.cpp hitl/pty_pair.cpp
-          hitl/child_process.cpp)
+          hitl/child_process.cpp hitl/run_output.cpp)
 target_compile_definitions(test_hitl_scenario PRIVATE LEME_OBC="$<TARGET_FILE:leme-obc>")
 add_dependencies(test_hitl_scenario leme-cli leme-obc)
+
+# scenarios/hitl with the Cortex-M4F firmware in QEMU (mps2-an386, UART0 on a pseudo-terminal).
+if(TARGET leme-obc-fw-x2)
+  leme_test(test_hitl_firmware scenario hitl/test_hitl_firmware.cpp hitl/child_process.cpp
+            hitl/run_output.cpp)
+  target_compile_definitions(test_hitl_firmware PRIVATE
+    LEME_FIRMWARE="${CMAKE_BINARY_DIR}/models/leme-obc-fw-x2.elf")
+  add_dependencies(test_hitl_firmware leme-cli leme-obc-fw-x2)
+endif()

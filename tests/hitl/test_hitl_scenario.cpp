@@ -9,13 +9,11 @@
 
 #include <chrono>
 #include <cmath>
-#include <fstream>
-#include <map>
-#include <sstream>
 #include <thread>
 
 #include "tests/hitl/child_process.h"
 #include "tests/hitl/pty_pair.h"
+#include "tests/hitl/run_output.h"
 
 namespace leme {
 
@@ -24,39 +22,10 @@ namespace {
 using namespace std::chrono_literals;
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-struct Csv {
-    std::map<std::string, std::size_t> column;
-    std::vector<std::vector<double>> rows;
-    double at(std::size_t row, const std::string& name) const { return rows[row][column.at(name)]; }
-};
-
-Csv readCsv(const std::string& path) {
-    Csv csv;
-    std::ifstream in(path);
-    std::string line;
-    std::getline(in, line);
-    std::stringstream header(line);
-    std::string name;
-    for (std::size_t i = 0; std::getline(header, name, ','); ++i) csv.column[name] = i;
-    while (std::getline(in, line)) {
-        std::vector<double> row;
-        std::stringstream cells(line);
-        std::string cell;
-        while (std::getline(cells, cell, ',')) row.push_back(std::stod(cell));
-        csv.rows.push_back(row);
-    }
-    return csv;
-}
-
-std::string tempPath(const std::string& name) {
-    return ::testing::TempDir() + "leme_hitl_" + std::to_string(::getpid()) + "_" + name;
-}
-
-double finalValue(const std::string& output, const std::string& path) {
-    const auto at = output.find(path + " = ");
-    if (at == std::string::npos) return NAN;
-    return std::stod(output.substr(at + path.size() + 3));
-}
+using testing::Csv;
+using testing::finalValue;
+using testing::readCsv;
+using testing::tempPath;
 
 const std::string kFields =
     "ObcIF.ObcIF_Y_Torque_B,ObcIF.ObcIF_Y_LinkFault,ObcIF.ObcIF_Y_ObcCycle,"
@@ -86,11 +55,7 @@ std::vector<std::string> obc(const std::string& device) {
 }
 
 bool torqueChanged(const Csv& c, std::size_t i) {
-    for (const char* axis : {"[0]", "[1]", "[2]"}) {
-        const std::string name = std::string("ObcIF.ObcIF_Y_Torque_B") + axis;
-        if (c.at(i, name) != c.at(i - 1, name)) return true;
-    }
-    return false;
+    return testing::vectorChanged(c, "ObcIF.ObcIF_Y_Torque_B", i);
 }
 
 }  // namespace
