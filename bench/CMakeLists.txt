@@ -6,3 +6,12 @@ target_link_libraries(bench_kernel PRIVATE leme_kernel benchmark::benchmark leme
 add_executable(bench_baseline bench_baseline.cpp)
 target_link_libraries(bench_baseline PRIVATE leme_models leme_kernel benchmark::benchmark leme_warnings)
 target_compile_definitions(bench_baseline PRIVATE LEME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The OBC link (issue 9): round trip over a paced pseudo-terminal pair, and the real-time jitter
+# of scenarios/hitl with an OBC on a device.
+add_executable(bench_obc_link bench_obc_link.cpp ${PROJECT_SOURCE_DIR}/tests/hitl/pty_pair.cpp)
+target_link_libraries(bench_obc_link PRIVATE leme_models leme_obc_app benchmark::benchmark
+                      leme_warnings)
+add_executable(bench_hitl_jitter bench_hitl_jitter.cpp)
+target_link_libraries(bench_hitl_jitter PRIVATE leme_models leme_kernel leme_warnings)
+target_compile_definitions(bench_hitl_jitter PRIVATE LEME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,6 +1,8 @@
 # The on-board computer in the loop (issue 9): protocol, serial link, HITL scenario.
 leme_test(test_obc_protocol unit hitl/test_obc_protocol.cpp)
 target_link_libraries(test_obc_protocol PRIVATE leme_obc_link)
+leme_test(test_obc_app unit hitl/test_obc_app.cpp)
+target_link_libraries(test_obc_app PRIVATE leme_obc_app)
 
 leme_test(test_obc_link model hitl/test_obc_link.cpp hitl/pty_pair.cpp)
 target_link_libraries(test_obc_link PRIVATE leme_obc_link)
@@ -19,3 +21,7 @@ if(TARGET leme-obc-fw-x2)
     LEME_FIRMWARE="${CMAKE_BINARY_DIR}/models/leme-obc-fw-x2.elf")
   add_dependencies(test_hitl_firmware leme-cli leme-obc-fw-x2)
 endif()
+
+leme_test(test_hitl_cli scenario hitl/test_hitl_cli.cpp hitl/child_process.cpp
+          hitl/run_output.cpp)
+add_dependencies(test_hitl_cli leme-cli)

@@ -52,10 +52,17 @@ set_target_properties(leme_obc_link PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED
 target_compile_options(leme_obc_link PRIVATE ${LEME_FLIGHT_WARNINGS})
 target_include_directories(leme_obc_link PUBLIC ${PROJECT_SOURCE_DIR})
 
-# leme-obc: the on-board computer as a host program, the flight core in single precision.
-add_executable(leme-obc obc/computer/leme_obc.c obc/computer/obc_app.c ${LEME_FLIGHT_SOURCES})
+# The OBC's application (one control cycle per call) with the flight core in single precision:
+# leme-obc and the link benchmark link it; the firmware compiles the same sources.
+add_library(leme_obc_app STATIC obc/computer/obc_app.c ${LEME_FLIGHT_SOURCES})
+set_target_properties(leme_obc_app PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_definitions(leme_obc_app PRIVATE FLIGHT_REAL=float)
+target_compile_options(leme_obc_app PRIVATE ${LEME_FLIGHT_WARNINGS})
+target_include_directories(leme_obc_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(leme_obc_app PUBLIC leme_obc_link m)
+
+# leme-obc: the on-board computer as a host program.
+add_executable(leme-obc obc/computer/leme_obc.c)
 set_target_properties(leme-obc PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
-target_compile_definitions(leme-obc PRIVATE FLIGHT_REAL=float)
 target_compile_options(leme-obc PRIVATE ${LEME_FLIGHT_WARNINGS})
-target_include_directories(leme-obc PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(leme-obc PRIVATE leme_obc_link m)
+target_link_libraries(leme-obc PRIVATE leme_obc_app)

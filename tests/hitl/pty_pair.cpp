@@ -5,6 +5,7 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -58,7 +59,19 @@ void PtyPair::injectToA(const std::vector<std::uint8_t>& bytes) {
 }
 
 void PtyPair::relay() {
+    using Clock = std::chrono::steady_clock;
     std::uint8_t buffer[4096];
+    // When each direction's line is free again: bytes leave one after another at the bit rate.
+    Clock::time_point lineFree[2] = {Clock::now(), Clock::now()};
+    auto pace = [&](int direction, std::size_t bytes) {
+        const int rate = bitRate_;
+        if (rate <= 0) return;
+        const auto now = Clock::now();
+        if (lineFree[direction] < now) lineFree[direction] = now;
+        lineFree[direction] += std::chrono::nanoseconds(
+            static_cast<long long>(1e9 * 10.0 * static_cast<double>(bytes) / rate));
+        std::this_thread::sleep_until(lineFree[direction]);
+    };
     while (!stop_) {
         pollfd p[2] = {{masterA_, POLLIN, 0}, {masterB_, POLLIN, 0}};
         ::poll(p, 2, 5);
@@ -73,12 +86,16 @@ void PtyPair::relay() {
             const ssize_t n = ::read(masterA_, buffer, sizeof buffer);
             if (n > 0) {
                 fromA_ += static_cast<std::size_t>(n);
+                pace(0, static_cast<std::size_t>(n));
                 writeSome(masterB_, buffer, static_cast<std::size_t>(n));
             }
         }
         if (p[1].revents & POLLIN) {
             const ssize_t n = ::read(masterB_, buffer, sizeof buffer);
-            if (n > 0 && !silent_) writeSome(masterA_, buffer, static_cast<std::size_t>(n));
+            if (n > 0 && !silent_) {
+                pace(1, static_cast<std::size_t>(n));
+                writeSome(masterA_, buffer, static_cast<std::size_t>(n));
+            }
         }
     }
 }

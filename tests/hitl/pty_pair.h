@@ -23,6 +23,9 @@ class PtyPair {
     const std::string& pathA() const { return pathA_; }  // the simulator's side
     const std::string& pathB() const { return pathB_; }  // the OBC's side
     void setSilent(bool silent) { silent_ = silent; }    // drop what B sends
+    // Paces each direction like a UART line at this rate (10 bits a byte: start, 8 data, stop);
+    // 0, the default, relays as fast as the pseudo-terminals go.
+    void setBitRate(int bitsPerSecond) { bitRate_ = bitsPerSecond; }
     void injectToA(const std::vector<std::uint8_t>& bytes);
     // Bytes that went A -> B so far (what the simulator sent).
     std::size_t bytesFromA() const { return fromA_.load(); }
@@ -36,6 +39,7 @@ class PtyPair {
     std::string pathA_;
     std::string pathB_;
     std::atomic<bool> silent_{false};
+    std::atomic<int> bitRate_{0};
     std::atomic<bool> stop_{false};
     std::atomic<std::size_t> fromA_{0};
     std::mutex injectMutex_;

@@ -17,7 +17,7 @@ void obc_app_init(obc_app* app) {
     memset(app, 0, sizeof *app);
     obc_parser_init(&app->parser);
     sun_det_init(&app->sun_state);
-    bapta_init(&app->bapta_state);
+    bapta_init(&app->array_state);
 }
 
 void obc_app_receive(obc_app* app, const uint8_t* data, size_t size) {
@@ -65,7 +65,7 @@ size_t obc_app_cycle(obc_app* app, uint8_t* out, size_t capacity) {
     const bapta_params bapta_p = {OBC_BAPTA_MIN_PROJECTION};
     const bapta_inputs bapta_in = {sun.sun_b, sun.valid};
     bapta_outputs bapta;
-    bapta_step(&bapta_p, &bapta_in, &app->bapta_state, &bapta);
+    bapta_step(&bapta_p, &bapta_in, &app->array_state, &bapta);
 
     attitude_control_params ctrl_p;
     memset(&ctrl_p, 0, sizeof ctrl_p);

@@ -23,7 +23,7 @@ typedef struct {
     obc_frame sensors; /* the latest sensor frame */
     int have_sensors;  /* a sensor frame arrived since the last cycle used one */
     sun_det_state sun_state;
-    bapta_state bapta_state;
+    bapta_state array_state;
     uint32_t cycles;
     uint16_t sequence; /* of the command frames */
 } obc_app;
