@@ -444,6 +444,307 @@
     </message>
 </context>
 <context>
+    <name>leme::gui::panels::BreakpointsDialog</name>
+    <message>
+        <source>Breakpoints</source>
+        <translation>Breakpoints</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Rules</source>
+        <translation>Rules</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Mode</translation>
+    </message>
+    <message>
+        <source>Enabled</source>
+        <translation>Enabled</translation>
+    </message>
+    <message>
+        <source>e.g. high-rate</source>
+        <translation>e.g. high-rate</translation>
+    </message>
+    <message>
+        <source>PATH OP VALUE; PATH changes; ENTRYPOINT runs</source>
+        <translation>PATH OP VALUE; PATH changes; ENTRYPOINT runs</translation>
+    </message>
+    <message>
+        <source>All rules at once</source>
+        <translation>All rules at once</translation>
+    </message>
+    <message>
+        <source>&amp;Add</source>
+        <translation>&amp;Add</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1</source>
+        <translation>Breakpoint %1</translation>
+    </message>
+    <message>
+        <source>Re&amp;move</source>
+        <translation>Re&amp;move</translation>
+    </message>
+    <message>
+        <source>Name:</source>
+        <translation>Name:</translation>
+    </message>
+    <message>
+        <source>Rules:</source>
+        <translation>Rules:</translation>
+    </message>
+    <message>
+        <source>Rule refused: %1</source>
+        <translation>Rule refused: %1</translation>
+    </message>
+    <message>
+        <source>A breakpoint needs at least one rule.</source>
+        <translation>A breakpoint needs at least one rule.</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 added</source>
+        <translation>Breakpoint %1 added</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 removed</source>
+        <translation>Breakpoint %1 removed</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 enabled</source>
+        <translation>Breakpoint %1 enabled</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 disabled</source>
+        <translation>Breakpoint %1 disabled</translation>
+    </message>
+    <message>
+        <source>all</source>
+        <translation>all</translation>
+    </message>
+    <message>
+        <source>any</source>
+        <translation>any</translation>
+    </message>
+    <message>
+        <source>Hit: %1</source>
+        <translation>Hit: %1</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::PlotPanel</name>
+    <message>
+        <source>Time (s)</source>
+        <translation>Time (s)</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>Clear</translation>
+    </message>
+    <message>
+        <source>Export PNG…</source>
+        <translation>Export PNG…</translation>
+    </message>
+    <message>
+        <source>Export CSV…</source>
+        <translation>Export CSV…</translation>
+    </message>
+    <message>
+        <source>Plot a field from the model tree's context menu</source>
+        <translation>Plot a field from the model tree's context menu</translation>
+    </message>
+    <message>
+        <source>Export plot</source>
+        <translation>Export plot</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>PNG images (*.png)</translation>
+    </message>
+    <message>
+        <source>Export plot data</source>
+        <translation>Export plot data</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV files (*.csv)</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::SchedulerPanel</name>
+    <message>
+        <source>Task</source>
+        <translation>Task</translation>
+    </message>
+    <message>
+        <source>Entry points</source>
+        <translation>Entry points</translation>
+    </message>
+    <message>
+        <source>Period</source>
+        <translation>Period</translation>
+    </message>
+    <message>
+        <source>Next run</source>
+        <translation>Next run</translation>
+    </message>
+    <message>
+        <source>Runs left</source>
+        <translation>Runs left</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>Refresh</translation>
+    </message>
+    <message>
+        <source>not scheduled</source>
+        <translation>not scheduled</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>once</source>
+        <translation>once</translation>
+    </message>
+    <message>
+        <source>for ever</source>
+        <translation>for ever</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::SerialObcPanel</name>
+    <message>
+        <source>Serial device of the on-board computer</source>
+        <translation>Serial device of the on-board computer</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>Refresh</translation>
+    </message>
+    <message>
+        <source>None</source>
+        <translation>None</translation>
+    </message>
+    <message>
+        <source>Odd</source>
+        <translation>Odd</translation>
+    </message>
+    <message>
+        <source>Even</source>
+        <translation>Even</translation>
+    </message>
+    <message>
+        <source>RTS/CTS</source>
+        <translation>RTS/CTS</translation>
+    </message>
+    <message>
+        <source>XON/XOFF</source>
+        <translation>XON/XOFF</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>Connect</translation>
+    </message>
+    <message>
+        <source>Disconnect</source>
+        <translation>Disconnect</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>Port</translation>
+    </message>
+    <message>
+        <source>Baud</source>
+        <translation>Baud</translation>
+    </message>
+    <message>
+        <source>Parity</source>
+        <translation>Parity</translation>
+    </message>
+    <message>
+        <source>Flow control</source>
+        <translation>Flow control</translation>
+    </message>
+    <message>
+        <source>Last frames (hexadecimal)</source>
+        <translation>Last frames (hexadecimal)</translation>
+    </message>
+    <message>
+        <source>This scenario has no ObcIF model.</source>
+        <translation>This scenario has no ObcIF model.</translation>
+    </message>
+    <message>
+        <source>refused: %1</source>
+        <translation>refused: %1</translation>
+    </message>
+    <message>
+        <source>Connected to %1</source>
+        <translation>Connected to %1</translation>
+    </message>
+    <message>
+        <source>Not connected</source>
+        <translation>Not connected</translation>
+    </message>
+    <message>
+        <source>LINK FAULT: commands held</source>
+        <translation>LINK FAULT: commands held</translation>
+    </message>
+    <message>
+        <source>Frames sent %1, received %2, bad %3, garbage bytes %4, dropped %5
+Round trip %6 ms, OBC cycle %7, last commands %8 s ago
+Torque %9 N·m</source>
+        <translation>Frames sent %1, received %2, bad %3, garbage bytes %4, dropped %5
+Round trip %6 ms, OBC cycle %7, last commands %8 s ago
+Torque %9 N·m</translation>
+    </message>
+    <message>
+        <source>sent      %1
+received  %2</source>
+        <translation>sent      %1
+received  %2</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::WorkbenchPanels</name>
+    <message>
+        <source>Attitude</source>
+        <translation>Attitude</translation>
+    </message>
+    <message>
+        <source>Orbit</source>
+        <translation>Orbit</translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation>Plots</translation>
+    </message>
+    <message>
+        <source>Scheduler</source>
+        <translation>Scheduler</translation>
+    </message>
+    <message>
+        <source>&amp;Breakpoints…</source>
+        <translation>&amp;Breakpoints…</translation>
+    </message>
+    <message>
+        <source>No OpenGL: the 3D view is not available.</source>
+        <translation>No OpenGL: the 3D view is not available.</translation>
+    </message>
+    <message>
+        <source>Serial OBC</source>
+        <translation>Serial OBC</translation>
+    </message>
+</context>
+<context>
     <name>leme::views::ConsolePanel</name>
     <message>
         <source>set|force|unforce|trigger PATH [VALUE]   (help)</source>
@@ -667,210 +968,6 @@ Values: true/false, numbers, [a,b,c], enum names.</translation>
     <message>
         <source>Simulated seconds to run (AFAP) before the screenshot.</source>
         <translation>Simulated seconds to run (AFAP) before the screenshot.</translation>
-    </message>
-</context>
-<context>
-    <name>leme::gui::panels::BreakpointsDialog</name>
-    <message>
-        <source>Breakpoints</source>
-        <translation>Breakpoints</translation>
-    </message>
-    <message>
-        <source>Name</source>
-        <translation>Name</translation>
-    </message>
-    <message>
-        <source>Rules</source>
-        <translation>Rules</translation>
-    </message>
-    <message>
-        <source>Mode</source>
-        <translation>Mode</translation>
-    </message>
-    <message>
-        <source>Enabled</source>
-        <translation>Enabled</translation>
-    </message>
-    <message>
-        <source>e.g. high-rate</source>
-        <translation>e.g. high-rate</translation>
-    </message>
-    <message>
-        <source>PATH OP VALUE; PATH changes; ENTRYPOINT runs</source>
-        <translation>PATH OP VALUE; PATH changes; ENTRYPOINT runs</translation>
-    </message>
-    <message>
-        <source>All rules at once</source>
-        <translation>All rules at once</translation>
-    </message>
-    <message>
-        <source>&amp;Add</source>
-        <translation>&amp;Add</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1</source>
-        <translation>Breakpoint %1</translation>
-    </message>
-    <message>
-        <source>Re&amp;move</source>
-        <translation>Re&amp;move</translation>
-    </message>
-    <message>
-        <source>Name:</source>
-        <translation>Name:</translation>
-    </message>
-    <message>
-        <source>Rules:</source>
-        <translation>Rules:</translation>
-    </message>
-    <message>
-        <source>Rule refused: %1</source>
-        <translation>Rule refused: %1</translation>
-    </message>
-    <message>
-        <source>A breakpoint needs at least one rule.</source>
-        <translation>A breakpoint needs at least one rule.</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1 added</source>
-        <translation>Breakpoint %1 added</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1 removed</source>
-        <translation>Breakpoint %1 removed</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1 enabled</source>
-        <translation>Breakpoint %1 enabled</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1 disabled</source>
-        <translation>Breakpoint %1 disabled</translation>
-    </message>
-    <message>
-        <source>all</source>
-        <translation>all</translation>
-    </message>
-    <message>
-        <source>any</source>
-        <translation>any</translation>
-    </message>
-    <message>
-        <source>Hit: %1</source>
-        <translation>Hit: %1</translation>
-    </message>
-</context>
-<context>
-    <name>leme::gui::panels::PlotPanel</name>
-    <message>
-        <source>Time (s)</source>
-        <translation>Time (s)</translation>
-    </message>
-    <message>
-        <source>Pause</source>
-        <translation>Pause</translation>
-    </message>
-    <message>
-        <source>Clear</source>
-        <translation>Clear</translation>
-    </message>
-    <message>
-        <source>Export PNG…</source>
-        <translation>Export PNG…</translation>
-    </message>
-    <message>
-        <source>Export CSV…</source>
-        <translation>Export CSV…</translation>
-    </message>
-    <message>
-        <source>Plot a field from the model tree&apos;s context menu</source>
-        <translation>Plot a field from the model tree&apos;s context menu</translation>
-    </message>
-    <message>
-        <source>Export plot</source>
-        <translation>Export plot</translation>
-    </message>
-    <message>
-        <source>PNG images (*.png)</source>
-        <translation>PNG images (*.png)</translation>
-    </message>
-    <message>
-        <source>Export plot data</source>
-        <translation>Export plot data</translation>
-    </message>
-    <message>
-        <source>CSV files (*.csv)</source>
-        <translation>CSV files (*.csv)</translation>
-    </message>
-</context>
-<context>
-    <name>leme::gui::panels::SchedulerPanel</name>
-    <message>
-        <source>Task</source>
-        <translation>Task</translation>
-    </message>
-    <message>
-        <source>Entry points</source>
-        <translation>Entry points</translation>
-    </message>
-    <message>
-        <source>Period</source>
-        <translation>Period</translation>
-    </message>
-    <message>
-        <source>Next run</source>
-        <translation>Next run</translation>
-    </message>
-    <message>
-        <source>Runs left</source>
-        <translation>Runs left</translation>
-    </message>
-    <message>
-        <source>Refresh</source>
-        <translation>Refresh</translation>
-    </message>
-    <message>
-        <source>not scheduled</source>
-        <translation>not scheduled</translation>
-    </message>
-    <message>
-        <source>%1 s</source>
-        <translation>%1 s</translation>
-    </message>
-    <message>
-        <source>once</source>
-        <translation>once</translation>
-    </message>
-    <message>
-        <source>for ever</source>
-        <translation>for ever</translation>
-    </message>
-</context>
-<context>
-    <name>leme::gui::panels::WorkbenchPanels</name>
-    <message>
-        <source>Attitude</source>
-        <translation>Attitude</translation>
-    </message>
-    <message>
-        <source>Orbit</source>
-        <translation>Orbit</translation>
-    </message>
-    <message>
-        <source>Plots</source>
-        <translation>Plots</translation>
-    </message>
-    <message>
-        <source>Scheduler</source>
-        <translation>Scheduler</translation>
-    </message>
-    <message>
-        <source>&amp;Breakpoints…</source>
-        <translation>&amp;Breakpoints…</translation>
-    </message>
-    <message>
-        <source>No OpenGL: the 3D view is not available.</source>
-        <translation>No OpenGL: the 3D view is not available.</translation>
     </message>
 </context>
 </TS>

@@ -444,6 +444,307 @@
     </message>
 </context>
 <context>
+    <name>leme::gui::panels::BreakpointsDialog</name>
+    <message>
+        <source>Breakpoints</source>
+        <translation>Pontos de parada</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Nome</translation>
+    </message>
+    <message>
+        <source>Rules</source>
+        <translation>Regras</translation>
+    </message>
+    <message>
+        <source>Mode</source>
+        <translation>Modo</translation>
+    </message>
+    <message>
+        <source>Enabled</source>
+        <translation>Ativo</translation>
+    </message>
+    <message>
+        <source>e.g. high-rate</source>
+        <translation>p. ex. taxa-alta</translation>
+    </message>
+    <message>
+        <source>PATH OP VALUE; PATH changes; ENTRYPOINT runs</source>
+        <translation>CAMINHO OP VALOR; CAMINHO changes; PONTODEENTRADA runs</translation>
+    </message>
+    <message>
+        <source>All rules at once</source>
+        <translation>Todas as regras ao mesmo tempo</translation>
+    </message>
+    <message>
+        <source>&amp;Add</source>
+        <translation>&amp;Adicionar</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1</source>
+        <translation>Ponto de parada %1</translation>
+    </message>
+    <message>
+        <source>Re&amp;move</source>
+        <translation>Re&amp;mover</translation>
+    </message>
+    <message>
+        <source>Name:</source>
+        <translation>Nome:</translation>
+    </message>
+    <message>
+        <source>Rules:</source>
+        <translation>Regras:</translation>
+    </message>
+    <message>
+        <source>Rule refused: %1</source>
+        <translation>Regra recusada: %1</translation>
+    </message>
+    <message>
+        <source>A breakpoint needs at least one rule.</source>
+        <translation>Um ponto de parada precisa de pelo menos uma regra.</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 added</source>
+        <translation>Ponto de parada %1 adicionado</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 removed</source>
+        <translation>Ponto de parada %1 removido</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 enabled</source>
+        <translation>Ponto de parada %1 ativado</translation>
+    </message>
+    <message>
+        <source>Breakpoint %1 disabled</source>
+        <translation>Ponto de parada %1 desativado</translation>
+    </message>
+    <message>
+        <source>all</source>
+        <translation>todas</translation>
+    </message>
+    <message>
+        <source>any</source>
+        <translation>qualquer</translation>
+    </message>
+    <message>
+        <source>Hit: %1</source>
+        <translation>Disparou: %1</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::PlotPanel</name>
+    <message>
+        <source>Time (s)</source>
+        <translation>Tempo (s)</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pausar</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>Limpar</translation>
+    </message>
+    <message>
+        <source>Export PNG…</source>
+        <translation>Exportar PNG…</translation>
+    </message>
+    <message>
+        <source>Export CSV…</source>
+        <translation>Exportar CSV…</translation>
+    </message>
+    <message>
+        <source>Plot a field from the model tree's context menu</source>
+        <translation>Plote um campo pelo menu de contexto da árvore de modelos</translation>
+    </message>
+    <message>
+        <source>Export plot</source>
+        <translation>Exportar gráfico</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>Imagens PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>Export plot data</source>
+        <translation>Exportar dados do gráfico</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>Arquivos CSV (*.csv)</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::SchedulerPanel</name>
+    <message>
+        <source>Task</source>
+        <translation>Tarefa</translation>
+    </message>
+    <message>
+        <source>Entry points</source>
+        <translation>Pontos de entrada</translation>
+    </message>
+    <message>
+        <source>Period</source>
+        <translation>Período</translation>
+    </message>
+    <message>
+        <source>Next run</source>
+        <translation>Próxima execução</translation>
+    </message>
+    <message>
+        <source>Runs left</source>
+        <translation>Execuções restantes</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>Atualizar</translation>
+    </message>
+    <message>
+        <source>not scheduled</source>
+        <translation>não agendada</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>once</source>
+        <translation>uma vez</translation>
+    </message>
+    <message>
+        <source>for ever</source>
+        <translation>sempre</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::SerialObcPanel</name>
+    <message>
+        <source>Serial device of the on-board computer</source>
+        <translation>Dispositivo serial do computador de bordo</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>Atualizar</translation>
+    </message>
+    <message>
+        <source>None</source>
+        <translation>Nenhum</translation>
+    </message>
+    <message>
+        <source>Odd</source>
+        <translation>Ímpar</translation>
+    </message>
+    <message>
+        <source>Even</source>
+        <translation>Par</translation>
+    </message>
+    <message>
+        <source>RTS/CTS</source>
+        <translation>RTS/CTS</translation>
+    </message>
+    <message>
+        <source>XON/XOFF</source>
+        <translation>XON/XOFF</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>Conectar</translation>
+    </message>
+    <message>
+        <source>Disconnect</source>
+        <translation>Desconectar</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>Porta</translation>
+    </message>
+    <message>
+        <source>Baud</source>
+        <translation>Baud</translation>
+    </message>
+    <message>
+        <source>Parity</source>
+        <translation>Paridade</translation>
+    </message>
+    <message>
+        <source>Flow control</source>
+        <translation>Controle de fluxo</translation>
+    </message>
+    <message>
+        <source>Last frames (hexadecimal)</source>
+        <translation>Últimos quadros (hexadecimal)</translation>
+    </message>
+    <message>
+        <source>This scenario has no ObcIF model.</source>
+        <translation>Este cenário não tem modelo ObcIF.</translation>
+    </message>
+    <message>
+        <source>refused: %1</source>
+        <translation>recusado: %1</translation>
+    </message>
+    <message>
+        <source>Connected to %1</source>
+        <translation>Conectado a %1</translation>
+    </message>
+    <message>
+        <source>Not connected</source>
+        <translation>Não conectado</translation>
+    </message>
+    <message>
+        <source>LINK FAULT: commands held</source>
+        <translation>FALHA DO ENLACE: comandos mantidos</translation>
+    </message>
+    <message>
+        <source>Frames sent %1, received %2, bad %3, garbage bytes %4, dropped %5
+Round trip %6 ms, OBC cycle %7, last commands %8 s ago
+Torque %9 N·m</source>
+        <translation>Quadros enviados %1, recebidos %2, inválidos %3, bytes de lixo %4, descartados %5
+Ida e volta %6 ms, ciclo do OBC %7, últimos comandos há %8 s
+Torque %9 N·m</translation>
+    </message>
+    <message>
+        <source>sent      %1
+received  %2</source>
+        <translation>enviado   %1
+recebido  %2</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::panels::WorkbenchPanels</name>
+    <message>
+        <source>Attitude</source>
+        <translation>Atitude</translation>
+    </message>
+    <message>
+        <source>Orbit</source>
+        <translation>Órbita</translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation>Gráficos</translation>
+    </message>
+    <message>
+        <source>Scheduler</source>
+        <translation>Escalonador</translation>
+    </message>
+    <message>
+        <source>&amp;Breakpoints…</source>
+        <translation>&amp;Pontos de parada…</translation>
+    </message>
+    <message>
+        <source>No OpenGL: the 3D view is not available.</source>
+        <translation>Sem OpenGL: a vista 3D não está disponível.</translation>
+    </message>
+    <message>
+        <source>Serial OBC</source>
+        <translation>OBC serial</translation>
+    </message>
+</context>
+<context>
     <name>leme::views::ConsolePanel</name>
     <message>
         <source>set|force|unforce|trigger PATH [VALUE]   (help)</source>
@@ -667,210 +968,6 @@ Valores: true/false, números, [a,b,c], nomes de enumeração.</translation>
     <message>
         <source>Simulated seconds to run (AFAP) before the screenshot.</source>
         <translation>Segundos simulados a executar (AFAP) antes da captura.</translation>
-    </message>
-</context>
-<context>
-    <name>leme::gui::panels::BreakpointsDialog</name>
-    <message>
-        <source>Breakpoints</source>
-        <translation>Pontos de parada</translation>
-    </message>
-    <message>
-        <source>Name</source>
-        <translation>Nome</translation>
-    </message>
-    <message>
-        <source>Rules</source>
-        <translation>Regras</translation>
-    </message>
-    <message>
-        <source>Mode</source>
-        <translation>Modo</translation>
-    </message>
-    <message>
-        <source>Enabled</source>
-        <translation>Ativo</translation>
-    </message>
-    <message>
-        <source>e.g. high-rate</source>
-        <translation>p. ex. taxa-alta</translation>
-    </message>
-    <message>
-        <source>PATH OP VALUE; PATH changes; ENTRYPOINT runs</source>
-        <translation>CAMINHO OP VALOR; CAMINHO changes; PONTODEENTRADA runs</translation>
-    </message>
-    <message>
-        <source>All rules at once</source>
-        <translation>Todas as regras ao mesmo tempo</translation>
-    </message>
-    <message>
-        <source>&amp;Add</source>
-        <translation>&amp;Adicionar</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1</source>
-        <translation>Ponto de parada %1</translation>
-    </message>
-    <message>
-        <source>Re&amp;move</source>
-        <translation>Re&amp;mover</translation>
-    </message>
-    <message>
-        <source>Name:</source>
-        <translation>Nome:</translation>
-    </message>
-    <message>
-        <source>Rules:</source>
-        <translation>Regras:</translation>
-    </message>
-    <message>
-        <source>Rule refused: %1</source>
-        <translation>Regra recusada: %1</translation>
-    </message>
-    <message>
-        <source>A breakpoint needs at least one rule.</source>
-        <translation>Um ponto de parada precisa de pelo menos uma regra.</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1 added</source>
-        <translation>Ponto de parada %1 adicionado</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1 removed</source>
-        <translation>Ponto de parada %1 removido</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1 enabled</source>
-        <translation>Ponto de parada %1 ativado</translation>
-    </message>
-    <message>
-        <source>Breakpoint %1 disabled</source>
-        <translation>Ponto de parada %1 desativado</translation>
-    </message>
-    <message>
-        <source>all</source>
-        <translation>todas</translation>
-    </message>
-    <message>
-        <source>any</source>
-        <translation>qualquer</translation>
-    </message>
-    <message>
-        <source>Hit: %1</source>
-        <translation>Disparou: %1</translation>
-    </message>
-</context>
-<context>
-    <name>leme::gui::panels::PlotPanel</name>
-    <message>
-        <source>Time (s)</source>
-        <translation>Tempo (s)</translation>
-    </message>
-    <message>
-        <source>Pause</source>
-        <translation>Pausar</translation>
-    </message>
-    <message>
-        <source>Clear</source>
-        <translation>Limpar</translation>
-    </message>
-    <message>
-        <source>Export PNG…</source>
-        <translation>Exportar PNG…</translation>
-    </message>
-    <message>
-        <source>Export CSV…</source>
-        <translation>Exportar CSV…</translation>
-    </message>
-    <message>
-        <source>Plot a field from the model tree&apos;s context menu</source>
-        <translation>Plote um campo pelo menu de contexto da árvore de modelos</translation>
-    </message>
-    <message>
-        <source>Export plot</source>
-        <translation>Exportar gráfico</translation>
-    </message>
-    <message>
-        <source>PNG images (*.png)</source>
-        <translation>Imagens PNG (*.png)</translation>
-    </message>
-    <message>
-        <source>Export plot data</source>
-        <translation>Exportar dados do gráfico</translation>
-    </message>
-    <message>
-        <source>CSV files (*.csv)</source>
-        <translation>Arquivos CSV (*.csv)</translation>
-    </message>
-</context>
-<context>
-    <name>leme::gui::panels::SchedulerPanel</name>
-    <message>
-        <source>Task</source>
-        <translation>Tarefa</translation>
-    </message>
-    <message>
-        <source>Entry points</source>
-        <translation>Pontos de entrada</translation>
-    </message>
-    <message>
-        <source>Period</source>
-        <translation>Período</translation>
-    </message>
-    <message>
-        <source>Next run</source>
-        <translation>Próxima execução</translation>
-    </message>
-    <message>
-        <source>Runs left</source>
-        <translation>Execuções restantes</translation>
-    </message>
-    <message>
-        <source>Refresh</source>
-        <translation>Atualizar</translation>
-    </message>
-    <message>
-        <source>not scheduled</source>
-        <translation>não agendada</translation>
-    </message>
-    <message>
-        <source>%1 s</source>
-        <translation>%1 s</translation>
-    </message>
-    <message>
-        <source>once</source>
-        <translation>uma vez</translation>
-    </message>
-    <message>
-        <source>for ever</source>
-        <translation>sempre</translation>
-    </message>
-</context>
-<context>
-    <name>leme::gui::panels::WorkbenchPanels</name>
-    <message>
-        <source>Attitude</source>
-        <translation>Atitude</translation>
-    </message>
-    <message>
-        <source>Orbit</source>
-        <translation>Órbita</translation>
-    </message>
-    <message>
-        <source>Plots</source>
-        <translation>Gráficos</translation>
-    </message>
-    <message>
-        <source>Scheduler</source>
-        <translation>Escalonador</translation>
-    </message>
-    <message>
-        <source>&amp;Breakpoints…</source>
-        <translation>&amp;Pontos de parada…</translation>
-    </message>
-    <message>
-        <source>No OpenGL: the 3D view is not available.</source>
-        <translation>Sem OpenGL: a vista 3D não está disponível.</translation>
     </message>
 </context>
 </TS>

@@ -13,7 +13,8 @@ add_library(leme_gui STATIC
 )
 # Extra docks and dialogs: 3D views, breakpoints, plots, scheduler.
 target_sources(leme_gui PRIVATE panels/breakpoints_dialog.cpp panels/frame_fields.cpp
-  panels/plot_panel.cpp panels/scheduler_panel.cpp panels/views_3d_feeder.cpp
+  panels/plot_panel.cpp panels/scheduler_panel.cpp panels/serial_obc_panel.cpp
+  panels/views_3d_feeder.cpp
   panels/view_3d_holder.cpp panels/workbench_panels.cpp)
 target_link_libraries(leme_gui PUBLIC leme_views3d Qt6::Charts)
 target_link_libraries(leme_gui PUBLIC leme_views leme_widgets leme_kernel leme_models Qt6::Widgets

@@ -336,6 +336,7 @@ void MainWindow::onLoaded(bool ok, const QStringList& errors) {
     console_->setCompletions(fieldPaths, entryPaths);
     addRecent(path);
     restoreLayout();
+    panels_->layoutRestored();
     applySpeed();
     statusBar()->showMessage(
         tr("Loaded %1: %2 fields").arg(QFileInfo(path).fileName()).arg(sim->fields().size()),

@@ -23,3 +23,4 @@ leme_gui_test(test_gui_panels gui/test_gui_panels.cpp gui/gui_test_support.h)
 set_tests_properties(test_gui_panels PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")
 leme_gui_test(test_gui_binding gui/test_gui_binding.cpp gui/gui_test_support.h)
+leme_gui_test(test_gui_serial_obc gui/test_gui_serial_obc.cpp)

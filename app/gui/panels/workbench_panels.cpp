@@ -9,6 +9,7 @@
 #include "app/gui/panels/breakpoints_dialog.h"
 #include "app/gui/panels/plot_panel.h"
 #include "app/gui/panels/scheduler_panel.h"
+#include "app/gui/panels/serial_obc_panel.h"
 #include "app/gui/panels/view_3d_holder.h"
 #include "app/gui/panels/views_3d_feeder.h"
 #include "app/gui/simulation_worker.h"
@@ -65,6 +66,12 @@ WorkbenchPanels::WorkbenchPanels(QMainWindow* window, SimulationWorker* worker,
         }
     }
 
+    // The serial OBC panel (issue 9) docks on the right, closed until a scenario has an ObcIF.
+    serialObc_ = new SerialObcPanel(worker, window);
+    serialObcDock_ = addDock(serialObc_, tr("Serial OBC"), QStringLiteral("SerialObcDock"),
+                             Qt::RightDockWidgetArea);
+    serialObcDock_->hide();
+
     breakpoints_ = new BreakpointsDialog(poster, window);
     breakpointsAction_ = new QAction(tr("&Breakpoints…"), this);
     breakpointsAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_B));
@@ -94,6 +101,7 @@ QDockWidget* WorkbenchPanels::addDock(QWidget* panel, const QString& title,
 void WorkbenchPanels::scenarioClosed() {
     feeder_->setLayout(nullptr, 0);
     plots_->setFrameLayout(nullptr);
+    serialObc_->setFrameLayout(nullptr);
     scheduler_->setActive(false);
     breakpoints_->clear();
 }
@@ -101,14 +109,24 @@ void WorkbenchPanels::scenarioClosed() {
 void WorkbenchPanels::scenarioLoaded() {
     feeder_->setLayout(&worker_->layout(), worker_->epoch());
     plots_->setFrameLayout(&worker_->layout());
+    serialObc_->setFrameLayout(&worker_->layout());
     scheduler_->setActive(true);
     breakpoints_->refresh();
     showFrame(worker_->frame());
 }
 
+void WorkbenchPanels::layoutRestored() {
+    // A scenario with an OBC link opens its panel, whatever the saved layout says.
+    if (serialObc_->hasLink()) {
+        serialObcDock_->show();
+        serialObcDock_->raise();
+    }
+}
+
 void WorkbenchPanels::showFrame(const views::SimulationFrame& frame) {
     feeder_->showFrame(frame);
     plots_->showFrame(frame);
+    serialObc_->showFrame(frame);
 }
 
 void WorkbenchPanels::breakpointHit(const QString& message) {

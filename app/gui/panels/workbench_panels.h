@@ -1,6 +1,7 @@
 #pragma once
 // The workbench's extra docks and dialogs, kept out of main_window.cpp: the Qt 3D attitude and
-// orbit views fed from the frames (issue 8), the breakpoints dialog, the plots and the scheduler.
+// orbit views fed from the frames (issue 8), the breakpoints dialog, the plots, the scheduler and
+// the serial OBC panel (issue 9).
 // The main window creates it with its docks and forwards the scenario's lifecycle and the frames.
 
 #include <QObject>
@@ -26,6 +27,7 @@ namespace leme::gui::panels {
 class BreakpointsDialog;
 class PlotPanel;
 class SchedulerPanel;
+class SerialObcPanel;
 class Views3DFeeder;
 
 class WorkbenchPanels : public QObject {
@@ -35,6 +37,7 @@ class WorkbenchPanels : public QObject {
 
     void scenarioClosed();  // before another one opens
     void scenarioLoaded();
+    void layoutRestored();  // after the main window restored the dock layout
     void showFrame(const views::SimulationFrame& frame);
     void breakpointHit(const QString& message);
 
@@ -45,6 +48,7 @@ class WorkbenchPanels : public QObject {
     BreakpointsDialog* breakpoints() const { return breakpoints_; }
     PlotPanel* plots() const { return plots_; }
     SchedulerPanel* scheduler() const { return scheduler_; }
+    SerialObcPanel* serialObc() const { return serialObc_; }
     QDockWidget* plotsDock() const { return plotsDock_; }
 
   private:
@@ -59,6 +63,8 @@ class WorkbenchPanels : public QObject {
     BreakpointsDialog* breakpoints_;
     PlotPanel* plots_;
     SchedulerPanel* scheduler_;
+    SerialObcPanel* serialObc_;
+    QDockWidget* serialObcDock_;
     QDockWidget* plotsDock_ = nullptr;
     QAction* breakpointsAction_;
 };
