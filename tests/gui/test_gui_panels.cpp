@@ -63,8 +63,8 @@ class PanelsTest : public QObject {
         QTRY_VERIFY_WITH_TIMEOUT(worker->state() != SimulatorState::Executing &&
                                      worker->frame().simulationTime >= start + 2 * kSecond,
                                  60000);
-        // The last frame is the held state; the view shows exactly its quaternion.
-        QTest::qWait(100);
+        // The last frame is the held state; the view shows exactly its quaternion once the
+        // feeder's trailing feed (up to kFeedIntervalMs after the last frame) has run.
         const views::FrameLayout& layout = worker->layout();
         std::optional<std::size_t> q;
         for (std::size_t i = 0; i < layout.fieldCount(); ++i) {
@@ -76,15 +76,14 @@ class PanelsTest : public QObject {
                                    float(layout.elementAsDouble(frame, *q, 0)),
                                    float(layout.elementAsDouble(frame, *q, 1)),
                                    float(layout.elementAsDouble(frame, *q, 2)));
-        const QQuaternion shown = window_->panels()->attitudeView()->attitude();
-        QVERIFY2(
-            qFuzzyCompare(shown.normalized().toVector4D(), expected.normalized().toVector4D()) ||
-                qFuzzyCompare(shown.normalized().toVector4D(), -expected.normalized().toVector4D()),
-            qPrintable(QStringLiteral("shown %1 %2 %3 %4")
-                           .arg(shown.scalar())
-                           .arg(shown.x())
-                           .arg(shown.y())
-                           .arg(shown.z())));
+        auto matches = [&] {
+            const QQuaternion shown = window_->panels()->attitudeView()->attitude();
+            return qFuzzyCompare(shown.normalized().toVector4D(),
+                                 expected.normalized().toVector4D()) ||
+                   qFuzzyCompare(shown.normalized().toVector4D(),
+                                 -expected.normalized().toVector4D());
+        };
+        QTRY_VERIFY_WITH_TIMEOUT(matches(), 5000);
         // The orbit dock accumulated a trail and placed the spacecraft in Earth radii.
         QVERIFY(window_->panels()->feeder()->trailSize() > 1);
         const float r = window_->panels()->orbitView()->spacecraftScenePosition().length();

@@ -2,6 +2,7 @@
 // References: the values written are the values read back (identity), byte for byte.
 #include <gtest/gtest.h>
 
+#include "kernel/csv_recorder.h"
 #include "kernel/field_string.h"
 #include "kernel/journal.h"
 #include "kernel/simulator.h"
@@ -129,6 +130,16 @@ TEST(StringField, SnapshotRestoresTheText) {
     ASSERT_TRUE(f->set(lit("/dev/other")));
     ASSERT_TRUE(t.sim->restoreState(writer.bytes().data(), writer.bytes().size()));
     EXPECT_EQ(t.port->device.view(), "/dev/pts/9");
+}
+
+TEST(StringField, CsvQuotesTheTextAsRfc4180) {
+    OnePort t;
+    Field* f = t.sim->findField("S.P_Device");
+    ASSERT_TRUE(f->set(lit(R"("a,\"b\"")")));
+    // RFC 4180: the field in double quotes, an inner quote doubled; the comma stays inside.
+    EXPECT_EQ(CsvRecorder::row(0, {f}), "0,\"a,\"\"b\"\"\"");
+    const std::vector<const std::byte*> values = {f->effectiveElement(0)};
+    EXPECT_EQ(CsvRecorder::row(0, {f}, values), "0,\"a,\"\"b\"\"\"");
 }
 
 }  // namespace leme
