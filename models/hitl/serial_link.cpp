@@ -65,19 +65,26 @@ void SerialLink::run() {
     Clock::time_point lastByte = Clock::now();
     std::vector<std::pair<std::vector<std::uint8_t>, std::uint16_t>> toWrite;
     while (!stop_) {
+        bool reconfigured = false;
         {
             std::lock_guard lock(mutex_);
             if (generation_ != appliedGeneration) {
                 appliedGeneration = generation_;
-                settings = settings_;
+                reconfigured = true;
                 enabled = enabled_;
-                if (port_.isOpen()) {
-                    port_.close();
-                    open_ = false;
-                    log_.push_back({LogLevel::Info, "closed " + settings.device});
-                }
-                lastOpenError_.clear();
             }
+        }
+        if (reconfigured) {
+            // Closed outside the lock: closing a USB port can take a while, and the simulation
+            // thread takes that lock every step.
+            if (port_.isOpen()) {
+                port_.close();
+                open_ = false;
+                log(LogLevel::Info, "closed " + settings.device);
+            }
+            std::lock_guard lock(mutex_);
+            settings = settings_;
+            lastOpenError_.clear();
         }
         if (!enabled || settings.device.empty()) {
             std::this_thread::sleep_for(std::chrono::milliseconds(20));
