@@ -36,3 +36,12 @@ endif()
 leme_test(test_hitl_cli scenario hitl/test_hitl_cli.cpp hitl/child_process.cpp
           hitl/run_output.cpp)
 add_dependencies(test_hitl_cli leme-cli)
+
+# The firmware is built for the hard-float ABI (arguments in VFP registers: the FPU is used).
+if(TARGET leme-obc-fw)
+  find_program(LEME_ARM_READELF arm-none-eabi-readelf REQUIRED)
+  add_test(NAME obc_firmware_is_hard_float
+           COMMAND ${LEME_ARM_READELF} -A ${CMAKE_BINARY_DIR}/models/leme-obc-fw.elf)
+  set_tests_properties(obc_firmware_is_hard_float PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "Tag_FP_arch: VFPv4-D16.*Tag_ABI_HardFP_use: SP only.*Tag_ABI_VFP_args: VFP registers")
+endif()

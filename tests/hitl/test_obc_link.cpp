@@ -4,6 +4,7 @@
 // References: the byte counts the test injects; the commanded floats (identity); the 5 s timeout
 // of the issue (thesis: the thermal link's).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <thread>
@@ -193,6 +194,26 @@ TEST(ObcLink, DeviceIsRefusedWhileConnectedAndReconnects) {
     ASSERT_TRUE(b.field("ObcIF.ObcIF_P_Device")->set(lit(b.pty.pathA())));
     ASSERT_TRUE(b.field("ObcIF.ObcIF_P_Connect")->set(lit("true")));
     ASSERT_TRUE(b.stepUntil([&] { return b.number("ObcIF.ObcIF_Y_Connected") != 0; }));
+}
+
+TEST(ObcLink, ConnectsByItselfWhenTheDeviceAppears) {
+    // The device path is a symbolic link that does not exist yet, as a USB port before the
+    // board is plugged in; then it appears.
+    LinkBench b;
+    const std::string path = ::testing::TempDir() + "leme-obc-device-" + std::to_string(getpid());
+    ::unlink(path.c_str());
+    ASSERT_TRUE(b.field("ObcIF.ObcIF_P_Connect")->set(lit("false")));
+    ASSERT_TRUE(b.stepUntil([&] { return b.number("ObcIF.ObcIF_Y_Connected") == 0; }));
+    ASSERT_TRUE(b.field("ObcIF.ObcIF_P_Device")->set(lit(quoteString(path))));
+    ASSERT_TRUE(b.field("ObcIF.ObcIF_P_Connect")->set(lit("true")));
+    for (int i = 0; i < 30; ++i) b.step();
+    EXPECT_EQ(b.number("ObcIF.ObcIF_Y_Connected"), 0);
+    ASSERT_EQ(::symlink(b.pty.pathA().c_str(), path.c_str()), 0);
+    ASSERT_TRUE(b.stepUntil([&] { return b.number("ObcIF.ObcIF_Y_Connected") != 0; }));
+    b.step(50ms);
+    b.reply(b.commands(0.75f, 0, 0, b.lastSensorSequence()));
+    EXPECT_TRUE(b.stepUntil([&] { return b.number("ObcIF.ObcIF_Y_Torque_B", 0) == 0.75; }));
+    ::unlink(path.c_str());
 }
 
 }  // namespace leme
