@@ -924,6 +924,99 @@
     </message>
 </context>
 <context>
+    <name>leme::gui::panels::SerialObcPanel</name>
+    <message>
+        <source>Serial device of the on-board computer</source>
+        <translation>Serial device of the on-board computer</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>Refresh</translation>
+    </message>
+    <message>
+        <source>None</source>
+        <translation>None</translation>
+    </message>
+    <message>
+        <source>Odd</source>
+        <translation>Odd</translation>
+    </message>
+    <message>
+        <source>Even</source>
+        <translation>Even</translation>
+    </message>
+    <message>
+        <source>RTS/CTS</source>
+        <translation>RTS/CTS</translation>
+    </message>
+    <message>
+        <source>XON/XOFF</source>
+        <translation>XON/XOFF</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>Connect</translation>
+    </message>
+    <message>
+        <source>Disconnect</source>
+        <translation>Disconnect</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>Port</translation>
+    </message>
+    <message>
+        <source>Baud</source>
+        <translation>Baud</translation>
+    </message>
+    <message>
+        <source>Parity</source>
+        <translation>Parity</translation>
+    </message>
+    <message>
+        <source>Flow control</source>
+        <translation>Flow control</translation>
+    </message>
+    <message>
+        <source>Last frames (hexadecimal)</source>
+        <translation>Last frames (hexadecimal)</translation>
+    </message>
+    <message>
+        <source>This scenario has no ObcIF model.</source>
+        <translation>This scenario has no ObcIF model.</translation>
+    </message>
+    <message>
+        <source>refused: %1</source>
+        <translation>refused: %1</translation>
+    </message>
+    <message>
+        <source>Connected to %1</source>
+        <translation>Connected to %1</translation>
+    </message>
+    <message>
+        <source>Not connected</source>
+        <translation>Not connected</translation>
+    </message>
+    <message>
+        <source>LINK FAULT: commands held</source>
+        <translation>LINK FAULT: commands held</translation>
+    </message>
+    <message>
+        <source>Frames sent %1, received %2, bad %3, garbage bytes %4, dropped %5
+Round trip %6 ms, OBC cycle %7, last commands %8 s ago
+Torque %9 N·m</source>
+        <translation>Frames sent %1, received %2, bad %3, garbage bytes %4, dropped %5
+Round trip %6 ms, OBC cycle %7, last commands %8 s ago
+Torque %9 N·m</translation>
+    </message>
+    <message>
+        <source>sent      %1
+received  %2</source>
+        <translation>sent      %1
+received  %2</translation>
+    </message>
+</context>
+<context>
     <name>leme::gui::panels::WorkbenchPanels</name>
     <message>
         <source>Attitude</source>
@@ -944,6 +1037,10 @@
     <message>
         <source>No OpenGL: the 3D view is not available.</source>
         <translation>No OpenGL: the 3D view is not available.</translation>
+    </message>
+    <message>
+        <source>Serial OBC</source>
+        <translation>Serial OBC</translation>
     </message>
 </context>
 <context>
@@ -1320,12 +1417,12 @@ Values: true/false, numbers, [a,b,c], enum names.</translation>
         <translation>Simulated seconds to run (AFAP) before the screenshot.</translation>
     </message>
     <message>
-        <source>Open the attitude and orbit docks (closed by default: without a GPU they are drawn in software).</source>
-        <translation>Open the attitude and orbit docks (closed by default: without a GPU they are drawn in software).</translation>
-    </message>
-    <message>
         <source>Scenario folder, .leme file or session folder (default: the baseline).</source>
         <translation>Scenario folder, .leme file or session folder (default: the baseline).</translation>
+    </message>
+    <message>
+        <source>Open the attitude and orbit docks (closed by default: without a GPU they are drawn in software).</source>
+        <translation>Open the attitude and orbit docks (closed by default: without a GPU they are drawn in software).</translation>
     </message>
 </context>
 </TS>

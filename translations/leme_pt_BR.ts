@@ -924,6 +924,99 @@
     </message>
 </context>
 <context>
+    <name>leme::gui::panels::SerialObcPanel</name>
+    <message>
+        <source>Serial device of the on-board computer</source>
+        <translation>Dispositivo serial do computador de bordo</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>Atualizar</translation>
+    </message>
+    <message>
+        <source>None</source>
+        <translation>Nenhum</translation>
+    </message>
+    <message>
+        <source>Odd</source>
+        <translation>Ímpar</translation>
+    </message>
+    <message>
+        <source>Even</source>
+        <translation>Par</translation>
+    </message>
+    <message>
+        <source>RTS/CTS</source>
+        <translation>RTS/CTS</translation>
+    </message>
+    <message>
+        <source>XON/XOFF</source>
+        <translation>XON/XOFF</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>Conectar</translation>
+    </message>
+    <message>
+        <source>Disconnect</source>
+        <translation>Desconectar</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>Porta</translation>
+    </message>
+    <message>
+        <source>Baud</source>
+        <translation>Baud</translation>
+    </message>
+    <message>
+        <source>Parity</source>
+        <translation>Paridade</translation>
+    </message>
+    <message>
+        <source>Flow control</source>
+        <translation>Controle de fluxo</translation>
+    </message>
+    <message>
+        <source>Last frames (hexadecimal)</source>
+        <translation>Últimos quadros (hexadecimal)</translation>
+    </message>
+    <message>
+        <source>This scenario has no ObcIF model.</source>
+        <translation>Este cenário não tem modelo ObcIF.</translation>
+    </message>
+    <message>
+        <source>refused: %1</source>
+        <translation>recusado: %1</translation>
+    </message>
+    <message>
+        <source>Connected to %1</source>
+        <translation>Conectado a %1</translation>
+    </message>
+    <message>
+        <source>Not connected</source>
+        <translation>Não conectado</translation>
+    </message>
+    <message>
+        <source>LINK FAULT: commands held</source>
+        <translation>FALHA DO ENLACE: comandos mantidos</translation>
+    </message>
+    <message>
+        <source>Frames sent %1, received %2, bad %3, garbage bytes %4, dropped %5
+Round trip %6 ms, OBC cycle %7, last commands %8 s ago
+Torque %9 N·m</source>
+        <translation>Quadros enviados %1, recebidos %2, inválidos %3, bytes de lixo %4, descartados %5
+Ida e volta %6 ms, ciclo do OBC %7, últimos comandos há %8 s
+Torque %9 N·m</translation>
+    </message>
+    <message>
+        <source>sent      %1
+received  %2</source>
+        <translation>enviado   %1
+recebido  %2</translation>
+    </message>
+</context>
+<context>
     <name>leme::gui::panels::WorkbenchPanels</name>
     <message>
         <source>Attitude</source>
@@ -944,6 +1037,10 @@
     <message>
         <source>No OpenGL: the 3D view is not available.</source>
         <translation>Sem OpenGL: a vista 3D não está disponível.</translation>
+    </message>
+    <message>
+        <source>Serial OBC</source>
+        <translation>OBC serial</translation>
     </message>
 </context>
 <context>
@@ -1320,12 +1417,12 @@ Valores: true/false, números, [a,b,c], nomes de enumeração.</translation>
         <translation>Segundos simulados a executar (AFAP) antes da captura.</translation>
     </message>
     <message>
-        <source>Open the attitude and orbit docks (closed by default: without a GPU they are drawn in software).</source>
-        <translation>Abre os painéis de atitude e de órbita (fechados por padrão: sem GPU são desenhados em software).</translation>
-    </message>
-    <message>
         <source>Scenario folder, .leme file or session folder (default: the baseline).</source>
         <translation>Pasta de cenário, arquivo .leme ou pasta de sessão (padrão: o cenário base).</translation>
+    </message>
+    <message>
+        <source>Open the attitude and orbit docks (closed by default: without a GPU they are drawn in software).</source>
+        <translation>Abre os painéis de atitude e de órbita (fechados por padrão: sem GPU são desenhados em software).</translation>
     </message>
 </context>
 </TS>

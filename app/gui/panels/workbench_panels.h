@@ -1,6 +1,7 @@
 #pragma once
 // The workbench's extra docks and dialogs, kept out of main_window.cpp: the Qt 3D attitude and
-// orbit views fed from the frames (issue 8), the breakpoints dialog, the plots and the scheduler.
+// orbit views fed from the frames (issue 8), the breakpoints dialog, the plots, the scheduler and
+// the serial OBC panel (issue 9).
 // The main window creates it with its docks and forwards the scenario's lifecycle and the frames.
 
 #include <QObject>
@@ -28,6 +29,7 @@ class BreakpointsDialog;
 class PlotDocks;
 class PlotPanel;
 class SchedulerPanel;
+class SerialObcPanel;
 class Views3DFeeder;
 
 class WorkbenchPanels : public QObject {
@@ -37,6 +39,7 @@ class WorkbenchPanels : public QObject {
 
     void scenarioClosed();  // before another one opens
     void scenarioLoaded();
+    void layoutRestored();  // after the main window restored the dock layout
     void showFrame(const views::SimulationFrame& frame);
     void breakpointHit(const QString& message);
 
@@ -49,6 +52,7 @@ class WorkbenchPanels : public QObject {
     PlotPanel* plots() const;  // the first plot
     PlotDocks* plotDocks() const { return plotDocks_; }
     SchedulerPanel* scheduler() const { return scheduler_; }
+    SerialObcPanel* serialObc() const { return serialObc_; }
     QDockWidget* plotsDock() const;
 
   private:
@@ -68,6 +72,8 @@ class WorkbenchPanels : public QObject {
     BreakpointsDialog* breakpoints_;
     PlotDocks* plotDocks_;
     SchedulerPanel* scheduler_;
+    SerialObcPanel* serialObc_;
+    QDockWidget* serialObcDock_;
     QAction* breakpointsAction_;
 };
 
