@@ -82,7 +82,7 @@ bool parseJournal(std::string_view text, const std::string& fileName,
         if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
         ++lineNumber;
         start = end + 1;
-        const std::size_t hash = line.find('#');
+        const std::size_t hash = commentStart(line);
         if (hash != std::string_view::npos) line = line.substr(0, hash);
         Cursor cursor{line};
         cursor.skipSpaces();

@@ -118,4 +118,19 @@ std::string formatDouble(double value) {
     return std::string(buffer.data(), end);
 }
 
+std::size_t commentStart(std::string_view line) {
+    bool quoted = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+        const char c = line[i];
+        if (quoted && c == '\\') {
+            ++i;  // an escaped quote or backslash stays inside the string
+        } else if (c == '"') {
+            quoted = !quoted;
+        } else if (c == '#' && !quoted) {
+            return i;
+        }
+    }
+    return std::string_view::npos;
+}
+
 }  // namespace leme

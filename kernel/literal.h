@@ -30,6 +30,9 @@ std::optional<Literal> parseLiteral(std::string_view text, LiteralError* error =
 
 // The double-quoted form of a string that parseLiteral reads back to the same text.
 std::string quoteString(std::string_view text);
+// Where a line's comment starts: the first '#' outside a double-quoted string (npos if none), so
+// a quoted value may hold '#'.
+std::size_t commentStart(std::string_view line);
 
 // Shortest text that reads back to exactly the same double ("0.1", "1e+300", "-0").
 std::string formatDouble(double value);

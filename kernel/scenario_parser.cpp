@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "kernel/literal.h"
+
 namespace leme {
 
 std::string formatError(const SourceLocation& where, const std::string& message) {
@@ -54,7 +56,7 @@ class FileParser {
         while (std::getline(in, raw)) {
             ++number;
             if (!raw.empty() && raw.back() == '\r') raw.pop_back();
-            if (auto hash = raw.find('#'); hash != std::string::npos) raw.erase(hash);
+            if (auto hash = commentStart(raw); hash != std::string::npos) raw.erase(hash);
             std::size_t indent = raw.find_first_not_of(" \t");
             if (indent == std::string::npos) continue;
             while (!raw.empty() && (raw.back() == ' ' || raw.back() == '\t')) raw.pop_back();

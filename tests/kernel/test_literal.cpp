@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "kernel/journal.h"
 #include "kernel/literal.h"
 
 namespace leme {
@@ -38,6 +39,22 @@ TEST(Literal, DoublesRoundTripExactly) {
     EXPECT_EQ(formatDouble(3.986004418e14), "398600441800000");
     EXPECT_EQ(formatDouble(1e300), "1e+300");
     EXPECT_EQ(formatDouble(2.5e-7), "2.5e-07");
+}
+
+// A '#' starts a comment only outside a quoted string (a device path may hold one).
+TEST(Literal, CommentsStartOutsideQuotes) {
+    EXPECT_EQ(commentStart("set A.B 1 # why"), 10u);
+    EXPECT_EQ(commentStart(R"(set A.B "/dev/x#1" # why)"), 19u);
+    EXPECT_EQ(commentStart(R"(set A.B "a\"#b")"), std::string_view::npos);
+    EXPECT_EQ(commentStart("no comment"), std::string_view::npos);
+    std::vector<JournalEntry> entries;
+    std::string error;
+    ASSERT_TRUE(parseJournal("0.5 set ObcIF.ObcIF_P_Device \"/dev/serial#2\"  # the second port\n",
+                             "j.journal", entries, error))
+        << error;
+    ASSERT_EQ(entries.size(), 1u);
+    ASSERT_TRUE(entries[0].command.value.isString);
+    EXPECT_EQ(entries[0].command.value.items.at(0), "/dev/serial#2");
 }
 
 }  // namespace leme
