@@ -20,9 +20,21 @@ constexpr OpName kOps[] = {
     {">=", BreakOp::GreaterEqual}, {"==", BreakOp::Equal},        {"!=", BreakOp::NotEqual},
     {"crosses", BreakOp::Crosses}, {"changes", BreakOp::Changes}, {"runs", BreakOp::Runs}};
 
+// A string has no number to compare, but "changes" must see a new text: its FNV-1a hash, cut to
+// the 53 bits a double holds exactly, stands for it.
+double textFingerprint(const std::string& text) {
+    std::uint64_t hash = 14695981039346656037ull;
+    for (unsigned char c : text) hash = (hash ^ c) * 1099511628211ull;
+    return static_cast<double>(hash >> 11);
+}
+
 std::vector<double> currentValues(const BreakRule& rule) {
     std::vector<double> values;
     if (!rule.field) return values;
+    if (rule.field->type() == FieldType::String) {
+        values.push_back(textFingerprint(rule.field->valueText()));
+        return values;
+    }
     if (rule.element) {
         values.push_back(rule.field->elementAsDouble(*rule.element));
     } else {
@@ -72,6 +84,10 @@ Result resolve(BreakRule& rule, const Simulator& sim) {
     if (rule.element && (*rule.element >= rule.field->count() || rule.field->count() == 1)) {
         return Result::failure(rule.path + ": element [" + std::to_string(*rule.element) +
                                "] does not exist");
+    }
+    if (rule.field->type() == FieldType::String && rule.op != BreakOp::Changes) {
+        return Result::failure(rule.text + ": a string field can only be watched with \"" +
+                               rule.path + " changes\"");
     }
     if (rule.op != BreakOp::Changes && !rule.element && rule.field->count() != 1) {
         return Result::failure(rule.text + ": compare one element, like " + rule.path + "[0]");

@@ -142,4 +142,30 @@ TEST(StringField, CsvQuotesTheTextAsRfc4180) {
     EXPECT_EQ(CsvRecorder::row(0, {f}, values), "0,\"a,\"\"b\"\"\"");
 }
 
+// "changes" on a string field fires when its text changes, and only then; comparing a string with
+// a number is refused with the rule that works.
+TEST(StringField, ABreakpointSeesTheTextChange) {
+    OnePort t;
+    t.sim->scheduler().schedule(
+        t.sim->scheduler().addTask("Main", {t.sim->findEntryPoint("S.Step")}), 0, 100'000'000, -1);
+    BreakRule rule;
+    std::string error;
+    ASSERT_TRUE(parseBreakRule("S.Y_Status changes", rule, error)) << error;
+    ASSERT_TRUE(t.sim->breakpoints().add(Breakpoint{"device", {rule}, false, true}, *t.sim));
+    ASSERT_TRUE(t.sim->run(1'000'000'000));  // "/dev/null" copied at 0: a change from ""
+    EXPECT_EQ(t.sim->simulationTime(), 0);
+    ASSERT_TRUE(t.sim->run(500'000'000));  // the same text every step: no hit
+    EXPECT_EQ(t.sim->simulationTime(), 500'000'000);
+    ASSERT_TRUE(t.sim->execute({SteeringAction::Set, "S.P_Device", lit("\"/dev/ttyACM0\"")}));
+    ASSERT_TRUE(t.sim->run(1'000'000'000));
+    EXPECT_EQ(t.sim->simulationTime(), 600'000'000);  // the next step copies the new text
+
+    BreakRule compare;
+    ASSERT_TRUE(parseBreakRule("S.Y_Status > 3", compare, error)) << error;
+    const Result refused =
+        t.sim->breakpoints().add(Breakpoint{"bad", {compare}, false, true}, *t.sim);
+    ASSERT_FALSE(refused);
+    EXPECT_NE(refused.message.find("S.Y_Status changes"), std::string::npos) << refused.message;
+}
+
 }  // namespace leme
