@@ -25,7 +25,8 @@ struct FieldString {
         chars.fill('\0');
         std::memcpy(chars.data(), text.data(), text.size() < kMaxLength ? text.size() : kMaxLength);
     }
-    std::string_view view() const { return {chars.data(), std::strlen(chars.data())}; }
+    // Bounded: a buffer read from a damaged file need not hold its terminating NUL.
+    std::string_view view() const { return {chars.data(), strnlen(chars.data(), chars.size())}; }
     std::string str() const { return std::string(view()); }
     bool empty() const { return chars[0] == '\0'; }
     bool operator==(const FieldString& other) const { return view() == other.view(); }

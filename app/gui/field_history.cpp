@@ -19,7 +19,8 @@ void FieldHistory::setLayout(const views::FrameLayout* layout) {
     if (!layout) return;
     for (std::size_t f = 0; f < layout->fieldCount(); ++f) {
         const std::size_t count = layout->field(f).count();
-        if (count == 0 || count > kMaxElementsPerField) {
+        const bool numeric = layout->field(f).elementKind() != ElementKind::Text;
+        if (!numeric || count == 0 || count > kMaxElementsPerField) {
             firstColumn_.push_back(kNotKept);
             continue;
         }
@@ -31,7 +32,7 @@ void FieldHistory::setLayout(const views::FrameLayout* layout) {
 }
 
 void FieldHistory::record(const views::SimulationFrame& frame) {
-    if (!layout_ || !layout_->holds(frame)) return;
+    if (paused_ || !layout_ || !layout_->holds(frame)) return;
     std::lock_guard lock(mutex_);
     const Nanoseconds t = frame.simulationTime;
     if (!times_.empty() && t < times_.back()) {  // the past was rewritten: start again

@@ -8,6 +8,7 @@
 
 #include <QList>
 #include <QPointF>
+#include <atomic>
 #include <cstddef>
 #include <mutex>
 #include <optional>
@@ -27,6 +28,8 @@ class FieldHistory {
     void setLayout(const views::FrameLayout* layout);
     // On the simulation thread, with a frame just captured.
     void record(const views::SimulationFrame& frame);
+    // While a session plays back, the frames are recordings, not the run: they are not kept.
+    void setPaused(bool paused) { paused_ = paused; }
 
     // On any thread: the recorded (time s, value) points of one element, oldest first.
     QList<QPointF> series(std::size_t fieldIndex, std::size_t element) const;
@@ -45,6 +48,7 @@ class FieldHistory {
     std::vector<Nanoseconds> times_;
     std::vector<double> values_;  // sample-major: values_[sample * columns + column]
     Nanoseconds spacing_ = 0;
+    std::atomic<bool> paused_ = false;
 };
 
 }  // namespace leme::gui

@@ -210,6 +210,9 @@ void MainWindow::createHistoryDock() {
         statusBar()->showMessage(tr("Session: %1").arg(message), kStatusMessageMs);
     });
     connect(sessions_, &SessionController::changed, this, &MainWindow::refreshState);
+    connect(sessions_, &SessionController::changed, this, [this] {
+        panels_->plotDocks()->setFrozen(sessions_->mode() == SessionController::Mode::Playback);
+    });
 }
 
 QDockWidget* MainWindow::addPanel(QWidget* panel, const QString& title, const QString& objectName,
@@ -266,6 +269,15 @@ void MainWindow::createMenus() {
     for (QDockWidget* dock : findChildren<QDockWidget*>()) {
         viewMenu_->addAction(dock->toggleViewAction());
     }
+    // Plots opened later are listed with the first.
+    QAction* firstPlot = panels_->plotsDock()->toggleViewAction();
+    connect(panels_->plotDocks(), &panels::PlotDocks::dockAdded, this,
+            [this, firstPlot](QDockWidget* dock) {
+                const auto actions = viewMenu_->actions();
+                const qsizetype at = actions.indexOf(firstPlot);
+                QAction* before = at >= 0 && at + 1 < actions.size() ? actions[at + 1] : nullptr;
+                viewMenu_->insertAction(before, dock->toggleViewAction());
+            });
     QMenu* bound = viewMenu_->addMenu(tr("&Bound widgets"));
     bindings_->setMenu(bound);
     viewMenu_->addAction(panels_->plotDocks()->newPlotAction());
@@ -290,6 +302,7 @@ void MainWindow::createMenus() {
     connect(resetLayout, &QAction::triggered, this, [this] {
         if (worker_->isReady()) {
             LayoutStore(worker_->scenario()).forgetUserLayout();
+            bindings_->save();  // the bound widgets on screen stay the user's
             restoreLayout();
         } else {
             restoreState(defaultLayout_);

@@ -43,6 +43,7 @@ void SimulationWorker::threadBody(const QString& scenario, int generation) {
         layout_ = views::FrameLayout(sim->fields());
         history_.setLayout(&layout_);
         epoch_ = sim->timeKeeper().epoch();
+        identity_ = sim->identity();
         speed_ = sim->timeKeeper().speed();
         sim->addInstantObserver([this, sim](Nanoseconds time) {
             captureFrame();

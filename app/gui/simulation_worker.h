@@ -50,7 +50,10 @@ class SimulationWorker : public QObject, public views::CommandSender {
     const views::SimulationFrame& frame() const { return front_; }
     // The recent past of the plottable fields, recorded on the simulation thread.
     const FieldHistory& history() const { return history_; }
+    FieldHistory& history() { return history_; }
     TaiNanoseconds epoch() const { return epoch_; }
+    // The scenario's identity (Simulator::identity), taken on the simulation thread at load.
+    std::uint64_t identity() const { return identity_; }
     SimulatorState state() const;
     Speed speed() const { return speed_; }
 
@@ -95,6 +98,7 @@ class SimulationWorker : public QObject, public views::CommandSender {
     views::FrameLayout layout_;
     FieldHistory history_;
     TaiNanoseconds epoch_ = 0;
+    std::uint64_t identity_ = 0;
     QString scenario_;
     int openGeneration_ = 0;  // a load that finishes after close() or a newer open() is dropped
     bool loading_ = false;

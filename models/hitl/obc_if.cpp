@@ -210,6 +210,8 @@ void ObcIF::step() {
     takeCommands(now);
     sendSensors(now);
     publishStats();
+    // After a restore or a branch to an earlier time, the last command cannot be in the future.
+    if (now < lastCommandTime_) lastCommandTime_ = now;
     commandAge_ = nanosecondsToSeconds(now - lastCommandTime_);
     if (connect_ && !device_.empty() && !linkFault_ && commandAge_ > timeout_) {
         linkFault_ = true;

@@ -101,13 +101,16 @@ void SerialLink::run() {
             lastOpenError_.clear();
             parser_.size = 0;  // counters stay: the statistics are for the whole run
             open_ = true;
+            connectedAt_ = Clock::now();
             {
                 std::lock_guard lock(mutex_);
-                ++stats_.connections;
+                if (!flapping_) ++stats_.connections;
                 outgoing_.clear();  // samples queued while closed are stale
             }
-            log(LogLevel::Info, "connected to " + settings.device + " at " +
-                                    std::to_string(settings.baud) + " bit/s");
+            if (!flapping_) {
+                log(LogLevel::Info, "connected to " + settings.device + " at " +
+                                        std::to_string(settings.baud) + " bit/s");
+            }
         }
 
         {
@@ -130,11 +133,25 @@ void SerialLink::run() {
         std::uint8_t buffer[256];
         const long n = port_.read(buffer, sizeof buffer, 5);
         if (n < 0) {
-            closePort(settings.device + " is gone; reconnecting");
-            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+            // A pseudo-terminal without its other end opens and hangs up at once, over and over:
+            // say so once, then retry quietly (and slower) until bytes flow.
+            const bool atOnce = Clock::now() - connectedAt_ < std::chrono::seconds(1);
+            closePort(flapping_ ? std::string()
+                      : atOnce  ? settings.device + " hangs up (no peer yet); retrying"
+                                : settings.device + " is gone; reconnecting");
+            flapping_ = flapping_ || atOnce;
+            std::this_thread::sleep_for(std::chrono::milliseconds(flapping_ ? 500 : 100));
             continue;
         }
         const auto now = Clock::now();
+        if (n > 0 && flapping_) {
+            flapping_ = false;
+            {
+                std::lock_guard lock(mutex_);
+                ++stats_.connections;
+            }
+            log(LogLevel::Info, "connected to " + settings.device + ": the peer answers");
+        }
         if (n == 0) {
             // 50 ms of silence (a frame takes 6 ms at 115 200 bit/s): a partial frame is dead.
             if (now - lastByte > std::chrono::milliseconds(50)) obc_parser_idle(&parser_);

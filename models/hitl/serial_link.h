@@ -79,6 +79,8 @@ class SerialLink {
     obc_parser parser_{};
     Clock::time_point sentAt_[256]{};  // by sensor sequence number & 255
     std::string lastOpenError_;
+    bool flapping_ = false;  // opened and hung up at once: retried quietly until bytes come
+    std::chrono::steady_clock::time_point connectedAt_;
 
     std::atomic<bool> open_{false};
     std::atomic<bool> stop_{false};

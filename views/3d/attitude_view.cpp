@@ -227,6 +227,7 @@ void AttitudeView::followCamera() {
 
 void AttitudeView::loadBodyMesh(const QString& path, float scale, const QVector3D& offset) {
     if (path.isEmpty()) {
+        meshWatcher_.setFuture(QFuture<MeshData>());  // a load still running is dropped
         setBodyMesh(MeshData{});
         return;
     }

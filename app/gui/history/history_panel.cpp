@@ -143,6 +143,12 @@ HistoryPanel::HistoryPanel(SessionController& controller, QWidget* parent)
     box->addWidget(saveNote_, 0, Qt::AlignRight);
 
     connect(&controller_, &SessionController::changed, this, &HistoryPanel::rebuild);
+    // Node ids repeat across sessions ("0" is every root): a note belongs to its session.
+    connect(&controller_, &SessionController::aboutToSwitch, this, [this] {
+        if (hasUnsavedNote()) saveNote();
+        noteNode_.clear();
+        noteSession_.clear();
+    });
     connect(&controller_, &SessionController::playbackMoved, this, &HistoryPanel::showTime);
     rebuild();
 }
@@ -209,8 +215,11 @@ void HistoryPanel::rebuild() {
             break;
     }
     // The editor follows the current node, unless the user is in the middle of a note.
-    if (controller_.currentNode() != noteNode_ && !hasUnsavedNote()) {
+    const bool otherNode =
+        controller_.currentNode() != noteNode_ || controller_.directory() != noteSession_;
+    if (otherNode && !hasUnsavedNote()) {
         noteNode_ = controller_.currentNode();
+        noteSession_ = controller_.directory();
         note_->setPlainText(controller_.note(noteNode_));
         note_->document()->setModified(false);
     }

@@ -66,7 +66,8 @@ class HistoryPanel : public QWidget {
     QLineEdit* title_;
     QPlainTextEdit* note_;
     QPushButton* saveNote_;
-    QString noteNode_;  // the node whose note is in the editor
+    QString noteNode_;     // the node whose note is in the editor
+    QString noteSession_;  // and its session folder
     bool rebuilding_ = false;
     bool draggingHorizon_ = false;
 };

@@ -52,6 +52,24 @@ SessionController::~SessionController() = default;
 
 void SessionController::fail(const QString& message) { Q_EMIT failed(message); }
 
+void SessionController::setMode(Mode mode) {
+    mode_ = mode;
+    // Played-back frames are recordings: the field history keeps only the run.
+    worker_.history().setPaused(mode == Mode::Playback);
+}
+
+void SessionController::resetClosed() {
+    setPlaying(false);
+    shared_.reset();
+    pendingShared_.reset();
+    setMode(Mode::Closed);
+    nodes_.clear();
+    notes_.clear();
+    current_.clear();
+    directory_.clear();
+    scenario_.clear();
+}
+
 void SessionController::onWorkerClosing() {
     // The simulation thread has stopped: what it owned can be finished here.
     if (!shared_) return;
@@ -63,6 +81,7 @@ void SessionController::onWorkerClosing() {
 void SessionController::record(const QString& directory, const QString& title) {
     if (!worker_.isReady()) return fail(tr("Open a scenario first."));
     if (mode_ == Mode::Playback) return fail(tr("Branch from the playback to record live."));
+    Q_EMIT aboutToSwitch();
     auto next = std::make_shared<Shared>();
     auto out = std::make_shared<SessionSnapshot>();
     const std::string dir = directory.toStdString();
@@ -91,14 +110,21 @@ void SessionController::record(const QString& directory, const QString& title) {
         },
         [self, next, out, directory](const Result& result) {
             if (!self) return;
-            if (!result.ok) return self->fail(QString::fromStdString(result.message));
+            if (!result.ok) {
+                // A recording that was running has been ended first: say so.
+                if (self->mode_ == Mode::Recording) {
+                    self->setMode(Mode::Live);
+                    Q_EMIT self->changed();
+                }
+                return self->fail(QString::fromStdString(result.message));
+            }
             self->shared_ = next;
             self->directory_ = QDir(directory).absolutePath();
             self->scenario_ = self->worker_.scenario();
             self->nodes_ = out->nodes;
             self->notes_.clear();
             self->current_ = QStringLiteral("0");
-            self->mode_ = Mode::Recording;
+            self->setMode(Mode::Recording);
             self->firstTime_ = self->lastTime_ = self->playbackTime_ = out->time;
             Q_EMIT self->changed();
         });
@@ -110,7 +136,9 @@ void SessionController::open(const QString& directory) {
         Q_EMIT opened(false, QString::fromStdString(r.message));
         return;
     }
+    Q_EMIT aboutToSwitch();
     setPlaying(false);
+    current_.clear();
     pending_ = Pending::Open;
     const QString scenario = QString::fromStdString(next->session.scenario());
     directory_ = QDir(directory).absolutePath();
@@ -125,7 +153,7 @@ void SessionController::open(const QString& directory) {
 }
 
 void SessionController::close() {
-    setPlaying(false);
+    Q_EMIT aboutToSwitch();
     if (shared_ && worker_.isReady()) {
         auto shared = shared_;
         worker_.runTask(
@@ -136,12 +164,7 @@ void SessionController::close() {
             },
             {});
     }
-    shared_.reset();
-    mode_ = Mode::Closed;
-    nodes_.clear();
-    notes_.clear();
-    current_.clear();
-    directory_.clear();
+    resetClosed();
     Q_EMIT changed();
 }
 
@@ -151,17 +174,13 @@ void SessionController::onLoaded(bool ok) {
     if (pending == Pending::None) {
         // Another scenario was opened by the user: the session stays on disk, closed here.
         if (mode_ != Mode::Closed) {
-            shared_.reset();
-            mode_ = Mode::Closed;
-            nodes_.clear();
-            current_.clear();
+            resetClosed();
             Q_EMIT changed();
         }
         return;
     }
     if (!ok) {
-        pendingShared_.reset();
-        mode_ = Mode::Closed;
+        resetClosed();
         Q_EMIT changed();
         if (pending == Pending::Open) Q_EMIT opened(false, tr("its scenario could not be loaded"));
         return;
@@ -171,20 +190,18 @@ void SessionController::onLoaded(bool ok) {
         return;
     }
     shared_ = std::move(pendingShared_);
-    const Simulator* sim = worker_.simulator();
-    if (sim->identity() != shared_->session.identity()) {
+    if (worker_.identity() != shared_->session.identity()) {
         const QString message =
             tr("the scenario %1 has changed since this session was recorded (models, fields or "
                "tasks differ)")
                 .arg(QString::fromStdString(shared_->session.scenario()));
-        shared_.reset();
-        mode_ = Mode::Closed;
+        resetClosed();
         Q_EMIT changed();
         Q_EMIT opened(false, message);
         return;
     }
     scenario_ = worker_.scenario();
-    mode_ = Mode::Live;
+    setMode(Mode::Live);
     Q_EMIT changed();
     Q_EMIT opened(true, QString());
     if (!nodes_.empty()) select(QString::fromStdString(nodes_.front().id));
@@ -202,10 +219,11 @@ void SessionController::select(const QString& node) {
     worker_.runTask(
         [shared, out, id, factor](Simulator& sim) {
             if (Result r = shared->stopRecording(); !r) return r;
-            shared->playback.reset();
+            // The new node's history first: if it cannot open, what played before stays.
             auto history = std::make_unique<SessionHistory>();
             if (Result r = history->open(shared->session, id); !r) return r;
             if (history->empty()) return Result::failure("node " + id + " has no frames yet");
+            shared->playback.reset();
             shared->history = std::move(history);
             shared->playback = std::make_unique<Playback>(sim, *shared->history);
             shared->playback->setFactor(factor);
@@ -221,14 +239,14 @@ void SessionController::select(const QString& node) {
             if (!result.ok) {
                 // The recording (if any) was ended before the history failed to open.
                 if (self->mode_ == Mode::Recording) {
-                    self->mode_ = Mode::Live;
+                    self->setMode(Mode::Live);
                     Q_EMIT self->changed();
                 }
                 return self->fail(QString::fromStdString(result.message));
             }
             self->nodes_ = out->nodes;
             self->current_ = node;
-            self->mode_ = Mode::Playback;
+            self->setMode(Mode::Playback);
             self->firstTime_ = out->first;
             self->lastTime_ = out->last;
             self->playbackTime_ = out->time;
@@ -262,11 +280,20 @@ void SessionController::postSeek(Nanoseconds target, bool relative) {
             self->playbackTime_ = out->time;
             if (!result.ok) self->setPlaying(false);  // reached either end of the recording
             Q_EMIT self->playbackMoved(out->time);
+            if (self->queuedSeek_) {
+                const Nanoseconds next = *self->queuedSeek_;
+                self->queuedSeek_.reset();
+                self->postSeek(next, false);
+            }
         });
 }
 
 void SessionController::seek(Nanoseconds t) {
-    seekInFlight_ = false;  // a user's jump wins over a tick in flight
+    // A slider dragged across the horizon asks faster than seeks answer: only the latest waits.
+    if (seekInFlight_) {
+        queuedSeek_ = t;
+        return;
+    }
     postSeek(t, false);
 }
 
@@ -363,14 +390,14 @@ void SessionController::startBranch() {
         [self, out](const Result& result) {
             if (!self) return;
             if (!result.ok) {
-                self->mode_ = Mode::Live;
+                self->setMode(Mode::Live);
                 Q_EMIT self->changed();
                 return self->fail(
                     tr("The branch failed: %1").arg(QString::fromStdString(result.message)));
             }
             self->nodes_ = out->nodes;
             self->current_ = QString::fromStdString(out->nodes.back().id);
-            self->mode_ = Mode::Recording;
+            self->setMode(Mode::Recording);
             self->firstTime_ = self->lastTime_ = self->playbackTime_ = out->time;
             Q_EMIT self->changed();
         });
@@ -382,23 +409,23 @@ void SessionController::setTitle(const QString& node, const QString& title) {
     auto out = std::make_shared<SessionSnapshot>();
     const std::string id = node.toStdString();
     const std::string text = title.toStdString();
-    auto apply = [shared, out, id, text]() {
-        const SessionNode* found = shared->session.find(id);
-        if (!found) return Result::failure("no node " + id);
-        SessionNode changedNode = *found;
-        changedNode.title = text;
-        if (Result r = shared->session.saveNode(changedNode); !r) return r;
-        out->nodes = shared->session.nodes();
-        return Result::success();
-    };
     QPointer<SessionController> self(this);
-    worker_.runTask([apply](Simulator&) { return apply(); },
-                    [self, out](const Result& result) {
-                        if (!self) return;
-                        if (!result.ok) return self->fail(QString::fromStdString(result.message));
-                        self->nodes_ = out->nodes;
-                        Q_EMIT self->changed();
-                    });
+    worker_.runTask(
+        [shared, out, id, text](Simulator&) {
+            const SessionNode* found = shared->session.find(id);
+            if (!found) return Result::failure("no node " + id);
+            SessionNode renamed = *found;
+            renamed.title = text;
+            if (Result r = shared->session.saveNode(renamed); !r) return r;
+            out->nodes = shared->session.nodes();
+            return Result::success();
+        },
+        [self, out](const Result& result) {
+            if (!self) return;
+            if (!result.ok) return self->fail(QString::fromStdString(result.message));
+            self->nodes_ = out->nodes;
+            Q_EMIT self->changed();
+        });
 }
 
 void SessionController::setNote(const QString& node, const QString& text) {

@@ -15,6 +15,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "kernel/session.h"
@@ -71,6 +72,8 @@ class SessionController : public QObject {
     double factor() const { return factor_; }
 
   Q_SIGNALS:
+    // Before another session (or none) takes this one's place: last chance to save a note.
+    void aboutToSwitch();
     void opened(bool ok, const QString& message);
     void changed();  // the nodes, the mode or the current node
     void playbackMoved(leme::Nanoseconds time);
@@ -84,6 +87,8 @@ class SessionController : public QObject {
     void tick();
     void postSeek(Nanoseconds target, bool relative);
     void fail(const QString& message);
+    void setMode(Mode mode);
+    void resetClosed();  // no session: mode, nodes, notes, current node, folder
 
     SimulationWorker& worker_;
     Opener opener_;
@@ -101,6 +106,7 @@ class SessionController : public QObject {
     double factor_ = 1.0;
     bool playing_ = false;
     bool seekInFlight_ = false;
+    std::optional<Nanoseconds> queuedSeek_;  // the latest jump asked for while one was in flight
     QTimer playTimer_;
     QElapsedTimer wallClock_;
 

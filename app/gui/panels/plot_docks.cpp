@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QDockWidget>
 #include <QMainWindow>
+#include <algorithm>
 
 #include "app/gui/panels/plot_panel.h"
 
@@ -36,6 +37,7 @@ PlotPanel* PlotDocks::addPlot() {
     plots_.push_back(plot);
     docks_.push_back(dock);
     if (!current_) current_ = plot;
+    Q_EMIT dockAdded(dock);
     return plot;
 }
 
@@ -60,6 +62,7 @@ void PlotDocks::setFrameLayout(const views::FrameLayout* layout) {
 }
 
 void PlotDocks::showFrame(const views::SimulationFrame& frame) {
+    if (frozen_) return;
     for (PlotPanel* plot : plots_) {
         if (plot->seriesCount() > 0) plot->showFrame(frame);
     }
@@ -72,7 +75,15 @@ QVariantList PlotDocks::fieldLists() const {
 }
 
 void PlotDocks::restoreFieldLists(const QVariantList& lists) {
-    while (plots_.size() < std::size_t(lists.size())) addPlot();
+    const std::size_t wanted = std::max<std::size_t>(1, std::size_t(lists.size()));
+    while (plots_.size() > wanted) {
+        delete docks_.back();  // the plot and the dock's menu action go with it
+        docks_.pop_back();
+        plots_.pop_back();
+    }
+    current_ = plots_.front();
+    for (PlotPanel* plot : plots_) plot->setFrameLayout(layout_);  // no fields left over
+    while (plots_.size() < wanted) addPlot();
     for (std::size_t i = 0; i < plots_.size(); ++i) {
         if (i >= std::size_t(lists.size())) break;
         for (const QString& path : lists[qsizetype(i)].toStringList()) plots_[i]->addField(path);

@@ -40,11 +40,16 @@ class PlotDocks : public QObject {
 
     void setFrameLayout(const views::FrameLayout* layout);
     void showFrame(const views::SimulationFrame& frame);
+    // While a session plays back, the plots keep the live run instead of the recording's frames.
+    void setFrozen(bool frozen) { frozen_ = frozen; }
 
-    // The fields of every plot (a list of string lists), and back: restoring creates the plots
-    // the layout names, so QMainWindow::restoreState finds their docks.
+    // The fields of every plot (a list of string lists), and back: restoring makes exactly the
+    // plots the layout names (at least one), so QMainWindow::restoreState finds their docks.
     QVariantList fieldLists() const;
     void restoreFieldLists(const QVariantList& lists);
+
+  Q_SIGNALS:
+    void dockAdded(QDockWidget* dock);  // for the View menu
 
   private:
     QMainWindow* window_;
@@ -53,6 +58,7 @@ class PlotDocks : public QObject {
     std::vector<PlotPanel*> plots_;
     std::vector<QDockWidget*> docks_;
     PlotPanel* current_ = nullptr;
+    bool frozen_ = false;
     QAction* newPlot_;
 };
 
