@@ -210,9 +210,8 @@ void MainWindow::createHistoryDock() {
         statusBar()->showMessage(tr("Session: %1").arg(message), kStatusMessageMs);
     });
     connect(sessions_, &SessionController::changed, this, &MainWindow::refreshState);
-    connect(sessions_, &SessionController::changed, this, [this] {
-        panels_->plotDocks()->setFrozen(sessions_->mode() == SessionController::Mode::Playback);
-    });
+    connect(sessions_, &SessionController::showingRecording, panels_->plotDocks(),
+            &panels::PlotDocks::setFrozen);
 }
 
 QDockWidget* MainWindow::addPanel(QWidget* panel, const QString& title, const QString& objectName,

@@ -19,6 +19,9 @@
 
 #include "app/gui/history/history_panel.h"
 #include "app/gui/history/session_controller.h"
+#include "app/gui/panels/plot_docks.h"
+#include "app/gui/panels/plot_panel.h"
+#include "app/gui/panels/workbench_panels.h"
 #include "gui_test_support.h"
 
 using namespace leme;
@@ -173,6 +176,44 @@ class HistoryTest : public QObject {
         QTRY_COMPARE(sessions->playbackTime(), seconds(3.0));
         QVERIFY(std::abs(kernelNumber(*window.worker(), "Spring.Osc_Y_Position") -
                          std::cos(kSpringOmega * 3.0)) < 1e-12);
+    }
+
+    // Node ids repeat across sessions ("0" is every root): an unsaved note goes to its own
+    // session when another opens, and the editor then shows the other session's note. Playback
+    // leaves the plots (the live run) as they were.
+    void aNoteStaysWithItsSessionAndPlotsKeepTheRun() {
+        MainWindow window;
+        window.show();
+        QVERIFY(testing::openAndWait(window, testing::scenarioPath("testing")));
+        SessionController* sessions = window.sessions();
+        const QString second = QDir(work_.path()).filePath(QStringLiteral("second"));
+        sessions->record(second, QStringLiteral("short run"));
+        QTRY_COMPARE(sessions->mode(), Mode::Recording);
+        QVERIFY(runTo(*window.worker(), 1.0));
+        panels::PlotDocks* plots = window.panels()->plotDocks();
+        QVERIFY(plots->plotField(QStringLiteral("Spring.Osc_Y_Position")));
+        const int points = plots->first()->pointCount();
+        QVERIFY(points >= 11);  // 0 to 1 s every 0.1 s, from the field history
+        sessions->select(QStringLiteral("0"));
+        QTRY_COMPARE(sessions->mode(), Mode::Playback);
+        sessions->seek(seconds(0.5));
+        QTRY_COMPARE(sessions->playbackTime(), seconds(0.5));
+        QTest::qWait(100);
+        QCOMPARE(plots->first()->pointCount(), points);
+
+        HistoryPanel* panel = window.historyPanel();
+        QTest::keyClicks(panel->noteEdit(), QStringLiteral("about the short run"));
+        QVERIFY(panel->hasUnsavedNote());
+        QSignalSpy opened(sessions, &SessionController::opened);
+        window.openPath(sessionDir_);
+        QVERIFY(opened.wait(30000));
+        QTRY_COMPARE(sessions->mode(), Mode::Playback);
+        QCOMPARE(sessions->directory(), QDir(sessionDir_).absolutePath());
+        QTRY_COMPARE(panel->noteEdit()->toPlainText(), QString());  // the first session's root
+        QFile saved(QDir(second).filePath(QStringLiteral("nodes/0/note.txt")));
+        QVERIFY(saved.open(QIODevice::ReadOnly));
+        QCOMPARE(QString::fromUtf8(saved.readAll()), QStringLiteral("about the short run"));
+        QVERIFY(!QFile::exists(QDir(sessionDir_).filePath(QStringLiteral("nodes/0/note.txt"))));
     }
 
     void quittingWithAnUnsavedNoteAsks() {

@@ -54,8 +54,13 @@ void SessionController::fail(const QString& message) { Q_EMIT failed(message); }
 
 void SessionController::setMode(Mode mode) {
     mode_ = mode;
-    // Played-back frames are recordings: the field history keeps only the run.
-    worker_.history().setPaused(mode == Mode::Playback);
+    showRecording(mode == Mode::Playback);
+}
+
+void SessionController::showRecording(bool recording) {
+    // Played-back frames are recordings: the field history (and the plots) keep only the run.
+    worker_.history().setPaused(recording);
+    Q_EMIT showingRecording(recording);
 }
 
 void SessionController::resetClosed() {
@@ -210,7 +215,8 @@ void SessionController::onLoaded(bool ok) {
 void SessionController::select(const QString& node) {
     if (!shared_ || !worker_.isReady()) return;
     setPlaying(false);
-    worker_.hold();  // queued before the task: no instant runs between them
+    showRecording(true);  // before the task: its first frame is already a recording
+    worker_.hold();       // queued before the task: no instant runs between them
     auto shared = shared_;
     auto out = std::make_shared<SessionSnapshot>();
     const std::string id = node.toStdString();
@@ -238,10 +244,8 @@ void SessionController::select(const QString& node) {
             if (!self) return;
             if (!result.ok) {
                 // The recording (if any) was ended before the history failed to open.
-                if (self->mode_ == Mode::Recording) {
-                    self->setMode(Mode::Live);
-                    Q_EMIT self->changed();
-                }
+                self->setMode(self->mode_ == Mode::Recording ? Mode::Live : self->mode_);
+                Q_EMIT self->changed();
                 return self->fail(QString::fromStdString(result.message));
             }
             self->nodes_ = out->nodes;

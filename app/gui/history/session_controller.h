@@ -77,6 +77,9 @@ class SessionController : public QObject {
     void opened(bool ok, const QString& message);
     void changed();  // the nodes, the mode or the current node
     void playbackMoved(leme::Nanoseconds time);
+    // Whether the frames the worker sends are recordings (playback) rather than the run; said
+    // before the first played-back frame can arrive.
+    void showingRecording(bool recording);
     void failed(const QString& message);
 
   private:
@@ -88,6 +91,7 @@ class SessionController : public QObject {
     void postSeek(Nanoseconds target, bool relative);
     void fail(const QString& message);
     void setMode(Mode mode);
+    void showRecording(bool recording);
     void resetClosed();  // no session: mode, nodes, notes, current node, folder
 
     SimulationWorker& worker_;
