@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "kernel/field.h"
+#include "kernel/field_string.h"
 #include "kernel/simulator.h"
 
 namespace leme {
@@ -22,7 +23,7 @@ constexpr OpName kOps[] = {
 
 // A string has no number to compare, but "changes" must see a new text: its FNV-1a hash, cut to
 // the 53 bits a double holds exactly, stands for it.
-double textFingerprint(const std::string& text) {
+double textFingerprint(std::string_view text) {
     std::uint64_t hash = 14695981039346656037ull;
     for (unsigned char c : text) hash = (hash ^ c) * 1099511628211ull;
     return static_cast<double>(hash >> 11);
@@ -32,7 +33,9 @@ std::vector<double> currentValues(const BreakRule& rule) {
     std::vector<double> values;
     if (!rule.field) return values;
     if (rule.field->type() == FieldType::String) {
-        values.push_back(textFingerprint(rule.field->valueText()));
+        // The field is a view onto the model's own FieldString: read it in place.
+        const auto* text = reinterpret_cast<const FieldString*>(rule.field->data());
+        values.push_back(textFingerprint(text->view()));
         return values;
     }
     if (rule.element) {

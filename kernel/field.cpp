@@ -304,7 +304,7 @@ double Field::elementAsDouble(std::size_t element) const {
         case ElementKind::Double:
             return load<double>(p);
         case ElementKind::Text:
-            return 0.0;  // a string has no numeric value; plots and breakpoints see 0
+            return 0.0;  // a string has no numeric value (breakpoints fingerprint its text)
     }
     return 0.0;
 }

@@ -56,4 +56,11 @@ EventManager& Model::events() const {
     return services_->events;
 }
 
+Field& Model::field(const std::string& name) const {
+    for (const auto& f : fields_) {
+        if (f->name() == name) return *f;
+    }
+    throw std::logic_error(path() + ": missing field " + name);
+}
+
 }  // namespace leme

@@ -45,6 +45,9 @@ class Model : public ForcingListener {
     Model* parent() const { return parent_; }
     const std::vector<std::unique_ptr<Model>>& children() const { return children_; }
     const std::vector<std::unique_ptr<Field>>& fields() const { return fields_; }
+    // One of this model's own fields by name; a missing one is a programming error (throws),
+    // for composites wiring their children in configure().
+    Field& field(const std::string& name) const;
     const std::vector<std::unique_ptr<EntryPoint>>& entryPoints() const { return entryPoints_; }
 
     // Lifecycle, called by the kernel in this order.

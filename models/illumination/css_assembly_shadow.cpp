@@ -10,12 +10,6 @@
 namespace leme::models {
 
 namespace {
-Field& fieldOf(const Model& model, const std::string& name) {
-    for (const auto& f : model.fields()) {
-        if (f->name() == name) return *f;
-    }
-    throw std::logic_error(model.path() + ": missing field " + name);
-}
 
 // Vertex signs of CSS1..CSS8 (see the header).
 constexpr std::array<std::array<double, 3>, CssAssemblyShadow::kSensorCount> kVertexSigns{{
@@ -117,12 +111,12 @@ void CssAssemblyShadow::connect() {
     for (std::size_t i = 0; i < kSensorCount; ++i) {
         const CoarseSunSensor& s = *sensors_[i];
         intoSensor_[i] = {
-            FieldLink{&fieldOf(*this, "CSS_U_SunVector_B"), &fieldOf(s, "CSS_U_SunVector_B")},
-            FieldLink{&fieldOf(*this, "CSS_U_Irradiance"), &fieldOf(s, "CSS_U_Irradiance")},
-            FieldLink{&fieldOf(*this, "CSS_U_Albedo_B"), &fieldOf(s, "CSS_U_Albedo_B")},
+            FieldLink{&field("CSS_U_SunVector_B"), &s.field("CSS_U_SunVector_B")},
+            FieldLink{&field("CSS_U_Irradiance"), &s.field("CSS_U_Irradiance")},
+            FieldLink{&field("CSS_U_Albedo_B"), &s.field("CSS_U_Albedo_B")},
         };
-        panelShadowInput_[i] = &fieldOf(s, "CSS_U_PanelShadow");
-        albedoInput_[i] = &fieldOf(s, "CSS_U_AlbedoIrradiance");
+        panelShadowInput_[i] = &s.field("CSS_U_PanelShadow");
+        albedoInput_[i] = &s.field("CSS_U_AlbedoIrradiance");
     }
 }
 

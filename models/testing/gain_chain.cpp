@@ -6,14 +6,7 @@
 
 namespace leme::models {
 
-namespace {
-Field& fieldOf(const Model& model, const std::string& name) {
-    for (const auto& f : model.fields()) {
-        if (f->name() == name) return *f;
-    }
-    throw std::logic_error(model.path() + ": missing field " + name);
-}
-}  // namespace
+namespace {}  // namespace
 
 GainChain::GainChain(std::string name) : Model(std::move(name)) {
     first_ = static_cast<Gain*>(&addChild(std::make_unique<Gain>("G1")));
@@ -23,13 +16,14 @@ GainChain::GainChain(std::string name) : Model(std::move(name)) {
 void GainChain::publish(Publisher& p) {
     p.field("Chain_U_Input", input_, {.description = "input of G1", .kind = FieldKind::Input});
     p.field("Chain_Y_Output", output_, {.description = "output of G2", .kind = FieldKind::Output});
-    p.entryPoint("Step", [this] { step(); }, "run G1 then G2");
+    p.entryPoint(
+        "Step", [this] { step(); }, "run G1 then G2");
 }
 
 void GainChain::connect() {
-    intoFirst_ = {&fieldOf(*this, "Chain_U_Input"), &fieldOf(*first_, "Gain_U_Input")};
-    firstToSecond_ = {&fieldOf(*first_, "Gain_Y_Output"), &fieldOf(*second_, "Gain_U_Input")};
-    fromSecond_ = {&fieldOf(*second_, "Gain_Y_Output"), &fieldOf(*this, "Chain_Y_Output")};
+    intoFirst_ = {&field("Chain_U_Input"), &first_->field("Gain_U_Input")};
+    firstToSecond_ = {&first_->field("Gain_Y_Output"), &second_->field("Gain_U_Input")};
+    fromSecond_ = {&second_->field("Gain_Y_Output"), &field("Chain_Y_Output")};
 }
 
 void GainChain::step() {

@@ -23,6 +23,14 @@ struct SessionController::Shared {
     std::unique_ptr<SessionHistory> history;
     std::unique_ptr<Playback> playback;
 
+    // On the simulation thread: records `node` from now on.
+    Result startRecording(Simulator& sim, const SessionNode& node) {
+        recorder = std::make_unique<SessionRecorder>(sim, session, node);
+        Result r = recorder->start();
+        if (!r) recorder.reset();
+        return r;
+    }
+
     // On the simulation thread (or with it stopped).
     Result stopRecording() {
         if (!recorder) return Result::success();
@@ -103,10 +111,7 @@ void SessionController::record(const QString& directory, const QString& title) {
                 return r;
             }
             const Nanoseconds t = sim.simulationTime();
-            next->recorder = std::make_unique<SessionRecorder>(sim, next->session,
-                                                               SessionNode{"0", "", t, t, name});
-            if (Result r = next->recorder->start(); !r) {
-                next->recorder.reset();
+            if (Result r = next->startRecording(sim, SessionNode{"0", "", t, t, name}); !r) {
                 return r;
             }
             out->nodes = next->session.nodes();
@@ -382,11 +387,7 @@ void SessionController::startBranch() {
             const SessionNode parent = *found;  // a copy: adding the child reallocates the list
             if (Result r = prepareBranch(shared->session, parent, at, sim); !r) return r;
             SessionNode child{shared->session.nextChildId(parent.id), parent.id, at, at, title};
-            shared->recorder = std::make_unique<SessionRecorder>(sim, shared->session, child);
-            if (Result r = shared->recorder->start(); !r) {
-                shared->recorder.reset();
-                return r;
-            }
+            if (Result r = shared->startRecording(sim, child); !r) return r;
             out->nodes = shared->session.nodes();
             out->time = sim.simulationTime();
             return Result::success();
