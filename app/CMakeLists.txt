@@ -1,5 +1,6 @@
 # The applications: leme-cli (headless, no Qt) now; the leme GUI joins with the workbench.
-add_library(leme_cli_commands STATIC cli_models.cpp cli_options.cpp cli_run.cpp cli_session.cpp)
+add_library(leme_cli_commands STATIC cli_inspect.cpp cli_models.cpp cli_options.cpp cli_run.cpp
+  cli_session.cpp)
 target_link_libraries(leme_cli_commands PUBLIC leme_kernel PRIVATE leme_warnings)
 
 add_executable(leme-cli leme_cli.cpp)

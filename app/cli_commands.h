@@ -28,6 +28,8 @@ int driveRun(Simulator& sim, const Options& options, SessionRecorder* recorder);
 
 int commandValidate(const Options& options, const ModelRegistry& registry);
 int commandFields(const Options& options, const ModelRegistry& registry);
+int commandDeps(const Options& options, const ModelRegistry& registry);
+int commandDescribe(const Options& options, const ModelRegistry& registry);
 int commandRun(const Options& options, const ModelRegistry& registry);
 int commandTree(const Options& options);
 int commandBranch(const Options& options, const ModelRegistry& registry);

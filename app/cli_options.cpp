@@ -2,16 +2,23 @@
 
 #include <algorithm>
 
+#include "kernel/journal.h"
+
 namespace leme::cli {
 
 std::string usage() {
     return "usage:\n"
            "  leme-cli validate SCENARIO\n"
            "  leme-cli fields   SCENARIO\n"
+           "  leme-cli deps     SCENARIO PATH      # the fields PATH affects, one a line\n"
+           "  leme-cli describe SCENARIO PATH      # type, unit, kind, range, links of a field\n"
            "  leme-cli run      SCENARIO [--until SECONDS] "
            "[--mode afap|realtime|accelerated:FACTOR]\n"
            "                    [--epoch 2014-03-20T12:00:00Z] [--set PATH=VALUE]... "
            "[--force PATH=VALUE]...\n"
+           "                    [--unforce PATH]... [--trigger ENTRYPOINT]... "
+           "[--link 'FROM -> TO']...\n"
+           "                    [--unlink TO]... [--reschedule 'TASK PERIOD [OFFSET]']...\n"
            "                    [--journal FILE] [--record FILE.csv --fields GLOB[,GLOB...] "
            "[--every SECONDS]]\n"
            "                    [--print-final GLOB[,GLOB...]] [--write-journal FILE]\n"
@@ -26,7 +33,7 @@ std::string usage() {
            "  leme-cli export   SESSION --node NODE --fields GLOB[,GLOB...] --csv FILE\n"
            "  leme-cli models                     # the model reference (docs/models.md)\n"
            "SCENARIO is a scenario folder (its scenario.leme) or a .leme file; SESSION a folder\n"
-           "made by run --session.\n";
+           "made by run --session. Steering options apply at time 0, in the order given.\n";
 }
 
 std::vector<std::string> splitList(const std::string& text) {
@@ -61,9 +68,12 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
         return true;
     }
     const bool onSession = o.command == "tree" || o.command == "branch" || o.command == "export";
-    if (o.command != "validate" && o.command != "fields" && o.command != "run" && !onSession) {
+    const bool onField = o.command == "deps" || o.command == "describe";
+    if (o.command != "validate" && o.command != "fields" && o.command != "run" && !onSession &&
+        !onField) {
         error = "unknown command \"" + o.command +
-                "\" (expected validate, fields, run, tree, branch or export)";
+                "\" (expected validate, fields, deps, describe, run, tree, branch, export or "
+                "models)";
         return false;
     }
     if (args.size() < 2 || args[1].rfind("--", 0) == 0) {
@@ -71,15 +81,24 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
         return false;
     }
     o.scenario = args[1];
+    if (onField) {
+        if (args.size() != 3 || args[2].rfind("--", 0) == 0) {
+            error = o.command + " takes SCENARIO PATH (a field path, as leme-cli fields lists)";
+            return false;
+        }
+        o.fieldPath = args[2];
+        return true;
+    }
     bool haveFields = false;
     bool haveEvery = false;
     for (std::size_t i = 2; i < args.size(); ++i) {
         const std::string& flag = args[i];
         // Which command takes which option.
         static const std::vector<std::string> runOnly = {
-            "--mode",   "--epoch",   "--set",           "--force",       "--write-journal",
-            "--record", "--fields",  "--every",         "--snapshot-at", "--restore",
-            "--break",  "--session", "--snapshot-every"};
+            "--mode",    "--epoch",   "--set",           "--force",       "--write-journal",
+            "--record",  "--fields",  "--every",         "--snapshot-at", "--restore",
+            "--break",   "--session", "--snapshot-every", "--unforce",    "--trigger",
+            "--link",    "--unlink",  "--reschedule"};
         const bool forRun = o.command == "run";
         const bool forBranch =
             o.command == "branch" &&
@@ -99,13 +118,26 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
             return false;
         }
         const std::string& value = args[++i];
-        auto assignment = [&](std::vector<Assignment>& list) {
-            const auto eq = value.find('=');
-            if (eq == std::string::npos || eq == 0) {
-                error = flag + " " + value + ": expected PATH=VALUE";
+        // A steering option reads as the journal command of the same name; --set and --force
+        // take PATH=VALUE.
+        auto steering = [&](SteeringAction action) {
+            std::string words = value;
+            if (action == SteeringAction::Set || action == SteeringAction::Force) {
+                const auto eq = value.find('=');
+                if (eq == std::string::npos || eq == 0) {
+                    error = flag + " " + value + ": expected PATH=VALUE";
+                    return false;
+                }
+                words = value.substr(0, eq) + " " + value.substr(eq + 1);
+            }
+            SteeringOption option{flag, value, {}};
+            std::size_t bad = 0;
+            std::string why;
+            if (!parseSteeringArguments(action, words, option.command, bad, why)) {
+                error = flag + " " + value + ": " + why;
                 return false;
             }
-            list.push_back({value.substr(0, eq), value.substr(eq + 1), value});
+            o.steering.push_back(std::move(option));
             return true;
         };
         if (flag == "--until") {
@@ -126,9 +158,19 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
                 return false;
             }
         } else if (flag == "--set") {
-            if (!assignment(o.sets)) return false;
+            if (!steering(SteeringAction::Set)) return false;
         } else if (flag == "--force") {
-            if (!assignment(o.forces)) return false;
+            if (!steering(SteeringAction::Force)) return false;
+        } else if (flag == "--unforce") {
+            if (!steering(SteeringAction::Unforce)) return false;
+        } else if (flag == "--trigger") {
+            if (!steering(SteeringAction::Trigger)) return false;
+        } else if (flag == "--link") {
+            if (!steering(SteeringAction::Link)) return false;
+        } else if (flag == "--unlink") {
+            if (!steering(SteeringAction::Unlink)) return false;
+        } else if (flag == "--reschedule") {
+            if (!steering(SteeringAction::Reschedule)) return false;
         } else if (flag == "--journal") {
             o.journal = value;
         } else if (flag == "--write-journal") {

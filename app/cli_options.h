@@ -2,8 +2,12 @@
 // The leme-cli command line (the contract scripts, CI and benchmarks rely on):
 //   leme-cli validate SCENARIO
 //   leme-cli fields   SCENARIO
+//   leme-cli deps     SCENARIO PATH       # the fields PATH affects, directly or through links
+//   leme-cli describe SCENARIO PATH       # everything about one field
 //   leme-cli run      SCENARIO [--until SECONDS] [--mode afap|realtime|accelerated:FACTOR]
 //                     [--epoch UTC] [--set PATH=VALUE]... [--force PATH=VALUE]...
+//                     [--unforce PATH]... [--trigger ENTRYPOINT]... [--link 'FROM -> TO']...
+//                     [--unlink TO]... [--reschedule 'TASK PERIOD [OFFSET]']...
 //                     [--journal FILE] [--record FILE.csv --fields GLOB[,GLOB...] [--every
 //                     SECONDS]]
 //                     [--print-final GLOB[,GLOB...]] [--write-journal FILE]
@@ -21,14 +25,17 @@
 
 #include "kernel/calendar.h"
 #include "kernel/sim_time.h"
+#include "kernel/steering_command.h"
 #include "kernel/time_keeper.h"
 
 namespace leme::cli {
 
-struct Assignment {
-    std::string path;
-    std::string value;
-    std::string original;  // "PATH=VALUE" as typed, for messages
+// A steering option (--set, --force, --unforce, --trigger, --link, --unlink, --reschedule) as
+// typed; they apply at time 0 in the order given.
+struct SteeringOption {
+    std::string flag;      // "--set"
+    std::string original;  // its value as typed, for messages
+    SteeringCommand command;
 };
 
 struct SnapshotAt {
@@ -42,8 +49,8 @@ struct Options {
     std::optional<Nanoseconds> until;
     Speed speed;
     std::optional<TaiNanoseconds> epoch;
-    std::vector<Assignment> sets;
-    std::vector<Assignment> forces;
+    std::vector<SteeringOption> steering;
+    std::string fieldPath;  // deps, describe
     std::optional<std::string> journal;
     std::optional<std::string> writeJournal;
     std::optional<std::string> record;

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <set>
 #include <sstream>
 
 #include "app/cli_commands.h"
@@ -39,18 +40,28 @@ bool resolveGlobs(const Simulator& sim, const std::vector<std::string>& globs,
     return true;
 }
 
-bool applySteering(Simulator& sim, const std::vector<Assignment>& list, SteeringAction action,
-                   const char* flag) {
-    for (const auto& a : list) {
-        LiteralError literalError;
-        auto literal = parseLiteral(a.value, &literalError);
-        if (!literal) {
-            fail(std::string(flag) + " " + a.original + ": " + literalError.message);
+// The steering options, at time 0 in the order given, through the same path as any command.
+bool applySteering(Simulator& sim, const std::vector<SteeringOption>& options) {
+    for (const SteeringOption& o : options) {
+        const Result r = sim.execute(o.command);
+        if (!r) {
+            fail(o.flag + " " + o.original + ": " + r.message);
             return false;
         }
-        if (Result r = sim.execute({action, a.path, *literal}); !r) {
-            fail(std::string(flag) + " " + a.original + ": " + r.message);
-            return false;
+        if (!r.message.empty()) std::cerr << "leme-cli: " << o.flag << " " << o.original << ": "
+                                          << r.message << '\n';
+        // A set on a linked input lasts until the link's next copy: say so rather than let the
+        // run end as if it had acted.
+        if (o.command.action == SteeringAction::Set) {
+            const auto address = parseFieldAddress(o.command.target);
+            const Field* f = address ? sim.findField(address->path) : nullptr;
+            const FieldLink* link = f ? sim.linkTo(f) : nullptr;
+            if (link && f->meta().kind == FieldKind::Input) {
+                std::cerr << "leme-cli: warning: " << o.flag << " " << o.original << ": "
+                          << f->path() << " is linked from " << link->source->path()
+                          << ", which overwrites it before its model's next step; use --force, "
+                             "or --unlink it first\n";
+            }
         }
     }
     return true;
@@ -80,6 +91,63 @@ std::unique_ptr<Simulator> loadForCli(const std::string& scenario,
     return std::move(loaded.simulator);
 }
 
+namespace {
+
+// What can be known of a journal entry before the run: its field, entry point, value, task and
+// link ends exist and fit, and no set lands on a field a force before it holds. What depends on
+// the state at its time (a link into an input that an earlier entry unlinks) is checked then.
+Result checkEntry(const Simulator& sim, const JournalEntry& e, std::set<std::string>& forced) {
+    const SteeringCommand& c = e.command;
+    switch (c.action) {
+        case SteeringAction::Link:
+        case SteeringAction::Unlink: {
+            for (const std::string& path : {c.source, c.target}) {
+                if (path.empty()) continue;
+                const auto address = parseFieldAddress(path);
+                if (!address || !sim.findField(address->path)) {
+                    return Result::failure("unknown field " + path +
+                                           " (leme-cli fields SCENARIO lists them)");
+                }
+            }
+            return Result::success();
+        }
+        case SteeringAction::Reschedule:
+            for (const auto& task : sim.scheduler().tasks()) {
+                if (task->name == c.target) return Result::success();
+            }
+            if (sim.findModel(c.target)) return Result::success();
+            return Result::failure("unknown task " + c.target);
+        default:
+            break;
+    }
+    if (Result r = sim.check(c); !r) return r;
+    const auto address = parseFieldAddress(c.target);
+    if (!address || c.target[0] == '@') return Result::success();
+    const std::string whole = address->path;
+    if (c.action == SteeringAction::Force) forced.insert(c.target);
+    if (c.action == SteeringAction::Unforce) {
+        if (address->element) {
+            forced.erase(c.target);
+        } else {
+            std::erase_if(forced, [&](const std::string& t) { return t.rfind(whole, 0) == 0; });
+        }
+    }
+    if (c.action == SteeringAction::Set) {
+        const bool held = forced.count(whole) || forced.count(c.target) ||
+                          (!address->element &&
+                           std::any_of(forced.begin(), forced.end(), [&](const std::string& t) {
+                               return t.rfind(whole + "[", 0) == 0;
+                           }));
+        if (held) {
+            return Result::failure(c.target + " is forced at this time; force the new value, or "
+                                              "unforce it first");
+        }
+    }
+    return Result::success();
+}
+
+}  // namespace
+
 bool scheduleJournalFile(Simulator& sim, const std::string& path,
                          std::optional<Nanoseconds> after) {
     std::ifstream in(path);
@@ -95,16 +163,35 @@ bool scheduleJournalFile(Simulator& sim, const std::string& path,
         std::cerr << error << '\n';
         return false;
     }
+    // The whole journal is checked before the run, and every error is reported. What is forced
+    // already (the scenario, --force) counts for the sets that follow.
+    std::set<std::string> forced;
+    for (const Field* f : sim.fields()) {
+        for (std::size_t i = 0; i < f->count(); ++i) {
+            if (!f->isForced(i)) continue;
+            forced.insert(f->count() > 1 ? f->path() + "[" + std::to_string(i) + "]" : f->path());
+        }
+    }
+    int errors = 0;
     for (const auto& e : entries) {
-        Result r = sim.check(e.command);
+        Result r = checkEntry(sim, e, forced);
         if (r && after && e.time <= *after) {
             r = Result::failure("entry at " + formatSeconds(e.time) +
                                 " s is not after the start time " + formatSeconds(*after) + " s");
         }
         if (!r) {
-            std::cerr << path << ":" << e.line << ":1: error: " << r.message << '\n';
-            return false;
+            const bool aboutValue = r.message.find(": expected") != std::string::npos ||
+                                    r.message.find("is not one of") != std::string::npos;
+            const int column = aboutValue && e.valueColumn ? e.valueColumn : e.targetColumn;
+            std::cerr << path << ":" << e.line << ":" << std::max(column, 1)
+                      << ": error: " << r.message << '\n';
+            ++errors;
         }
+    }
+    if (errors) {
+        std::cerr << path << ": " << errors << (errors == 1 ? " error" : " errors")
+                  << "; nothing was run\n";
+        return false;
     }
     sim.scheduleJournal(std::move(entries), path);
     return true;
@@ -245,10 +332,7 @@ int commandRun(const Options& options, const ModelRegistry& registry) {
             return fail("--restore: " + r.message);
         }
     }
-    if (!applySteering(*sim, options.sets, SteeringAction::Set, "--set") ||
-        !applySteering(*sim, options.forces, SteeringAction::Force, "--force")) {
-        return kExitError;
-    }
+    if (!applySteering(*sim, options.steering)) return kExitError;
     // After a restore, a journal continues from the snapshot's time.
     const std::optional<Nanoseconds> after =
         options.restore ? std::optional<Nanoseconds>(sim->simulationTime()) : std::nullopt;

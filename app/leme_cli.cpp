@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
     try {
         if (options.command == "validate") return cli::commandValidate(options, registry);
         if (options.command == "fields") return cli::commandFields(options, registry);
+        if (options.command == "deps") return cli::commandDeps(options, registry);
+        if (options.command == "describe") return cli::commandDescribe(options, registry);
         if (options.command == "run") return cli::commandRun(options, registry);
         if (options.command == "tree") return cli::commandTree(options);
         if (options.command == "models") return cli::commandModels(registry);

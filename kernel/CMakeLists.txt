@@ -25,6 +25,7 @@ add_library(leme_kernel STATIC
   sim_time.cpp
   simulator.cpp
   simulator_state.cpp
+  simulator_topology.cpp
   snapshot_file.cpp
   steering_adapter.cpp
   time_keeper.cpp

@@ -198,9 +198,16 @@ Result Field::refusedNow() const {
 Result Field::set(const Literal& value, std::optional<std::size_t> element) {
     std::vector<std::byte> bytes;
     if (Result r = convert(value, element, bytes); !r) return r;
+    return setBytes(bytes, element);
+}
+
+Result Field::setBytes(const std::vector<std::byte>& bytes, std::optional<std::size_t> element) {
     if (Result r = refusedNow(); !r) return r;
     const std::size_t first = element.value_or(0);
     const std::size_t n = element ? 1 : count_;
+    if (first + n > count_ || bytes.size() != n * elementSize_) {
+        return Result::failure(path_ + ": value of the wrong size");
+    }
     for (std::size_t i = first; i < first + n; ++i) {
         if (forcedMask_[i]) {
             return Result::failure(path_ + (count_ > 1 ? "[" + std::to_string(i) + "]" : "") +
@@ -214,9 +221,16 @@ Result Field::set(const Literal& value, std::optional<std::size_t> element) {
 Result Field::force(const Literal& value, std::optional<std::size_t> element) {
     std::vector<std::byte> bytes;
     if (Result r = convert(value, element, bytes); !r) return r;
+    return forceBytes(bytes, element);
+}
+
+Result Field::forceBytes(const std::vector<std::byte>& bytes, std::optional<std::size_t> element) {
     if (Result r = refusedNow(); !r) return r;
     const std::size_t first = element.value_or(0);
     const std::size_t n = element ? 1 : count_;
+    if (first + n > count_ || bytes.size() != n * elementSize_) {
+        return Result::failure(path_ + ": value of the wrong size");
+    }
     for (std::size_t i = first; i < first + n; ++i) {
         // Keep the value from before the first force, to give it back on unforce.
         if (!forcedMask_[i]) {
@@ -262,6 +276,15 @@ void Field::notifyForcing() {
 const std::byte* Field::effectiveElement(std::size_t element) const {
     return forcedMask_[element] ? forcedBytes_.data() + element * elementSize_
                                 : data_ + element * elementSize_;
+}
+
+const std::byte* Field::effectiveData() const {
+    if (!anyForced_) return data_;
+    effectiveBytes_.resize(byteSize());
+    for (std::size_t i = 0; i < count_; ++i) {
+        std::memcpy(effectiveBytes_.data() + i * elementSize_, effectiveElement(i), elementSize_);
+    }
+    return effectiveBytes_.data();
 }
 
 void Field::overwriteWithForced() {

@@ -49,12 +49,20 @@ class Field {
     Result unforce(std::optional<std::size_t> element = std::nullopt);
     // Checks a value as set/force would, without applying it.
     Result check(const Literal& value, std::optional<std::size_t> element = std::nullopt) const;
+    // The same in two halves, so a command is converted once: `convert` turns the text into
+    // the field's bytes (one element, or all of them), `setBytes`/`forceBytes` apply them.
+    Result convert(const Literal& value, std::optional<std::size_t> element,
+                   std::vector<std::byte>& bytes) const;
+    Result setBytes(const std::vector<std::byte>& bytes, std::optional<std::size_t> element);
+    Result forceBytes(const std::vector<std::byte>& bytes, std::optional<std::size_t> element);
 
     bool anyForced() const { return anyForced_; }
     bool isForced(std::size_t element) const { return forcedMask_[element] != 0; }
 
     // The value readers see: the forced value where forced, else the model's memory.
     const std::byte* effectiveElement(std::size_t element) const;
+    // The whole value readers see, composed in a buffer of the field's when anything is forced.
+    const std::byte* effectiveData() const;
     const std::byte* actualElement(std::size_t element) const {
         return data_ + element * elementSize_;
     }
@@ -72,8 +80,6 @@ class Field {
     const std::byte* data() const { return data_; }
 
   private:
-    Result convert(const Literal& value, std::optional<std::size_t> element,
-                   std::vector<std::byte>& bytes) const;
     Result convertItem(const std::string& item, std::size_t element, std::byte* out) const;
     void notifyForcing();
     Result refusedNow() const;  // meta().refusal's answer, naming the field
@@ -91,6 +97,7 @@ class Field {
     std::vector<unsigned char> forcedMask_;
     std::vector<std::byte> forcedBytes_;
     std::vector<std::byte> savedBytes_;  // inputs/parameters: the value before forcing
+    mutable std::vector<std::byte> effectiveBytes_;  // effectiveData()'s composition
 };
 
 // Splits "Inst.Field[2]" into the field path and the element index.

@@ -14,6 +14,12 @@ const char* steeringActionName(SteeringAction action) {
             return "unforce";
         case SteeringAction::Trigger:
             return "trigger";
+        case SteeringAction::Link:
+            return "link";
+        case SteeringAction::Unlink:
+            return "unlink";
+        case SteeringAction::Reschedule:
+            return "reschedule";
     }
     return "set";
 }
@@ -23,17 +29,41 @@ std::optional<SteeringAction> parseSteeringAction(const std::string& word) {
     if (word == "force") return SteeringAction::Force;
     if (word == "unforce") return SteeringAction::Unforce;
     if (word == "trigger") return SteeringAction::Trigger;
+    if (word == "link") return SteeringAction::Link;
+    if (word == "unlink") return SteeringAction::Unlink;
+    if (word == "reschedule") return SteeringAction::Reschedule;
     return std::nullopt;
+}
+
+std::string SteeringCommand::argumentsText() const {
+    switch (action) {
+        case SteeringAction::Link:
+            return source + " -> " + target;
+        case SteeringAction::Reschedule:
+            return target + " " + formatSeconds(period) +
+                   (offset != 0 ? " " + formatSeconds(offset) : std::string());
+        default:
+            return needsValue() ? target + " " + value.toText() : target;
+    }
 }
 
 std::string formatJournalEntry(const JournalEntry& entry) {
     const SteeringCommand& c = entry.command;
     char buffer[512];
+    const std::string first = c.action == SteeringAction::Link ? c.source : c.target;
+    // "reschedule" is wider than the action column: it keeps one space after it.
+    std::string action = steeringActionName(c.action);
+    if (action.size() >= 9) action += ' ';
     std::snprintf(buffer, sizeof buffer, "%-10s%-9s%-34s", formatSeconds(entry.time).c_str(),
-                  steeringActionName(c.action), c.target.c_str());
+                  action.c_str(), first.c_str());
     std::string line = buffer;
     if (c.needsValue()) {
         line += c.value.toText();
+    } else if (c.action == SteeringAction::Link) {
+        line += "-> " + c.target;
+    } else if (c.action == SteeringAction::Reschedule) {
+        line += formatSeconds(c.period);
+        if (c.offset != 0) line += " " + formatSeconds(c.offset);
     }
     while (!line.empty() && line.back() == ' ') line.pop_back();
     return line;
@@ -63,6 +93,87 @@ struct Cursor {
 };
 
 }  // namespace
+
+bool parseSteeringArguments(SteeringAction action, std::string_view text, SteeringCommand& command,
+                            std::size_t& badOffset, std::string& error, int* valueColumn) {
+    command = SteeringCommand{};
+    command.action = action;
+    Cursor cursor{text};
+    auto fail = [&](std::size_t at, std::string why) {
+        badOffset = at;
+        error = std::move(why);
+        return false;
+    };
+    cursor.skipSpaces();
+    const std::size_t firstColumn = cursor.pos;
+    const std::string first = cursor.word();
+    const char* name = steeringActionName(action);
+    if (first.empty()) {
+        return fail(firstColumn, action == SteeringAction::Reschedule ? "missing task name"
+                                 : action == SteeringAction::Trigger  ? "missing entry point"
+                                                                      : "missing field path");
+    }
+    cursor.skipSpaces();
+    const std::size_t restColumn = cursor.pos;
+    const std::string_view rest = text.substr(cursor.pos);
+    switch (action) {
+        case SteeringAction::Set:
+        case SteeringAction::Force: {
+            command.target = first;
+            LiteralError literalError;
+            auto value = parseLiteral(rest, &literalError);
+            if (!value) return fail(restColumn + literalError.offset, literalError.message);
+            command.value = *value;
+            if (valueColumn) *valueColumn = static_cast<int>(restColumn + 1);
+            return true;
+        }
+        case SteeringAction::Unforce:
+        case SteeringAction::Trigger:
+        case SteeringAction::Unlink:
+            command.target = first;
+            if (!rest.empty()) return fail(restColumn, std::string(name) + " takes no value");
+            return true;
+        case SteeringAction::Link: {
+            command.source = first;
+            const std::string arrow = cursor.word();
+            if (arrow != "->") return fail(restColumn, "expected: link FROM -> TO");
+            cursor.skipSpaces();
+            const std::size_t toColumn = cursor.pos;
+            command.target = cursor.word();
+            if (command.target.empty()) return fail(toColumn, "expected: link FROM -> TO");
+            if (valueColumn) *valueColumn = static_cast<int>(toColumn + 1);
+            cursor.skipSpaces();
+            if (cursor.pos != text.size()) return fail(cursor.pos, "unexpected text after TO");
+            return true;
+        }
+        case SteeringAction::Reschedule: {
+            command.target = first;
+            const std::string periodText = cursor.word();
+            auto period = parseSeconds(periodText);
+            if (!period || *period <= 0) {
+                return fail(restColumn, "expected a period in seconds > 0, got \"" + periodText +
+                                            "\" (reschedule TASK PERIOD [OFFSET])");
+            }
+            command.period = *period;
+            if (valueColumn) *valueColumn = static_cast<int>(restColumn + 1);
+            cursor.skipSpaces();
+            const std::size_t offsetColumn = cursor.pos;
+            const std::string offsetText = cursor.word();
+            if (!offsetText.empty()) {
+                auto offset = parseSeconds(offsetText);
+                if (!offset || *offset < 0) {
+                    return fail(offsetColumn, "expected an offset in seconds >= 0, got \"" +
+                                                  offsetText + "\"");
+                }
+                command.offset = *offset;
+            }
+            cursor.skipSpaces();
+            if (cursor.pos != text.size()) return fail(cursor.pos, "unexpected text after OFFSET");
+            return true;
+        }
+    }
+    return fail(0, "unknown command");
+}
 
 bool parseJournal(std::string_view text, const std::string& fileName,
                   std::vector<JournalEntry>& entries, std::string& error) {
@@ -108,24 +219,18 @@ bool parseJournal(std::string_view text, const std::string& fileName,
         auto action = parseSteeringAction(actionText);
         if (!action) {
             return fail(actionColumn, "unknown command \"" + actionText +
-                                          "\" (expected set, force, unforce or trigger)");
+                                          "\" (expected set, force, unforce, trigger, link, "
+                                          "unlink or reschedule)");
         }
-        entry.command.action = *action;
-        cursor.skipSpaces();
-        const std::size_t pathColumn = cursor.pos;
-        entry.command.target = cursor.word();
-        if (entry.command.target.empty()) return fail(pathColumn, "missing field path");
-        cursor.skipSpaces();
-        const std::size_t valueColumn = cursor.pos;
-        const std::string_view rest = line.substr(cursor.pos);
-        if (entry.command.needsValue()) {
-            LiteralError literalError;
-            auto value = parseLiteral(rest, &literalError);
-            if (!value) return fail(valueColumn + literalError.offset, literalError.message);
-            entry.command.value = *value;
-        } else if (!rest.empty()) {
-            return fail(valueColumn, std::string(steeringActionName(*action)) + " takes no value");
+        std::string why;
+        std::size_t badOffset = 0;
+        const std::size_t argumentsColumn = cursor.pos;
+        if (!parseSteeringArguments(*action, line.substr(cursor.pos), entry.command, badOffset,
+                                    why, &entry.valueColumn)) {
+            return fail(argumentsColumn + badOffset, why);
         }
+        entry.targetColumn = static_cast<int>(argumentsColumn + 1);
+        if (entry.valueColumn) entry.valueColumn += static_cast<int>(argumentsColumn);
         entries.push_back(std::move(entry));
         if (end == text.size()) break;
     }

@@ -31,14 +31,44 @@ void Model::prepareInputs() {
 
 void Model::addIncomingLink(const FieldLink& link) { incoming_.push_back(link); }
 
-void Model::removeIncomingLinkTo(const Field* destination) {
-    std::erase_if(incoming_, [&](const FieldLink& l) { return l.destination == destination; });
+void Model::removeIncomingLinks(const Field* destination, std::optional<std::size_t> element) {
+    std::erase_if(incoming_, [&](const FieldLink& l) {
+        return l.destination == destination && (!element || l.writes(*element));
+    });
 }
 
 void Model::forcingChanged(Field& field) {
-    if (field.meta().kind == FieldKind::Output) return;
+    if (field.meta().kind == FieldKind::Output) {
+        forcedOutputs_ = 0;
+        for (const auto& f : fields_) {
+            if (f->meta().kind == FieldKind::Output && f->anyForced()) ++forcedOutputs_;
+        }
+        return;
+    }
     std::erase(forcedInputs_, &field);
     if (field.anyForced()) forcedInputs_.push_back(&field);
+}
+
+const Field* Model::fieldAt(const void* member) const {
+    for (const auto& f : fields_) {
+        if (f->data() == member) return f.get();
+    }
+    return nullptr;
+}
+
+Field* Model::findRelativeField(const std::string& name) const {
+    const auto dot = name.find('.');
+    if (dot == std::string::npos) {
+        for (const auto& f : fields_) {
+            if (f->name() == name) return f.get();
+        }
+        return nullptr;
+    }
+    const std::string childName = name.substr(0, dot);
+    for (const auto& child : children_) {
+        if (child->name() == childName) return child->findRelativeField(name.substr(dot + 1));
+    }
+    return nullptr;
 }
 
 Logger& Model::logger() const {

@@ -10,7 +10,9 @@
 // the time it last ran to time().simulationTime(), so it stays right at any rate it is scheduled
 // at, including a rate changed while running.
 
+#include <cstring>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,14 @@ struct Services {
     EventManager& events;
 };
 
+// "output is computed from sources", as a model declares it in Publish. Names are the model's
+// own fields ("Sun_Y_Position_J") or a child's ("CSS1.CSS_Y_Current"); the output may be a
+// child's input the model feeds ("CSS1.CSS_U_SunVector_B").
+struct DeclaredDependency {
+    std::string output;
+    std::vector<std::string> sources;
+};
+
 class Model : public ForcingListener {
   public:
     explicit Model(std::string name);
@@ -49,6 +59,9 @@ class Model : public ForcingListener {
     // for composites wiring their children in configure().
     Field& field(const std::string& name) const;
     const std::vector<std::unique_ptr<EntryPoint>>& entryPoints() const { return entryPoints_; }
+    const std::vector<DeclaredDependency>& declaredDependencies() const { return dependencies_; }
+    // The field of a declared name: own ("Name") or a child's ("Child.Name"); nullptr if none.
+    Field* findRelativeField(const std::string& name) const;
 
     // Lifecycle, called by the kernel in this order.
     virtual void publish(Publisher& publisher) = 0;
@@ -65,7 +78,9 @@ class Model : public ForcingListener {
     // re-applies forced inputs and parameters (thesis Fig 5.9).
     void prepareInputs();
     void addIncomingLink(const FieldLink& link);
-    void removeIncomingLinkTo(const Field* destination);
+    // Removes the links into `destination` (only the one into `element` when given).
+    void removeIncomingLinks(const Field* destination, std::optional<std::size_t> element);
+    const std::vector<FieldLink>& incomingLinks() const { return incoming_; }
     void forcingChanged(Field& field) override;
     void attach(const Services* services, std::string typeName);
 
@@ -74,6 +89,21 @@ class Model : public ForcingListener {
     Logger& logger() const;
     const TimeKeeper& time() const;
     EventManager& events() const;
+
+    // What readers see of one of this model's own published variables: the forced value where
+    // its field is forced, else the member itself. A model computes an output B from an output
+    // A of its own through effective(A), so forcing A moves B (the rule in docs/design.md).
+    // An unforced model pays one comparison.
+    template <typename T>
+    T effective(const T& member) const {
+        if (forcedOutputs_ == 0) return member;
+        const Field* f = fieldAt(&member);
+        if (!f || !f->anyForced() || f->byteSize() != sizeof(T)) return member;
+        T value;
+        std::memcpy(static_cast<void*>(&value), f->effectiveData(), sizeof(T));
+        return value;
+    }
+    const Field* fieldAt(const void* member) const;
 
   private:
     friend class Publisher;
@@ -87,6 +117,8 @@ class Model : public ForcingListener {
     std::vector<std::unique_ptr<EntryPoint>> entryPoints_;
     std::vector<FieldLink> incoming_;
     std::vector<Field*> forcedInputs_;  // inputs and parameters with any element forced
+    std::size_t forcedOutputs_ = 0;     // outputs with any element forced
+    std::vector<DeclaredDependency> dependencies_;
 };
 
 }  // namespace leme

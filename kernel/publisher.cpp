@@ -74,4 +74,8 @@ void Publisher::entryPoint(const std::string& name, std::function<void()> body,
     model_.entryPoints_.push_back(std::move(ep));
 }
 
+void Publisher::dependsOn(const std::string& output, std::vector<std::string> sources) {
+    model_.dependencies_.push_back({output, std::move(sources)});
+}
+
 }  // namespace leme

@@ -9,6 +9,7 @@
 #include <functional>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "kernel/field_string.h"
 #include "kernel/field_type.h"
@@ -35,6 +36,11 @@ class Publisher {
     void field(const std::string& name, FieldString& value, FieldMeta meta);
 
     void entryPoint(const std::string& name, std::function<void()> body, std::string description);
+
+    // Declares that `output` is computed from `sources` (inputs, parameters, other outputs; a
+    // child's as "Child.Field"). The model reads an output source through effective(), so a
+    // forced source moves the output. Checked when the scenario is built.
+    void dependsOn(const std::string& output, std::vector<std::string> sources);
 
   private:
     void add(const std::string& name, FieldType type, std::size_t count, void* data,

@@ -148,53 +148,8 @@ std::vector<Field*> Simulator::fieldsMatching(const std::string& glob) const {
 
 void Simulator::configure() {
     for (Model* model : allModels_) model->configure();
+    resolveDependencies();
     setState(SimulatorState::Connecting);
-}
-
-Result Simulator::addLink(const std::string& sourcePath, const std::string& destinationPath) {
-    Field* source = findField(sourcePath);
-    Field* destination = findField(destinationPath);
-    if (!source) return Result::failure("unknown field " + sourcePath);
-    if (!destination) return Result::failure("unknown field " + destinationPath);
-    if (source->meta().kind != FieldKind::Output) {
-        return Result::failure("link source " + sourcePath + " is an " +
-                               fieldKindName(source->meta().kind) + ", not an output");
-    }
-    if (destination->meta().kind != FieldKind::Input) {
-        return Result::failure("link destination " + destinationPath + " is an " +
-                               fieldKindName(destination->meta().kind) + ", not an input");
-    }
-    if (source->type() != destination->type() || source->count() != destination->count()) {
-        return Result::failure("cannot link " + sourcePath + " (" +
-                               fieldTypeName(source->type(), source->count()) + ") to " +
-                               destinationPath + " (" +
-                               fieldTypeName(destination->type(), destination->count()) + ")");
-    }
-    if (const FieldLink* existing = linkTo(destination)) {
-        return Result::failure(destinationPath + " is already linked from " +
-                               existing->source->path() + "; unlink it first");
-    }
-    const FieldLink link{source, destination};
-    links_.push_back(link);
-    findModel(destinationPath.substr(0, destinationPath.rfind('.')))->addIncomingLink(link);
-    return Result::success();
-}
-
-Result Simulator::removeLinkTo(const std::string& destinationPath) {
-    Field* destination = findField(destinationPath);
-    if (!destination) return Result::failure("unknown field " + destinationPath);
-    if (!linkTo(destination)) return Result::failure(destinationPath + " is not linked");
-    std::erase_if(links_, [&](const FieldLink& l) { return l.destination == destination; });
-    findModel(destinationPath.substr(0, destinationPath.rfind('.')))
-        ->removeIncomingLinkTo(destination);
-    return Result::success();
-}
-
-const FieldLink* Simulator::linkTo(const Field* destination) const {
-    for (const auto& link : links_) {
-        if (link.destination == destination) return &link;
-    }
-    return nullptr;
 }
 
 void Simulator::connect() {
@@ -208,63 +163,118 @@ void Simulator::initialise() {
         model->prepareInputs();
         model->initialise();
     }
+    // The scenario's wiring is part of its identity; links made from here on are steering,
+    // journaled and kept in snapshots.
+    for (const FieldLink& link : links_) scenarioLinks_ += "link " + link.text() + "\n";
+    linksFrozen_ = true;
     setState(SimulatorState::Standby);
 }
 
 // ---------------------------------------------------------------------------------- steering
 
 Result Simulator::check(const SteeringCommand& command) const {
+    Resolved resolved;
+    return resolve(command, resolved);
+}
+
+Result Simulator::resolve(const SteeringCommand& command, Resolved& out) const {
     if (!command.target.empty() && command.target[0] == '@') {
         const std::string name = command.target.substr(1);
         for (const auto& a : adapters_) {
             if (a->spec().name != name) continue;
-            if (command.action == SteeringAction::Trigger) {
-                return Result::failure("adapter " + command.target + " takes set or force");
-            }
             if (command.action == SteeringAction::Unforce) {
-                return check({command.action, a->spec().target, {}});
+                return resolve({command.action, a->spec().target, {}}, out);
+            }
+            if (!command.needsValue()) {
+                return Result::failure("adapter " + command.target + " takes set or force");
             }
             const SteeringAdapter::Transfer t = a->transfer(command.value);
             if (t.outcome == SteeringAdapter::Outcome::Refused) return Result::failure(t.message);
-            return check({command.action, a->spec().target, t.value});
+            return resolve({command.action, a->spec().target, t.value}, out);
         }
         return Result::failure("unknown adapter " + command.target);
     }
-    if (command.action == SteeringAction::Trigger) {
-        if (!findEntryPoint(command.target)) {
-            return Result::failure("unknown entry point " + command.target);
-        }
-        return Result::success();
+    switch (command.action) {
+        case SteeringAction::Trigger:
+            out.entryPoint = findEntryPoint(command.target);
+            if (!out.entryPoint) return Result::failure("unknown entry point " + command.target);
+            return Result::success();
+        case SteeringAction::Link:
+            return resolveLink(command.source, command.target, out.link);
+        case SteeringAction::Unlink:
+            return resolveUnlink(command.target);
+        case SteeringAction::Reschedule:
+            return resolveReschedule(command, out);
+        default:
+            break;
     }
     auto address = parseFieldAddress(command.target);
     if (!address) return Result::failure("bad field path " + command.target);
-    const Field* field = findField(address->path);
-    if (!field) return Result::failure("unknown field " + address->path);
+    out.field = findField(address->path);
+    out.element = address->element;
+    if (!out.field) return Result::failure("unknown field " + address->path);
     if (command.action == SteeringAction::Unforce) {
-        if (address->element && (*address->element >= field->count() || field->count() == 1)) {
-            return Result::failure(field->path() + ": element [" +
+        if (address->element && (*address->element >= out.field->count() ||
+                                 out.field->count() == 1)) {
+            return Result::failure(out.field->path() + ": element [" +
                                    std::to_string(*address->element) + "] does not exist");
         }
         return Result::success();
     }
-    return field->check(command.value, address->element);
+    return out.field->convert(command.value, address->element, out.bytes);
+}
+
+Result Simulator::apply(const SteeringCommand& command, Resolved& resolved) {
+    switch (command.action) {
+        case SteeringAction::Trigger:
+            try {
+                Scheduler::dispatch(*resolved.entryPoint);
+            } catch (const std::exception& e) {
+                logger_.error("Simulator", "trigger " + command.target + " failed: " + e.what());
+                return Result::failure(command.target + ": " + e.what());
+            }
+            return Result::success();
+        case SteeringAction::Set:
+            return resolved.field->setBytes(resolved.bytes, resolved.element);
+        case SteeringAction::Force:
+            return resolved.field->forceBytes(resolved.bytes, resolved.element);
+        case SteeringAction::Unforce:
+            return resolved.field->unforce(resolved.element);
+        case SteeringAction::Link:
+            insertLink(resolved.link);
+            return Result::success();
+        case SteeringAction::Unlink:
+            return removeLinkTo(command.target);
+        case SteeringAction::Reschedule:
+            return scheduler_.reschedule(resolved.event, resolved.nextTime, command.period);
+    }
+    return Result::failure("unknown command");
 }
 
 Result Simulator::executeThroughAdapter(const SteeringCommand& command) {
-    if (Result r = check(command); !r) return r;
     SteeringAdapter* adapter = findAdapter(command.target.substr(1));
+    if (!adapter) return Result::failure("unknown adapter " + command.target);
     const AdapterSpec& spec = adapter->spec();
     if (command.action == SteeringAction::Unforce) {
         return execute({SteeringAction::Unforce, spec.target, {}});
     }
+    if (!command.needsValue()) {
+        return Result::failure("adapter " + command.target + " takes set or force");
+    }
     const SteeringAdapter::Transfer t = adapter->transfer(command.value);
     if (t.outcome == SteeringAdapter::Outcome::Refused) return Result::failure(t.message);
-    if (t.outcome == SteeringAdapter::Outcome::HeldBack) return Result::success(t.message);
+    if (t.outcome == SteeringAdapter::Outcome::HeldBack) {
+        logger_.info("Steering", t.message);
+        return Result::success(t.message);
+    }
     // The journal records what reached the field (and the trigger), so a replay needs no adapter.
     if (Result r = execute({command.action, spec.target, t.value}); !r) return r;
     adapter->commit(t.value);
-    if (!spec.trigger.empty()) return execute({SteeringAction::Trigger, spec.trigger, {}});
-    return Result::success();
+    if (!t.message.empty()) logger_.warning("Steering", t.message);
+    if (!spec.trigger.empty()) {
+        if (Result r = execute({SteeringAction::Trigger, spec.trigger, {}}); !r) return r;
+    }
+    return Result::success(t.message);
 }
 
 Result Simulator::addAdapter(const AdapterSpec& spec) {
@@ -298,26 +308,12 @@ SteeringAdapter* Simulator::findAdapter(const std::string& name) {
 
 Result Simulator::execute(const SteeringCommand& command) {
     if (!command.target.empty() && command.target[0] == '@') return executeThroughAdapter(command);
-    if (Result r = check(command); !r) return r;
-    if (command.action == SteeringAction::Trigger) {
-        EntryPoint* ep = findEntryPoint(command.target);
-        try {
-            Scheduler::dispatch(*ep);
-        } catch (const std::exception& e) {
-            logger_.error("Simulator", "trigger " + command.target + " failed: " + e.what());
-            return Result::failure(command.target + ": " + e.what());
-        }
-    } else {
-        auto address = parseFieldAddress(command.target);
-        Field* field = findField(address->path);
-        Result r = command.action == SteeringAction::Set
-                       ? field->set(command.value, address->element)
-                   : command.action == SteeringAction::Force
-                       ? field->force(command.value, address->element)
-                       : field->unforce(address->element);
-        if (!r) return r;
-    }
+    Resolved resolved;
+    if (Result r = resolve(command, resolved); !r) return r;
+    // Stamped before applying: a reschedule may move the next instant.
     JournalEntry entry{effectiveTime(), command, 0};
+    if (command.action == SteeringAction::Reschedule) entry.command.target = resolved.taskName;
+    if (Result r = apply(entry.command, resolved); !r) return r;
     logger_.info("Steering", formatJournalEntry(entry));
     journal_.push_back(std::move(entry));
     return Result::success();
@@ -334,8 +330,8 @@ std::future<Result> Simulator::post(SteeringCommand command) {
     std::future<Result> future;
     {
         std::lock_guard lock(queueMutex_);
-        steeringQueue_.push_back({std::move(command), {}});
-        future = steeringQueue_.back().promise.get_future();
+        queue_.emplace_back(PendingSteering{std::move(command), {}});
+        future = std::get<PendingSteering>(queue_.back()).promise.get_future();
     }
     queueChanged_.notify_all();
     return future;
@@ -345,8 +341,8 @@ std::future<Result> Simulator::post(std::function<Result(Simulator&)> task) {
     std::future<Result> future;
     {
         std::lock_guard lock(queueMutex_);
-        taskQueue_.push_back({std::move(task), {}});
-        future = taskQueue_.back().promise.get_future();
+        queue_.emplace_back(PendingTask{std::move(task), {}});
+        future = std::get<PendingTask>(queue_.back()).promise.get_future();
     }
     queueChanged_.notify_all();
     return future;
@@ -355,38 +351,37 @@ std::future<Result> Simulator::post(std::function<Result(Simulator&)> task) {
 void Simulator::post(ControlCommand command) {
     {
         std::lock_guard lock(queueMutex_);
-        controlQueue_.push_back(command);
+        queue_.emplace_back(command);
     }
     queueChanged_.notify_all();
 }
 
 Result Simulator::applyQueued() {
-    std::deque<PendingSteering> steering;
-    std::deque<ControlCommand> control;
-    std::deque<PendingTask> tasks;
+    std::deque<Posted> posted;
     {
         std::lock_guard lock(queueMutex_);
-        steering.swap(steeringQueue_);
-        control.swap(controlQueue_);
-        tasks.swap(taskQueue_);
+        posted.swap(queue_);
     }
-    for (auto& pending : steering) pending.promise.set_value(execute(pending.command));
-    for (auto& pending : tasks) {
-        try {
-            pending.promise.set_value(pending.task(*this));
-        } catch (const std::exception& e) {
-            pending.promise.set_value(Result::failure(e.what()));
+    for (Posted& item : posted) {
+        if (auto* steering = std::get_if<PendingSteering>(&item)) {
+            steering->promise.set_value(execute(steering->command));
+        } else if (auto* pending = std::get_if<PendingTask>(&item)) {
+            try {
+                pending->promise.set_value(pending->task(*this));
+            } catch (const std::exception& e) {
+                pending->promise.set_value(Result::failure(e.what()));
+            }
+        } else {
+            const ControlCommand& c = std::get<ControlCommand>(item);
+            if (c.speed) {
+                time_.setSpeed(*c.speed);
+                anchorPace();
+                logger_.info("Simulator", "speed " + formatSpeed(*c.speed));
+                continue;
+            }
+            std::lock_guard lock(queueMutex_);
+            runRequest_ = c.request;
         }
-    }
-    for (const ControlCommand& c : control) {
-        if (c.speed) {
-            time_.setSpeed(*c.speed);
-            anchorPace();
-            logger_.info("Simulator", "speed " + formatSpeed(*c.speed));
-            continue;
-        }
-        std::lock_guard lock(queueMutex_);
-        runRequest_ = c.request;
     }
     return Result::success();
 }
@@ -510,9 +505,7 @@ Result Simulator::loop(std::optional<Nanoseconds> stopAt, bool returnWhenHeld) {
             }
             if (returnWhenHeld) break;
             std::unique_lock lock(queueMutex_);
-            queueChanged_.wait(lock, [&] {
-                return !steeringQueue_.empty() || !controlQueue_.empty() || !taskQueue_.empty();
-            });
+            queueChanged_.wait(lock, [&] { return !queue_.empty(); });
             continue;
         }
         if (!next) {
@@ -533,9 +526,7 @@ Result Simulator::loop(std::optional<Nanoseconds> stopAt, bool returnWhenHeld) {
                 std::chrono::nanoseconds(static_cast<std::int64_t>(
                     static_cast<double>(instant - paceSimAnchor_) / time_.speed().factor));
             std::unique_lock lock(queueMutex_);
-            if (queueChanged_.wait_until(lock, deadline, [&] {
-                    return !steeringQueue_.empty() || !controlQueue_.empty() || !taskQueue_.empty();
-                })) {
+            if (queueChanged_.wait_until(lock, deadline, [&] { return !queue_.empty(); })) {
                 continue;
             }
             lock.unlock();
@@ -549,6 +540,8 @@ Result Simulator::loop(std::optional<Nanoseconds> stopAt, bool returnWhenHeld) {
             fail(outcome);
             continue;
         }
+        // A replayed reschedule may have moved the events of this instant later.
+        if (scheduler_.nextTime() != next) continue;
         time_.setSimulationTime(instant);
         if (outcome = executeInstant(instant); !outcome) {
             if (returnWhenHeld) return fail(outcome);

@@ -12,6 +12,7 @@
 #include <condition_variable>
 #include <deque>
 #include <functional>
+#include <variant>
 #include <future>
 #include <map>
 #include <memory>
@@ -68,10 +69,24 @@ class Simulator {
     std::vector<Field*> fieldsMatching(const std::string& glob) const;
     const std::vector<std::unique_ptr<Model>>& models() const { return models_; }
 
-    void configure();  // Building -> Connecting (models' Configure)
+    void configure();  // Building -> Connecting (models' Configure; declared dependencies checked)
+    // Links: "A.X -> B.Y" whole fields, or one element each ("A.X[1] -> B.Y[0]"). Refused, with
+    // the reason, for a kind, type or size mismatch or an input element that is already linked.
+    // After Initialise they are journaled steering commands (link/unlink through execute()).
     Result addLink(const std::string& sourcePath, const std::string& destinationPath);
+    // Removes the links into a field ("B.Y": all of them; "B.Y[0]": that element's).
     Result removeLinkTo(const std::string& destinationPath);
-    const FieldLink* linkTo(const Field* destination) const;
+    const FieldLink* linkTo(const Field* destination) const;  // the first link into it
+    const std::vector<FieldLink>& links() const { return links_; }
+
+    // --- Dependencies: declared by the models, plus the links ---
+    // What `field` feeds directly: the outputs its model declares as computed from it, and the
+    // inputs its links write. In declaration and link order.
+    std::vector<const Field*> directDependents(const Field& field) const;
+    // What `field` is computed from directly: declared sources and the link into it.
+    std::vector<const Field*> directSources(const Field& field) const;
+    // Everything `field` affects, directly or through links, in breadth-first order.
+    std::vector<const Field*> affectedBy(const Field& field) const;
     void connect();     // models' Connect
     void initialise();  // Initialising -> Standby (models' Initialise)
 
@@ -81,6 +96,7 @@ class Simulator {
     TimeKeeper& timeKeeper() { return time_; }
     const TimeKeeper& timeKeeper() const { return time_; }
     Scheduler& scheduler() { return scheduler_; }
+    const Scheduler& scheduler() const { return scheduler_; }
     Nanoseconds simulationTime() const { return time_.simulationTime(); }
     SimulatorState state() const;
 
@@ -148,6 +164,30 @@ class Simulator {
         std::function<Result(Simulator&)> task;
         std::promise<Result> promise;
     };
+    // Steering, tasks and control share one queue, applied in the order posted.
+    using Posted = std::variant<PendingSteering, PendingTask, ControlCommand>;
+
+    // A command resolved once: its field, element and converted bytes, its entry point, its
+    // link or its task's new schedule. Applying it parses nothing again.
+    struct Resolved {
+        Field* field = nullptr;
+        std::optional<std::size_t> element;
+        std::vector<std::byte> bytes;
+        EntryPoint* entryPoint = nullptr;
+        FieldLink link;
+        EventId event = 0;
+        Nanoseconds nextTime = 0;
+        std::string taskName;
+    };
+    Result resolve(const SteeringCommand& command, Resolved& out) const;
+    Result resolveLink(const std::string& sourcePath, const std::string& destinationPath,
+                       FieldLink& out) const;
+    Result resolveUnlink(const std::string& destinationPath) const;
+    Result resolveReschedule(const SteeringCommand& command, Resolved& out) const;
+    Result apply(const SteeringCommand& command, Resolved& resolved);
+    void insertLink(const FieldLink& link);
+    void replaceLinks(const std::vector<FieldLink>& links);
+    void resolveDependencies();
     Result executeThroughAdapter(const SteeringCommand& command);
     void applyState(StateReader& reader);
 
@@ -175,6 +215,9 @@ class Simulator {
     std::map<std::string, Field*> fieldIndex_;
     std::map<std::string, EntryPoint*> entryIndex_;
     std::vector<FieldLink> links_;
+    std::string scenarioLinks_;  // the links as the scenario made them, for identity()
+    bool linksFrozen_ = false;   // set at Initialise: later links are steering
+    std::vector<std::pair<const Field*, const Field*>> declaredEdges_;  // source -> output
 
     std::vector<JournalEntry> journal_;
     std::deque<JournalEntry> replay_;
@@ -183,9 +226,7 @@ class Simulator {
 
     mutable std::mutex queueMutex_;
     std::condition_variable queueChanged_;
-    std::deque<PendingSteering> steeringQueue_;
-    std::deque<ControlCommand> controlQueue_;
-    std::deque<PendingTask> taskQueue_;
+    std::deque<Posted> queue_;
     std::vector<std::unique_ptr<SteeringAdapter>> adapters_;
     BreakpointSet breakpoints_;
     std::optional<BreakpointSet::Hit> lastBreak_;

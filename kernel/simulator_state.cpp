@@ -58,8 +58,11 @@ std::uint64_t Simulator::identity() const {
     }
     // The wiring too: a snapshot or a session replayed with other links would not be the run
     // that was recorded, though every field would still fit.
-    for (const FieldLink& link : links_) {
-        f.add("link " + link.source->path() + " -> " + link.destination->path());
+    // Links made by steering after Initialise are not the scenario: snapshots carry them.
+    if (linksFrozen_) {
+        f.add(scenarioLinks_);
+    } else {
+        for (const FieldLink& link : links_) f.add("link " + link.text() + "\n");
     }
     return f.value;
 }
@@ -91,6 +94,8 @@ void Simulator::storeState(StateWriter& w) const {
         w.write(e.repeat);
     }
     w.write(scheduler_.nextEventId());
+    w.write<std::uint64_t>(links_.size());
+    for (const FieldLink& link : links_) w.writeString(link.text());
     w.write<std::uint64_t>(adapters_.size());
     for (const auto& a : adapters_) {
         w.writeString(a->spec().toText());
@@ -140,6 +145,17 @@ void Simulator::applyState(StateReader& r) {
         r.read(e.repeat);
     }
     scheduler_.replacePending(pending, r.read<EventId>());
+    std::vector<FieldLink> links(r.read<std::uint64_t>());
+    replaceLinks({});
+    for (FieldLink& link : links) {
+        const std::string text = r.readString();
+        const auto arrow = text.find(" -> ");
+        if (arrow == std::string::npos) throw std::runtime_error("snapshot: bad link " + text);
+        if (Result ok = resolveLink(text.substr(0, arrow), text.substr(arrow + 4), link); !ok) {
+            throw std::runtime_error("snapshot: link " + text + ": " + ok.message);
+        }
+        insertLink(link);
+    }
     adapters_.clear();
     const auto adapterCount = r.read<std::uint64_t>();
     for (std::uint64_t i = 0; i < adapterCount; ++i) {

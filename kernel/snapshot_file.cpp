@@ -69,6 +69,12 @@ Result readSnapshotInfo(const std::vector<std::byte>& snapshot, const std::strin
                                " is newer than this Leme reads (" +
                                std::to_string(kSnapshotFormatVersion) + ")");
     }
+    if (info.formatVersion < kSnapshotFormatVersion) {
+        return Result::failure(source + ": snapshot format " + std::to_string(info.formatVersion) +
+                               " is older than this Leme reads (" +
+                               std::to_string(kSnapshotFormatVersion) +
+                               ": links are part of the state); take the snapshot again");
+    }
     if (snapshot.size() - kHeaderSize != payloadSize) {
         return Result::failure(source + ": snapshot is truncated or has extra bytes (" +
                                std::to_string(snapshot.size() - kHeaderSize) + " of " +

@@ -15,7 +15,7 @@ namespace leme {
 
 class Simulator;
 
-inline constexpr std::uint32_t kSnapshotFormatVersion = 1;
+inline constexpr std::uint32_t kSnapshotFormatVersion = 2;  // 2: links are part of the state
 
 struct SnapshotInfo {
     std::uint32_t formatVersion = 0;

@@ -1,11 +1,14 @@
 #pragma once
 // A steering adapter (thesis 5.3, Figs 5.7 and 5.11) sits between a steering input and a field:
-// the value goes through a transfer function (scale and bias), is clamped to [min, max], passes a
+// the value goes through a transfer function (scale and bias), an optional seeded Gaussian noise
+// (thesis Table 6.7 node 14), is clamped to [min, max], optionally turns [azimuth, elevation]
+// into a unit vector (thesis 6.5 places the Sun at azimuth 70 deg, elevation -2 deg), passes a
 // rule (not inhibited; changed by at least the threshold since the last value that passed) and,
 // when it passes, is applied to the field and an optional entry point is triggered, so a model
 // can keep its state coherent (a new orbital element recomputes the state vector).
 // Inputs address an adapter as "@Name"; the journal records the final value on the field.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +29,15 @@ struct AdapterSpec {
     double threshold = 0.0;  // 0: every value passes
     bool inhibited = false;
     std::string trigger;  // "Instance.EntryPoint", empty for none
+    // Gaussian noise added after scale and bias, each value its own draw, from a generator
+    // seeded here: the same commands give the same noise, and the journal has the results.
+    double noiseMean = 0.0;
+    double noiseStd = 0.0;
+    std::uint64_t noiseSeed = 1;
+    bool noise = false;
+    // [azimuth, elevation] in radians (after scale: scale 0.017453292519943295 takes degrees)
+    // -> [cos el cos az, cos el sin az, sin el]
+    bool azimuthElevation = false;
 
     // "NAME -> TARGET scale 1000 min 6.6e6 trigger SCDyn.UpdateStateVector" (scenario syntax)
     std::string toText() const;
@@ -49,7 +61,8 @@ class SteeringAdapter {
         Literal value;        // the final value, when it passes
         std::string message;  // why it was held back or refused
     };
-    // Applies the transfer function and the rule. Call commit() once the field took the value.
+    // Applies the transfer function and the rule; the message says what a clamp changed. Call
+    // commit() once the field took the value (it keeps the value and advances the noise).
     Transfer transfer(const Literal& input) const;
     void commit(const Literal& passed);
 
@@ -59,6 +72,7 @@ class SteeringAdapter {
   private:
     AdapterSpec spec_;
     std::vector<double> lastPassed_;  // empty until a value passed
+    std::uint64_t noiseDraws_ = 0;    // draws taken so far: the generator's whole state
 };
 
 }  // namespace leme

@@ -1,27 +1,37 @@
 #pragma once
-// A steering command on a field or an entry point: what the journal records and replays, and what
-// the GUI, leme-cli --set/--force and (later) remote clients send.
+// A steering command: what the journal records and replays, and what the GUI, the console,
+// leme-cli and (later) remote clients send. One vocabulary for every front end:
+//   set PATH VALUE | force PATH VALUE | unforce PATH | trigger ENTRYPOINT
+//   link FROM -> TO | unlink TO | reschedule TASK PERIOD [OFFSET]
 
 #include <optional>
 #include <string>
 
 #include "kernel/literal.h"
+#include "kernel/sim_time.h"
 
 namespace leme {
 
-enum class SteeringAction { Set, Force, Unforce, Trigger };
+enum class SteeringAction { Set, Force, Unforce, Trigger, Link, Unlink, Reschedule };
 
 const char* steeringActionName(SteeringAction action);
 std::optional<SteeringAction> parseSteeringAction(const std::string& word);
 
 struct SteeringCommand {
     SteeringAction action = SteeringAction::Set;
-    std::string target;  // "Inst.Field", "Inst.Field[2]" or, for Trigger, "Inst.EntryPoint"
-    Literal value;       // Set and Force only
+    // "Inst.Field", "Inst.Field[2]"; for Trigger "Inst.EntryPoint"; for Link and Unlink the
+    // destination input; for Reschedule the task.
+    std::string target;
+    Literal value;          // Set and Force only
+    std::string source;     // Link only: the output, "Inst.Field" or "Inst.Field[2]"
+    Nanoseconds period = 0;  // Reschedule only
+    Nanoseconds offset = 0;  // Reschedule only: the new times are offset + k * period
 
     bool needsValue() const {
         return action == SteeringAction::Set || action == SteeringAction::Force;
     }
+    // The command's words after the action, as the journal and the console write them.
+    std::string argumentsText() const;
 };
 
 }  // namespace leme

@@ -35,6 +35,6 @@ if(LEME_BUILD_GUI)
 endif()
 
 leme_test(test_steering unit steering/test_adapters.cpp steering/test_breakpoints.cpp
-          steering/test_snapshots.cpp)
+          steering/test_snapshots.cpp steering/test_live_topology.cpp)
 target_link_libraries(test_steering PRIVATE ZLIB::ZLIB)
 leme_test(test_sessions scenario steering/test_sessions.cpp)

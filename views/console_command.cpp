@@ -2,6 +2,7 @@
 
 #include <cctype>
 
+#include "kernel/journal.h"
 #include "kernel/literal.h"
 
 namespace leme::views {
@@ -39,24 +40,16 @@ ConsoleParse parseConsoleCommand(const std::string& input) {
     const auto action = parseSteeringAction(actionText);
     if (!action) {
         return failure(actionColumn, "unknown command \"" + actionText +
-                                         "\" (expected set, force, unforce or trigger)");
+                                         "\" (expected set, force, unforce, trigger, link, "
+                                         "unlink or reschedule)");
     }
     SteeringCommand command;
-    command.action = *action;
-    cursor.skipSpaces();
-    const std::size_t pathColumn = cursor.pos;
-    command.target = cursor.word();
-    if (command.target.empty()) return failure(pathColumn, "missing field path");
-    cursor.skipSpaces();
-    const std::size_t valueColumn = cursor.pos;
-    const std::string rest = line.substr(cursor.pos);
-    if (command.needsValue()) {
-        LiteralError error;
-        const auto value = parseLiteral(rest, &error);
-        if (!value) return failure(valueColumn + error.offset, error.message);
-        command.value = *value;
-    } else if (!rest.empty()) {
-        return failure(valueColumn, std::string(steeringActionName(*action)) + " takes no value");
+    std::size_t bad = 0;
+    std::string why;
+    // The journal's own reading of the words, so the console takes every journal command.
+    if (!parseSteeringArguments(*action, std::string_view(line).substr(cursor.pos), command, bad,
+                                why)) {
+        return failure(cursor.pos + bad, why);
     }
     return {command, {}};
 }

@@ -50,6 +50,14 @@ void ModelTreeModel::setSimulator(const Simulator* simulator, const FrameLayout*
             fieldIndexOf[simulator->fields()[i]] = i;
         }
         for (const auto& model : simulator->models()) addModel(*model, -1, fieldIndexOf);
+        dependencies_.clear();
+        for (const Field* f : simulator->fields()) {
+            Dependencies& d = dependencies_[QString::fromStdString(f->path())];
+            for (const Field* s : simulator->directSources(*f))
+                d.dependsOn << QString::fromStdString(s->path());
+            for (const Field* a : simulator->affectedBy(*f))
+                d.affects << QString::fromStdString(a->path());
+        }
         for (std::size_t i = 0; i < nodes_.size(); ++i) {
             if (!nodes_[i].children.empty()) groups_.push_back(static_cast<int>(i));
         }
@@ -217,7 +225,17 @@ QVariant ModelTreeModel::data(const QModelIndex& index, int role) const {
             }
         case Qt::ToolTipRole:
             if (!node->refusal.isEmpty()) return node->refusal;
-            if (field) return QString::fromStdString(field->meta().description);
+            if (field) {
+                QString tip = QString::fromStdString(field->meta().description);
+                const Dependencies d = dependenciesOf(index);
+                if (!d.dependsOn.isEmpty())
+                    tip += QStringLiteral("\n") + tr("Depends on: %1").arg(d.dependsOn.join(QStringLiteral(", ")));
+                if (!d.affects.isEmpty())
+                    tip += QStringLiteral("\n") + tr("Affects %n field(s), first %1", nullptr,
+                                                     int(d.affects.size()))
+                                                      .arg(d.affects.first());
+                return tip;
+            }
             if (node->kind == NodeKind::EntryPoint) return node->kindText;
             return node->path;
         case Qt::FontRole:
@@ -328,6 +346,14 @@ void ModelTreeModel::setRefusal(int node, const QString& refusal) {
     n.refusal = refusal;
     Q_EMIT dataChanged(indexOfNode(node, NameColumn), indexOfNode(node, ForcedColumn),
                        {Qt::ToolTipRole, Qt::ForegroundRole});
+}
+
+ModelTreeModel::Dependencies ModelTreeModel::dependenciesOf(const QModelIndex& index) const {
+    const Node* node = nodeAt(index);
+    if (!node || (node->kind != NodeKind::Field && node->kind != NodeKind::Element)) return {};
+    QString path = node->path;
+    if (node->kind == NodeKind::Element) path = path.left(path.lastIndexOf(QLatin1Char('[')));
+    return dependencies_.value(path);
 }
 
 void ModelTreeModel::steer(const QModelIndex& index, SteeringAction action,

@@ -44,6 +44,13 @@ class ModelTreeModel : public QAbstractItemModel {
     bool isForced(const QModelIndex& index) const;
     QString refusalOf(const QModelIndex& index) const;
     QModelIndex indexOfPath(const QString& path) const;  // column 0; invalid when unknown
+    // What a field is computed from (its direct sources) and what it affects, directly or
+    // through links (thesis Fig 6.22), as the scenario was loaded.
+    struct Dependencies {
+        QStringList dependsOn;
+        QStringList affects;
+    };
+    Dependencies dependenciesOf(const QModelIndex& index) const;
 
     // Sends set/force/unforce/trigger for a row; the answer comes back as steeringAnswered.
     void steer(const QModelIndex& index, SteeringAction action, const QString& valueText = {});
@@ -99,6 +106,7 @@ class ModelTreeModel : public QAbstractItemModel {
     std::vector<int> topLevel_;
     std::vector<int> groups_;  // nodes with children, for per-parent dataChanged
     QHash<QString, int> nodeOfPath_;
+    QHash<QString, Dependencies> dependencies_;  // by field path
     int generation_ = 0;  // answers meant for an earlier tree are dropped
 };
 

@@ -6,6 +6,7 @@
 #include <QInputDialog>
 #include <QLineEdit>
 #include <QMenu>
+#include <QMessageBox>
 #include <QSortFilterProxyModel>
 #include <QTreeView>
 #include <QVBoxLayout>
@@ -87,12 +88,25 @@ void ModelTreePanel::showContextMenu(const QPoint& position) {
         unforce->setEnabled(model_->isForced(source));
         menu.addSeparator();
         menu.addAction(tr("Plot"), this, [this, path] { Q_EMIT plotRequested(path); });
+        menu.addAction(tr("Dependencies…"), this, [this, source] { showDependencies(source); });
     } else if (kind == ModelTreeModel::NodeKind::EntryPoint) {
         menu.addAction(tr("Trigger"), this,
                        [this, source] { model_->steer(source, SteeringAction::Trigger); });
     }
     menu.addAction(tr("Copy path"), this, [path] { QApplication::clipboard()->setText(path); });
     menu.exec(view_->viewport()->mapToGlobal(position));
+}
+
+void ModelTreePanel::showDependencies(const QModelIndex& source) {
+    const ModelTreeModel::Dependencies d = model_->dependenciesOf(source);
+    const QString none = tr("(nothing)");
+    const QString text =
+        tr("Depends on:\n  %1\n\nAffects, directly or through links:\n  %2")
+            .arg(d.dependsOn.isEmpty() ? none : d.dependsOn.join(QStringLiteral("\n  ")),
+                 d.affects.isEmpty() ? none : d.affects.join(QStringLiteral("\n  ")));
+    QMessageBox box(QMessageBox::Information, tr("Dependencies of %1").arg(model_->pathOf(source)),
+                    text, QMessageBox::Close, this);
+    box.exec();
 }
 
 void ModelTreePanel::askAndSteer(const QModelIndex& source, SteeringAction steering) {

@@ -32,6 +32,7 @@ class ModelTreePanel : public QWidget {
   private:
     void showContextMenu(const QPoint& position);
     void askAndSteer(const QModelIndex& source, SteeringAction action);
+    void showDependencies(const QModelIndex& source);
 
     ModelTreeModel* model_;
     QSortFilterProxyModel* proxy_;

@@ -7,11 +7,8 @@ namespace leme::gui {
 namespace {
 
 QString describe(const SteeringCommand& command) {
-    QString text = QString::fromLatin1(steeringActionName(command.action)) + QLatin1Char(' ') +
-                   QString::fromStdString(command.target);
-    if (command.needsValue())
-        text += QLatin1Char(' ') + QString::fromStdString(command.value.toText());
-    return text;
+    return QString::fromLatin1(steeringActionName(command.action)) + QLatin1Char(' ') +
+           QString::fromStdString(command.argumentsText());
 }
 
 }  // namespace
@@ -43,7 +40,11 @@ std::optional<SteeringCommand> SteeringUndoCommand::inverse(const SteeringComman
         case SteeringAction::Unforce:
             if (!wasForced || !previous) return std::nullopt;
             return SteeringCommand{SteeringAction::Force, command.target, *previous};
+        case SteeringAction::Link:
+            return SteeringCommand{SteeringAction::Unlink, command.target, {}};
         case SteeringAction::Trigger:
+        case SteeringAction::Unlink:      // the undo would need the link it removed
+        case SteeringAction::Reschedule:  // and this the period it replaced
             return std::nullopt;
     }
     return std::nullopt;

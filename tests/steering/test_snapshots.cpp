@@ -177,12 +177,20 @@ TEST(Snapshots, DamagedOrForeignSnapshotsAreRefusedAndChangeNothing) {
 
     NoisySim other;
     refused(encodeSnapshot(*other.sim), "snapshot of another scenario");
-    // The same models and fields wired differently are another scenario too: replayed with
-    // other links the run would not be the one stored.
-    TwoProbes rewired;
-    ASSERT_TRUE(rewired.sim->removeLinkTo("B.U_Vector"));
-    EXPECT_NE(rewired.sim->identity(), t.sim->identity());
-    refused(encodeSnapshot(*rewired.sim), "snapshot of another scenario");
+    // The same models and fields wired differently by the scenario are another scenario too:
+    // replayed with other links the run would not be the one stored.
+    Simulator rewired;
+    rewired.addModel(std::make_unique<testing::Probe>("A"));
+    rewired.addModel(std::make_unique<testing::Probe>("B"));
+    rewired.configure();
+    rewired.addLink("A.Y_Output", "B.U_Input");
+    rewired.connect();
+    auto& task = rewired.scheduler().addTask(
+        "Main", {rewired.findEntryPoint("A.Step"), rewired.findEntryPoint("B.Step")});
+    rewired.scheduler().schedule(task, 0, 100'000'000, -1);
+    rewired.initialise();
+    EXPECT_NE(rewired.identity(), t.sim->identity());
+    refused(encodeSnapshot(rewired), "snapshot of another scenario");
     EXPECT_FALSE(restoreSnapshotFile(*t.sim, "/nonexistent/file.snap"));
     EXPECT_EQ(stateBytes(*t.sim), before);
 }
