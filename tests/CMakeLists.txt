@@ -19,6 +19,7 @@ leme_test(test_kernel_scheduler unit kernel/test_scheduler.cpp kernel/test_time_
 leme_test(test_kernel_journal unit kernel/test_journal.cpp)
 leme_test(test_scenario_errors scenario scenario/test_scenario_errors.cpp)
 leme_test(test_testing_models model models/test_testing_models.cpp)
+leme_test(test_forced_dependencies model models/test_forced_dependencies.cpp)
 leme_test(test_cli scenario cli/test_cli.cpp)
 add_dependencies(test_cli leme-cli)
 
@@ -38,3 +39,4 @@ leme_test(test_steering unit steering/test_adapters.cpp steering/test_breakpoint
           steering/test_snapshots.cpp steering/test_live_topology.cpp)
 target_link_libraries(test_steering PRIVATE ZLIB::ZLIB)
 leme_test(test_sessions scenario steering/test_sessions.cpp)
+leme_test(test_baseline_steering scenario steering/test_baseline_steering.cpp)
