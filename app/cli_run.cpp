@@ -180,9 +180,12 @@ bool scheduleJournalFile(Simulator& sim, const std::string& path,
                                 " s is not after the start time " + formatSeconds(*after) + " s");
         }
         if (!r) {
-            const bool aboutValue = r.message.find(": expected") != std::string::npos ||
-                                    r.message.find("is not one of") != std::string::npos;
-            const int column = aboutValue && e.valueColumn ? e.valueColumn : e.targetColumn;
+            // The column points at the word at fault: the path, or the value it cannot take.
+            const bool aboutPath = r.message.rfind("unknown ", 0) == 0 ||
+                                   r.message.rfind("bad field path", 0) == 0 ||
+                                   r.message.find("is forced") != std::string::npos ||
+                                   r.message.find("does not exist") != std::string::npos;
+            const int column = !aboutPath && e.valueColumn ? e.valueColumn : e.targetColumn;
             std::cerr << path << ":" << e.line << ":" << std::max(column, 1)
                       << ": error: " << r.message << '\n';
             ++errors;

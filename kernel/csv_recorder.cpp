@@ -51,6 +51,12 @@ std::string CsvRecorder::row(Nanoseconds time, const std::vector<const Field*>& 
                 text += csvText(v.view());
                 continue;
             }
+            // Enumerations as their numbers too (docs/journal.md says so; the names are in
+            // leme-cli describe).
+            if (f->type() == FieldType::Enum) {
+                text += std::to_string(static_cast<long long>(f->elementAsDouble(i)));
+                continue;
+            }
             text += f->elementKind() == ElementKind::Bool ? (f->elementAsDouble(i) != 0 ? "1" : "0")
                                                           : f->elementText(i);
         }

@@ -337,8 +337,15 @@ std::string Field::elementText(std::size_t element) const {
     switch (elementKind_) {
         case ElementKind::Bool:
             return load<bool>(p) ? "true" : "false";
-        case ElementKind::Int32:
-            return std::to_string(load<std::int32_t>(p));
+        case ElementKind::Int32: {
+            // An enumeration prints its name, as it is typed; an unnamed value its number.
+            const auto value = load<std::int32_t>(p);
+            if (type_ == FieldType::Enum && value >= 0 &&
+                static_cast<std::size_t>(value) < meta_.enumNames.size()) {
+                return meta_.enumNames[static_cast<std::size_t>(value)];
+            }
+            return std::to_string(value);
+        }
         case ElementKind::Int64:
             return std::to_string(load<std::int64_t>(p));
         case ElementKind::Double:

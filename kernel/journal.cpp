@@ -224,6 +224,7 @@ bool parseJournal(std::string_view text, const std::string& fileName,
         }
         std::string why;
         std::size_t badOffset = 0;
+        cursor.skipSpaces();
         const std::size_t argumentsColumn = cursor.pos;
         if (!parseSteeringArguments(*action, line.substr(cursor.pos), entry.command, badOffset,
                                     why, &entry.valueColumn)) {

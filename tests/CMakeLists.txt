@@ -20,7 +20,7 @@ leme_test(test_kernel_journal unit kernel/test_journal.cpp)
 leme_test(test_scenario_errors scenario scenario/test_scenario_errors.cpp)
 leme_test(test_testing_models model models/test_testing_models.cpp)
 leme_test(test_forced_dependencies model models/test_forced_dependencies.cpp)
-leme_test(test_cli scenario cli/test_cli.cpp)
+leme_test(test_cli scenario cli/test_cli.cpp cli/test_cli_steering.cpp)
 add_dependencies(test_cli leme-cli)
 
 # Each model area registers its own tests.

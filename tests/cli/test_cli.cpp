@@ -126,7 +126,7 @@ TEST(Cli, JournalReplaysAndErrorsPointAtTheLine) {
     std::ofstream(bad) << "1 set Ticks.Cnt_P_Increment 5\n2 set Ticks.Cnt_P_Increment -5\n";
     r = cli("run " + kBaseline + " --journal " + bad.string());
     EXPECT_EQ(r.exitCode, 2);
-    EXPECT_NE(r.err.find(bad.string() + ":2:1: error: Ticks.Cnt_P_Increment: -5 is outside"),
+    EXPECT_NE(r.err.find(bad.string() + ":2:29: error: Ticks.Cnt_P_Increment: -5 is outside"),
               std::string::npos)
         << r.err;
 }
