@@ -1,5 +1,6 @@
 #pragma once
-// The leme-cli commands. Each returns the process exit code: 0 success, 2 any error.
+// The leme-cli commands. Each returns the process exit code: 0 success, 2 any error, 3 a run
+// held by a breakpoint (--break) before --until.
 
 #include <memory>
 #include <optional>
@@ -16,6 +17,7 @@ class SessionRecorder;
 namespace leme::cli {
 
 inline constexpr int kExitError = 2;
+inline constexpr int kExitBreak = 3;
 int fail(const std::string& message);
 
 std::unique_ptr<Simulator> loadForCli(const std::string& scenario,

@@ -24,6 +24,7 @@ std::string usage() {
            "                    [--print-final GLOB[,GLOB...]] [--write-journal FILE]\n"
            "                    [--snapshot-at T=FILE]... [--restore FILE] "
            "[--break 'PATH OP VALUE']...\n"
+           "                    [--snapshot-at break=FILE]   (a breakpoint hit exits 3)\n"
            "                    [--session DIR] [--title TEXT] [--note TEXT] "
            "[--snapshot-every S=DIR]\n"
            "  leme-cli tree     SESSION\n"
@@ -190,11 +191,13 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
             haveEvery = true;
         } else if (flag == "--print-final") {
             o.printFinal = splitList(value);
+        } else if (flag == "--snapshot-at" && value.rfind("break=", 0) == 0 && value.size() > 6) {
+            o.snapshotAtBreak = value.substr(6);
         } else if (flag == "--snapshot-at") {
             const auto eq = value.find('=');
             auto time = eq == std::string::npos ? std::nullopt : parseSeconds(value.substr(0, eq));
             if (!time || *time < 0 || eq + 1 >= value.size()) {
-                error = "--snapshot-at " + value + ": expected SECONDS=FILE";
+                error = "--snapshot-at " + value + ": expected SECONDS=FILE or break=FILE";
                 return false;
             }
             o.snapshotsAt.push_back({*time, value.substr(eq + 1)});

@@ -58,6 +58,7 @@ struct Options {
     Nanoseconds every = 0;
     std::vector<std::string> printFinal;
     std::vector<SnapshotAt> snapshotsAt;
+    std::optional<std::string> snapshotAtBreak;  // --snapshot-at break=FILE
     std::optional<std::string> restore;
     std::vector<std::string> breaks;
     std::optional<std::string> session;

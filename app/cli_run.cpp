@@ -287,7 +287,18 @@ int driveRun(Simulator& sim, const Options& options, SessionRecorder* recorder) 
     };
     bool going = true;
     for (const SnapshotAt& s : snapshots) {
-        if (options.until && s.time > *options.until) continue;
+        if (options.until && s.time > *options.until) {
+            std::cerr << "leme-cli: warning: --snapshot-at " << formatSeconds(s.time) << "=" << s.file
+                      << ": after --until " << formatSeconds(*options.until)
+                      << "; no snapshot taken\n";
+            continue;
+        }
+        if (s.time < sim.simulationTime()) {
+            std::cerr << "leme-cli: warning: --snapshot-at " << formatSeconds(s.time) << "=" << s.file
+                      << ": before the start time " << formatSeconds(sim.simulationTime())
+                      << "; no snapshot taken\n";
+            continue;
+        }
         if (!(going = leg(s.time))) break;
         if (Result r = storeSnapshotFile(sim, s.file); !r)
             return fail("--snapshot-at: " + r.message);
@@ -306,6 +317,12 @@ int driveRun(Simulator& sim, const Options& options, SessionRecorder* recorder) 
     if (hit) {
         std::cout << "break: " << hit->rule << " at t=" << formatSeconds(sim.lastBreakTime())
                   << '\n';
+        if (exitCode == 0) exitCode = kExitBreak;
+        if (options.snapshotAtBreak) {
+            if (Result r = storeSnapshotFile(sim, *options.snapshotAtBreak); !r) {
+                exitCode = fail("--snapshot-at break=: " + r.message);
+            }
+        }
     }
     for (const Field* f : finalFields) std::cout << f->path() << " = " << f->valueText() << '\n';
     if (options.writeJournal) {
@@ -333,6 +350,10 @@ int commandRun(const Options& options, const ModelRegistry& registry) {
     if (options.restore) {
         if (Result r = restoreSnapshotFile(*sim, *options.restore); !r) {
             return fail("--restore: " + r.message);
+        }
+        if (options.until && *options.until < sim->simulationTime()) {
+            return fail("--until " + formatSeconds(*options.until) + " is before the snapshot's time " +
+                        formatSeconds(sim->simulationTime()) + " s: nothing would run");
         }
     }
     if (!applySteering(*sim, options.steering)) return kExitError;

@@ -1,6 +1,7 @@
 #include "kernel/simulator.h"
 
 #include <algorithm>
+#include <cctype>
 #include <stdexcept>
 #include <thread>
 
@@ -212,7 +213,9 @@ Result Simulator::resolve(const SteeringCommand& command, Resolved& out) const {
     if (!address) return Result::failure("bad field path " + command.target);
     out.field = findField(address->path);
     out.element = address->element;
-    if (!out.field) return Result::failure("unknown field " + address->path);
+    if (!out.field) {
+        return Result::failure("unknown field " + address->path + suggestField(address->path));
+    }
     if (command.action == SteeringAction::Unforce) {
         if (address->element && (*address->element >= out.field->count() ||
                                  out.field->count() == 1)) {
@@ -222,6 +225,37 @@ Result Simulator::resolve(const SteeringCommand& command, Resolved& out) const {
         return Result::success();
     }
     return out.field->convert(command.value, address->element, out.bytes);
+}
+
+std::string Simulator::suggestField(const std::string& path) const {
+    // Levenshtein distance, case-insensitive: the closest published path, if it is close.
+    auto distance = [](const std::string& a, const std::string& b) {
+        std::vector<std::size_t> row(b.size() + 1);
+        for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+        for (std::size_t i = 1; i <= a.size(); ++i) {
+            std::size_t diagonal = row[0];
+            row[0] = i;
+            for (std::size_t j = 1; j <= b.size(); ++j) {
+                const std::size_t above = row[j];
+                const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                                  std::tolower(static_cast<unsigned char>(b[j - 1]));
+                row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
+                diagonal = above;
+            }
+        }
+        return row[b.size()];
+    };
+    const Field* best = nullptr;
+    std::size_t bestDistance = path.size() / 3 + 1;
+    for (const Field* f : fields_) {
+        const std::size_t d = distance(path, f->path());
+        if (d < bestDistance) {
+            best = f;
+            bestDistance = d;
+        }
+    }
+    return best ? "; did you mean " + best->path() + "? (leme-cli fields SCENARIO lists them)"
+                : " (leme-cli fields SCENARIO lists them)";
 }
 
 Result Simulator::apply(const SteeringCommand& command, Resolved& resolved) {

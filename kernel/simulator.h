@@ -185,6 +185,7 @@ class Simulator {
     Result resolveUnlink(const std::string& destinationPath) const;
     Result resolveReschedule(const SteeringCommand& command, Resolved& out) const;
     Result apply(const SteeringCommand& command, Resolved& resolved);
+    std::string suggestField(const std::string& path) const;  // "; did you mean ...?"
     void insertLink(const FieldLink& link);
     void replaceLinks(const std::vector<FieldLink>& links);
     void resolveDependencies();

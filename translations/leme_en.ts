@@ -1281,6 +1281,14 @@ Values: true/false, numbers, [a,b,c], enum names.</translation>
         <source>%1: not a value: %2</source>
         <translation>%1: not a value: %2</translation>
     </message>
+    <message>
+        <source>Depends on: %1</source>
+        <translation>Depends on: %1</translation>
+    </message>
+    <message>
+        <source>Affects (%1 in all): %2</source>
+        <translation>Affects (%1 in all): %2</translation>
+    </message>
 </context>
 <context>
     <name>leme::views::ModelTreePanel</name>
@@ -1323,6 +1331,30 @@ Values: true/false, numbers, [a,b,c], enum names.</translation>
     <message>
         <source>Value:</source>
         <translation>Value:</translation>
+    </message>
+    <message>
+        <source>Dependencies…</source>
+        <translation>Dependencies…</translation>
+    </message>
+    <message>
+        <source>(nothing)</source>
+        <translation>(nothing)</translation>
+    </message>
+    <message>
+        <source>Depends on:
+  %1
+
+Affects, directly or through links:
+  %2</source>
+        <translation>Depends on:
+  %1
+
+Affects, directly or through links:
+  %2</translation>
+    </message>
+    <message>
+        <source>Dependencies of %1</source>
+        <translation>Dependencies of %1</translation>
     </message>
 </context>
 <context>

@@ -1281,6 +1281,14 @@ Valores: true/false, números, [a,b,c], nomes de enumeração.</translation>
         <source>%1: not a value: %2</source>
         <translation>%1: não é um valor: %2</translation>
     </message>
+    <message>
+        <source>Depends on: %1</source>
+        <translation>Depende de: %1</translation>
+    </message>
+    <message>
+        <source>Affects (%1 in all): %2</source>
+        <translation>Afeta (%1 ao todo): %2</translation>
+    </message>
 </context>
 <context>
     <name>leme::views::ModelTreePanel</name>
@@ -1323,6 +1331,30 @@ Valores: true/false, números, [a,b,c], nomes de enumeração.</translation>
     <message>
         <source>Value:</source>
         <translation>Valor:</translation>
+    </message>
+    <message>
+        <source>Dependencies…</source>
+        <translation>Dependências…</translation>
+    </message>
+    <message>
+        <source>(nothing)</source>
+        <translation>(nada)</translation>
+    </message>
+    <message>
+        <source>Depends on:
+  %1
+
+Affects, directly or through links:
+  %2</source>
+        <translation>Depende de:
+  %1
+
+Afeta, diretamente ou por ligações:
+  %2</translation>
+    </message>
+    <message>
+        <source>Dependencies of %1</source>
+        <translation>Dependências de %1</translation>
     </message>
 </context>
 <context>

@@ -328,4 +328,10 @@ pt = {
     'Scenario folder, .leme file or session folder (default: the baseline).': 'Pasta de cenário, arquivo .leme ou pasta de sessão (padrão: o cenário base).',
     'Fields for any widget': 'Campos para qualquer widget',
     'Fields a %1 can steer': 'Campos que um %1 pode controlar',
+    'Depends on: %1': 'Depende de: %1',
+    'Affects (%1 in all): %2': 'Afeta (%1 ao todo): %2',
+    'Dependencies…': 'Dependências…',
+    'Dependencies of %1': 'Dependências de %1',
+    '(nothing)': '(nada)',
+    'Depends on:\n  %1\n\nAffects, directly or through links:\n  %2': 'Depende de:\n  %1\n\nAfeta, diretamente ou por ligações:\n  %2',
 }

@@ -229,11 +229,13 @@ QVariant ModelTreeModel::data(const QModelIndex& index, int role) const {
                 QString tip = QString::fromStdString(field->meta().description);
                 const Dependencies d = dependenciesOf(index);
                 if (!d.dependsOn.isEmpty())
-                    tip += QStringLiteral("\n") + tr("Depends on: %1").arg(d.dependsOn.join(QStringLiteral(", ")));
-                if (!d.affects.isEmpty())
-                    tip += QStringLiteral("\n") + tr("Affects %n field(s), first %1", nullptr,
-                                                     int(d.affects.size()))
+                    tip += QStringLiteral("\n") +
+                           tr("Depends on: %1").arg(d.dependsOn.join(QStringLiteral(", ")));
+                if (!d.affects.isEmpty()) {
+                    tip += QStringLiteral("\n") + tr("Affects (%1 in all): %2")
+                                                      .arg(d.affects.size())
                                                       .arg(d.affects.first());
+                }
                 return tip;
             }
             if (node->kind == NodeKind::EntryPoint) return node->kindText;

@@ -35,6 +35,11 @@ void Gps::publish(Publisher& p) {
     p.field(
         "GPS_Y_Valid", valid_,
         {.description = "health flag; force false to inject a failure", .kind = FieldKind::Output});
+    p.dependsOn("GPS_Y_Position_J", {"GPS_U_Position_J", "GPS_P_PositionBias_J",
+                                     "GPS_P_PositionNoiseStdDev", "GPS_P_Seed"});
+    // One generator: the velocity noise is drawn after the position's.
+    p.dependsOn("GPS_Y_Velocity_J",
+                {"GPS_U_Velocity_J", "GPS_P_VelocityNoiseStdDev", "GPS_P_Seed"});
     p.entryPoint(
         "Step", [this] { step(); }, "take a position and velocity fix");
 }

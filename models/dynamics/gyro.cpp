@@ -26,6 +26,8 @@ void Gyro::publish(Publisher& p) {
     p.field(
         "Gyro_Y_Valid", valid_,
         {.description = "health flag; force false to inject a failure", .kind = FieldKind::Output});
+    p.dependsOn("Gyro_Y_Rate_B",
+                {"Gyro_U_Rate_B", "Gyro_P_Bias_B", "Gyro_P_NoiseStdDev", "Gyro_P_Seed"});
     p.entryPoint(
         "Step", [this] { step(); }, "take a rate measurement");
 }

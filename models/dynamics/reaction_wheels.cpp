@@ -40,6 +40,12 @@ void ReactionWheels::publish(Publisher& p) {
             {.unit = "N m",
              .description = "torque the wheels apply to the body over the last step, body frame",
              .kind = FieldKind::Output});
+    const std::vector<std::string> drive = {"RW_U_TorqueCommand_B", "RW_P_MaxTorque",
+                                            "RW_P_MaxSpeed", "RW_P_WheelInertia"};
+    p.dependsOn("RW_Y_Speed", drive);
+    // The reaction is the change of the wheels' own speed over the step, not of a forced one.
+    p.dependsOn("RW_Y_ReactionTorque_B", drive);
+    p.dependsOn("RW_Y_Momentum_B", {"RW_Y_Speed", "RW_P_WheelInertia"});
     p.entryPoint(
         "Step", [this] { step(); }, "drive the wheels from the last run to the current time");
 }
@@ -69,7 +75,7 @@ void ReactionWheels::step() {
 }
 
 void ReactionWheels::updateOutputs(double dt, const Eigen::Vector3d& previousSpeed) {
-    momentum_ = wheelInertia_ * speed_;
+    momentum_ = wheelInertia_ * effective(speed_);
     if (dt > 0.0) {
         reactionTorque_ = -wheelInertia_ * (speed_ - previousSpeed) / dt;
         return;

@@ -113,6 +113,29 @@ void SCDynamics::publish(Publisher& p) {
              .description = "specific orbital energy v^2/2 - mu/r",
              .kind = FieldKind::Output});
 
+    // The state integrates from the model's own memory (a forced state output is what readers
+    // see, not where the body is); the derived outputs follow the state readers see.
+    const std::vector<std::string> rotation = {"SCDyn_U_Torque_B",
+                                               "SCDyn_U_PerturbationTorque_B",
+                                               "SCDyn_U_WheelMomentum_B",
+                                               "SCDyn_P_Inertia",
+                                               "SCDyn_P_Solver",
+                                               "SCDyn_P_CvodeMethod",
+                                               "SCDyn_P_Step",
+                                               "SCDyn_P_RelativeTolerance",
+                                               "SCDyn_P_AbsoluteTolerance"};
+    p.dependsOn("SCDyn_Y_Attitude_J", rotation);
+    p.dependsOn("SCDyn_Y_Rate_B", rotation);
+    const std::vector<std::string> elements = {"SCDyn_P_SemiMajorAxis", "SCDyn_P_Eccentricity",
+                                               "SCDyn_P_Inclination",   "SCDyn_P_RAAN",
+                                               "SCDyn_P_ArgPerigee",    "SCDyn_P_MeanAnomaly"};
+    p.dependsOn("SCDyn_Y_Position_J", elements);  // through UpdateStateVector
+    p.dependsOn("SCDyn_Y_Velocity_J", elements);
+    p.dependsOn("SCDyn_Y_AngularMomentum_J", {"SCDyn_Y_Attitude_J", "SCDyn_Y_Rate_B",
+                                              "SCDyn_U_WheelMomentum_B", "SCDyn_P_Inertia"});
+    p.dependsOn("SCDyn_Y_RotationalEnergy", {"SCDyn_Y_Rate_B", "SCDyn_P_Inertia"});
+    p.dependsOn("SCDyn_Y_OrbitalEnergy", {"SCDyn_Y_Position_J", "SCDyn_Y_Velocity_J"});
+
     p.entryPoint(
         "Step", [this] { step(); },
         "propagate attitude and orbit from the last run to the current time");
@@ -134,7 +157,8 @@ void SCDynamics::updateStateVector() {
         kEarthGravitationalParameter);
     position_ = state.position;
     velocity_ = state.velocity;
-    orbitalEnergy_ = specificOrbitalEnergy(state, kEarthGravitationalParameter);
+    orbitalEnergy_ = specificOrbitalEnergy({effective(position_), effective(velocity_)},
+                                           kEarthGravitationalParameter);
 }
 
 void SCDynamics::loadInertia() {
@@ -207,10 +231,13 @@ void SCDynamics::step() {
 }
 
 void SCDynamics::updateDerivedOutputs() {
-    const Eigen::Vector3d bodyMomentum = inertia_ * rate_;
-    angularMomentum_ = attitude_.normalized() * (bodyMomentum + wheelMomentum_);
-    rotationalEnergy_ = 0.5 * rate_.dot(bodyMomentum);
-    orbitalEnergy_ = specificOrbitalEnergy({position_, velocity_}, kEarthGravitationalParameter);
+    // From the state readers see, so a forced attitude, rate, position or velocity moves them.
+    const Eigen::Vector3d rate = effective(rate_);
+    const Eigen::Vector3d bodyMomentum = inertia_ * rate;
+    angularMomentum_ = effective(attitude_).normalized() * (bodyMomentum + wheelMomentum_);
+    rotationalEnergy_ = 0.5 * rate.dot(bodyMomentum);
+    orbitalEnergy_ = specificOrbitalEnergy({effective(position_), effective(velocity_)},
+                                           kEarthGravitationalParameter);
 }
 
 }  // namespace leme::models

@@ -25,6 +25,8 @@ void StarTracker::publish(Publisher& p) {
     p.field(
         "STR_Y_Valid", valid_,
         {.description = "health flag; force false to inject a failure", .kind = FieldKind::Output});
+    p.dependsOn("STR_Y_Attitude_J",
+                {"STR_U_Attitude_J", "STR_P_Misalignment_B", "STR_P_NoiseStdDev", "STR_P_Seed"});
     p.entryPoint(
         "Step", [this] { step(); }, "take an attitude measurement");
 }

@@ -28,6 +28,7 @@ void Eclipse::publish(Publisher& p) {
     p.field("Eclipse_Y_Status", status_,
             {.description = "true when the spacecraft is in the umbra (Sun fully hidden)",
              .kind = FieldKind::Output});
+    statusField_ = &field("Eclipse_Y_Status");  // whether it is forced decides the shadow
     p.field("Eclipse_Y_Penumbra", penumbra_,
             {.description = "true when part, not all, of the Sun's disc is hidden",
              .kind = FieldKind::Output});
@@ -37,6 +38,13 @@ void Eclipse::publish(Publisher& p) {
              .kind = FieldKind::Output,
              .min = 0.0,
              .max = 1.0});
+    const std::vector<std::string> geometry = {"Eclipse_U_SunPosition_J", "Eclipse_U_Position_J",
+                                               "Eclipse_P_EarthRadius", "Eclipse_P_SunRadius"};
+    p.dependsOn("Eclipse_Y_Status", geometry);
+    auto withStatus = geometry;
+    withStatus.push_back("Eclipse_Y_Status");
+    p.dependsOn("Eclipse_Y_ShadowFraction", withStatus);
+    p.dependsOn("Eclipse_Y_Penumbra", {"Eclipse_Y_Status", "Eclipse_Y_ShadowFraction"});
     p.entryPoint(
         "Step", [this] { step(); }, "shadow condition at the current positions");
 }
@@ -45,7 +53,10 @@ void Eclipse::step() {
     const EarthShadow shadow = earthShadow(sunPosition_, position_, earthRadius_, sunRadius_);
     status_ = shadow.umbra;
     shadowFraction_ = shadow.fraction;
-    penumbra_ = !shadow.umbra && shadow.fraction > 0.0;
+    // A forced status decides the shadow: false is fully lit, true the umbra.
+    const bool umbra = effective(status_);
+    if (statusField_->anyForced()) shadowFraction_ = umbra ? 1.0 : 0.0;
+    penumbra_ = !umbra && effective(shadowFraction_) > 0.0;
 }
 
 }  // namespace leme::models

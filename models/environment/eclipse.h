@@ -26,6 +26,7 @@ class Eclipse : public Model {
     bool status_ = false;                          // Eclipse_Y_Status: in umbra
     bool penumbra_ = false;                        // Eclipse_Y_Penumbra: partly shadowed
     double shadowFraction_ = 0.0;                  // Eclipse_Y_ShadowFraction, 0..1
+    const Field* statusField_ = nullptr;
 };
 
 }  // namespace leme::models

@@ -16,6 +16,8 @@ void FrameRotation::publish(Publisher& p) {
              .kind = FieldKind::Parameter});
     p.field("FrameRot_Y_Vector_B", rotated_,
             {.description = "input plus injection, in the body frame", .kind = FieldKind::Output});
+    p.dependsOn("FrameRot_Y_Vector_B",
+                {"FrameRot_U_Vector_J", "FrameRot_U_Attitude_J", "FrameRot_P_Injection_J"});
     p.entryPoint(
         "Step", [this] { step(); }, "rotate the vector into the body frame");
 }

@@ -60,6 +60,12 @@ void GeomagDP::publish(Publisher& p) {
              .description = "magnitude of the field",
              .kind = FieldKind::Output,
              .min = 0.0});
+    p.dependsOn("GeomagDP_Y_Field_E",
+                {"GeomagDP_U_Position_J", "GeomagDP_P_G10", "GeomagDP_P_G11", "GeomagDP_P_H11",
+                 "GeomagDP_P_G10Rate", "GeomagDP_P_G11Rate", "GeomagDP_P_H11Rate",
+                 "GeomagDP_P_CoefficientEpoch", "GeomagDP_P_ReferenceRadius"});
+    p.dependsOn("GeomagDP_Y_Field_J", {"GeomagDP_Y_Field_E"});
+    p.dependsOn("GeomagDP_Y_Magnitude", {"GeomagDP_Y_Field_E"});
     p.entryPoint(
         "Step", [this] { step(); }, "dipole field at the current time and position");
 }
@@ -85,8 +91,10 @@ void GeomagDP::step() {
         fieldEarth_ = a3 * (3.0 * m.dot(r) * r - radius * radius * m) /
                       (radius * radius * radius * radius * radius);
     }
-    fieldJ2000_ = earthRotation * fieldEarth_;
-    magnitude_ = fieldEarth_.norm();
+    // From the Earth-fixed field readers see, so forcing it moves both.
+    const Eigen::Vector3d earthFixed = effective(fieldEarth_);
+    fieldJ2000_ = earthRotation * earthFixed;
+    magnitude_ = earthFixed.norm();
 }
 
 }  // namespace leme::models

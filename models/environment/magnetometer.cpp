@@ -28,6 +28,8 @@ void Magnetometer::publish(Publisher& p) {
     p.field("MGM_Y_Valid", valid_,
             {.description = "health flag: true while the sensor works (force false to fail it)",
              .kind = FieldKind::Output});
+    p.dependsOn("MGM_Y_Field_B", {"MGM_U_Field_B", "MGM_P_Bias_B", "MGM_P_NoiseStd", "MGM_P_Seed"});
+    // MGM_Y_Valid depends on nothing: the user forces it to fail the sensor.
     p.entryPoint(
         "Step", [this] { step(); }, "measure the field");
 }

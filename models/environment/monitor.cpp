@@ -33,6 +33,8 @@ void Monitor::publish(Publisher& p) {
              .kind = FieldKind::Output,
              .min = 0.0,
              .max = kPi});
+    p.dependsOn("Mon_Y_SunDetError", {"Mon_U_DeterminedSun_B", "Mon_U_TrueSun_B"});
+    p.dependsOn("Mon_Y_SunPointingError", {"Mon_U_TrueSun_B"});
     p.entryPoint(
         "Step", [this] { step(); }, "errors at the current inputs");
 }

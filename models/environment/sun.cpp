@@ -26,15 +26,20 @@ void Sun::publish(Publisher& p) {
              .description = "Earth centre to Sun centre distance in AU",
              .kind = FieldKind::Output,
              .min = 0.0});
+    p.dependsOn("Sun_Y_Direction_J", {"Sun_Y_Position_J"});
+    p.dependsOn("Sun_Y_Distance", {"Sun_Y_Position_J"});
+    p.dependsOn("Sun_Y_DistanceAu", {"Sun_Y_Distance"});
     p.entryPoint(
         "Step", [this] { step(); }, "Sun position at the current epoch time (TT)");
 }
 
 void Sun::step() {
     position_ = michalskySunJ2000(time().julianDateTt());
-    distance_ = position_.norm();
-    distanceAu_ = distance_ / kAstronomicalUnit;
-    direction_ = position_ / distance_;
+    // Derived from what readers see, so a forced position (or distance) moves them.
+    const Eigen::Vector3d p = effective(position_);
+    distance_ = p.norm();
+    distanceAu_ = effective(distance_) / kAstronomicalUnit;
+    direction_ = p / p.norm();  // unit even when the distance alone is forced
 }
 
 }  // namespace leme::models

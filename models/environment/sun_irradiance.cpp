@@ -32,6 +32,10 @@ void SunIrradiance::publish(Publisher& p) {
              .description = "solar irradiance at the spacecraft",
              .kind = FieldKind::Output,
              .min = 0.0});
+    // Inputs only: the links bring the Eclipse model's forced status and fraction.
+    p.dependsOn("SunIrr_Y_Irradiance",
+                {"SunIrr_U_SunPosition_J", "SunIrr_U_Position_J", "SunIrr_U_Eclipse",
+                 "SunIrr_U_ShadowFraction", "SunIrr_P_SolarConstant"});
     p.entryPoint(
         "Step", [this] { step(); }, "irradiance at the current distance and shadow");
 }

@@ -125,6 +125,26 @@ void ObcIF::publish(Publisher& p) {
             {.description = "the last sensor frame, hexadecimal", .kind = FieldKind::Output});
     p.field("ObcIF_Y_LastReceivedHex", lastReceived_,
             {.description = "the last command frame, hexadecimal", .kind = FieldKind::Output});
+    // What goes to the OBC, and what comes back: the OBC computes its commands from the sensor
+    // frames, so they depend on them a cycle or more later.
+    const std::vector<std::string> sensors = {"ObcIF_U_Currents", "ObcIF_U_Rate_B",
+                                              "ObcIF_U_RateValid", "ObcIF_P_Mode"};
+    const std::vector<std::string> port = {"ObcIF_P_Device", "ObcIF_P_Baud", "ObcIF_P_Parity",
+                                           "ObcIF_P_FlowControl", "ObcIF_P_Connect"};
+    std::vector<std::string> commands = sensors;
+    commands.insert(commands.end(), port.begin(), port.end());
+    p.dependsOn("ObcIF_Y_LastSentHex", sensors);
+    for (const char* name : {"ObcIF_Y_Torque_B", "ObcIF_Y_ArrayAngle", "ObcIF_Y_PointingError",
+                             "ObcIF_Y_SunValid", "ObcIF_Y_ObcCycle", "ObcIF_Y_LastReceivedHex"}) {
+        p.dependsOn(name, commands);
+    }
+    for (const char* name : {"ObcIF_Y_Connected", "ObcIF_Y_RoundTrip", "ObcIF_Y_CommandAge",
+                             "ObcIF_Y_FramesSent", "ObcIF_Y_FramesReceived", "ObcIF_Y_BadFrames",
+                             "ObcIF_Y_GarbageBytes", "ObcIF_Y_DroppedFrames"}) {
+        p.dependsOn(name, port);
+    }
+    p.dependsOn("ObcIF_Y_LinkFault",
+                {"ObcIF_Y_CommandAge", "ObcIF_P_Timeout", "ObcIF_P_Connect", "ObcIF_P_Device"});
     p.entryPoint(
         "Step", [this] { step(); }, "exchange frames with the OBC and publish its commands");
 }
@@ -213,7 +233,7 @@ void ObcIF::step() {
     // After a restore or a branch to an earlier time, the last command cannot be in the future.
     if (now < lastCommandTime_) lastCommandTime_ = now;
     commandAge_ = nanosecondsToSeconds(now - lastCommandTime_);
-    if (connect_ && !device_.empty() && !linkFault_ && commandAge_ > timeout_) {
+    if (connect_ && !device_.empty() && !linkFault_ && effective(commandAge_) > timeout_) {
         linkFault_ = true;
         logger().error(path(), "no command frame from the OBC on " + applied_.device + " for " +
                                    formatDouble(timeout_) +

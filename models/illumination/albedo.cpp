@@ -105,6 +105,23 @@ void Albedo::publish(Publisher& p) {
     p.field("Albedo_Y_SeenCells", seenCount_,
             {.description = "lit cells seen from the spacecraft (AlbedoSC)",
              .kind = FieldKind::Output});
+    // From the inputs and the grid; no output is computed from another.
+    const std::vector<std::string> grid = {"Albedo_P_LatResolution", "Albedo_P_LonResolution"};
+    std::vector<std::string> lit = grid;
+    lit.push_back("Albedo_U_SunPosition_J");
+    std::vector<std::string> seen = lit;
+    seen.push_back("Albedo_U_SCPosition_J");
+    std::vector<std::string> reflected = seen;
+    reflected.insert(reflected.end(), {"Albedo_U_SunIrradiance", "Albedo_P_Table",
+                                       "Albedo_P_SigmaFactor", "Albedo_P_UniformReflectivity"});
+    std::vector<std::string> sensors = reflected;
+    sensors.insert(sensors.end(), {"Albedo_U_Attitude_J", "Albedo_U_SensorNormals_B"});
+    p.dependsOn("Albedo_Y_CellCount", grid);
+    p.dependsOn("Albedo_Y_LitCells", lit);
+    p.dependsOn("Albedo_Y_SeenCells", seen);
+    p.dependsOn("Albedo_Y_Irradiance", reflected);
+    p.dependsOn("Albedo_Y_Vector_J", reflected);
+    p.dependsOn("Albedo_Y_SensorIrradiance", sensors);
     p.entryPoint(
         "AlbedoMain", [this] { albedoMain(); }, "mark the cells the Sun lights");
     p.entryPoint(

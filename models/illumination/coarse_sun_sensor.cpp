@@ -89,6 +89,24 @@ void CoarseSunSensor::publish(Publisher& p) {
     p.field("CSS_Y_Shadow", shadow_,
             {.description = "the Sun is in the field of view but hidden by a mask or a panel",
              .kind = FieldKind::Output});
+    // Each output from the inputs and parameters; none from another output.
+    const std::vector<std::string> pointing = {"CSS_U_SunVector_B", "CSS_P_Boresight_B"};
+    std::vector<std::string> shadow = pointing;
+    shadow.insert(shadow.end(),
+                  {"CSS_U_PanelShadow", "CSS_P_AzimuthReference_B", "CSS_P_HalfAngle",
+                   "CSS_P_Mask1", "CSS_P_Mask1Enabled", "CSS_P_Mask2", "CSS_P_Mask2Enabled"});
+    const std::vector<std::string> scale = {"CSS_P_MaxCurrent", "CSS_P_ReferenceIrradiance",
+                                            "CSS_P_Failed"};
+    std::vector<std::string> albedo = {"CSS_U_Albedo_B", "CSS_U_AlbedoIrradiance",
+                                       "CSS_P_Boresight_B"};
+    albedo.insert(albedo.end(), scale.begin(), scale.end());
+    std::vector<std::string> current = shadow;
+    current.insert(current.end(), {"CSS_U_Irradiance", "CSS_U_Albedo_B", "CSS_U_AlbedoIrradiance"});
+    current.insert(current.end(), scale.begin(), scale.end());
+    p.dependsOn("CSS_Y_Incidence", pointing);
+    p.dependsOn("CSS_Y_Shadow", shadow);
+    p.dependsOn("CSS_Y_Current", current);
+    p.dependsOn("CSS_Y_AlbedoCurrent", albedo);
     p.entryPoint(
         "Step", [this] { step(); }, "compute the current");
 }
@@ -125,15 +143,16 @@ void CoarseSunSensor::step() {
     if (sunLength > 0.0 && boresightLength > 0.0) {
         const Eigen::Vector3d sun = sunVector_ / sunLength;
         const double cosIncidence = std::clamp(b.dot(sun), -1.0, 1.0);
-        incidence_ = std::acos(cosIncidence);
-        if (cosIncidence > 0.0 && incidence_ <= halfAngle_) {
+        const double incidence = std::acos(cosIncidence);
+        incidence_ = incidence;  // published; the current follows the geometry, not the output
+        if (cosIncidence > 0.0 && incidence <= halfAngle_) {
             // Azimuth and elevation of the Sun in the sensor frame, for the fixed masks.
             Eigen::Vector3d x = azimuthReference_ - azimuthReference_.dot(b) * b;
             if (x.norm() < 1e-9) x = b.unitOrthogonal();
             x.normalize();
             const Eigen::Vector3d y = b.cross(x);
             const double azimuth = std::atan2(y.dot(sun), x.dot(sun));
-            const double elevation = std::numbers::pi / 2 - incidence_;
+            const double elevation = std::numbers::pi / 2 - incidence;
             const bool masked = (mask1Enabled_ && insideMask(mask1_, azimuth, elevation)) ||
                                 (mask2Enabled_ && insideMask(mask2_, azimuth, elevation));
             shadow_ = masked || panelShadow_;
@@ -149,7 +168,9 @@ void CoarseSunSensor::step() {
         return;
     }
     current_ = std::min(maxCurrent_, scale * (direct + reflected));
-    albedoCurrent_ = std::min(current_, scale * reflected);
+    // The albedo's share saturates as the current does (min(current, scale * reflected) with
+    // direct >= 0), written from the inputs so a forced current does not move it.
+    albedoCurrent_ = std::min(maxCurrent_, scale * reflected);
 }
 
 }  // namespace leme::models

@@ -103,6 +103,29 @@ void CssAssemblyShadow::publish(Publisher& p) {
     p.array(
         "CSS_Y_Currents", std::span<double>(currents_),
         {.unit = "mA", .description = "CSS1..CSS8 currents, in order", .kind = FieldKind::Output});
+    // What the assembly feeds each sensor, and what it gathers from them.
+    const std::vector<std::string> wings = {
+        "CSS_U_SunVector_B", "CSS_P_PanelShadows", "CSS_U_SAG1Angle",  "CSS_U_SAG1Offset",
+        "CSS_U_SAG1Width",   "CSS_U_SAG1Height",   "CSS_U_SAG1Side",   "CSS_U_SAG2Angle",
+        "CSS_U_SAG2Offset",  "CSS_U_SAG2Width",    "CSS_U_SAG2Height", "CSS_U_SAG2Side"};
+    std::vector<std::string> currents, boresights;
+    std::vector<std::string> valid = {"CSS_U_SunVector_B", "CSS_U_Irradiance", "CSS_U_Albedo_B"};
+    for (std::size_t i = 0; i < kSensorCount; ++i) {
+        const std::string css = "CSS" + std::to_string(i + 1) + ".";
+        p.dependsOn(css + "CSS_U_SunVector_B", {"CSS_U_SunVector_B"});
+        p.dependsOn(css + "CSS_U_Irradiance", {"CSS_U_Irradiance"});
+        p.dependsOn(css + "CSS_U_Albedo_B", {"CSS_U_Albedo_B"});
+        p.dependsOn(css + "CSS_U_AlbedoIrradiance", {"CSS_U_SensorAlbedo"});
+        auto shadow = wings;
+        shadow.push_back(css + "CSS_P_Position_B");
+        p.dependsOn(css + "CSS_U_PanelShadow", shadow);
+        currents.push_back(css + "CSS_Y_Current");
+        boresights.push_back(css + "CSS_P_Boresight_B");
+        valid.push_back(css + "CSS_P_Failed");
+    }
+    p.dependsOn("CSS_Y_Currents", currents);
+    p.dependsOn("CSS_Y_Boresights_B", boresights);
+    p.dependsOn("CSS_Y_Valid", valid);
     p.entryPoint(
         "Step", [this] { step(); }, "cast the wings' shadows, run CSS1..CSS8");
 }
@@ -117,6 +140,7 @@ void CssAssemblyShadow::connect() {
         };
         panelShadowInput_[i] = &s.field("CSS_U_PanelShadow");
         albedoInput_[i] = &s.field("CSS_U_AlbedoIrradiance");
+        currentOutput_[i] = &s.field("CSS_Y_Current");
     }
 }
 
@@ -140,7 +164,8 @@ void CssAssemblyShadow::step() {
         std::memcpy(albedoInput_[i]->data(), &sensorAlbedo_[i], sizeof(double));
         s.prepareInputs();
         s.step();
-        currents_[i] = s.current();
+        // The current the sensor shows (its forced value where forced), as a link would read it.
+        std::memcpy(&currents_[i], currentOutput_[i]->effectiveElement(0), sizeof(double));
         const Eigen::Vector3d b = s.boresight().normalized();
         for (std::size_t k = 0; k < 3; ++k)
             boresights_[3 * i + k] = b[static_cast<Eigen::Index>(k)];

@@ -71,6 +71,7 @@ class CssAssemblyShadow : public Model {
     std::array<std::array<FieldLink, 3>, kSensorCount> intoSensor_{};
     std::array<Field*, kSensorCount> panelShadowInput_{};
     std::array<Field*, kSensorCount> albedoInput_{};
+    std::array<const Field*, kSensorCount> currentOutput_{};
 };
 
 }  // namespace leme::models

@@ -114,13 +114,25 @@ void SolarArrayGenerator::publish(Publisher& p) {
     p.field(
         "SAG_Y_Side", sideOut_,
         {.description = "geometry for the CSS assembly: SAG_P_Side", .kind = FieldKind::Output});
+    // The angle turns from the wing's own memory; what follows from it reads the effective
+    // angle and normal, so forcing either moves the rest.
+    p.dependsOn("SAG_Y_Angle", {"SAG_U_CommandedAngle", "SAG_P_MaxRate"});
+    p.dependsOn("SAG_Y_Normal_B", {"SAG_Y_Angle"});
+    p.dependsOn("SAG_Y_Incidence", {"SAG_Y_Normal_B", "SAG_U_SunVector_B"});
+    p.dependsOn("SAG_Y_Current",
+                {"SAG_Y_Normal_B", "SAG_U_SunVector_B", "SAG_U_Irradiance", "SAG_P_Width",
+                 "SAG_P_Height", "SAG_P_PackingFactor", "SAG_P_Efficiency", "SAG_P_BusVoltage"});
+    p.dependsOn("SAG_Y_Offset", {"SAG_P_Offset"});
+    p.dependsOn("SAG_Y_Width", {"SAG_P_Width"});
+    p.dependsOn("SAG_Y_Height", {"SAG_P_Height"});
+    p.dependsOn("SAG_Y_Side", {"SAG_P_Side"});
     p.entryPoint(
         "Step", [this] { step(); },
         "turn towards the commanded angle up to now, then compute the current");
 }
 
 SolarPanelGeometry SolarArrayGenerator::geometry() const {
-    return {.angle = angle_,
+    return {.angle = effective(angle_),
             .offset = offset_,
             .width = width_,
             .height = height_,
@@ -147,8 +159,9 @@ void SolarArrayGenerator::step() {
 void SolarArrayGenerator::updateOutputs() {
     const SolarPanelGeometry wing = geometry();
     normal_ = wing.normal();
+    const Eigen::Vector3d normal = effective(normal_);
     const double sunLength = sunVector_.norm();
-    const double cosIncidence = sunLength > 0.0 ? normal_.dot(sunVector_) / sunLength : -1.0;
+    const double cosIncidence = sunLength > 0.0 ? normal.dot(sunVector_) / sunLength : -1.0;
     incidence_ = std::acos(std::clamp(cosIncidence, -1.0, 1.0));
     const double area = width_ * height_ * packingFactor_;
     const double maxCurrent = efficiency_ * area * irradiance_ / busVoltage_;

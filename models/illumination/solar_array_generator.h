@@ -23,7 +23,7 @@ class SolarArrayGenerator : public Model {
     void restore(StateReader& reader) override { reader.read(lastTime_); }
     void step();
 
-    SolarPanelGeometry geometry() const;
+    SolarPanelGeometry geometry() const;  // as readers see it: the effective angle
 
   private:
     void updateOutputs();

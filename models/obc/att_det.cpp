@@ -65,6 +65,17 @@ void AttDet::publish(Publisher& p) {
                             "refreshed by every valid determination; [0,0,0,0]: none",
              .kind = FieldKind::Output,
              .state = true});
+    // The attitude and Qinit are one value: this cycle's determination, or the propagation of
+    // the model's own last one.
+    const std::vector<std::string> inputs = {
+        "AttDet_U_ModeCommand", "AttDet_U_StrAttitude_J", "AttDet_U_StrValid",
+        "AttDet_U_MagField_B",  "AttDet_U_MagValid",      "AttDet_U_MagReference_J",
+        "AttDet_U_SunVector_B", "AttDet_U_SunValid",      "AttDet_U_SunReference_J",
+        "AttDet_U_Rate_B",      "AttDet_U_RateValid",     "AttDet_P_MinTriadAngle"};
+    p.dependsOn("AttDet_Y_Mode", {"AttDet_U_ModeCommand"});
+    p.dependsOn("AttDet_Y_Attitude_J", inputs);
+    p.dependsOn("AttDet_Y_Valid", inputs);
+    p.dependsOn("AttDet_Y_Qinit", inputs);
     p.entryPoint(
         "Step", [this] { step(); }, "determine the attitude in the commanded mode");
 }

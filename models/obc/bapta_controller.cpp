@@ -25,6 +25,7 @@ void BaptaController::publish(Publisher& p) {
              .min = 0.0,
              .max = 6.283185307179586,
              .state = true});
+    p.dependsOn("Bapta_Y_CommandedAngle", {"Bapta_U_SunVector_B", "Bapta_U_SunValid"});
     p.entryPoint(
         "Step", [this] { step(); }, "command the wing angle facing the determined Sun");
 }

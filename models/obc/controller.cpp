@@ -86,13 +86,27 @@ void Controller::publish(Publisher& p) {
     p.field("Ctrl_Y_Active", active_,
             {.description = "the mode had its references and commanded a torque",
              .kind = FieldKind::Output});
+    // The law follows the mode parameter (Ctrl_Y_Mode reports it for the FDIR); the flight
+    // core computes the error, the torque and the rest together from the inputs.
+    const std::vector<std::string> references = {
+        "Ctrl_P_Mode",       "Ctrl_P_TargetQuaternion", "Ctrl_U_SunVector_B",
+        "Ctrl_U_SunValid",   "Ctrl_U_Attitude_J",       "Ctrl_U_AttitudeValid",
+        "Ctrl_U_Position_J", "Ctrl_U_Velocity_J",       "Ctrl_U_NavigationValid"};
+    std::vector<std::string> torque = references;
+    torque.insert(torque.end(), {"Ctrl_P_Kp", "Ctrl_P_Kd", "Ctrl_P_TorqueLimit", "Ctrl_U_Rate_B",
+                                 "Ctrl_U_RateValid"});
+    p.dependsOn("Ctrl_Y_Mode", {"Ctrl_P_Mode"});
+    p.dependsOn("Ctrl_Y_AttitudeError_B", references);
+    p.dependsOn("Ctrl_Y_PointingError", references);
+    p.dependsOn("Ctrl_Y_Active", references);
+    p.dependsOn("Ctrl_Y_Torque_B", torque);
     p.entryPoint(
         "Step", [this] { step(); }, "command the torque for the current mode");
 }
 
 void Controller::step() {
     mode_ = modeParameter_;
-    const attitude_control_params params{mode_, toFlight(kp_), toFlight(kd_),
+    const attitude_control_params params{modeParameter_, toFlight(kp_), toFlight(kd_),
                                          toFlight(torqueLimit_), toFlight(target_)};
     const attitude_control_inputs inputs{
         toFlight(sunVector_),   sunValid_ ? 1 : 0,   toFlight(attitude_),

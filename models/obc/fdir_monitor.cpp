@@ -1,5 +1,6 @@
 #include "models/obc/fdir_monitor.h"
 
+#include "models/obc/flight/attitude_determination.h"
 #include "models/obc/flight/fdir.h"
 #include "models/obc/flight/flight_math.h"
 #include "models/obc/flight_bridge.h"
@@ -14,7 +15,7 @@ fdir_counter toCounter(std::int32_t count, bool fault) { return {count, fault ? 
 }  // namespace
 
 void FdirMonitor::publishRule(Publisher& p, const std::string& name, Rule& rule,
-                              const std::string& what) {
+                              const std::string& what, std::vector<std::string> checked) {
     p.field("FDIR_Y_" + name + "ErrorCount", rule.count,
             {.description = "error events counted (up on error, down on a good check): " + what,
              .kind = FieldKind::Output,
@@ -25,6 +26,10 @@ void FdirMonitor::publishRule(Publisher& p, const std::string& name, Rule& rule,
                  "fault confirmed (count reached the persistence, not yet back to 0): " + what,
              .kind = FieldKind::Output,
              .state = true});
+    // A rule's count and flag are one counter, stepped from its own memory by the check.
+    checked.push_back("FDIR_P_Persistence");
+    p.dependsOn("FDIR_Y_" + name + "ErrorCount", checked);
+    p.dependsOn("FDIR_Y_" + name + "Fault", checked);
 }
 
 void FdirMonitor::publish(Publisher& p) {
@@ -96,14 +101,22 @@ void FdirMonitor::publish(Publisher& p) {
              .kind = FieldKind::Parameter,
              .min = 0.0,
              .max = 1.5707963267948966});
-    publishRule(p, "Pointing", pointing_, "pointing error over its limit");
-    publishRule(p, "SAG1", sag1_, "SAG1 angle off its command");
-    publishRule(p, "SAG2", sag2_, "SAG2 angle off its command");
-    publishRule(p, "Beta", beta_, "beta angle over its limit in nominal mode");
-    publishRule(p, "STR", str_, "star tracker invalid");
-    publishRule(p, "MGM", mgm_, "magnetometer invalid");
-    publishRule(p, "Gyro", gyro_, "gyro invalid");
-    publishRule(p, "CSS", css_, "Sun sensor assembly invalid");
+    publishRule(p, "Pointing", pointing_, "pointing error over its limit",
+                {"FDIR_U_ControllerMode", "FDIR_U_ControllerActive", "FDIR_U_PointingError",
+                 "FDIR_P_PointingErrorLimit"});
+    publishRule(p, "SAG1", sag1_, "SAG1 angle off its command",
+                {"FDIR_U_SagCommandedAngle", "FDIR_U_SAG1Angle", "FDIR_P_SagAngleLimit"});
+    publishRule(p, "SAG2", sag2_, "SAG2 angle off its command",
+                {"FDIR_U_SagCommandedAngle", "FDIR_U_SAG2Angle", "FDIR_P_SagAngleLimit"});
+    const std::vector<std::string> beta = {"FDIR_U_ControllerMode", "FDIR_U_SunVector_B",
+                                           "FDIR_U_SunValid"};
+    auto betaRule = beta;
+    betaRule.push_back("FDIR_P_BetaLimit");
+    publishRule(p, "Beta", beta_, "beta angle over its limit in nominal mode", betaRule);
+    publishRule(p, "STR", str_, "star tracker invalid", {"FDIR_U_StrValid"});
+    publishRule(p, "MGM", mgm_, "magnetometer invalid", {"FDIR_U_MgmValid"});
+    publishRule(p, "Gyro", gyro_, "gyro invalid", {"FDIR_U_GyroValid"});
+    publishRule(p, "CSS", css_, "Sun sensor assembly invalid", {"FDIR_U_CssValid"});
     p.field("FDIR_Y_BetaAngle", betaAngle_,
             {.unit = "rad",
              .description = "last beta angle checked (nominal mode, Sun determined)",
@@ -118,6 +131,11 @@ void FdirMonitor::publish(Publisher& p) {
     p.field("FDIR_Y_AttDetFault", attDetFault_,
             {.description = "top event of the fault tree: no determination possible",
              .kind = FieldKind::Output});
+    p.dependsOn("FDIR_Y_BetaAngle", beta);
+    // The fault tree reads the equipment faults readers see, so forcing one moves the mode.
+    p.dependsOn("FDIR_Y_AttDetMode", {"FDIR_Y_STRFault", "FDIR_Y_MGMFault", "FDIR_Y_CSSFault",
+                                      "FDIR_Y_GyroFault", "FDIR_U_Eclipse", "FDIR_U_Qinit"});
+    p.dependsOn("FDIR_Y_AttDetFault", {"FDIR_Y_AttDetMode"});
     p.entryPoint(
         "Step", [this] { step(); }, "run the FDIR checks once");
 }
@@ -125,9 +143,14 @@ void FdirMonitor::publish(Publisher& p) {
 void FdirMonitor::initialise() {
     // Health as it stands, without waiting for a persistence: the software boots with the
     // equipment it finds.
-    attDetMode_ = fdir_select_attdet_mode(!str_.fault, !mgm_.fault, !eclipse_ && !css_.fault,
-                                          flight_quat_is_valid(toFlight(qinit_)), !gyro_.fault);
-    attDetFault_ = attDetMode_ == 0;
+    selectAttDetMode();
+}
+
+void FdirMonitor::selectAttDetMode() {
+    attDetMode_ = fdir_select_attdet_mode(
+        !effective(str_.fault), !effective(mgm_.fault), !eclipse_ && !effective(css_.fault),
+        flight_quat_is_valid(toFlight(qinit_)), !effective(gyro_.fault));
+    attDetFault_ = effective(attDetMode_) == ATTDET_MODE_NONE;
 }
 
 void FdirMonitor::step() {
@@ -154,8 +177,9 @@ void FdirMonitor::step() {
         rules[i]->fault = counters[i]->fault != 0;
     }
     betaAngle_ = static_cast<double>(outputs.beta_angle);
-    attDetMode_ = outputs.attdet_mode;
-    attDetFault_ = outputs.attdet_fault != 0;
+    // The flight core's fault tree again, on the faults as readers see them: the same mode
+    // when none is forced.
+    selectAttDetMode();
 }
 
 }  // namespace leme::models

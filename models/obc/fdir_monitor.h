@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "kernel/model.h"
 
@@ -25,7 +26,9 @@ class FdirMonitor : public Model {
         std::int32_t count = 0;
         bool fault = false;
     };
-    void publishRule(Publisher& p, const std::string& name, Rule& rule, const std::string& what);
+    void publishRule(Publisher& p, const std::string& name, Rule& rule, const std::string& what,
+                     std::vector<std::string> checked);
+    void selectAttDetMode();  // the fault tree on the effective faults
 
     // Inputs
     std::int32_t controllerMode_ = 0;                           // FDIR_U_ControllerMode

@@ -56,6 +56,14 @@ void SunDet::publish(Publisher& p) {
              .kind = FieldKind::Output,
              .min = 0,
              .max = static_cast<double>(kSensorCount)});
+    // The vector is held from the model's own memory while dark; all three come from the lit
+    // sensors of this cycle.
+    const std::vector<std::string> lit = {"SunDet_U_Currents", "SunDet_P_Boresights_B",
+                                          "SunDet_P_MaxCurrent", "SunDet_P_CurrentThreshold",
+                                          "SunDet_P_MinElevation"};
+    p.dependsOn("SunDet_Y_SunVector_B", lit);
+    p.dependsOn("SunDet_Y_Valid", lit);
+    p.dependsOn("SunDet_Y_SensorsUsed", lit);
     p.entryPoint(
         "Step", [this] { step(); }, "determine the Sun vector from the CSS currents");
 }

@@ -8,6 +8,7 @@ void Gain::publish(Publisher& p) {
     p.field("Gain_P_Bias", bias_, {.description = "bias", .kind = FieldKind::Parameter});
     p.field("Gain_Y_Output", output_,
             {.description = "gain * input + bias", .kind = FieldKind::Output});
+    p.dependsOn("Gain_Y_Output", {"Gain_U_Input", "Gain_P_Gain", "Gain_P_Bias"});
     p.entryPoint("Step", [this] { step(); }, "compute the output");
 }
 

@@ -16,6 +16,10 @@ GainChain::GainChain(std::string name) : Model(std::move(name)) {
 void GainChain::publish(Publisher& p) {
     p.field("Chain_U_Input", input_, {.description = "input of G1", .kind = FieldKind::Input});
     p.field("Chain_Y_Output", output_, {.description = "output of G2", .kind = FieldKind::Output});
+    // The internal links (FieldLink carries forced values, as kernel links do).
+    p.dependsOn("G1.Gain_U_Input", {"Chain_U_Input"});
+    p.dependsOn("G2.Gain_U_Input", {"G1.Gain_Y_Output"});
+    p.dependsOn("Chain_Y_Output", {"G2.Gain_Y_Output"});
     p.entryPoint(
         "Step", [this] { step(); }, "run G1 then G2");
 }

@@ -21,12 +21,23 @@ void HarmonicOscillator::publish(Publisher& p) {
             {.unit = "m/s", .description = "velocity", .kind = FieldKind::Output, .state = true});
     p.field("Osc_Y_Energy", energy_,
             {.unit = "J", .description = "kinetic plus spring energy", .kind = FieldKind::Output});
+    p.dependsOn("Osc_Y_Position", {"Osc_U_Force", "Osc_P_Stiffness", "Osc_P_Mass"});
+    p.dependsOn("Osc_Y_Velocity", {"Osc_U_Force", "Osc_P_Stiffness", "Osc_P_Mass"});
+    p.dependsOn("Osc_Y_Energy",
+                {"Osc_Y_Position", "Osc_Y_Velocity", "Osc_P_Mass", "Osc_P_Stiffness"});
     p.entryPoint("Step", [this] { step(); }, "propagate the state to the current time");
 }
 
 void HarmonicOscillator::initialise() {
     lastTime_ = time().simulationTime();
-    energy_ = 0.5 * mass_ * velocity_ * velocity_ + 0.5 * stiffness_ * position_ * position_;
+    updateEnergy();
+}
+
+// From the state readers see: the state itself moves on from the model's memory.
+void HarmonicOscillator::updateEnergy() {
+    const double x = effective(position_);
+    const double v = effective(velocity_);
+    energy_ = 0.5 * mass_ * v * v + 0.5 * stiffness_ * x * x;
 }
 
 void HarmonicOscillator::step() {
@@ -41,7 +52,7 @@ void HarmonicOscillator::step() {
     const double s = std::sin(omega * dt);
     position_ = equilibrium + x * c + velocity_ / omega * s;
     velocity_ = -x * omega * s + velocity_ * c;
-    energy_ = 0.5 * mass_ * velocity_ * velocity_ + 0.5 * stiffness_ * position_ * position_;
+    updateEnergy();
 }
 
 }  // namespace leme::models

@@ -19,6 +19,8 @@ class HarmonicOscillator : public Model {
     void step();  // entry point "Step": brings the state to the current simulation time
 
   private:
+    void updateEnergy();
+
     double stiffness_ = 1.0;  // Osc_P_Stiffness, N/m
     double mass_ = 1.0;       // Osc_P_Mass, kg
     double force_ = 0.0;      // Osc_U_Force, N

@@ -13,13 +13,15 @@ void Spinner::publish(Publisher& p) {
              .kind = FieldKind::Output, .state = true});
     p.field("Spin_Y_BodyX_J", axisX_,
             {.description = "body X axis in the reference frame", .kind = FieldKind::Output});
+    p.dependsOn("Spin_Y_Attitude", {"Spin_P_Rate_B"});
+    p.dependsOn("Spin_Y_BodyX_J", {"Spin_Y_Attitude"});
     p.entryPoint("Step", [this] { step(); }, "propagate the attitude to the current time");
 }
 
 void Spinner::initialise() {
     lastTime_ = time().simulationTime();
     attitude_.normalize();
-    axisX_ = attitude_ * Eigen::Vector3d::UnitX();
+    axisX_ = effective(attitude_) * Eigen::Vector3d::UnitX();
 }
 
 void Spinner::step() {
@@ -31,7 +33,7 @@ void Spinner::step() {
         attitude_ = attitude_ * Eigen::Quaterniond(Eigen::AngleAxisd(angle, rate_.normalized()));
         attitude_.normalize();
     }
-    axisX_ = attitude_ * Eigen::Vector3d::UnitX();
+    axisX_ = effective(attitude_) * Eigen::Vector3d::UnitX();
 }
 
 }  // namespace leme::models

@@ -167,11 +167,18 @@ TEST(Cli, ModelReferenceIsUpToDate) {
     EXPECT_NE(r.out.find("`SCDyn_Y_Attitude_J` | quaternion"), std::string::npos);
 }
 
-TEST(Cli, BreakHoldsAndExitsZeroWithTheRule) {
+TEST(Cli, BreakHoldsAndExitsThreeWithTheRule) {
+    const fs::path held = scratch() / "held.snap";
     CliResult r = cli("run " + kBaseline +
                       " --until 100 --break 'Spring.Osc_Y_Position < -0.99' --print-final "
-                      "Spring.Osc_Y_Position");
-    ASSERT_EQ(r.exitCode, 0) << r.err;
+                      "Spring.Osc_Y_Position --snapshot-at break=" + held.string());
+    ASSERT_EQ(r.exitCode, 3) << r.err;
+    // The snapshot keeps the state where it fired: restored, it reads the same position.
+    CliResult resumed = cli("run " + kBaseline + " --restore " + held.string() +
+                            " --until 1.6 --print-final Spring.Osc_Y_Position");
+    ASSERT_EQ(resumed.exitCode, 0) << resumed.err;
+    EXPECT_EQ(lines(resumed.out).at(0), lines(r.out).at(1));
+    EXPECT_EQ(cli("run " + kBaseline + " --restore " + held.string() + " --until 1").exitCode, 2);
     auto out = lines(r.out);
     ASSERT_EQ(out.size(), 2u);
     // x = cos(2t) first below -0.99 at the instant t = 1.6 (cos(3.2) = -0.998).

@@ -33,8 +33,10 @@ TEST(Table64, EveryCaseEndsInTheExpectedAttitudeDeterminationMode) {
         EXPECT_EQ(value(*sim, "AttDet.AttDet_Y_Mode"), expected[k - 1]) << "case " << k;
         EXPECT_EQ(value(*sim, "FDIR.FDIR_Y_AttDetMode"), expected[k - 1]) << "case " << k;
         EXPECT_EQ(value(*sim, "FDIR.FDIR_Y_AttDetFault") != 0, expected[k - 1] == 0) << k;
-        // the setup is sunlit throughout (the forced eclipse of case 11 aside)
-        EXPECT_EQ(value(*sim, "Eclipse.Eclipse_Y_ShadowFraction"), 0.0) << "case " << k;
+        // The setup is sunlit throughout; case 11 forces the eclipse, and a forced eclipse is
+        // what every reader sees (issue 13): the shadow fraction says umbra too.
+        EXPECT_EQ(value(*sim, "Eclipse.Eclipse_Y_ShadowFraction"), k == 11 ? 1.0 : 0.0)
+            << "case " << k;
     }
     // case 6 needed a q_init although case 5 invalidated it: the STR refreshed it
     EXPECT_TRUE(sim->run(seconds(400)));
