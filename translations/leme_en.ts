@@ -922,6 +922,18 @@
         <source>Processing time: wall-clock time of each task's run, and the share of its period it takes at real time</source>
         <translation>Processing time: wall-clock time of each task's run, and the share of its period it takes at real time</translation>
     </message>
+    <message>
+        <source>Reschedule…</source>
+        <translation>Reschedule…</translation>
+    </message>
+    <message>
+        <source>Reschedule %1</source>
+        <translation>Reschedule %1</translation>
+    </message>
+    <message>
+        <source>New period in seconds, and an optional offset (the task runs at offset + k × period):</source>
+        <translation>New period in seconds, and an optional offset (the task runs at offset + k × period):</translation>
+    </message>
 </context>
 <context>
     <name>leme::gui::panels::SerialObcPanel</name>
@@ -1121,26 +1133,6 @@ received  %2</translation>
 <context>
     <name>leme::views::ConsolePanel</name>
     <message>
-        <source>set|force|unforce|trigger PATH [VALUE]   (help)</source>
-        <translation>set|force|unforce|trigger PATH [VALUE]   (help)</translation>
-    </message>
-    <message>
-        <source>Commands, as in a steering journal without the time column:
-  set PATH VALUE      change a value (PATH[i] for one element)
-  force PATH VALUE    hold a value until unforced
-  unforce PATH        give the field back to its model
-  trigger PATH        run an entry point once
-  clear               empty this console
-Values: true/false, numbers, [a,b,c], enum names.</source>
-        <translation>Commands, as in a steering journal without the time column:
-  set PATH VALUE      change a value (PATH[i] for one element)
-  force PATH VALUE    hold a value until unforced
-  unforce PATH        give the field back to its model
-  trigger PATH        run an entry point once
-  clear               empty this console
-Values: true/false, numbers, [a,b,c], enum names.</translation>
-    </message>
-    <message>
         <source>error: %1</source>
         <translation>error: %1</translation>
     </message>
@@ -1159,6 +1151,32 @@ Values: true/false, numbers, [a,b,c], enum names.</translation>
     <message>
         <source>refused: %1</source>
         <translation>refused: %1</translation>
+    </message>
+    <message>
+        <source>set|force|unforce|trigger|link|unlink|reschedule …   (help)</source>
+        <translation>set|force|unforce|trigger|link|unlink|reschedule …   (help)</translation>
+    </message>
+    <message>
+        <source>Commands, as in a steering journal without the time column:
+  set PATH VALUE      change a value (PATH[i] for one element)
+  force PATH VALUE    hold a value until unforced
+  unforce PATH        give the field back to its model
+  trigger PATH        run an entry point once
+  link FROM -&gt; TO     wire an output to an input (X[i] for one element)
+  unlink TO           remove the links into an input
+  reschedule TASK PERIOD [OFFSET]   run a task every PERIOD seconds
+  clear               empty this console
+Values: true/false, numbers, [a,b,c], enum names.</source>
+        <translation>Commands, as in a steering journal without the time column:
+  set PATH VALUE      change a value (PATH[i] for one element)
+  force PATH VALUE    hold a value until unforced
+  unforce PATH        give the field back to its model
+  trigger PATH        run an entry point once
+  link FROM -&gt; TO     wire an output to an input (X[i] for one element)
+  unlink TO           remove the links into an input
+  reschedule TASK PERIOD [OFFSET]   run a task every PERIOD seconds
+  clear               empty this console
+Values: true/false, numbers, [a,b,c], enum names.</translation>
     </message>
 </context>
 <context>
@@ -1355,6 +1373,22 @@ Affects, directly or through links:
     <message>
         <source>Dependencies of %1</source>
         <translation>Dependencies of %1</translation>
+    </message>
+    <message>
+        <source>Link from…</source>
+        <translation>Link from…</translation>
+    </message>
+    <message>
+        <source>Link into %1</source>
+        <translation>Link into %1</translation>
+    </message>
+    <message>
+        <source>Output (Instance.Field, or Instance.Field[i] for one element):</source>
+        <translation>Output (Instance.Field, or Instance.Field[i] for one element):</translation>
+    </message>
+    <message>
+        <source>Unlink</source>
+        <translation>Unlink</translation>
     </message>
 </context>
 <context>

@@ -922,6 +922,18 @@
         <source>Processing time: wall-clock time of each task's run, and the share of its period it takes at real time</source>
         <translation>Tempo de processamento: tempo de relógio de cada execução da tarefa, e a fração do seu período que ela ocupa em tempo real</translation>
     </message>
+    <message>
+        <source>Reschedule…</source>
+        <translation>Reprogramar…</translation>
+    </message>
+    <message>
+        <source>Reschedule %1</source>
+        <translation>Reprogramar %1</translation>
+    </message>
+    <message>
+        <source>New period in seconds, and an optional offset (the task runs at offset + k × period):</source>
+        <translation>Novo período em segundos e um deslocamento opcional (a tarefa executa em deslocamento + k × período):</translation>
+    </message>
 </context>
 <context>
     <name>leme::gui::panels::SerialObcPanel</name>
@@ -1121,26 +1133,6 @@ recebido  %2</translation>
 <context>
     <name>leme::views::ConsolePanel</name>
     <message>
-        <source>set|force|unforce|trigger PATH [VALUE]   (help)</source>
-        <translation>set|force|unforce|trigger CAMINHO [VALOR]   (help)</translation>
-    </message>
-    <message>
-        <source>Commands, as in a steering journal without the time column:
-  set PATH VALUE      change a value (PATH[i] for one element)
-  force PATH VALUE    hold a value until unforced
-  unforce PATH        give the field back to its model
-  trigger PATH        run an entry point once
-  clear               empty this console
-Values: true/false, numbers, [a,b,c], enum names.</source>
-        <translation>Comandos, como num diário de intervenções sem a coluna de tempo:
-  set CAMINHO VALOR      muda um valor (CAMINHO[i] para um elemento)
-  force CAMINHO VALOR    mantém um valor até o unforce
-  unforce CAMINHO        devolve o campo ao seu modelo
-  trigger CAMINHO        executa um ponto de entrada uma vez
-  clear                  limpa este console
-Valores: true/false, números, [a,b,c], nomes de enumeração.</translation>
-    </message>
-    <message>
         <source>error: %1</source>
         <translation>erro: %1</translation>
     </message>
@@ -1159,6 +1151,32 @@ Valores: true/false, números, [a,b,c], nomes de enumeração.</translation>
     <message>
         <source>refused: %1</source>
         <translation>recusado: %1</translation>
+    </message>
+    <message>
+        <source>set|force|unforce|trigger|link|unlink|reschedule …   (help)</source>
+        <translation>set|force|unforce|trigger|link|unlink|reschedule …   (help)</translation>
+    </message>
+    <message>
+        <source>Commands, as in a steering journal without the time column:
+  set PATH VALUE      change a value (PATH[i] for one element)
+  force PATH VALUE    hold a value until unforced
+  unforce PATH        give the field back to its model
+  trigger PATH        run an entry point once
+  link FROM -&gt; TO     wire an output to an input (X[i] for one element)
+  unlink TO           remove the links into an input
+  reschedule TASK PERIOD [OFFSET]   run a task every PERIOD seconds
+  clear               empty this console
+Values: true/false, numbers, [a,b,c], enum names.</source>
+        <translation>Comandos, como num diário de intervenções sem a coluna de tempo:
+  set CAMINHO VALOR      muda um valor (CAMINHO[i] para um elemento)
+  force CAMINHO VALOR    mantém um valor até o unforce
+  unforce CAMINHO        devolve o campo ao seu modelo
+  trigger CAMINHO        executa um ponto de entrada uma vez
+  link DE -&gt; PARA        liga uma saída a uma entrada (X[i] para um elemento)
+  unlink PARA            remove as ligações de uma entrada
+  reschedule TAREFA PERÍODO [DESLOCAMENTO]   executa uma tarefa a cada PERÍODO segundos
+  clear                  limpa este console
+Valores: true/false, números, [a,b,c], nomes de enumeração.</translation>
     </message>
 </context>
 <context>
@@ -1355,6 +1373,22 @@ Afeta, diretamente ou por ligações:
     <message>
         <source>Dependencies of %1</source>
         <translation>Dependências de %1</translation>
+    </message>
+    <message>
+        <source>Link from…</source>
+        <translation>Ligar de…</translation>
+    </message>
+    <message>
+        <source>Link into %1</source>
+        <translation>Ligar em %1</translation>
+    </message>
+    <message>
+        <source>Output (Instance.Field, or Instance.Field[i] for one element):</source>
+        <translation>Saída (Instância.Campo, ou Instância.Campo[i] para um elemento):</translation>
+    </message>
+    <message>
+        <source>Unlink</source>
+        <translation>Desligar</translation>
     </message>
 </context>
 <context>

@@ -1,7 +1,7 @@
 pt = {
 'set|force|unforce|trigger PATH [VALUE]   (help)': 'set|force|unforce|trigger CAMINHO [VALOR]   (help)',
-'Commands, as in a steering journal without the time column:\n  set PATH VALUE      change a value (PATH[i] for one element)\n  force PATH VALUE    hold a value until unforced\n  unforce PATH        give the field back to its model\n  trigger PATH        run an entry point once\n  clear               empty this console\nValues: true/false, numbers, [a,b,c], enum names.':
-'Comandos, como num diário de intervenções sem a coluna de tempo:\n  set CAMINHO VALOR      muda um valor (CAMINHO[i] para um elemento)\n  force CAMINHO VALOR    mantém um valor até o unforce\n  unforce CAMINHO        devolve o campo ao seu modelo\n  trigger CAMINHO        executa um ponto de entrada uma vez\n  clear                  limpa este console\nValores: true/false, números, [a,b,c], nomes de enumeração.',
+'Commands, as in a steering journal without the time column:\n  set PATH VALUE      change a value (PATH[i] for one element)\n  force PATH VALUE    hold a value until unforced\n  unforce PATH        give the field back to its model\n  trigger PATH        run an entry point once\n  link FROM -> TO     wire an output to an input (X[i] for one element)\n  unlink TO           remove the links into an input\n  reschedule TASK PERIOD [OFFSET]   run a task every PERIOD seconds\n  clear               empty this console\nValues: true/false, numbers, [a,b,c], enum names.':
+'Comandos, como num diário de intervenções sem a coluna de tempo:\n  set CAMINHO VALOR      muda um valor (CAMINHO[i] para um elemento)\n  force CAMINHO VALOR    mantém um valor até o unforce\n  unforce CAMINHO        devolve o campo ao seu modelo\n  trigger CAMINHO        executa um ponto de entrada uma vez\n  link DE -> PARA        liga uma saída a uma entrada (X[i] para um elemento)\n  unlink PARA            remove as ligações de uma entrada\n  reschedule TAREFA PERÍODO [DESLOCAMENTO]   executa uma tarefa a cada PERÍODO segundos\n  clear                  limpa este console\nValores: true/false, números, [a,b,c], nomes de enumeração.',
 'error: %1': 'erro: %1',
 'error: no scenario is open': 'erro: nenhum cenário está aberto',
 'ok': 'ok',
@@ -334,4 +334,12 @@ pt = {
     'Dependencies of %1': 'Dependências de %1',
     '(nothing)': '(nada)',
     'Depends on:\n  %1\n\nAffects, directly or through links:\n  %2': 'Depende de:\n  %1\n\nAfeta, diretamente ou por ligações:\n  %2',
+    'Reschedule…': 'Reprogramar…',
+    'Reschedule %1': 'Reprogramar %1',
+    'New period in seconds, and an optional offset (the task runs at offset + k × period):': 'Novo período em segundos e um deslocamento opcional (a tarefa executa em deslocamento + k × período):',
+    'set|force|unforce|trigger|link|unlink|reschedule …   (help)': 'set|force|unforce|trigger|link|unlink|reschedule …   (help)',
+    'Link from…': 'Ligar de…',
+    'Link into %1': 'Ligar em %1',
+    'Output (Instance.Field, or Instance.Field[i] for one element):': 'Saída (Instância.Campo, ou Instância.Campo[i] para um elemento):',
+    'Unlink': 'Desligar',
 }

@@ -20,7 +20,7 @@ ConsolePanel::ConsolePanel(QWidget* parent) : QWidget(parent) {
     output_->setMaximumBlockCount(5000);
     input_ = new HistoryLineEdit(this);
     input_->setFont(fixed);
-    input_->setPlaceholderText(tr("set|force|unforce|trigger PATH [VALUE]   (help)"));
+    input_->setPlaceholderText(tr("set|force|unforce|trigger|link|unlink|reschedule …   (help)"));
     completions_ = new QStringListModel(this);
     completer_ = new QCompleter(completions_, this);
     completer_->setCaseSensitivity(Qt::CaseInsensitive);
@@ -71,6 +71,9 @@ void ConsolePanel::execute(const QString& line) {
                "  force PATH VALUE    hold a value until unforced\n"
                "  unforce PATH        give the field back to its model\n"
                "  trigger PATH        run an entry point once\n"
+               "  link FROM -> TO     wire an output to an input (X[i] for one element)\n"
+               "  unlink TO           remove the links into an input\n"
+               "  reschedule TASK PERIOD [OFFSET]   run a task every PERIOD seconds\n"
                "  clear               empty this console\n"
                "Values: true/false, numbers, [a,b,c], enum names."));
         return;

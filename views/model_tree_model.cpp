@@ -50,14 +50,7 @@ void ModelTreeModel::setSimulator(const Simulator* simulator, const FrameLayout*
             fieldIndexOf[simulator->fields()[i]] = i;
         }
         for (const auto& model : simulator->models()) addModel(*model, -1, fieldIndexOf);
-        dependencies_.clear();
-        for (const Field* f : simulator->fields()) {
-            Dependencies& d = dependencies_[QString::fromStdString(f->path())];
-            for (const Field* s : simulator->directSources(*f))
-                d.dependsOn << QString::fromStdString(s->path());
-            for (const Field* a : simulator->affectedBy(*f))
-                d.affects << QString::fromStdString(a->path());
-        }
+        dependencies_ = readDependencies(*simulator);
         for (std::size_t i = 0; i < nodes_.size(); ++i) {
             if (!nodes_[i].children.empty()) groups_.push_back(static_cast<int>(i));
         }
@@ -350,6 +343,25 @@ void ModelTreeModel::setRefusal(int node, const QString& refusal) {
                        {Qt::ToolTipRole, Qt::ForegroundRole});
 }
 
+ModelTreeModel::DependencyMap ModelTreeModel::readDependencies(const Simulator& simulator) {
+    DependencyMap map;
+    for (const Field* f : simulator.fields()) {
+        Dependencies& d = map[QString::fromStdString(f->path())];
+        for (const Field* s : simulator.directSources(*f))
+            d.dependsOn << QString::fromStdString(s->path());
+        for (const Field* a : simulator.affectedBy(*f))
+            d.affects << QString::fromStdString(a->path());
+    }
+    return map;
+}
+
+bool ModelTreeModel::isInput(const QModelIndex& index) const {
+    const Node* node = nodeAt(index);
+    if (!node || !layout_ || (node->kind != NodeKind::Field && node->kind != NodeKind::Element))
+        return false;
+    return layout_->field(node->fieldIndex).meta().kind == FieldKind::Input;
+}
+
 ModelTreeModel::Dependencies ModelTreeModel::dependenciesOf(const QModelIndex& index) const {
     const Node* node = nodeAt(index);
     if (!node || (node->kind != NodeKind::Field && node->kind != NodeKind::Element)) return {};
@@ -366,6 +378,7 @@ void ModelTreeModel::steer(const QModelIndex& index, SteeringAction action,
     SteeringCommand command;
     command.action = action;
     command.target = node->path.toStdString();
+    if (action == SteeringAction::Link) command.source = valueText.trimmed().toStdString();
     if (command.needsValue()) {
         LiteralError error;
         const auto literal = parseLiteral(valueText.trimmed().toStdString(), &error);

@@ -51,8 +51,16 @@ class ModelTreeModel : public QAbstractItemModel {
         QStringList affects;
     };
     Dependencies dependenciesOf(const QModelIndex& index) const;
+    using DependencyMap = QHash<QString, Dependencies>;  // by field path
+    // Reads the simulator's dependency graph (declared + links). Call where the simulator may
+    // be read: the GUI thread before the run starts, or the simulation thread.
+    static DependencyMap readDependencies(const Simulator& simulator);
+    // After a live link or unlink: the graph as it is now.
+    void setDependencies(DependencyMap dependencies) { dependencies_ = std::move(dependencies); }
 
-    // Sends set/force/unforce/trigger for a row; the answer comes back as steeringAnswered.
+    bool isInput(const QModelIndex& index) const;
+    // Sends a command for a row (set, force, unforce, trigger; link: valueText is the source
+    // output, unlink); the answer comes back as steeringAnswered.
     void steer(const QModelIndex& index, SteeringAction action, const QString& valueText = {});
 
     // QAbstractItemModel
@@ -106,7 +114,7 @@ class ModelTreeModel : public QAbstractItemModel {
     std::vector<int> topLevel_;
     std::vector<int> groups_;  // nodes with children, for per-parent dataChanged
     QHash<QString, int> nodeOfPath_;
-    QHash<QString, Dependencies> dependencies_;  // by field path
+    DependencyMap dependencies_;
     int generation_ = 0;  // answers meant for an earlier tree are dropped
 };
 

@@ -86,6 +86,20 @@ void ModelTreePanel::showContextMenu(const QPoint& position) {
             model_->steer(source, SteeringAction::Unforce);
         });
         unforce->setEnabled(model_->isForced(source));
+        if (model_->isInput(source)) {
+            menu.addSeparator();
+            menu.addAction(tr("Link from…"), this, [this, source] {
+                bool ok = false;
+                const QString from = QInputDialog::getText(
+                    this, tr("Link into %1").arg(model_->pathOf(source)),
+                    tr("Output (Instance.Field, or Instance.Field[i] for one element):"),
+                    QLineEdit::Normal, {}, &ok);
+                if (ok && !from.trimmed().isEmpty())
+                    model_->steer(source, SteeringAction::Link, from);
+            });
+            menu.addAction(tr("Unlink"), this,
+                           [this, source] { model_->steer(source, SteeringAction::Unlink); });
+        }
         menu.addSeparator();
         menu.addAction(tr("Plot"), this, [this, path] { Q_EMIT plotRequested(path); });
         menu.addAction(tr("Dependencies…"), this, [this, source] { showDependencies(source); });

@@ -1,6 +1,7 @@
 #pragma once
 // The model tree panel: a name filter over the tree, inline value editing (set), and a context
-// menu to force, unforce, trigger, copy a path or plot a field.
+// menu to force, unforce, link or unlink an input, trigger, copy a path, plot a field or show
+// its dependencies.
 
 #include <QWidget>
 

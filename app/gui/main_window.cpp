@@ -24,6 +24,7 @@
 #include <QTreeView>
 #include <QUndoStack>
 #include <iostream>
+#include <memory>
 
 #include "app/gui/binding/binding_manager.h"
 #include "app/gui/history/history_panel.h"
@@ -70,6 +71,20 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(worker_, &SimulationWorker::frameReady, this, &MainWindow::onFrame);
     connect(worker_, &SimulationWorker::logEntries, logPanel_, &views::EventLogPanel::append);
     connect(worker_, &SimulationWorker::breakpointHit, this, &MainWindow::onBreakpoint);
+    // A live link or unlink: the tree's dependency view reads the graph again, on the
+    // simulation thread (the GUI never reads the simulator while it runs).
+    connect(worker_, &SimulationWorker::topologyChanged, this, [this] {
+        auto map = std::make_shared<views::ModelTreeModel::DependencyMap>();
+        QPointer<views::ModelTreeModel> tree(treeModel_);
+        worker_->runTask(
+            [map](Simulator& sim) {
+                *map = views::ModelTreeModel::readDependencies(sim);
+                return Result::success();
+            },
+            [map, tree](const Result& result) {
+                if (tree && result.ok) tree->setDependencies(std::move(*map));
+            });
+    });
     connect(treeModel_, &views::ModelTreeModel::steeringAnswered, this,
             [this](const SteeringCommand&, bool ok, const QString& message) {
                 showSteeringAnswer(ok, message);

@@ -1,5 +1,7 @@
 #include "app/gui/simulation_worker.h"
 
+#include <QPointer>
+
 #include <QThread>
 #include <chrono>
 
@@ -167,6 +169,13 @@ void SimulationWorker::send(const SteeringCommand& command, Answer answer) {
     if (!ready_) {
         if (answer) answer(Result::failure(tr("no scenario is open").toStdString()));
         return;
+    }
+    if (command.action == SteeringAction::Link || command.action == SteeringAction::Unlink) {
+        QPointer<SimulationWorker> self(this);
+        answer = [self, inner = std::move(answer)](const Result& result) {
+            if (inner) inner(result);
+            if (self && result.ok) Q_EMIT self->topologyChanged();
+        };
     }
     pending_.push_back({simulator_->post(command), std::move(answer)});
     postCapture();

@@ -73,6 +73,8 @@ class SimulationWorker : public QObject, public views::CommandSender {
     void frameReady(const leme::views::SimulationFrame& frame);
     void logEntries(const std::vector<leme::LogEntry>& entries);
     void breakpointHit(const QString& message);
+    // A link or unlink sent through send() was applied: the wiring changed.
+    void topologyChanged();
     // In close(), once the simulation thread has stopped and before the simulator goes: what
     // only that thread used may now be finished on the GUI thread.
     void threadStopped();

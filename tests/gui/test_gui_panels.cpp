@@ -337,6 +337,17 @@ class PanelsTest : public QObject {
             longest = std::max(longest, table->item(i, 7)->text().toDouble());
         }
         QVERIFY(longest > 0.0);
+
+        // Rescheduled from the panel (thesis 6.12), the task shows its new period.
+        scheduler->reschedule(QStringLiteral("Monitoring"), QStringLiteral("0.5"));
+        auto periodOf = [table](const QString& task) {
+            for (int i = 0; i < table->rowCount(); ++i) {
+                if (table->item(i, 0)->text() == task) return table->item(i, 2)->text();
+            }
+            return QString();
+        };
+        QTRY_COMPARE_WITH_TIMEOUT(periodOf(QStringLiteral("Monitoring")), QStringLiteral("0.5 s"),
+                                  5000);
     }
 
     void scenarioWithoutTheFieldsKeepsTheDefaultScene() {

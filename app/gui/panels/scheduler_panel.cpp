@@ -1,6 +1,10 @@
 #include "app/gui/panels/scheduler_panel.h"
 
 #include <QHeaderView>
+#include <QInputDialog>
+#include <QLineEdit>
+#include <QMenu>
+#include <QMessageBox>
 #include <QPointer>
 #include <QPushButton>
 #include <QTableWidget>
@@ -11,6 +15,7 @@
 #include <vector>
 
 #include "kernel/entry_point.h"
+#include "kernel/journal.h"
 #include "kernel/scheduler.h"
 #include "kernel/simulator.h"
 
@@ -32,8 +37,8 @@ QString seconds(Nanoseconds ns) { return QString::number(nanosecondsToSeconds(ns
 QString microseconds(double ns) { return QString::number(ns * 1e-3, 'f', 1); }
 }  // namespace
 
-SchedulerPanel::SchedulerPanel(Poster poster, QWidget* parent)
-    : QWidget(parent), poster_(std::move(poster)) {
+SchedulerPanel::SchedulerPanel(Poster poster, views::CommandSender* sender, QWidget* parent)
+    : QWidget(parent), poster_(std::move(poster)), sender_(sender) {
     setObjectName(QStringLiteral("SchedulerPanel"));
     table_ = new QTableWidget(0, kColumns, this);
     table_->setHorizontalHeaderLabels({tr("Task"), tr("Entry points"), tr("Period"), tr("Next run"),
@@ -46,6 +51,8 @@ SchedulerPanel::SchedulerPanel(Poster poster, QWidget* parent)
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->verticalHeader()->hide();
     table_->setWordWrap(false);  // one line a task; the entry points' tooltip has them all
+    table_->setContextMenuPolicy(Qt::CustomContextMenu);
+    connect(table_, &QWidget::customContextMenuRequested, this, &SchedulerPanel::showContextMenu);
     auto* refreshButton = new QPushButton(tr("Refresh"), this);
     connect(refreshButton, &QPushButton::clicked, this, &SchedulerPanel::refresh);
     auto* box = new QVBoxLayout(this);
@@ -138,6 +145,44 @@ void SchedulerPanel::refresh() {
             }
             Q_EMIT self->refreshed();
         });
+}
+
+void SchedulerPanel::showContextMenu(const QPoint& position) {
+    const QTableWidgetItem* item = table_->itemAt(position);
+    if (!item || !sender_) return;
+    const QString task = table_->item(item->row(), kTask)->text();
+    QMenu menu(this);
+    menu.addAction(tr("Reschedule…"), this, [this, task] {
+        bool ok = false;
+        const QString text = QInputDialog::getText(
+            this, tr("Reschedule %1").arg(task),
+            tr("New period in seconds, and an optional offset (the task runs at offset + k × "
+               "period):"),
+            QLineEdit::Normal, {}, &ok);
+        if (ok) reschedule(task, text);
+    });
+    menu.exec(table_->viewport()->mapToGlobal(position));
+}
+
+void SchedulerPanel::reschedule(const QString& task, const QString& periodAndOffset) {
+    SteeringCommand command;
+    std::size_t bad = 0;
+    std::string why;
+    if (!parseSteeringArguments(SteeringAction::Reschedule,
+                                (task + QLatin1Char(' ') + periodAndOffset).toStdString(), command,
+                                bad, why)) {
+        QMessageBox::warning(this, tr("Reschedule %1").arg(task), QString::fromStdString(why));
+        return;
+    }
+    QPointer<SchedulerPanel> self(this);
+    sender_->send(command, [self, task](const Result& result) {
+        if (!self) return;
+        if (!result.ok) {
+            QMessageBox::warning(self, SchedulerPanel::tr("Reschedule %1").arg(task),
+                                 QString::fromStdString(result.message));
+        }
+        self->refresh();
+    });
 }
 
 }  // namespace leme::gui::panels

@@ -73,7 +73,7 @@ WorkbenchPanels::WorkbenchPanels(QMainWindow* window, SimulationWorker* worker,
 
     plotDocks_ = new PlotDocks(window, &worker->history());
     QDockWidget* plotsDock = plotDocks_->firstDock();
-    scheduler_ = new SchedulerPanel(poster, window);
+    scheduler_ = new SchedulerPanel(poster, worker, window);
     QDockWidget* schedulerDock = addDock(scheduler_, tr("Scheduler"),
                                          QStringLiteral("SchedulerDock"), Qt::BottomDockWidgetArea);
     // Tabbed with the first bottom dock (the event log), so the default layout keeps its shape.
