@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <set>
+#include <unordered_map>
 #include <stdexcept>
 
 #include "kernel/simulator.h"
@@ -191,13 +192,17 @@ std::vector<const Field*> Simulator::directSources(const Field& field) const {
 }
 
 std::vector<const Field*> Simulator::affectedBy(const Field& field) const {
+    // The graph's edges once, so the walk costs the edges plus what it reaches.
+    std::unordered_map<const Field*, std::vector<const Field*>> dependents;
+    for (const auto& [source, output] : declaredEdges_) dependents[source].push_back(output);
+    for (const FieldLink& l : links_) dependents[l.source].push_back(l.destination);
     std::vector<const Field*> order;
     std::set<const Field*> seen{&field};
     std::deque<const Field*> next{&field};
     while (!next.empty()) {
         const Field* f = next.front();
         next.pop_front();
-        for (const Field* d : directDependents(*f)) {
+        for (const Field* d : dependents[f]) {
             if (seen.insert(d).second) {
                 order.push_back(d);
                 next.push_back(d);
