@@ -25,8 +25,9 @@ std::string usage() {
            "                    [--snapshot-at T=FILE]... [--restore FILE] "
            "[--break 'PATH OP VALUE']...\n"
            "                    [--snapshot-at break=FILE]   (a breakpoint hit exits 3)\n"
-           "                    [--session DIR] [--title TEXT] [--note TEXT] "
-           "[--snapshot-every S=DIR]\n"
+           "                    [--session DIR [--session-fields GLOB[,GLOB...]]] "
+           "[--title TEXT] [--note TEXT]\n"
+           "                    [--snapshot-every S=DIR]\n"
            "  leme-cli tree     SESSION\n"
            "  leme-cli branch   SESSION --from NODE --at T [--journal FILE] [--until T2] "
            "[--title TEXT]\n"
@@ -34,7 +35,9 @@ std::string usage() {
            "  leme-cli export   SESSION --node NODE --fields GLOB[,GLOB...] --csv FILE\n"
            "  leme-cli models                     # the model reference (docs/models.md)\n"
            "SCENARIO is a scenario folder (its scenario.leme) or a .leme file; SESSION a folder\n"
-           "made by run --session. Steering options apply at time 0, in the order given.\n";
+           "made by run --session. Steering options apply at time 0, in the order given.\n"
+           "A session records every state field; --session-fields adds others (outputs such as\n"
+           "modes, flags, sensor readings) so export can write them; branches record the same.\n";
 }
 
 std::vector<std::string> splitList(const std::string& text) {
@@ -99,7 +102,7 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
             "--mode",    "--epoch",   "--set",           "--force",       "--write-journal",
             "--record",  "--fields",  "--every",         "--snapshot-at", "--restore",
             "--break",   "--session", "--snapshot-every", "--unforce",    "--trigger",
-            "--link",    "--unlink",  "--reschedule"};
+            "--link",    "--unlink",  "--reschedule",    "--session-fields"};
         const bool forRun = o.command == "run";
         const bool forBranch =
             o.command == "branch" &&
@@ -112,6 +115,11 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
                              flag == "--title" || flag == "--note";
         if (!(forRun && runFlag) && !forBranch && !forExport) {
             error = o.command + " takes no option " + flag;
+            if (flag == "--session-fields") {
+                error +=
+                    " (a session chooses its fields when run --session makes it; every "
+                    "branch records the fields its parent records)";
+            }
             return false;
         }
         if (i + 1 >= args.size()) {
@@ -207,6 +215,12 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
             o.breaks.push_back(value);
         } else if (flag == "--session") {
             o.session = value;
+        } else if (flag == "--session-fields") {
+            o.sessionFields = splitList(value);
+            if (o.sessionFields.empty()) {
+                error = "--session-fields " + value + ": expected GLOB[,GLOB...]";
+                return false;
+            }
         } else if (flag == "--title") {
             o.title = value;
         } else if (flag == "--note") {
@@ -250,6 +264,10 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
     }
     if (!o.record && (haveFields || haveEvery)) {
         error = "--fields and --every go with --record FILE.csv";
+        return false;
+    }
+    if (!o.sessionFields.empty() && !o.session) {
+        error = "--session-fields goes with --session DIR";
         return false;
     }
     return true;

@@ -12,7 +12,8 @@
 //                     SECONDS]]
 //                     [--print-final GLOB[,GLOB...]] [--write-journal FILE]
 //                     [--snapshot-at T=FILE]... [--restore FILE] [--break 'PATH OP VALUE']...
-//                     [--session DIR] [--title TEXT] [--note TEXT] [--snapshot-every S=DIR]
+//                     [--session DIR [--session-fields GLOB[,GLOB...]]] [--title TEXT]
+//                     [--note TEXT] [--snapshot-every S=DIR]
 //   leme-cli tree     SESSION
 //   leme-cli branch   SESSION --from NODE --at T [--journal FILE] [--until T2] [--title TEXT]
 //                     [--note TEXT]
@@ -62,6 +63,7 @@ struct Options {
     std::optional<std::string> restore;
     std::vector<std::string> breaks;
     std::optional<std::string> session;
+    std::vector<std::string> sessionFields;  // recorded besides the state fields
     std::string title;
     std::string note;
     std::optional<Nanoseconds> snapshotEvery;

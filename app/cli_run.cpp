@@ -366,10 +366,26 @@ int commandRun(const Options& options, const ModelRegistry& registry) {
     Session session;
     std::unique_ptr<SessionRecorder> recorder;
     if (options.session) {
-        if (Result r = Session::create(*options.session, scenarioMainFile(options.scenario),
-                                       options.epoch, sim->identity(), session);
+        // The fields are checked before the folder is made: a typo leaves nothing behind.
+        std::vector<const Field*> recorded;
+        if (Result r = SessionRecorder::fieldsToRecord(*sim, options.sessionFields, recorded); !r) {
+            return fail("--session-fields: " + r.message);
+        }
+        if (Result r =
+                Session::create(*options.session, scenarioMainFile(options.scenario), options.epoch,
+                                sim->identity(), session, options.sessionFields);
             !r) {
             return fail("--session: " + r.message);
+        }
+        const std::size_t state = SessionRecorder::recordedFields(*sim).size();
+        if (options.sessionFields.empty()) {
+            std::cerr << "leme-cli: session " << *options.session << " records the " << state
+                      << " state fields; to export outputs too (modes, flags, sensor outputs), "
+                         "run with --session-fields GLOB[,GLOB...]\n";
+        } else {
+            std::cerr << "leme-cli: session " << *options.session << " records " << recorded.size()
+                      << " fields: the " << state << " state fields and " << recorded.size() - state
+                      << " more from --session-fields\n";
         }
         SessionNode root{"0", "", sim->simulationTime(), sim->simulationTime(),
                          options.title.empty() ? "run" : options.title};

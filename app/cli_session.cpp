@@ -1,6 +1,8 @@
 // leme-cli tree, branch and export: working with a session's history tree.
 
+#include <algorithm>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
@@ -16,6 +18,8 @@
 namespace leme::cli {
 
 namespace {
+
+namespace fs = std::filesystem;
 
 bool openSession(const std::string& directory, Session& session) {
     if (Result r = Session::open(directory, session); !r) {
@@ -105,13 +109,53 @@ int commandExport(const Options& options, const ModelRegistry& registry) {
         for (std::size_t i = 0; i < recorded.size(); ++i) {
             if (!globMatch(glob, recorded[i])) continue;
             any = true;
+            if (std::find(chosen.begin(), chosen.end(), sim->findField(recorded[i])) !=
+                chosen.end()) {
+                continue;
+            }
             chosen.push_back(sim->findField(recorded[i]));
             chosenOffsets.push_back(offsets[i]);
         }
-        if (!any) {
-            return fail("--fields: no recorded field matches \"" + glob +
-                        "\" (sessions record the state fields)");
+        // Fields of the scenario the glob names that the session did not record: say which,
+        // and how to record them, rather than export less than was asked in silence.
+        std::vector<std::string> missing;
+        for (const Field* f : sim->fieldsMatching(glob)) {
+            if (std::find(recorded.begin(), recorded.end(), f->path()) == recorded.end()) {
+                missing.push_back(f->path());
+            }
         }
+        if (!any && missing.empty()) {
+            return fail("--fields: no field matches \"" + glob + "\" (leme-cli fields " +
+                        session.scenario() + " lists them)");
+        }
+        if (missing.empty()) continue;
+        std::string names;
+        for (std::size_t i = 0; i < missing.size() && i < 3; ++i) {
+            names += (i ? ", " : "") + missing[i];
+        }
+        if (missing.size() > 3) names += " and " + std::to_string(missing.size() - 3) + " more";
+        // The root's journal replays its run exactly (as a branch does), so the same run with
+        // more fields is one command away; a root restored from a snapshot needs its --restore.
+        const SessionNode* root = session.find("0");
+        std::string rerun = "leme-cli run " + session.scenario();
+        if (session.epoch()) rerun += " --epoch " + formatUtc(*session.epoch());
+        if (root && root->start == 0) {
+            rerun += " --until " + formatSeconds(root->end) + " --journal " +
+                     (fs::path(session.nodeDirectory(root->id)) / "journal.txt").string();
+        }
+        std::string globs;  // what the session records besides the state fields, and this
+        for (const auto& g : session.fieldGlobs()) globs += g + ",";
+        const std::string what =
+            "\"" + glob + "\" matches " + names + ", which session " + options.scenario +
+            " does not record (it records the state fields" +
+            (session.fieldGlobs().empty()
+                 ? ""
+                 : " and --session-fields " + globs.substr(0, globs.size() - 1)) +
+            "); to record them, run it again with  " + rerun +
+            " --session NEW_DIR --session-fields '" + globs + glob + "'" +
+            (options.node == "0" ? "" : ", then branch it as node " + options.node + " was");
+        if (!any) return fail("--fields: " + what);
+        std::cerr << "leme-cli: warning: --fields: " << what << "; exporting the recorded ones\n";
     }
     std::ofstream out(*options.csv, std::ios::trunc);
     if (!out) return fail("--csv " + *options.csv + ": cannot write");

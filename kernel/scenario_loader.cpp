@@ -256,6 +256,16 @@ LoadedScenario loadScenario(const std::string& folderOrFile, const ModelRegistry
                             const ScenarioOptions& options) {
     LoadedScenario result;
     result.mainFile = scenarioMainFile(folderOrFile);
+    // A folder is a scenario when it holds a scenario.leme; say so rather than "cannot open".
+    std::error_code ec;
+    if (result.mainFile != folderOrFile &&
+        !std::filesystem::exists(std::filesystem::symlink_status(result.mainFile, ec))) {
+        result.errors.push_back(result.mainFile +
+                                ": error: cannot open scenario file: " + folderOrFile +
+                                " is a folder without a scenario.leme (a scenario is a folder "
+                                "holding scenario.leme, or a .leme file)");
+        return result;
+    }
     ParsedScenario parsed;
     if (!parseScenarioFile(result.mainFile, parsed, result.errors)) return result;
     result.files = parsed.files;

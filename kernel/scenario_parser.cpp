@@ -1,9 +1,14 @@
 #include "kernel/scenario_parser.h"
 
+#include <sys/stat.h>
+
+#include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 
 #include "kernel/literal.h"
 
@@ -17,6 +22,41 @@ std::string formatError(const SourceLocation& where, const std::string& message)
 namespace {
 
 namespace fs = std::filesystem;
+
+// Why `path` cannot be read as a scenario file, or "" when it can be opened; `openError` is the
+// errno of a failed open, if there was one.
+std::string unreadableBecause(const std::string& path, int openError) {
+    if (path.empty()) return "the path is empty";
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) {
+        const int e = errno;
+        if (e == ENOENT) {
+            const fs::path parent = fs::path(path).parent_path();
+            std::error_code ec;
+            if (!parent.empty() && !fs::exists(parent, ec)) {
+                return "no such file or folder (" + parent.string() + " does not exist either)";
+            }
+            return "no such file or folder";
+        }
+        if (e == ENOTDIR) {
+            for (fs::path up = fs::path(path).parent_path(); !up.empty() && up != up.root_path();
+                 up = up.parent_path()) {
+                std::error_code ec;
+                if (fs::exists(up, ec) && !fs::is_directory(up, ec)) {
+                    return up.string() + " is a file, not a folder";
+                }
+            }
+            return "a part of the path is a file, not a folder";
+        }
+        openError = e;
+    } else if (S_ISDIR(st.st_mode)) {
+        return "it is a folder, not a file";
+    }
+    if (openError == 0) return "";
+    std::string why = std::generic_category().message(openError);
+    if (!why.empty()) why[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(why[0])));
+    return why;
+}
 
 struct Line {
     std::string text;  // without comment
@@ -38,12 +78,21 @@ class FileParser {
                 return;
             }
         }
-        std::ifstream in(path);
-        if (!in) {
+        // A folder opens as a stream that reads nothing: refuse it before it passes for empty.
+        std::string why = unreadableBecause(path, 0);
+        std::ifstream in;
+        if (why.empty()) {
+            errno = 0;
+            in.open(path);
+            if (!in) why = unreadableBecause(path, errno != 0 ? errno : EIO);
+        }
+        if (!why.empty()) {
             if (includedFrom) {
-                error(*includedFrom, "cannot open included file " + path);
+                // A missing include names its path, which says it all.
+                error(*includedFrom, "cannot open included file " + path +
+                                         (why.rfind("no such file", 0) == 0 ? "" : ": " + why));
             } else {
-                errors_.push_back(path + ": error: cannot open scenario file");
+                errors_.push_back(path + ": error: cannot open scenario file: " + why);
             }
             return;
         }

@@ -37,7 +37,13 @@ std::string readText(const fs::path& path) {
 
 Result Session::create(const std::string& directory, const std::string& scenario,
                        std::optional<TaiNanoseconds> epoch, std::uint64_t identity,
-                       Session& session) {
+                       Session& session, std::vector<std::string> fieldGlobs) {
+    for (const auto& glob : fieldGlobs) {
+        if (glob.empty() || glob.find_first_of(",\n\r") != std::string::npos) {
+            return Result::failure("field glob \"" + glob +
+                                   "\": empty, or holds a comma or a newline");
+        }
+    }
     std::error_code ec;
     if (fs::exists(directory) && !fs::is_empty(directory, ec)) {
         return Result::failure(directory + ": session folder exists and is not empty");
@@ -49,9 +55,18 @@ Result Session::create(const std::string& directory, const std::string& scenario
     session.scenario_ = fs::absolute(scenario).lexically_normal().string();
     session.epoch_ = epoch;
     session.identity_ = identity;
+    session.fieldGlobs_ = std::move(fieldGlobs);
     std::string text = "# Leme session\nformat 1\nscenario " + session.scenario_ + "\nidentity " +
                        hex(identity) + "\n";
     if (epoch) text += "epoch " + formatUtc(*epoch) + "\n";
+    // Readers that predate it ignore the line: each node's fields.txt describes its frames.
+    if (!session.fieldGlobs_.empty()) {
+        text += "# recorded besides the state fields (leme-cli run --session-fields)\nfields ";
+        for (std::size_t i = 0; i < session.fieldGlobs_.size(); ++i) {
+            text += (i ? "," : "") + session.fieldGlobs_[i];
+        }
+        text += "\n";
+    }
     if (Result r =
             writeFileAtomically((fs::path(directory) / "session.txt").string(), bytesOf(text));
         !r) {
@@ -87,6 +102,16 @@ Result Session::open(const std::string& directory, Session& session) {
             if (ec != std::errc() || ptr != value.data() + value.size()) {
                 return Result::failure(info.string() + ":" + std::to_string(number) +
                                        ": bad identity \"" + value + "\"");
+            }
+        } else if (key == "fields") {
+            std::size_t start = 0;
+            while (start <= value.size()) {
+                const std::size_t comma = value.find(',', start);
+                const std::string glob = value.substr(
+                    start, comma == std::string::npos ? std::string::npos : comma - start);
+                if (!glob.empty()) session.fieldGlobs_.push_back(glob);
+                if (comma == std::string::npos) break;
+                start = comma + 1;
             }
         } else if (key == "epoch") {
             session.epoch_ = parseUtc(value);

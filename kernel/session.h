@@ -1,9 +1,10 @@
 #pragma once
 // A session folder: the record of a scenario's runs as a history tree (thesis 5.4.1, Fig 5.14).
 //
-//   session.txt               scenario path, scenario identity, epoch
+//   session.txt               scenario path, scenario identity, epoch, extra field globs
 //   tree.txt                  one line a node: id, parent, start, end, title
-//   nodes/ID/fields.txt       the recorded (state) fields, in frame order
+//   nodes/ID/fields.txt       the recorded fields (every state field, and those the session's
+//                             field globs choose), in frame order: frames describe themselves
 //   nodes/ID/frames.bin       chunked, compressed frames (frame_file.h)
 //   nodes/ID/keyframes/T.snap snapshots every N seconds, for seeks and branches
 //   nodes/ID/journal.txt      the node's own steering journal
@@ -42,15 +43,21 @@ struct HistorySegment {
 
 class Session {
   public:
+    // `fieldGlobs`: fields to record besides the state fields (outputs a user plots: modes,
+    // flags, sensor outputs), kept in session.txt as "fields GLOB,GLOB"; the root node records
+    // them, and every branch records exactly what its parent records.
     static Result create(const std::string& directory, const std::string& scenario,
                          std::optional<TaiNanoseconds> epoch, std::uint64_t identity,
-                         Session& session);
+                         Session& session, std::vector<std::string> fieldGlobs = {});
     static Result open(const std::string& directory, Session& session);
 
     const std::string& directory() const { return directory_; }
     const std::string& scenario() const { return scenario_; }
     std::optional<TaiNanoseconds> epoch() const { return epoch_; }
     std::uint64_t identity() const { return identity_; }
+    // The globs of the fields recorded besides the state fields; empty for a session made
+    // without them (and for sessions older than the option).
+    const std::vector<std::string>& fieldGlobs() const { return fieldGlobs_; }
     const std::vector<SessionNode>& nodes() const { return nodes_; }
     const SessionNode* find(const std::string& id) const;
 
@@ -78,6 +85,7 @@ class Session {
     std::string scenario_;
     std::optional<TaiNanoseconds> epoch_;
     std::uint64_t identity_ = 0;
+    std::vector<std::string> fieldGlobs_;
     std::vector<SessionNode> nodes_;
 };
 

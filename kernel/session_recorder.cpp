@@ -1,8 +1,10 @@
 #include "kernel/session_recorder.h"
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 
+#include "kernel/path_glob.h"
 #include "kernel/simulator.h"
 #include "kernel/snapshot_file.h"
 
@@ -29,13 +31,48 @@ std::vector<const Field*> SessionRecorder::recordedFields(const Simulator& simul
     return fields;
 }
 
+Result SessionRecorder::fieldsToRecord(const Simulator& simulator,
+                                       const std::vector<std::string>& globs,
+                                       std::vector<const Field*>& fields) {
+    for (const auto& glob : globs) {
+        if (simulator.fieldsMatching(glob).empty()) {
+            return Result::failure("no field matches \"" + glob +
+                                   "\" (leme-cli fields SCENARIO lists them)");
+        }
+    }
+    fields.clear();
+    for (const Field* f : simulator.fields()) {
+        const bool chosen = std::any_of(globs.begin(), globs.end(), [&](const std::string& g) {
+            return globMatch(g, f->path());
+        });
+        if (f->meta().state || chosen) fields.push_back(f);
+    }
+    return Result::success();
+}
+
 Result SessionRecorder::start() {
+    // What to record is settled before anything is written: a refusal leaves the session as it
+    // was. A root records the state fields and the session's globs; a branch its parent's list.
+    if (node_.parent.empty()) {
+        if (Result r = fieldsToRecord(simulator_, session_.fieldGlobs(), fields_); !r) return r;
+    } else {
+        std::vector<std::string> paths;
+        if (Result r = session_.recordedFields(node_.parent, paths); !r) return r;
+        fields_.clear();
+        for (const auto& path : paths) {
+            const Field* f = simulator_.findField(path);
+            if (!f) {
+                return Result::failure("node " + node_.parent + " records " + path +
+                                       ", which the scenario no longer has");
+            }
+            fields_.push_back(f);
+        }
+    }
     directory_ = session_.nodeDirectory(node_.id);
     std::error_code ec;
     fs::create_directories(fs::path(directory_) / "keyframes", ec);
     if (ec) return Result::failure(directory_ + ": cannot create (" + ec.message() + ")");
 
-    fields_ = recordedFields(simulator_);
     std::string list = "# recorded fields, in frame order (each frame: int64 time, then these)\n";
     std::size_t size = sizeof(Nanoseconds);
     for (const Field* f : fields_) {

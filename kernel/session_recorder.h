@@ -1,8 +1,9 @@
 #pragma once
 // Records a running simulator into a session node: after every instant a frame of every state
-// field (what readers see, forced values included), a keyframe snapshot every N seconds, the
-// node's journal as commands are applied, and its log. Frames are compressed and written on a
-// writer thread; the simulation thread only copies bytes.
+// field and of the fields the session's globs choose (what readers see, forced values included),
+// a keyframe snapshot every N seconds, the node's journal as commands are applied, and its log.
+// A branch records exactly the fields its parent recorded, so their frames compose. Frames are
+// compressed and written on a writer thread; the simulation thread only copies bytes.
 
 #include <cstdint>
 #include <fstream>
@@ -32,8 +33,12 @@ class SessionRecorder {
     const SessionNode& node() const { return node_; }
     Result setNote(const std::string& text) { return session_.setNote(node_.id, text); }
 
-    // The fields a session records, in frame order.
+    // The state fields, in frame order (a session made without field globs records these).
     static std::vector<const Field*> recordedFields(const Simulator& simulator);
+    // The fields a root node records, in the simulator's order: every state field and every
+    // field one of `globs` matches. A glob that matches no field is an error.
+    static Result fieldsToRecord(const Simulator& simulator, const std::vector<std::string>& globs,
+                                 std::vector<const Field*>& fields);
 
   private:
     void onInstant(Nanoseconds time);

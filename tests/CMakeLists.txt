@@ -17,10 +17,11 @@ leme_test(test_kernel_fields unit kernel/test_field.cpp kernel/test_forcing.cpp
           kernel/test_string_field.cpp)
 leme_test(test_kernel_scheduler unit kernel/test_scheduler.cpp kernel/test_time_modes.cpp)
 leme_test(test_kernel_journal unit kernel/test_journal.cpp)
-leme_test(test_scenario_errors scenario scenario/test_scenario_errors.cpp)
+leme_test(test_scenario_errors scenario scenario/test_scenario_errors.cpp
+          scenario/test_scenario_open_errors.cpp)
 leme_test(test_testing_models model models/test_testing_models.cpp)
 leme_test(test_forced_dependencies model models/test_forced_dependencies.cpp)
-leme_test(test_cli scenario cli/test_cli.cpp cli/test_cli_steering.cpp)
+leme_test(test_cli scenario cli/test_cli.cpp cli/test_cli_steering.cpp cli/test_cli_sessions.cpp)
 add_dependencies(test_cli leme-cli)
 
 # Each model area registers its own tests.
@@ -38,5 +39,6 @@ endif()
 leme_test(test_steering unit steering/test_adapters.cpp steering/test_breakpoints.cpp
           steering/test_snapshots.cpp steering/test_live_topology.cpp)
 target_link_libraries(test_steering PRIVATE ZLIB::ZLIB)
-leme_test(test_sessions scenario steering/test_sessions.cpp)
+leme_test(test_sessions scenario steering/test_sessions.cpp steering/test_session_fields.cpp)
 leme_test(test_baseline_steering scenario steering/test_baseline_steering.cpp)
+include(docs/docs.cmake)  # the examples of README.md and docs/*.md, run as written

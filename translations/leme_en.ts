@@ -456,6 +456,14 @@
         <source>The note on this session's node is not saved.</source>
         <translation>The note on this session's node is not saved.</translation>
     </message>
+    <message>
+        <source>Steering during playback</source>
+        <translation>Steering during playback</translation>
+    </message>
+    <message>
+        <source>Branch here</source>
+        <translation>Branch here</translation>
+    </message>
 </context>
 <context>
     <name>leme::gui::SessionController</name>
@@ -580,6 +588,13 @@
     <message>
         <source>no scenario is open</source>
         <translation>no scenario is open</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::SteeringController</name>
+    <message>
+        <source>Steering is off while a recorded session plays back: use Branch here to steer from this moment</source>
+        <translation>Steering is off while a recorded session plays back: use Branch here to steer from this moment</translation>
     </message>
 </context>
 <context>

@@ -456,6 +456,14 @@
         <source>The note on this session's node is not saved.</source>
         <translation>A nota do nó desta sessão não foi salva.</translation>
     </message>
+    <message>
+        <source>Steering during playback</source>
+        <translation>Intervenção durante a reprodução</translation>
+    </message>
+    <message>
+        <source>Branch here</source>
+        <translation>Ramificar aqui</translation>
+    </message>
 </context>
 <context>
     <name>leme::gui::SessionController</name>
@@ -580,6 +588,13 @@
     <message>
         <source>no scenario is open</source>
         <translation>nenhum cenário está aberto</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::SteeringController</name>
+    <message>
+        <source>Steering is off while a recorded session plays back: use Branch here to steer from this moment</source>
+        <translation>Não há intervenção enquanto uma sessão gravada é reproduzida: use Ramificar aqui para intervir a partir deste instante</translation>
     </message>
 </context>
 <context>

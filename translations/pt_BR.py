@@ -342,4 +342,6 @@ pt = {
     'Link into %1': 'Ligar em %1',
     'Output (Instance.Field, or Instance.Field[i] for one element):': 'Saída (Instância.Campo, ou Instância.Campo[i] para um elemento):',
     'Unlink': 'Desligar',
+    'Steering during playback': 'Intervenção durante a reprodução',
+    'Steering is off while a recorded session plays back: use Branch here to steer from this moment': 'Não há intervenção enquanto uma sessão gravada é reproduzida: use Ramificar aqui para intervir a partir deste instante',
 }

@@ -393,16 +393,14 @@ void ModelTreeModel::steer(const QModelIndex& index, SteeringAction action,
     }
     QPointer<ModelTreeModel> self(this);
     const int generation = generation_;
-    const QString previous = nodeValueText(*node);
-    const bool wasForced = nodeForced(*node);
-    sender_->send(command,
-                  [self, generation, id, command, previous, wasForced](const Result& result) {
-                      if (!self || self->generation_ != generation) return;
-                      const QString message = QString::fromStdString(result.message);
-                      self->setRefusal(id, result.ok ? QString() : message);
-                      Q_EMIT self->steeringAnswered(command, result.ok, message);
-                      if (result.ok) Q_EMIT self->steeringApplied(command, previous, wasForced);
-                  });
+    // Undo and the answer's report are the steering path's (the sender): the row keeps only
+    // the refusal, shown in red.
+    sender_->send(command, [self, generation, id, command](const Result& result) {
+        if (!self || self->generation_ != generation) return;
+        const QString message = QString::fromStdString(result.message);
+        self->setRefusal(id, result.ok ? QString() : message);
+        Q_EMIT self->steeringAnswered(command, result.ok, message);
+    });
 }
 
 }  // namespace leme::views

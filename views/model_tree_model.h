@@ -79,9 +79,6 @@ class ModelTreeModel : public QAbstractItemModel {
   Q_SIGNALS:
     // After the kernel answered a command sent from this tree (ok, or its refusal).
     void steeringAnswered(const leme::SteeringCommand& command, bool ok, const QString& message);
-    // After the kernel applied a command from this tree, with what the row showed before (undo).
-    void steeringApplied(const leme::SteeringCommand& command, const QString& previousValue,
-                         bool wasForced);
 
   private:
     struct Node {

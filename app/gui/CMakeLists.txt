@@ -13,7 +13,8 @@ add_library(leme_gui STATIC
   screenshot_run.cpp
   simulation_status.cpp
   simulation_worker.cpp
-  steering_undo_command.cpp
+  steering/steering_controller.cpp
+  steering/steering_undo_command.cpp
   translations.cpp
 )
 # Extra docks and dialogs: 3D views, breakpoints, plots, scheduler.
@@ -36,6 +37,7 @@ file(GLOB LEME_TRANSLATED_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/app/gui/panels/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/panels/*.h
      ${PROJECT_SOURCE_DIR}/app/gui/binding/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/binding/*.h
      ${PROJECT_SOURCE_DIR}/app/gui/history/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/history/*.h
+     ${PROJECT_SOURCE_DIR}/app/gui/steering/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/steering/*.h
      ${PROJECT_SOURCE_DIR}/views/*.cpp ${PROJECT_SOURCE_DIR}/views/*.h
      ${PROJECT_SOURCE_DIR}/views/3d/*.cpp ${PROJECT_SOURCE_DIR}/views/3d/*.h)
 qt_add_translations(leme

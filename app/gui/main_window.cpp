@@ -17,6 +17,7 @@
 #include <QMessageBox>
 #include <QPointer>
 #include <QProgressDialog>
+#include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
@@ -34,7 +35,7 @@
 #include "app/gui/panels/workbench_panels.h"
 #include "app/gui/simulation_status.h"
 #include "app/gui/simulation_worker.h"
-#include "app/gui/steering_undo_command.h"
+#include "app/gui/steering/steering_controller.h"
 #include "kernel/field.h"
 #include "kernel/model.h"
 #include "kernel/snapshot_file.h"
@@ -59,10 +60,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(worker_, &SimulationWorker::loaded, this, &MainWindow::onLoaded);
     treeModel_ = new views::ModelTreeModel(this);
     undo_ = new QUndoStack(this);
+    // Every entry point steers through this one path (undo, playback refusal, answers).
+    steering_ = new SteeringController(*worker_, *undo_, this);
+    connect(steering_, &SteeringController::answered, this,
+            [this](const SteeringCommand& command, bool ok, const QString& message) {
+                showSteeringAnswer(command, ok, message);
+            });
+    connect(steering_, &SteeringController::refusedInPlayback, this,
+            &MainWindow::offerBranchHere);
 
     createActions();
     createDocks();
-    bindings_ = new binding::BindingManager(*this, *worker_);
+    bindings_ = new binding::BindingManager(*this, *worker_, *steering_);
     createToolBar();
     status_ = new SimulationStatus(this);
     statusBar()->addPermanentWidget(status_);
@@ -85,26 +94,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
                 if (tree && result.ok) tree->setDependencies(std::move(*map));
             });
     });
-    connect(treeModel_, &views::ModelTreeModel::steeringAnswered, this,
-            [this](const SteeringCommand&, bool ok, const QString& message) {
-                showSteeringAnswer(ok, message);
-            });
-    connect(treeModel_, &views::ModelTreeModel::steeringApplied, this,
-            [this](const SteeringCommand& command, const QString& previous, bool wasForced) {
-                if (!SteeringUndoCommand::inverse(command, previous, wasForced)) return;
-                undo_->push(new SteeringUndoCommand(
-                    *worker_, command, previous, wasForced,
-                    [self = QPointer<MainWindow>(this)](const Result& result) {
-                        if (self) {
-                            self->showSteeringAnswer(result.ok,
-                                                     QString::fromStdString(result.message));
-                        }
-                    }));
-            });
-    connect(console_, &views::ConsolePanel::steeringAnswered, this,
-            [this](const SteeringCommand&, bool ok, const QString& message) {
-                showSteeringAnswer(ok, message);
-            });
     // The state (running, held) is read from the kernel, which holds by itself on a breakpoint
     // or after a step; the frame timer's pace is enough.
     auto* stateTimer = new QTimer(this);
@@ -192,7 +181,7 @@ void MainWindow::createDocks() {
     splitDockWidget(log, console, Qt::Horizontal);
     resizeDocks({log}, {280}, Qt::Vertical);
     resizeDocks({log, console}, {640, 640}, Qt::Horizontal);
-    panels_ = new panels::WorkbenchPanels(this, worker_, treePanel_);
+    panels_ = new panels::WorkbenchPanels(this, worker_, steering_, treePanel_);
     createHistoryDock();
 }
 
@@ -225,6 +214,8 @@ void MainWindow::createHistoryDock() {
         statusBar()->showMessage(tr("Session: %1").arg(message), kStatusMessageMs);
     });
     connect(sessions_, &SessionController::changed, this, &MainWindow::refreshState);
+    connect(sessions_, &SessionController::showingRecording, steering_,
+            [this](bool recording) { steering_->setPlayback(recording); });
     connect(sessions_, &SessionController::showingRecording, panels_->plotDocks(),
             &panels::PlotDocks::setFrozen);
 }
@@ -416,6 +407,7 @@ void MainWindow::recordSession() {
 void MainWindow::openScenario(const QString& path) {
     if (worker_->isReady()) saveLayout();
     treeModel_->setSimulator(nullptr, nullptr, nullptr);
+    steering_->setFrames(nullptr, nullptr);
     console_->setSender(nullptr);
     panels_->scenarioClosed();
     undo_->clear();
@@ -459,10 +451,11 @@ void MainWindow::onLoaded(bool ok, const QStringList& errors) {
         return;
     }
     const Simulator* sim = worker_->simulator();
-    treeModel_->setSimulator(sim, &worker_->layout(), worker_);
+    steering_->setFrames(&worker_->layout(), &worker_->frame());
+    treeModel_->setSimulator(sim, &worker_->layout(), steering_);
     panels_->scenarioLoaded();
     onFrame(worker_->frame());  // the state at time 0 came before the tree existed
-    console_->setSender(worker_);
+    console_->setSender(steering_);
     QStringList fieldPaths;
     QStringList entryPaths;
     for (const Field* f : sim->fields()) fieldPaths << QString::fromStdString(f->path());
@@ -575,13 +568,32 @@ void MainWindow::runWithProgress(const QString& label, std::function<Result(Simu
     });
 }
 
-void MainWindow::showSteeringAnswer(bool ok, const QString& message) {
+void MainWindow::showSteeringAnswer(const SteeringCommand& command, bool ok,
+                                    const QString& message) {
     if (ok) {
         statusBar()->showMessage(message.isEmpty() ? tr("Applied") : tr("Applied: %1").arg(message),
                                  kStatusMessageMs);
-    } else {
-        statusBar()->showMessage(tr("Refused: %1").arg(message), kStatusMessageMs);
+        return;
     }
+    statusBar()->showMessage(tr("Refused: %1").arg(message), kStatusMessageMs);
+    LogEntry entry;
+    entry.simulationTime = worker_->frame().simulationTime;
+    entry.wallTime = std::chrono::system_clock::now();
+    entry.level = LogLevel::Warning;
+    entry.source = "Steering";
+    entry.message = "refused: " + std::string(steeringActionName(command.action)) + " " +
+                    command.argumentsText() + ": " + message.toStdString();
+    logPanel_->append({entry});
+}
+
+void MainWindow::offerBranchHere(const QString& reason) {
+    if (errorsToStderr_) return;  // headless runs have no one to ask
+    auto* box = new QMessageBox(QMessageBox::Information, tr("Steering during playback"), reason,
+                                QMessageBox::Close, this);
+    QPushButton* branch = box->addButton(tr("Branch here"), QMessageBox::AcceptRole);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    connect(branch, &QPushButton::clicked, this, [this] { sessions_->branchHere(QString()); });
+    box->open();  // not modal: the run and the panels go on
 }
 
 // ------------------------------------------------------------------------------- settings

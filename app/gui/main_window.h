@@ -10,6 +10,7 @@
 #include <functional>
 
 #include "kernel/result.h"
+#include "kernel/steering_command.h"
 #include "kernel/time_keeper.h"
 
 class QAction;
@@ -38,6 +39,7 @@ class HistoryPanel;
 class SessionController;
 class SimulationStatus;
 class SimulationWorker;
+class SteeringController;
 namespace panels {
 class WorkbenchPanels;  // 3D views, breakpoints, plots, scheduler
 }
@@ -67,6 +69,7 @@ class MainWindow : public QMainWindow {
     views::ConsolePanel* console() const { return console_; }
     SimulationStatus* status() const { return status_; }
     QUndoStack* undoStack() const { return undo_; }
+    SteeringController* steering() const { return steering_; }
     QAction* runHoldAction() const { return runHold_; }
     QAction* stepAction() const { return step_; }
     QString lastBreakpoint() const { return lastBreakpoint_; }
@@ -104,7 +107,11 @@ class MainWindow : public QMainWindow {
     void restoreSnapshot();
     void runWithProgress(const QString& label, std::function<Result(Simulator&)> task,
                          const QString& doneMessage);
-    void showSteeringAnswer(bool ok, const QString& message);
+    // Every steering answer, from every entry point: the status bar, and the event log for a
+    // refusal (an applied command is in the log already, as the kernel journals it).
+    void showSteeringAnswer(const SteeringCommand& command, bool ok, const QString& message);
+    // A command refused during playback: say why and offer "Branch here".
+    void offerBranchHere(const QString& reason);
 
     void addRecent(const QString& path);
     void rebuildRecentMenu();
@@ -123,6 +130,7 @@ class MainWindow : public QMainWindow {
     SessionController* sessions_ = nullptr;
     HistoryPanel* history_ = nullptr;
     QUndoStack* undo_;
+    SteeringController* steering_ = nullptr;
     QMenu* viewMenu_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     QProgressDialog* loadProgress_ = nullptr;

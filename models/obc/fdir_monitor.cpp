@@ -1,5 +1,9 @@
 #include "models/obc/fdir_monitor.h"
 
+#include <string>
+#include <tuple>
+
+#include "kernel/time_keeper.h"
 #include "models/obc/flight/attitude_determination.h"
 #include "models/obc/flight/fdir.h"
 #include "models/obc/flight/flight_math.h"
@@ -90,10 +94,19 @@ void FdirMonitor::publish(Publisher& p) {
              .max = 3.141592653589793});
     p.field("FDIR_P_SagAngleLimit", sagAngleLimit_,
             {.unit = "rad",
-             .description = "commanded minus measured wing angle above which a check errs",
+             .description = "measured wing angle off where a healthy drive would be "
+                            "(FDIR_Y_SAGnExpected, the command once reached) above which a "
+                            "check errs",
              .kind = FieldKind::Parameter,
              .min = 0.0,
              .max = 3.141592653589793});
+    p.field("FDIR_P_SagRate", sagRate_,
+            {.unit = "rad/s",
+             .description = "the drive's turn rate (SAG_P_MaxRate) the expected wing angles "
+                            "follow: a slew towards the command this fast is no error",
+             .kind = FieldKind::Parameter,
+             .min = 0.0,
+             .max = 10.0});
     p.field("FDIR_P_BetaLimit", betaLimit_,
             {.unit = "rad",
              .description = "largest beta angle (determined Sun to the wings' XZ plane) expected "
@@ -104,10 +117,31 @@ void FdirMonitor::publish(Publisher& p) {
     publishRule(p, "Pointing", pointing_, "pointing error over its limit",
                 {"FDIR_U_ControllerMode", "FDIR_U_ControllerActive", "FDIR_U_PointingError",
                  "FDIR_P_PointingErrorLimit"});
-    publishRule(p, "SAG1", sag1_, "SAG1 angle off its command",
-                {"FDIR_U_SagCommandedAngle", "FDIR_U_SAG1Angle", "FDIR_P_SagAngleLimit"});
-    publishRule(p, "SAG2", sag2_, "SAG2 angle off its command",
-                {"FDIR_U_SagCommandedAngle", "FDIR_U_SAG2Angle", "FDIR_P_SagAngleLimit"});
+    for (const auto& [wing, rule, expected] :
+         {std::tuple{std::string("SAG1"), &sag1_, &sag1Expected_},
+          std::tuple{std::string("SAG2"), &sag2_, &sag2Expected_}}) {
+        const std::string angle = "FDIR_U_" + wing + "Angle";
+        const std::string expectedName = "FDIR_Y_" + wing + "Expected";
+        p.field(expectedName, *expected,
+                {.unit = "rad",
+                 .description = wing + " angle a healthy drive would have reached: the angle "
+                                       "measured at boot, turned towards the command at "
+                                       "FDIR_P_SagRate each check (the command once reached)",
+                 .kind = FieldKind::Output,
+                 .min = 0.0,
+                 .max = 6.283185307179586,
+                 .state = true});
+        // It turns from its own memory; the measured angle only breaks the tie of a command
+        // opposite to it.
+        p.dependsOn(expectedName,
+                    {"FDIR_U_SagCommandedAngle", "FDIR_P_SagRate", "FDIR_P_SagAngleLimit", angle});
+        publishRule(p, wing, *rule,
+                    wing + " does not follow its command (measured angle off " + expectedName + ")",
+                    {"FDIR_U_SagCommandedAngle", angle, "FDIR_P_SagAngleLimit", "FDIR_P_SagRate"});
+        // The check reads the expected angle as readers see it, so forcing it counts an error
+        // at the next check; the flag follows the count only after the persistence.
+        p.dependsOn("FDIR_Y_" + wing + "ErrorCount", {expectedName});
+    }
     const std::vector<std::string> beta = {"FDIR_U_ControllerMode", "FDIR_U_SunVector_B",
                                            "FDIR_U_SunValid"};
     auto betaRule = beta;
@@ -142,8 +176,11 @@ void FdirMonitor::publish(Publisher& p) {
 
 void FdirMonitor::initialise() {
     // Health as it stands, without waiting for a persistence: the software boots with the
-    // equipment it finds.
+    // equipment it finds, and the wings where they are.
     selectAttDetMode();
+    lastCheck_ = time().simulationTime();
+    sag1Expected_ = static_cast<double>(flight_wrap_two_pi(toFlight(sag1Angle_)));
+    sag2Expected_ = static_cast<double>(flight_wrap_two_pi(toFlight(sag2Angle_)));
 }
 
 void FdirMonitor::selectAttDetMode() {
@@ -154,15 +191,19 @@ void FdirMonitor::selectAttDetMode() {
 }
 
 void FdirMonitor::step() {
+    const Nanoseconds now = time().simulationTime();
+    const double elapsed = nanosecondsToSeconds(now - lastCheck_);
+    lastCheck_ = now;
     const fdir_params params{persistence_, toFlight(pointingErrorLimit_), toFlight(sagAngleLimit_),
-                             toFlight(betaLimit_)};
+                             toFlight(betaLimit_), toFlight(sagRate_)};
     const fdir_inputs inputs{controllerMode_,          controllerActive_ ? 1 : 0,
                              toFlight(pointingError_), toFlight(sagCommandedAngle_),
                              toFlight(sag1Angle_),     toFlight(sag2Angle_),
                              toFlight(sunVector_),     sunValid_ ? 1 : 0,
                              strValid_ ? 1 : 0,        mgmValid_ ? 1 : 0,
                              gyroValid_ ? 1 : 0,       cssValid_ ? 1 : 0,
-                             eclipse_ ? 1 : 0,         toFlight(qinit_)};
+                             eclipse_ ? 1 : 0,         toFlight(qinit_),
+                             toFlight(elapsed)};
     Rule* rules[] = {&pointing_, &sag1_, &sag2_, &beta_, &str_, &mgm_, &gyro_, &css_};
     fdir_state state{};
     fdir_counter* counters[] = {&state.pointing, &state.sag1, &state.sag2, &state.beta,
@@ -170,6 +211,15 @@ void FdirMonitor::step() {
     for (std::size_t i = 0; i < std::size(rules); ++i) {
         *counters[i] = toCounter(rules[i]->count, rules[i]->fault);
     }
+    // The expected wing angles turn from the FDIR's memory; the checks read them as readers
+    // see them (a forced one is where the FDIR believes the wing should be).
+    state.sag1_expected = toFlight(sag1Expected_);
+    state.sag2_expected = toFlight(sag2Expected_);
+    fdir_sag_follow(&params, &inputs, &state);
+    sag1Expected_ = static_cast<double>(state.sag1_expected);
+    sag2Expected_ = static_cast<double>(state.sag2_expected);
+    state.sag1_expected = toFlight(effective(sag1Expected_));
+    state.sag2_expected = toFlight(effective(sag2Expected_));
     fdir_outputs outputs{toFlight(betaAngle_), attDetMode_, attDetFault_ ? 1 : 0};
     fdir_step(&params, &inputs, &state, &outputs);
     for (std::size_t i = 0; i < std::size(rules); ++i) {

@@ -28,7 +28,8 @@ void registerObcModels(ModelRegistry& registry) {
     registry.add("AttDet", factoryOf<AttDet>(),
                  "attitude determination: STR, TRIAD (MGM + Sun), gyro propagation");
     registry.add("FDIR", factoryOf<FdirMonitor>(),
-                 "FDIR rules at 1 Hz with persistence counters; selects the AttDet mode");
+                 "FDIR rules at 1 Hz with persistence counters (a wing slewing towards its "
+                 "command within FDIR_P_SagRate is no SAG error); selects the AttDet mode");
 }
 
 }  // namespace leme::models

@@ -25,3 +25,4 @@ set_tests_properties(test_gui_panels PROPERTIES
 leme_gui_test(test_gui_binding gui/test_gui_binding.cpp gui/gui_test_support.h)
 leme_gui_test(test_gui_history gui/test_gui_history.cpp gui/gui_test_support.h)
 leme_gui_test(test_gui_serial_obc gui/test_gui_serial_obc.cpp)
+leme_gui_test(test_gui_steering gui/test_gui_steering.cpp gui/gui_test_support.h)

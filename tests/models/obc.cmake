@@ -7,6 +7,7 @@ leme_test(test_obc model
   models/obc/test_obc_models.cpp
   models/obc/test_table_6_4.cpp
   models/obc/test_sun_pointing.cpp
+  models/obc/test_sag_fdir.cpp
 )
 # The algorithm tests call the flight core directly; its float build must compile cleanly too.
 target_link_libraries(test_obc PRIVATE leme_flight)

@@ -14,10 +14,12 @@
 
 namespace leme::gui::binding {
 
-BindingManager::BindingManager(QMainWindow& window, SimulationWorker& worker)
+BindingManager::BindingManager(QMainWindow& window, SimulationWorker& worker,
+                               SteeringController& steering)
     : QObject(&window),
       window_(window),
       worker_(worker),
+      steering_(steering),
       factory_(widgets::WidgetFactory::withBuiltinWidgets()) {
     // Connected after the window's own slot, so the window's layout is restored first.
     connect(&worker_, &SimulationWorker::loaded, this, [this](bool ok) { onLoaded(ok); });
@@ -49,7 +51,7 @@ void BindingManager::showDialog() {
 
 FieldBinding* BindingManager::bind(const BindingSpec& spec, QString* reason) {
     auto* dock = new QDockWidget(&window_);
-    FieldBinding* binding = FieldBinding::create(worker_, factory_, spec, dock, reason, this);
+    FieldBinding* binding = FieldBinding::create(worker_, steering_, factory_, spec, dock, reason, this);
     if (!binding) {
         delete dock;
         return nullptr;

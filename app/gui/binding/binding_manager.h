@@ -24,7 +24,7 @@ namespace leme::gui::binding {
 class BindingManager : public QObject {
     Q_OBJECT
   public:
-    BindingManager(QMainWindow& window, SimulationWorker& worker);
+    BindingManager(QMainWindow& window, SimulationWorker& worker, SteeringController& steering);
     ~BindingManager() override;
 
     const widgets::WidgetFactory& factory() const { return factory_; }
@@ -54,6 +54,7 @@ class BindingManager : public QObject {
 
     QMainWindow& window_;
     SimulationWorker& worker_;
+    SteeringController& steering_;
     widgets::WidgetFactory factory_;
     std::vector<FieldBinding*> bindings_;
     std::vector<QDockWidget*> docks_;

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "app/gui/simulation_worker.h"
+#include "app/gui/steering/steering_controller.h"
 #include "kernel/field.h"
 #include "kernel/simulator.h"
 #include "views/simulation_frame.h"
@@ -202,14 +203,15 @@ BindingSpec BindingSpec::fromVariant(const QVariantMap& map) {
 
 // ------------------------------------------------------------------------------- FieldBinding
 
-FieldBinding::FieldBinding(SimulationWorker& worker, BindingSpec spec, QObject* owner)
-    : QObject(owner), worker_(worker), spec_(std::move(spec)) {}
+FieldBinding::FieldBinding(SimulationWorker& worker, SteeringController& steering,
+                           BindingSpec spec, QObject* owner)
+    : QObject(owner), worker_(worker), steering_(steering), spec_(std::move(spec)) {}
 
 FieldBinding::~FieldBinding() = default;
 
-FieldBinding* FieldBinding::create(SimulationWorker& worker, const widgets::WidgetFactory& factory,
-                                   const BindingSpec& spec, QWidget* parent, QString* reason,
-                                   QObject* owner) {
+FieldBinding* FieldBinding::create(SimulationWorker& worker, SteeringController& steering,
+                                   const widgets::WidgetFactory& factory, const BindingSpec& spec,
+                                   QWidget* parent, QString* reason, QObject* owner) {
     const Simulator* sim = worker.simulator();
     if (!sim) {
         if (reason) *reason = tr("no scenario is loaded");
@@ -234,7 +236,7 @@ FieldBinding* FieldBinding::create(SimulationWorker& worker, const widgets::Widg
         return nullptr;
     }
 
-    auto* binding = new FieldBinding(worker, spec, owner);
+    auto* binding = new FieldBinding(worker, steering, spec, owner);
     binding->fieldIndex_ = index;
     binding->elementCount_ = field->count();
     binding->kind_ = value.kind;
@@ -369,18 +371,18 @@ void FieldBinding::onUserValue(const Values& value) {
         }
         return;
     }
-    // A single edit (a key, the wheel, a typed field): it is final.
+    // A single edit (a key, the wheel, a typed field): it is final, a gesture of its own.
     pending_.reset();
+    gesture_ = 0;
     sendValue(value);
 }
 
 void FieldBinding::onUserFinished(const Values& value) {
     pending_.reset();
-    if (value == lastSent_ && commandsSent_ > 0 && !sentAtSerials_.empty() &&
-        sentAtSerials_.back() == lastSerial_ && inFlight_ > 0) {
-        return;  // the very same value has just gone out for this frame
-    }
-    sendValue(value);
+    const bool justSent = value == lastSent_ && commandsSent_ > 0 && !sentAtSerials_.empty() &&
+                          sentAtSerials_.back() == lastSerial_ && inFlight_ > 0;
+    if (!justSent) sendValue(value);  // else the very same value has just gone out
+    gesture_ = 0;
 }
 
 void FieldBinding::onFrame(const views::SimulationFrame& frame) {
@@ -415,7 +417,9 @@ void FieldBinding::sendValue(const Values& value) {
     sentAtSerials_.push_back(lastSerial_);
     lastSent_ = value;
     Q_EMIT commandSent(command);
-    worker_.send(command, [self = QPointer<FieldBinding>(this)](const Result& r) {
+    // One gesture from the press to the release (onUserFinished): the drag is one undo entry.
+    if (dragging_ && dragging_() && gesture_ == 0) gesture_ = steering_.beginGesture();
+    steering_.send(command, gesture_, [self = QPointer<FieldBinding>(this)](const Result& r) {
         if (!self) return;
         --self->inFlight_;
         Q_EMIT self->answered(r.ok, QString::fromStdString(r.message));

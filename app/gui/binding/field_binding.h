@@ -32,8 +32,8 @@ struct SimulationFrame;
 }
 
 namespace leme::gui {
-
 class SimulationWorker;
+class SteeringController;
 
 namespace binding {
 
@@ -66,7 +66,10 @@ class FieldBinding : public QObject {
     // Creates the widget (parent `parent`) and binds it; nullptr when the field is unknown, the
     // widget type does not fit it (*reason has the factory's why) or the scenario is not ready.
     // With an adapter, it is created in the kernel by a posted task before the first command.
-    static FieldBinding* create(SimulationWorker& worker, const widgets::WidgetFactory& factory,
+    // Commands go through `steering` (the workbench's one steering path); a drag's commands are
+    // one gesture there, so one undo entry.
+    static FieldBinding* create(SimulationWorker& worker, SteeringController& steering,
+                                const widgets::WidgetFactory& factory,
                                 const BindingSpec& spec, QWidget* parent, QString* reason,
                                 QObject* owner = nullptr);
     ~FieldBinding() override;
@@ -90,7 +93,8 @@ class FieldBinding : public QObject {
     void answered(bool ok, const QString& message);
 
   private:
-    FieldBinding(SimulationWorker& worker, BindingSpec spec, QObject* owner);
+    FieldBinding(SimulationWorker& worker, SteeringController& steering, BindingSpec spec,
+                 QObject* owner);
     bool wire(QWidget* widget, QString* reason);
     void configureWidget(const Field& field);
     void onUserValue(const std::vector<double>& value);
@@ -100,6 +104,8 @@ class FieldBinding : public QObject {
     std::optional<std::vector<double>> fieldValue(const views::SimulationFrame& frame) const;
 
     SimulationWorker& worker_;
+    SteeringController& steering_;
+    int gesture_ = 0;  // the drag in progress, 0 between drags
     BindingSpec spec_;
     QPointer<QWidget> widget_;
     std::size_t fieldIndex_ = 0;

@@ -25,7 +25,7 @@
 namespace leme::gui::panels {
 
 WorkbenchPanels::WorkbenchPanels(QMainWindow* window, SimulationWorker* worker,
-                                 views::ModelTreePanel* tree)
+                                 views::CommandSender* steering, views::ModelTreePanel* tree)
     : QObject(window), window_(window), worker_(worker), tree_(tree) {
     auto poster = [worker](SimulationWorker::Task task, views::CommandSender::Answer answer) {
         if (worker->isReady()) worker->runTask(std::move(task), std::move(answer));
@@ -73,7 +73,7 @@ WorkbenchPanels::WorkbenchPanels(QMainWindow* window, SimulationWorker* worker,
 
     plotDocks_ = new PlotDocks(window, &worker->history());
     QDockWidget* plotsDock = plotDocks_->firstDock();
-    scheduler_ = new SchedulerPanel(poster, worker, window);
+    scheduler_ = new SchedulerPanel(poster, steering, window);
     QDockWidget* schedulerDock = addDock(scheduler_, tr("Scheduler"),
                                          QStringLiteral("SchedulerDock"), Qt::BottomDockWidgetArea);
     // Tabbed with the first bottom dock (the event log), so the default layout keeps its shape.
@@ -88,7 +88,7 @@ WorkbenchPanels::WorkbenchPanels(QMainWindow* window, SimulationWorker* worker,
     }
 
     // The serial OBC panel (issue 9) docks on the right, closed until a scenario has an ObcIF.
-    serialObc_ = new SerialObcPanel(worker, window);
+    serialObc_ = new SerialObcPanel(steering, window);
     serialObcDock_ = addDock(serialObc_, tr("Serial OBC"), QStringLiteral("SerialObcDock"),
                              Qt::RightDockWidgetArea);
     serialObcDock_->hide();

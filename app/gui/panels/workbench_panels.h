@@ -6,6 +6,7 @@
 
 #include <QObject>
 
+#include "views/command_sender.h"
 #include "views/simulation_frame.h"
 
 class QAction;
@@ -35,7 +36,9 @@ class Views3DFeeder;
 class WorkbenchPanels : public QObject {
     Q_OBJECT
   public:
-    WorkbenchPanels(QMainWindow* window, SimulationWorker* worker, views::ModelTreePanel* tree);
+    // Steering commands go through `steering`, the workbench's one path.
+    WorkbenchPanels(QMainWindow* window, SimulationWorker* worker, views::CommandSender* steering,
+                    views::ModelTreePanel* tree);
 
     void scenarioClosed();  // before another one opens
     void scenarioLoaded();

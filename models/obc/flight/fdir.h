@@ -1,7 +1,13 @@
 /* FDIR rules checked once a second (thesis 6.4.1), each through an fdir_counter:
  *   - pointing: the control error (angle to the target attitude) over a limit, while the
  *     controller has a target;
- *   - solar arrays: commanded and measured wing angle differ by more than a limit;
+ *   - solar arrays: the wing does not follow its command. The FDIR keeps, per wing, the angle a
+ *     healthy drive would have reached (the expected angle: from the angle measured at boot,
+ *     turning towards the command at the drive's rate, the shortest way); a check errs when the
+ *     measured angle is more than a limit from it. Once the expected angle has reached the
+ *     command this is "commanded and measured differ by more than the limit"; while the wing
+ *     slews within its rate towards a new command it is no error, while a wing that stays put
+ *     (stuck drive, forced angle) or turns slower than the rate is;
  *   - Sun / beta coherence, in nominal (nadir) mode with the Sun determined: the determined Sun's
  *     angle to the body XZ plane, where the wing normals turn, is the beta angle, which a nadir
  *     pointing spacecraft on its nominal orbit keeps under a limit (30 deg in the thesis);
@@ -27,6 +33,7 @@ typedef struct {
     flight_real pointing_error_limit; /* rad */
     flight_real sag_angle_limit;      /* rad */
     flight_real beta_limit;           /* rad */
+    flight_real sag_rate;             /* rad/s: the drive's turn rate the expected angles follow */
 } fdir_params;
 
 typedef struct {
@@ -43,7 +50,8 @@ typedef struct {
     int gyro_valid;
     int css_valid;
     int eclipse;
-    flight_quat q_init; /* attitude determination's last valid quaternion */
+    flight_quat q_init;  /* attitude determination's last valid quaternion */
+    flight_real elapsed; /* s since the previous check (the expected angles move by rate * it) */
 } fdir_inputs;
 
 typedef struct {
@@ -55,6 +63,10 @@ typedef struct {
     fdir_counter mgm;
     fdir_counter gyro;
     fdir_counter css;
+    /* rad in [0, 2 pi): where a healthy wing would be; fdir_init leaves 0, the caller seeds them
+     * with the measured angles at boot */
+    flight_real sag1_expected;
+    flight_real sag2_expected;
 } fdir_state;
 
 typedef struct {
@@ -64,8 +76,15 @@ typedef struct {
 } fdir_outputs;
 
 void fdir_init(fdir_state* state);
+/* Moves the expected wing angles to this check: each turns towards the command by at most
+ * sag_rate * elapsed, the shortest way, or, when the command is within sag_angle_limit of the
+ * opposite angle (where the way is ambiguous), the way the measured wing turns. Call it before
+ * fdir_step, which checks the measured angles against the state's expected angles as they are
+ * (so a caller may read them through an override). */
+void fdir_sag_follow(const fdir_params* params, const fdir_inputs* inputs, fdir_state* state);
 /* The attitude determination mode the fault tree allows (attdet_mode). */
 int fdir_select_attdet_mode(int str_ok, int mgm_ok, int sun_ok, int q_init_ok, int gyro_ok);
+/* One check: every rule's counter, the beta angle and the fault tree (after fdir_sag_follow). */
 void fdir_step(const fdir_params* params, const fdir_inputs* inputs, fdir_state* state,
                fdir_outputs* outputs);
 

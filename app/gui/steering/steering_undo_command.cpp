@@ -1,4 +1,4 @@
-#include "app/gui/steering_undo_command.h"
+#include "app/gui/steering/steering_undo_command.h"
 
 #include "kernel/literal.h"
 
@@ -16,11 +16,12 @@ QString describe(const SteeringCommand& command) {
 SteeringUndoCommand::SteeringUndoCommand(views::CommandSender& sender,
                                          const SteeringCommand& command,
                                          const QString& previousValue, bool wasForced,
-                                         views::CommandSender::Answer answer)
+                                         views::CommandSender::Answer answer, int gesture)
     : sender_(sender),
       command_(command),
       inverse_(inverse(command, previousValue, wasForced)),
-      answer_(std::move(answer)) {
+      answer_(std::move(answer)),
+      gesture_(gesture) {
     setText(describe(command));
     if (!inverse_) setObsolete(true);
 }
@@ -48,6 +49,18 @@ std::optional<SteeringCommand> SteeringUndoCommand::inverse(const SteeringComman
             return std::nullopt;
     }
     return std::nullopt;
+}
+
+bool SteeringUndoCommand::mergeWith(const QUndoCommand* other) {
+    const auto* next = dynamic_cast<const SteeringUndoCommand*>(other);
+    if (!next || next->gesture_ != gesture_ || next->command_.target != command_.target ||
+        next->command_.action != command_.action) {
+        return false;
+    }
+    // Undo goes back to before the gesture (this entry's inverse); redo to its last value.
+    command_ = next->command_;
+    setText(next->text());
+    return true;
 }
 
 void SteeringUndoCommand::undo() {
