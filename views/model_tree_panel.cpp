@@ -102,6 +102,10 @@ void ModelTreePanel::showContextMenu(const QPoint& position) {
         }
         menu.addSeparator();
         menu.addAction(tr("Plot"), this, [this, path] { Q_EMIT plotRequested(path); });
+        menu.addAction(tr("Bind a widget…"), this, [this, path] { Q_EMIT bindRequested(path); });
+        menu.addAction(tr("Add a breakpoint…"), this, [this, source, path] {
+            Q_EMIT breakpointRequested(path, model_->valueTextOf(source));
+        });
         menu.addAction(tr("Dependencies…"), this, [this, source] { showDependencies(source); });
     } else if (kind == ModelTreeModel::NodeKind::EntryPoint) {
         menu.addAction(tr("Trigger"), this,

@@ -29,6 +29,9 @@ class ModelTreePanel : public QWidget {
 
   Q_SIGNALS:
     void plotRequested(const QString& fieldPath);
+    // The field's context menu: bind a widget to it, or hold the run on a rule about it.
+    void bindRequested(const QString& fieldPath);
+    void breakpointRequested(const QString& fieldPath, const QString& currentValue);
 
   private:
     void showContextMenu(const QPoint& position);

@@ -15,13 +15,14 @@ add_library(leme_gui STATIC
   simulation_worker.cpp
   steering/steering_controller.cpp
   steering/steering_undo_command.cpp
+  thermal/thermal_panel.cpp
   translations.cpp
 )
 # Extra docks and dialogs: 3D views, breakpoints, plots, scheduler.
 target_sources(leme_gui PRIVATE panels/albedo_layer_source.cpp panels/breakpoints_dialog.cpp
   panels/frame_fields.cpp panels/plot_chart_view.cpp panels/plot_docks.cpp panels/plot_panel.cpp
   panels/scheduler_panel.cpp panels/serial_obc_panel.cpp panels/views_3d_feeder.cpp
-  panels/view_3d_holder.cpp panels/workbench_panels.cpp)
+  panels/view_3d_holder.cpp panels/view_inputs.cpp panels/workbench_panels.cpp)
 target_link_libraries(leme_gui PUBLIC leme_views3d Qt6::Charts)
 target_link_libraries(leme_gui PUBLIC leme_views leme_widgets leme_kernel leme_models Qt6::Widgets
                       PRIVATE leme_warnings)
@@ -38,6 +39,7 @@ file(GLOB LEME_TRANSLATED_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/app/gui/binding/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/binding/*.h
      ${PROJECT_SOURCE_DIR}/app/gui/history/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/history/*.h
      ${PROJECT_SOURCE_DIR}/app/gui/steering/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/steering/*.h
+     ${PROJECT_SOURCE_DIR}/app/gui/thermal/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/thermal/*.h
      ${PROJECT_SOURCE_DIR}/views/*.cpp ${PROJECT_SOURCE_DIR}/views/*.h
      ${PROJECT_SOURCE_DIR}/views/3d/*.cpp ${PROJECT_SOURCE_DIR}/views/3d/*.h)
 qt_add_translations(leme

@@ -72,6 +72,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     createActions();
     createDocks();
     bindings_ = new binding::BindingManager(*this, *worker_, *steering_);
+    connect(treePanel_, &views::ModelTreePanel::bindRequested, bindings_,
+            [this](const QString&) { bindings_->showDialog(); });
     createToolBar();
     status_ = new SimulationStatus(this);
     statusBar()->addPermanentWidget(status_);

@@ -78,16 +78,32 @@ void PlotPanel::setFrameLayout(const views::FrameLayout* layout) {
 
 bool PlotPanel::addField(const QString& path) {
     if (!layout_) return false;
-    const auto index = findFieldIndex(*layout_, path.toStdString());
+    // "Inst.Field" plots every element; "Inst.Field[k]" one, for a field too large to plot whole
+    // (a thermal network's node, a table's entry).
+    const auto address = parseFieldAddress(path.toStdString());
+    if (!address) return false;
+    const auto index = findFieldIndex(*layout_, address->path);
     if (!index) return false;
     for (const Series& s : series_) {
-        if (s.field == *index) return true;  // already plotted
+        if (s.field == *index && (!address->element || s.element == *address->element)) {
+            return true;  // already plotted
+        }
     }
     const Field& field = layout_->field(*index);
-    // One series per element: a grid of thousands of cells is for the 3D layers, not a chart.
-    if (field.count() == 0 || field.count() > FieldHistory::kMaxElementsPerField) return false;
-    for (std::size_t e = 0; e < field.count(); ++e) {
-        Series s{*index, e, field.count() == 1 ? path : QStringLiteral("%1[%2]").arg(path).arg(e),
+    std::size_t first = 0;
+    std::size_t count = field.count();
+    if (address->element) {
+        if (*address->element >= field.count()) return false;
+        first = *address->element;
+        count = 1;
+    } else if (field.count() == 0 || field.count() > FieldHistory::kMaxElementsPerField) {
+        // One series per element: a grid of thousands of cells is for the 3D layers.
+        return false;
+    }
+    const QString fieldPath = QString::fromStdString(address->path);
+    for (std::size_t e = first; e < first + count; ++e) {
+        Series s{*index, e,
+                 field.count() == 1 ? fieldPath : QStringLiteral("%1[%2]").arg(fieldPath).arg(e),
                  nullptr};
         s.line = new QLineSeries;
         s.line->setName(s.name);

@@ -18,7 +18,8 @@ Views3DFeeder::Views3DFeeder(views::AttitudeView* attitude, views::OrbitView* or
     connect(&trailing_, &QTimer::timeout, this, &Views3DFeeder::feedLatest);
 }
 
-void Views3DFeeder::setLayout(const views::FrameLayout* layout, TaiNanoseconds epoch) {
+void Views3DFeeder::setLayout(const views::FrameLayout* layout, TaiNanoseconds epoch,
+                              const LayoutStore& store) {
     layout_ = layout;
     epoch_ = epoch;
     trail_.clear();
@@ -28,42 +29,26 @@ void Views3DFeeder::setLayout(const views::FrameLayout* layout, TaiNanoseconds e
     panels_ = {};
     shadows_ = {};
     masks_ = {};
+    inputs_.clear();
     if (!layout_) return;
-    auto find = [this](const char* path, std::size_t minCount) -> Index {
-        Index index = findFieldIndex(*layout_, path);
-        if (index && layout_->field(*index).count() < minCount) return std::nullopt;
-        return index;
-    };
-    attitudeField_ = find("SCDynamics.SCDyn_Y_Attitude_J", 4);
-    sunField_ = find("Sun_J2BF.FrameRot_Y_Vector_B", 3);
-    determinedSunField_ = find("SunDet.SunDet_Y_SunVector_B", 3);
-    positionField_ = find("SCDynamics.SCDyn_Y_Position_J", 3);
-    sunDirectionField_ = find("Sun.Sun_Y_Direction_J", 3);
+    inputs_.resolve(*layout_, store);
+    attitudeField_ = inputs_.field(QStringLiteral("attitude"));
+    sunField_ = inputs_.field(QStringLiteral("sun_body"));
+    determinedSunField_ = inputs_.field(QStringLiteral("determined_sun"));
+    positionField_ = inputs_.field(QStringLiteral("position"));
+    sunDirectionField_ = inputs_.field(QStringLiteral("sun_direction"));
     for (std::size_t i = 0; i < panels_.size(); ++i) {
-        const std::string sag = "SAG" + std::to_string(i + 1) + ".SAG_Y_";
-        panels_[i] = {find((sag + "Angle").c_str(), 1), find((sag + "Offset").c_str(), 1),
-                      find((sag + "Width").c_str(), 1), find((sag + "Height").c_str(), 1),
-                      find((sag + "Side").c_str(), 1)};
+        const QString wing = QStringLiteral("wing%1_").arg(i + 1);
+        auto role = [&](const char* name) { return inputs_.field(wing + QLatin1String(name)); };
+        panels_[i] = {role("angle"), role("offset"), role("width"), role("height"), role("side")};
     }
-    // "CSSAsbShadow/CSS3.CSS_Y_Shadow" (or a flat "CSS3.CSS_Y_Shadow"): sensor 3; likewise its
-    // masks CSS_P_Mask1, CSS_P_Mask1Enabled, CSS_P_Mask2...
-    static const QRegularExpression sensorPath(
-        QStringLiteral("(?:^|/)CSS(\\d+)\\.CSS_(Y_Shadow|P_Mask([12])(Enabled)?)$"));
-    for (std::size_t i = 0; i < layout_->fieldCount(); ++i) {
-        const auto match = sensorPath.match(QString::fromStdString(layout_->field(i).path()));
-        if (!match.hasMatch()) continue;
-        const int n = match.captured(1).toInt();
-        if (n < 1 || n > static_cast<int>(shadows_.size())) continue;
-        const auto sensor = static_cast<std::size_t>(n - 1);
-        if (match.captured(2) == QLatin1String("Y_Shadow")) {
-            shadows_[sensor] = i;
-            continue;
+    for (std::size_t i = 0; i < shadows_.size() && i < inputs_.sensors().size(); ++i) {
+        const ViewInputs::Sensor& sensor = inputs_.sensors()[i];
+        shadows_[i] = sensor.shadow;
+        for (std::size_t m = 0; m < 2; ++m) {
+            masks_[i].box[m] = sensor.mask[m];
+            masks_[i].enabled[m] = sensor.maskEnabled[m];
         }
-        const auto mask = static_cast<std::size_t>(match.captured(3).toInt() - 1);
-        if (!match.captured(4).isEmpty())
-            masks_[sensor].enabled[mask] = i;
-        else if (layout_->field(i).count() >= 4)
-            masks_[sensor].box[mask] = i;
     }
 }
 

@@ -14,12 +14,17 @@
 #include <optional>
 
 #include "kernel/calendar.h"
+#include "app/gui/panels/view_inputs.h"
 #include "views/simulation_frame.h"
 
 namespace leme::views {
 class AttitudeView;
 class OrbitView;
 }  // namespace leme::views
+
+namespace leme::gui {
+class LayoutStore;
+}
 
 namespace leme::gui::panels {
 
@@ -31,8 +36,11 @@ class Views3DFeeder : public QObject {
     Views3DFeeder(views::AttitudeView* attitude, views::OrbitView* orbit,
                   QObject* parent = nullptr);
 
-    // A new scenario (or none: `layout` null); the trail starts again.
-    void setLayout(const views::FrameLayout* layout, TaiNanoseconds epoch);
+    // A new scenario (or none: `layout` null); the trail starts again. The fields come from the
+    // scenario's [views] names (`store`, view_inputs.h), else the baseline's.
+    void setLayout(const views::FrameLayout* layout, TaiNanoseconds epoch,
+                   const LayoutStore& store);
+    const ViewInputs& inputs() const { return inputs_; }
     void showFrame(const views::SimulationFrame& frame);
 
     int trailSize() const { return static_cast<int>(trail_.size()); }
@@ -46,6 +54,7 @@ class Views3DFeeder : public QObject {
     views::OrbitView* orbit_;
     const views::FrameLayout* layout_ = nullptr;
     TaiNanoseconds epoch_ = 0;
+    ViewInputs inputs_;
     Index attitudeField_, sunField_, determinedSunField_, positionField_, sunDirectionField_;
     struct Panel {
         Index angle, offset, width, height, side;

@@ -2,12 +2,15 @@
 
 #include <QAction>
 #include <QDockWidget>
+#include <QInputDialog>
+#include <QLineEdit>
 #include <QLabel>
 #include <QMainWindow>
 #include <QOpenGLContext>
 #include <QRegularExpression>
 #include <array>
 
+#include "app/gui/layout_store.h"
 #include "app/gui/panels/albedo_layer_source.h"
 #include "app/gui/panels/breakpoints_dialog.h"
 #include "app/gui/panels/plot_docks.h"
@@ -16,6 +19,7 @@
 #include "app/gui/panels/serial_obc_panel.h"
 #include "app/gui/panels/view_3d_holder.h"
 #include "app/gui/panels/views_3d_feeder.h"
+#include "app/gui/thermal/thermal_panel.h"
 #include "app/gui/simulation_worker.h"
 #include "views/3d/attitude_view.h"
 #include "views/3d/orbit_view.h"
@@ -93,6 +97,14 @@ WorkbenchPanels::WorkbenchPanels(QMainWindow* window, SimulationWorker* worker,
                              Qt::RightDockWidgetArea);
     serialObcDock_->hide();
 
+    // The thermal panel (issue 15) docks at the bottom, opened for scenarios with a network.
+    thermal_ = new thermal::ThermalPanel(window);
+    thermalDock_ = addDock(thermal_, tr("Thermal"), QStringLiteral("ThermalDock"),
+                           Qt::BottomDockWidgetArea);
+    thermalDock_->hide();
+    connect(thermal_, &thermal::ThermalPanel::plotRequested, this,
+            [this](const QString& path) { plotDocks_->plotField(path); });
+
     breakpoints_ = new BreakpointsDialog(poster, window);
     breakpointsAction_ = new QAction(tr("&Breakpoints…"), this);
     breakpointsAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_B));
@@ -104,6 +116,8 @@ WorkbenchPanels::WorkbenchPanels(QMainWindow* window, SimulationWorker* worker,
 
     connect(tree, &views::ModelTreePanel::plotRequested, this,
             [this](const QString& path) { plotDocks_->plotField(path); });
+    connect(tree, &views::ModelTreePanel::breakpointRequested, this,
+            [this](const QString& path, const QString& value) { askBreakpoint(path, value); });
 }
 
 PlotPanel* WorkbenchPanels::plots() const { return plotDocks_->first(); }
@@ -144,17 +158,19 @@ QDockWidget* WorkbenchPanels::addDock(QWidget* panel, const QString& title,
 }
 
 void WorkbenchPanels::scenarioClosed() {
-    feeder_->setLayout(nullptr, 0);
+    feeder_->setLayout(nullptr, 0, LayoutStore());
     plotDocks_->setFrameLayout(nullptr);
     serialObc_->setFrameLayout(nullptr);
+    thermal_->setFrameLayout(nullptr);
     scheduler_->setActive(false);
     breakpoints_->clear();
 }
 
 void WorkbenchPanels::scenarioLoaded() {
-    feeder_->setLayout(&worker_->layout(), worker_->epoch());
+    feeder_->setLayout(&worker_->layout(), worker_->epoch(), LayoutStore(worker_->scenario()));
     plotDocks_->setFrameLayout(&worker_->layout());
     serialObc_->setFrameLayout(&worker_->layout());
+    thermal_->setFrameLayout(&worker_->layout());
     scheduler_->setActive(true);
     breakpoints_->refresh();
     albedoSource_->refresh();
@@ -167,17 +183,40 @@ void WorkbenchPanels::layoutRestored() {
         serialObcDock_->show();
         serialObcDock_->raise();
     }
+    if (thermal_->hasNetworks()) thermalDock_->show();
 }
 
 void WorkbenchPanels::showFrame(const views::SimulationFrame& frame) {
     feeder_->showFrame(frame);
     plotDocks_->showFrame(frame);
     serialObc_->showFrame(frame);
+    thermal_->showFrame(frame);
 }
 
 void WorkbenchPanels::breakpointHit(const QString& message) {
     breakpoints_->showHit(message);
     breakpoints_->refresh();
+}
+
+void WorkbenchPanels::askBreakpoint(const QString& path, const QString& value) {
+    bool ok = false;
+    const bool numeric = !value.isEmpty() && !value.startsWith(QLatin1Char('[')) &&
+                         !value.startsWith(QLatin1Char('"'));
+    const QString suggestion = numeric ? QStringLiteral("%1 > %2").arg(path, value)
+                                       : QStringLiteral("%1 changes").arg(path);
+    const QString rule = QInputDialog::getText(
+        window_, tr("Breakpoint on %1").arg(path),
+        tr("Rule (PATH OP VALUE with OP one of < <= > >= == != crosses, or PATH changes; "
+           "';' between rules):"),
+        QLineEdit::Normal, suggestion, &ok);
+    if (!ok || rule.trimmed().isEmpty()) return;
+    QString name = path.section(QLatin1Char('.'), -1);
+    for (int n = 2; breakpoints_->rowOf(name) >= 0; ++n) {
+        name = path.section(QLatin1Char('.'), -1) + QString::number(n);
+    }
+    breakpoints_->addBreakpoint(name, rule.trimmed(), true);
+    breakpoints_->show();
+    breakpoints_->raise();
 }
 
 }  // namespace leme::gui::panels

@@ -32,6 +32,11 @@ class PlotPanel;
 class SchedulerPanel;
 class SerialObcPanel;
 class Views3DFeeder;
+}  // namespace leme::gui::panels
+namespace leme::gui::thermal {
+class ThermalPanel;
+}
+namespace leme::gui::panels {
 
 class WorkbenchPanels : public QObject {
     Q_OBJECT
@@ -56,9 +61,12 @@ class WorkbenchPanels : public QObject {
     PlotDocks* plotDocks() const { return plotDocks_; }
     SchedulerPanel* scheduler() const { return scheduler_; }
     SerialObcPanel* serialObc() const { return serialObc_; }
+    thermal::ThermalPanel* thermal() const { return thermal_; }
+    QDockWidget* thermalDock() const { return thermalDock_; }
     QDockWidget* plotsDock() const;
 
   private:
+    void askBreakpoint(const QString& path, const QString& value);
     // A wing dimension dragged in the attitude view, sent as the model tree sends a set (so it
     // is journaled and undoable).
     void steerPanel(std::size_t panel, int dimension, double value);
@@ -76,6 +84,8 @@ class WorkbenchPanels : public QObject {
     PlotDocks* plotDocks_;
     SchedulerPanel* scheduler_;
     SerialObcPanel* serialObc_;
+    thermal::ThermalPanel* thermal_ = nullptr;
+    QDockWidget* thermalDock_ = nullptr;
     QDockWidget* serialObcDock_;
     QAction* breakpointsAction_;
 };
