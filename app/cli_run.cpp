@@ -4,10 +4,12 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -158,10 +160,12 @@ bool scheduleJournalFile(Simulator& sim, const std::string& path,
     std::stringstream text;
     text << in.rdbuf();
     std::vector<JournalEntry> entries;
-    std::string error;
-    if (!parseJournal(text.str(), path, entries, error)) {
-        std::cerr << error << '\n';
-        return false;
+    std::vector<std::string> syntax;
+    parseJournal(text.str(), path, entries, syntax);
+    // Every error of the file, in line order: the lines it cannot read, then what it cannot do.
+    std::map<int, std::vector<std::string>> byLine;
+    for (const std::string& error : syntax) {
+        byLine[std::atoi(error.c_str() + path.size() + 1)].push_back(error);
     }
     // The whole journal is checked before the run, and every error is reported. What is forced
     // already (the scenario, --force) counts for the sets that follow.
@@ -172,7 +176,6 @@ bool scheduleJournalFile(Simulator& sim, const std::string& path,
             forced.insert(f->count() > 1 ? f->path() + "[" + std::to_string(i) + "]" : f->path());
         }
     }
-    int errors = 0;
     for (const auto& e : entries) {
         Result r = checkEntry(sim, e, forced);
         if (r && after && e.time <= *after) {
@@ -186,10 +189,15 @@ bool scheduleJournalFile(Simulator& sim, const std::string& path,
                                    r.message.find("is forced") != std::string::npos ||
                                    r.message.find("does not exist") != std::string::npos;
             const int column = !aboutPath && e.valueColumn ? e.valueColumn : e.targetColumn;
-            std::cerr << path << ":" << e.line << ":" << std::max(column, 1)
-                      << ": error: " << r.message << '\n';
-            ++errors;
+            byLine[e.line].push_back(path + ":" + std::to_string(e.line) + ":" +
+                                     std::to_string(std::max(column, 1)) + ": error: " +
+                                     r.message);
         }
+    }
+    std::size_t errors = 0;
+    for (const auto& [line, messages] : byLine) {
+        for (const std::string& message : messages) std::cerr << message << '\n';
+        errors += messages.size();
     }
     if (errors) {
         std::cerr << path << ": " << errors << (errors == 1 ? " error" : " errors")

@@ -1,5 +1,7 @@
 #include "kernel/breakpoint.h"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -95,6 +97,18 @@ Result resolve(BreakRule& rule, const Simulator& sim) {
     if (rule.op != BreakOp::Changes && !rule.element && rule.field->count() != 1) {
         return Result::failure(rule.text + ": compare one element, like " + rule.path + "[0]");
     }
+    if (!rule.valueName.empty()) {
+        const auto& names = rule.field->meta().enumNames;
+        const auto it = std::find(names.begin(), names.end(), rule.valueName);
+        if (rule.field->type() != FieldType::Enum || it == names.end()) {
+            std::string known;
+            for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+            return Result::failure(rule.text + ": " + rule.valueName +
+                                   (known.empty() ? " is not a number"
+                                                  : " is not one of the values " + known));
+        }
+        rule.value = static_cast<double>(it - names.begin());
+    }
     rule.previous = currentValues(rule);
     return Result::success();
 }
@@ -129,8 +143,15 @@ bool parseBreakRule(const std::string& text, BreakRule& rule, std::string& error
             rule.value = value == "true" ? 1.0 : 0.0;
         } else {
             auto [ptr, ec] = std::from_chars(begin, end, rule.value);
-            if (value.empty() || ec != std::errc() || ptr != end || !std::isfinite(rule.value)) {
-                error = "breakpoint \"" + text + "\": expected a number after " + op;
+            const bool name = !value.empty() && std::all_of(value.begin(), value.end(), [](char c) {
+                return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+            }) && std::isalpha(static_cast<unsigned char>(value.front()));
+            if (name) {
+                rule.valueName = value;  // an enumeration's name, checked against the field
+            } else if (value.empty() || ec != std::errc() || ptr != end ||
+                       !std::isfinite(rule.value)) {
+                error = "breakpoint \"" + text + "\": expected a number or an enumeration name "
+                        "after " + op;
                 return false;
             }
         }
@@ -196,7 +217,9 @@ std::optional<BreakpointSet::Hit> BreakpointSet::evaluate() {
             rule.previous = now;
             if (rule.entryPoint) rule.previousRuns = rule.entryPoint->runs;
         }
-        const bool fires = b.enabled && (b.requireAll ? all : any);
+        const bool condition = b.requireAll ? all : any;
+        const bool fires = b.enabled && condition && !b.holding;
+        b.holding = condition;
         if (fires && !fired) {
             fired = Hit{b.name, b.requireAll && b.rules.size() > 1 ? "all of its rules" : which};
         }
@@ -210,6 +233,7 @@ void BreakpointSet::storeState(StateWriter& writer) const {
         writer.writeString(b.name);
         writer.write<std::uint8_t>(b.requireAll);
         writer.write<std::uint8_t>(b.enabled);
+        writer.write<std::uint8_t>(b.holding);
         writer.write<std::uint64_t>(b.rules.size());
         for (const BreakRule& r : b.rules) {
             writer.writeString(r.text);
@@ -226,6 +250,7 @@ void BreakpointSet::restoreState(StateReader& reader, const Simulator& simulator
         b.name = reader.readString();
         b.requireAll = reader.read<std::uint8_t>() != 0;
         b.enabled = reader.read<std::uint8_t>() != 0;
+        b.holding = reader.read<std::uint8_t>() != 0;
         b.rules.resize(reader.read<std::uint64_t>());
         for (BreakRule& r : b.rules) {
             std::string error;

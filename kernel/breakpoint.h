@@ -1,10 +1,13 @@
 #pragma once
 // Breakpoints (thesis 3.3.4, 6.12 Fig 6.55): rules on field values and on entry points, combined
 // with any/all, each breakpoint enabled or disabled. They are checked after every instant; when
-// one fires the simulation holds at the end of that step.
+// one fires the simulation holds at the end of that step. A breakpoint fires when its condition
+// comes true: having fired, it fires again only after the condition was false at an instant, so
+// resuming from a hit (or from a snapshot taken at it) runs on instead of holding at once.
 //
 // Rule text: "PATH OP VALUE" with OP one of < <= > >= == != crosses, "PATH changes", or
-// "ENTRYPOINT runs". PATH may index an element: "SCDynamics.SCDyn_Y_Position_J[2] > 0".
+// "ENTRYPOINT runs". PATH may index an element: "SCDynamics.SCDyn_Y_Position_J[2] > 0". An
+// enumeration compares with its names as with its numbers: "AttDet.AttDet_Y_Mode == TRIAD".
 
 #include <optional>
 #include <string>
@@ -37,6 +40,7 @@ struct BreakRule {
     std::optional<std::size_t> element;
     BreakOp op = BreakOp::Greater;
     double value = 0.0;
+    std::string valueName;  // an enumeration's value by name ("TRIAD"), resolved to `value`
     // Resolved against a simulator:
     const Field* field = nullptr;
     const EntryPoint* entryPoint = nullptr;
@@ -52,6 +56,7 @@ struct Breakpoint {
     std::vector<BreakRule> rules;
     bool requireAll = false;  // all rules at once, or any of them
     bool enabled = true;
+    bool holding = false;  // its condition held at the last instant (state, kept in snapshots)
 };
 
 class BreakpointSet {

@@ -175,17 +175,58 @@ bool parseSteeringArguments(SteeringAction action, std::string_view text, Steeri
     return fail(0, "unknown command");
 }
 
+namespace {
+
+// One line's entry; false with the column and the message when the line is wrong.
+bool parseJournalLine(std::string_view line, Nanoseconds previous, JournalEntry& entry,
+                      std::size_t& column, std::string& message) {
+    Cursor cursor{line};
+    cursor.skipSpaces();
+    const std::size_t timeColumn = cursor.pos;
+    const std::string timeText = cursor.word();
+    auto fail = [&](std::size_t at, std::string why) {
+        column = at;
+        message = std::move(why);
+        return false;
+    };
+    auto time = parseSeconds(timeText);
+    if (!time) return fail(timeColumn, "expected a time in seconds, got \"" + timeText + "\"");
+    if (*time < 0) return fail(timeColumn, "time must not be negative");
+    if (*time < previous) {
+        return fail(timeColumn, "time " + timeText + " is before the previous entry");
+    }
+    entry.time = *time;
+    cursor.skipSpaces();
+    const std::size_t actionColumn = cursor.pos;
+    const std::string actionText = cursor.word();
+    auto action = parseSteeringAction(actionText);
+    if (!action) {
+        return fail(actionColumn, "unknown command \"" + actionText +
+                                      "\" (expected set, force, unforce, trigger, link, "
+                                      "unlink or reschedule)");
+    }
+    std::string why;
+    std::size_t badOffset = 0;
+    cursor.skipSpaces();
+    const std::size_t argumentsColumn = cursor.pos;
+    if (!parseSteeringArguments(*action, line.substr(cursor.pos), entry.command, badOffset, why,
+                                &entry.valueColumn)) {
+        return fail(argumentsColumn + badOffset, why);
+    }
+    entry.targetColumn = static_cast<int>(argumentsColumn + 1);
+    if (entry.valueColumn) entry.valueColumn += static_cast<int>(argumentsColumn);
+    return true;
+}
+
+}  // namespace
+
 bool parseJournal(std::string_view text, const std::string& fileName,
-                  std::vector<JournalEntry>& entries, std::string& error) {
+                  std::vector<JournalEntry>& entries, std::vector<std::string>& errors) {
     entries.clear();
+    errors.clear();
     int lineNumber = 0;
     std::size_t start = 0;
     Nanoseconds previous = INT64_MIN;
-    auto fail = [&](std::size_t column, const std::string& message) {
-        error = fileName + ":" + std::to_string(lineNumber) + ":" + std::to_string(column + 1) +
-                ": error: " + message;
-        return false;
-    };
     while (start <= text.size()) {
         std::size_t end = text.find('\n', start);
         if (end == std::string_view::npos) end = text.size();
@@ -195,47 +236,30 @@ bool parseJournal(std::string_view text, const std::string& fileName,
         start = end + 1;
         const std::size_t hash = commentStart(line);
         if (hash != std::string_view::npos) line = line.substr(0, hash);
-        Cursor cursor{line};
-        cursor.skipSpaces();
-        if (cursor.pos == line.size()) {
-            if (end == text.size()) break;
-            continue;
+        if (line.find_first_not_of(" \t") != std::string_view::npos) {
+            JournalEntry entry;
+            entry.line = lineNumber;
+            std::size_t column = 0;
+            std::string message;
+            if (parseJournalLine(line, previous, entry, column, message)) {
+                previous = entry.time;
+                entries.push_back(std::move(entry));
+            } else {
+                errors.push_back(fileName + ":" + std::to_string(lineNumber) + ":" +
+                                 std::to_string(column + 1) + ": error: " + message);
+            }
         }
-        JournalEntry entry;
-        entry.line = lineNumber;
-        const std::size_t timeColumn = cursor.pos;
-        const std::string timeText = cursor.word();
-        auto time = parseSeconds(timeText);
-        if (!time) return fail(timeColumn, "expected a time in seconds, got \"" + timeText + "\"");
-        if (*time < 0) return fail(timeColumn, "time must not be negative");
-        if (*time < previous) {
-            return fail(timeColumn, "time " + timeText + " is before the previous entry");
-        }
-        previous = *time;
-        entry.time = *time;
-        cursor.skipSpaces();
-        const std::size_t actionColumn = cursor.pos;
-        const std::string actionText = cursor.word();
-        auto action = parseSteeringAction(actionText);
-        if (!action) {
-            return fail(actionColumn, "unknown command \"" + actionText +
-                                          "\" (expected set, force, unforce, trigger, link, "
-                                          "unlink or reschedule)");
-        }
-        std::string why;
-        std::size_t badOffset = 0;
-        cursor.skipSpaces();
-        const std::size_t argumentsColumn = cursor.pos;
-        if (!parseSteeringArguments(*action, line.substr(cursor.pos), entry.command, badOffset,
-                                    why, &entry.valueColumn)) {
-            return fail(argumentsColumn + badOffset, why);
-        }
-        entry.targetColumn = static_cast<int>(argumentsColumn + 1);
-        if (entry.valueColumn) entry.valueColumn += static_cast<int>(argumentsColumn);
-        entries.push_back(std::move(entry));
         if (end == text.size()) break;
     }
-    return true;
+    return errors.empty();
+}
+
+bool parseJournal(std::string_view text, const std::string& fileName,
+                  std::vector<JournalEntry>& entries, std::string& error) {
+    std::vector<std::string> errors;
+    if (parseJournal(text, fileName, entries, errors)) return true;
+    error = errors.front();
+    return false;
 }
 
 }  // namespace leme

@@ -38,5 +38,8 @@ std::string formatJournal(const std::vector<JournalEntry>& entries);
 // Entries must be in time order (a journal is a history).
 bool parseJournal(std::string_view text, const std::string& fileName,
                   std::vector<JournalEntry>& entries, std::string& error);
+// The same, reading on past a wrong line: every line's error, and the entries of the good ones.
+bool parseJournal(std::string_view text, const std::string& fileName,
+                  std::vector<JournalEntry>& entries, std::vector<std::string>& errors);
 
 }  // namespace leme

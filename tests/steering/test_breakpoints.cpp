@@ -81,8 +81,13 @@ TEST(Breakpoints, BadRulesAreRefused) {
     BreakRule rule;
     std::string error;
     EXPECT_FALSE(parseBreakRule("Spring.Osc_Y_Position >> 1", rule, error));
-    EXPECT_FALSE(parseBreakRule("Spring.Osc_Y_Position > x", rule, error));
+    EXPECT_FALSE(parseBreakRule("Spring.Osc_Y_Position > 1.5x", rule, error));
     EXPECT_FALSE(parseBreakRule("Spring.Osc_Y_Position > 1 2", rule, error));
+    // A name compares only with an enumeration that has it.
+    ASSERT_TRUE(parseBreakRule("Spring.Osc_Y_Position > x", rule, error));
+    Result named = sim->breakpoints().add({"x", {rule}, false, true}, *sim);
+    EXPECT_FALSE(named);
+    EXPECT_NE(named.message.find("x is not a number"), std::string::npos) << named.message;
     ASSERT_TRUE(parseBreakRule("Body.Spin_Y_Attitude > 0", rule, error));
     Result r = sim->breakpoints().add({"v", {rule}, false, true}, *sim);
     EXPECT_FALSE(r);
@@ -91,4 +96,56 @@ TEST(Breakpoints, BadRulesAreRefused) {
     EXPECT_FALSE(sim->breakpoints().add({"n", {rule}, false, true}, *sim));
 }
 
+}  // namespace leme
+
+namespace leme {
+namespace {
+
+// A breakpoint fires when its condition comes true, and again only after it was false: resuming
+// from a hit runs on (thesis 6.12 resumes after each breakpoint), and so does a snapshot taken at
+// the hit, which keeps that memory.
+TEST(Breakpoints, AHitFiresOnceUntilTheConditionIsFalseAgain) {
+    auto sim = testingScenario();
+    BreakRule rule;
+    std::string error;
+    // x = cos(2t): below -0.5 from t = pi/3 (1.047) to 2 pi/3 (2.094), and again from 4.19.
+    ASSERT_TRUE(parseBreakRule("Spring.Osc_Y_Position < -0.5", rule, error)) << error;
+    ASSERT_TRUE(sim->breakpoints().add({"low", {rule}, false, true}, *sim));
+    ASSERT_TRUE(sim->run(secondsToNanoseconds(10)));
+    ASSERT_TRUE(sim->lastBreak());
+    EXPECT_EQ(sim->lastBreakTime(), secondsToNanoseconds(1.1));
+    StateWriter atHit;
+    sim->storeState(atHit);
+    sim->clearLastBreak();
+    ASSERT_TRUE(sim->run(secondsToNanoseconds(10)));
+    ASSERT_TRUE(sim->lastBreak());
+    EXPECT_EQ(sim->lastBreakTime(), secondsToNanoseconds(4.2));  // the next time it comes true
+
+    auto restored = testingScenario();
+    ASSERT_TRUE(restored->restoreState(atHit.bytes().data(), atHit.bytes().size()));
+    ASSERT_TRUE(restored->run(secondsToNanoseconds(10)));
+    ASSERT_TRUE(restored->lastBreak());
+    EXPECT_EQ(restored->lastBreakTime(), secondsToNanoseconds(4.2));
+}
+
+TEST(Breakpoints, AnEnumerationComparesWithItsNames) {
+    auto sim = testingScenario();
+    BreakRule rule;
+    std::string error;
+    ASSERT_TRUE(parseBreakRule("Ticks.Cnt_P_Mode == Sideways", rule, error)) << error;
+    Result refused = sim->breakpoints().add({"mode", {rule}, false, true}, *sim);
+    EXPECT_FALSE(refused);
+    EXPECT_NE(refused.message.find("is not one of the values Up, Down, Paused"), std::string::npos)
+        << refused.message;
+    ASSERT_TRUE(parseBreakRule("Ticks.Cnt_P_Mode == Down", rule, error)) << error;
+    ASSERT_TRUE(sim->breakpoints().add({"mode", {rule}, false, true}, *sim));
+    ASSERT_TRUE(sim->run(secondsToNanoseconds(2)));
+    EXPECT_FALSE(sim->lastBreak());  // counting up
+    ASSERT_TRUE(sim->execute({SteeringAction::Set, "Ticks.Cnt_P_Mode", *parseLiteral("Down")}));
+    ASSERT_TRUE(sim->run(secondsToNanoseconds(5)));
+    ASSERT_TRUE(sim->lastBreak());
+    EXPECT_EQ(sim->lastBreak()->rule, "Ticks.Cnt_P_Mode == Down");
+}
+
+}  // namespace
 }  // namespace leme

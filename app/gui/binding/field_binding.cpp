@@ -1,65 +1,27 @@
 #include "app/gui/binding/field_binding.h"
 
+#include <QMetaMethod>
+#include <QMetaObject>
 #include <QWidget>
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <map>
-#include <numbers>
 
 #include "app/gui/simulation_worker.h"
 #include "app/gui/steering/steering_controller.h"
+#include "kernel/entry_point.h"
 #include "kernel/field.h"
+#include "kernel/model.h"
 #include "kernel/simulator.h"
 #include "views/simulation_frame.h"
-// The widgets library uses Qt's keywords; this target is built with QT_NO_KEYWORDS.
-#ifndef signals
-#define signals Q_SIGNALS
-#define slots Q_SLOTS
-#define emit Q_EMIT
-#define LEME_BINDING_KEYWORDS
-#endif
-#include "widgets/analemma_widget.h"
-#include "widgets/irradiance_widget.h"
-#include "widgets/knob_widget.h"
-#include "widgets/quaternion_widget.h"
-#include "widgets/slider_widget.h"
-#include "widgets/toggle_widget.h"
-#include "widgets/torque_pad_widget.h"
-#include "widgets/vector3d_widget.h"
 #include "widgets/widget_factory.h"
-#ifdef LEME_BINDING_KEYWORDS
-#undef signals
-#undef slots
-#undef emit
-#undef LEME_BINDING_KEYWORDS
-#endif
 
 namespace leme::gui::binding {
 
 namespace {
 
 using Values = std::vector<double>;
-
-Values toValues(double v) { return {v}; }
-Values toValues(bool v) { return {v ? 1.0 : 0.0}; }
-template <std::size_t N>
-Values toValues(const std::array<double, N>& v) {
-    return Values(v.begin(), v.end());
-}
-
-template <typename V>
-V fromValues(const Values& values) {
-    if constexpr (std::is_same_v<V, double>) {
-        return values.empty() ? 0.0 : values[0];
-    } else if constexpr (std::is_same_v<V, bool>) {
-        return !values.empty() && values[0] != 0.0;
-    } else {
-        V out{};
-        for (std::size_t i = 0; i < out.size() && i < values.size(); ++i) out[i] = values[i];
-        return out;
-    }
-}
 
 // Base dimensions of the units the models use (prefixes are ignored: a dimension, not a scale).
 const std::map<std::string, std::map<std::string, int>>& unitTable() {
@@ -201,6 +163,90 @@ BindingSpec BindingSpec::fromVariant(const QVariantMap& map) {
     return s;
 }
 
+// ------------------------------------------------------------------------------- model targets
+
+namespace {
+
+// The model's own fields named `name` or ending in "_" + name ("SCDyn_P_RAAN" for "RAAN").
+std::vector<const Field*> fieldsNamed(const Model& model, const QString& name) {
+    const std::string exact = name.toStdString();
+    const std::string suffix = "_" + exact;
+    std::vector<const Field*> out;
+    for (const auto& field : model.fields()) {
+        const std::string& n = field->name();
+        if (n == exact || (n.size() > suffix.size() &&
+                           n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)) {
+            out.push_back(field.get());
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
+bool resolveElements(const Model& model, const widgets::WidgetType& type,
+                     std::vector<const Field*>* fields, QString* reason) {
+    auto refuse = [reason](const QString& why) {
+        if (reason) *reason = why;
+        return false;
+    };
+    const QString modelPath = QString::fromStdString(model.path());
+    if (type.model.isEmpty()) {
+        return refuse(FieldBinding::tr("%1 steers one field; %2 is a model").arg(type.name, modelPath));
+    }
+    std::vector<const Field*> found;
+    for (const widgets::ElementSignature& element : type.model.elements) {
+        const Field* match = nullptr;
+        QStringList ambiguous;
+        for (const QString& name : element.names) {
+            const std::vector<const Field*> candidates = fieldsNamed(model, name);
+            if (candidates.size() == 1) {
+                match = candidates.front();
+                break;
+            }
+            for (const Field* c : candidates) ambiguous << QString::fromStdString(c->name());
+        }
+        if (!match && !ambiguous.isEmpty()) {
+            return refuse(FieldBinding::tr("%1: the %2 of %3 could be any of %4")
+                              .arg(type.name, element.names.value(0), modelPath,
+                                   ambiguous.join(QStringLiteral(", "))));
+        }
+        if (!match) {
+            return refuse(FieldBinding::tr("%1 needs a field %2 (or ending in _%2) in %3")
+                              .arg(type.name,
+                                   element.names.join(FieldBinding::tr(" or ")), modelPath));
+        }
+        QString why;
+        if (!widgets::accepts(element.accepted, describeField(*match), &why)) {
+            return refuse(FieldBinding::tr("%1: %2 %3")
+                              .arg(type.name, QString::fromStdString(match->path()), why));
+        }
+        found.push_back(match);
+    }
+    if (fields) *fields = std::move(found);
+    return true;
+}
+
+QStringList typesForModel(const widgets::WidgetFactory& factory, const Model& model) {
+    QStringList names;
+    for (const QString& name : factory.typeNames()) {
+        const widgets::WidgetType* type = factory.type(name);
+        if (type && !type->model.isEmpty() && resolveElements(model, *type, nullptr)) names << name;
+    }
+    return names;
+}
+
+QString defaultTrigger(const Model& model, const widgets::WidgetType& type) {
+    for (const QString& name : type.model.applyEntryPoints) {
+        for (const auto& entry : model.entryPoints()) {
+            if (QString::fromStdString(entry->name) == name) {
+                return QString::fromStdString(entry->path);
+            }
+        }
+    }
+    return {};
+}
+
 // ------------------------------------------------------------------------------- FieldBinding
 
 FieldBinding::FieldBinding(SimulationWorker& worker, SteeringController& steering,
@@ -209,73 +255,157 @@ FieldBinding::FieldBinding(SimulationWorker& worker, SteeringController& steerin
 
 FieldBinding::~FieldBinding() = default;
 
+QString FieldBinding::target() const {
+    if (model_ || parts_.empty()) return spec_.fieldPath;
+    return QString::fromStdString(parts_.front().target);
+}
+
+QStringList FieldBinding::targets() const {
+    QStringList out;
+    for (const Part& p : parts_) out << QString::fromStdString(p.target);
+    return out;
+}
+
+QStringList FieldBinding::fieldPaths() const {
+    QStringList out;
+    for (const Part& p : parts_) out << QString::fromStdString(p.path);
+    return out;
+}
+
+QString FieldBinding::adapterName() const {
+    return parts_.empty() ? QString() : QString::fromStdString(parts_.front().adapter);
+}
+
+QStringList FieldBinding::adapterNames() const {
+    QStringList out;
+    for (const Part& p : parts_) {
+        if (!p.adapter.empty()) out << QString::fromStdString(p.adapter);
+    }
+    return out;
+}
+
 FieldBinding* FieldBinding::create(SimulationWorker& worker, SteeringController& steering,
                                    const widgets::WidgetFactory& factory, const BindingSpec& spec,
                                    QWidget* parent, QString* reason, QObject* owner) {
-    const Simulator* sim = worker.simulator();
-    if (!sim) {
-        if (reason) *reason = tr("no scenario is loaded");
-        return nullptr;
-    }
-    const Field* field = sim->findField(spec.fieldPath.toStdString());
-    if (!field) {
-        if (reason) *reason = tr("no field %1").arg(spec.fieldPath);
-        return nullptr;
-    }
-    const widgets::ValueDescription value = describeField(*field);
-    QString why;
-    if (!factory.isCompatible(spec.widgetType, value, &why)) {
+    auto refuse = [reason](const QString& why) -> FieldBinding* {
         if (reason) *reason = why;
         return nullptr;
+    };
+    const Simulator* sim = worker.simulator();
+    if (!sim) return refuse(tr("no scenario is loaded"));
+
+    // One field, or the element fields of a model.
+    BindingSpec effective = spec;
+    std::vector<const Field*> fields;
+    const Model* model = nullptr;
+    if (const Field* field = sim->findField(spec.fieldPath.toStdString())) {
+        QString why;
+        if (!factory.isCompatible(spec.widgetType, describeField(*field), &why)) {
+            return refuse(why);
+        }
+        fields.push_back(field);
+    } else if ((model = sim->findModel(spec.fieldPath.toStdString()))) {
+        const widgets::WidgetType* type = factory.type(spec.widgetType);
+        if (!type) return refuse(tr("no widget type '%1'").arg(spec.widgetType));
+        if (!resolveElements(*model, *type, &fields, reason)) return nullptr;
+        if (spec.useAdapter && (spec.scale != 1.0 || spec.bias != 0.0 || spec.min || spec.max ||
+                                spec.threshold != 0.0)) {
+            return refuse(tr("a binding to the fields of %1 takes no scale, bias, limits or "
+                             "threshold")
+                              .arg(spec.fieldPath));
+        }
+        if (effective.trigger.isEmpty()) effective.trigger = defaultTrigger(*model, *type);
+    } else {
+        return refuse(tr("no field %1").arg(spec.fieldPath));
     }
-    std::size_t index = 0;
-    const views::FrameLayout& layout = worker.layout();
-    while (index < layout.fieldCount() && &layout.field(index) != field) ++index;
-    if (index == layout.fieldCount()) {
-        if (reason) *reason = tr("the field %1 is not in the frames").arg(spec.fieldPath);
-        return nullptr;
+    if ((model || effective.useAdapter) && !effective.trigger.isEmpty() &&
+        !sim->findEntryPoint(effective.trigger.toStdString())) {
+        return refuse(tr("no entry point %1 to trigger").arg(effective.trigger));
     }
 
-    auto* binding = new FieldBinding(worker, steering, spec, owner);
-    binding->fieldIndex_ = index;
-    binding->elementCount_ = field->count();
-    binding->kind_ = value.kind;
+    const views::FrameLayout& layout = worker.layout();
+    std::vector<Part> parts;
+    std::size_t elements = 0;
+    for (const Field* field : fields) {
+        std::size_t index = 0;
+        while (index < layout.fieldCount() && &layout.field(index) != field) ++index;
+        if (index == layout.fieldCount()) {
+            return refuse(
+                tr("the field %1 is not in the frames").arg(QString::fromStdString(field->path())));
+        }
+        Part part;
+        part.index = index;
+        part.count = field->count();
+        part.kind = describeField(*field).kind;
+        part.path = field->path();
+        part.target = field->path();
+        parts.push_back(part);
+        elements += part.count;
+    }
+
+    auto* binding = new FieldBinding(worker, steering, effective, owner);
+    binding->parts_ = std::move(parts);
+    binding->elementCount_ = elements;
+    binding->model_ = model != nullptr;
     QWidget* widget = factory.create(spec.widgetType, parent);
-    if (!widget || !binding->wire(widget, reason)) {
+    if (!widget) {
+        delete binding;
+        return refuse(tr("no widget type '%1'").arg(spec.widgetType));
+    }
+    if (!binding->wire(widget, reason)) {
         delete widget;
         delete binding;
         return nullptr;
     }
     binding->widget_ = widget;
-    binding->target_ = field->path();
-    binding->configureWidget(*field);
+    if (model) {
+        QStringList names;
+        for (const Field* f : fields) names << QString::fromStdString(f->name());
+        widget->setToolTip(effective.trigger.isEmpty()
+                               ? tr("%1: %2").arg(spec.fieldPath, names.join(QStringLiteral(", ")))
+                               : tr("%1: %2, then %3")
+                                     .arg(spec.fieldPath, names.join(QStringLiteral(", ")),
+                                          effective.trigger));
+    } else {
+        binding->configureWidget(*fields.front());
+    }
 
-    if (spec.useAdapter) {
+    if (effective.useAdapter) {
         static int counter = 0;
-        std::string name = "Bind";
-        for (char c : field->path()) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-        name += "_" + std::to_string(++counter);
-        AdapterSpec adapter;
-        adapter.name = name;
-        adapter.target = field->path();
-        adapter.scale = spec.scale;
-        adapter.bias = spec.bias;
-        adapter.min = spec.min;
-        adapter.max = spec.max;
-        adapter.threshold = spec.threshold;
-        adapter.trigger = spec.trigger.toStdString();
-        binding->adapterName_ = name;
-        binding->target_ = "@" + name;
+        std::vector<AdapterSpec> adapters;
+        for (Part& part : binding->parts_) {
+            std::string name = "Bind";
+            for (char c : part.path) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+            name += "_" + std::to_string(++counter);
+            AdapterSpec adapter;
+            adapter.name = name;
+            adapter.target = part.path;
+            adapter.scale = effective.scale;
+            adapter.bias = effective.bias;
+            adapter.min = effective.min;
+            adapter.max = effective.max;
+            adapter.threshold = effective.threshold;
+            adapter.trigger = effective.trigger.toStdString();
+            adapters.push_back(adapter);
+            part.adapter = name;
+            part.target = "@" + name;
+        }
         binding->adapterReady_ = false;
-        // Commands are queued in order behind this task, so the adapter exists before them.
-        worker.runTask([adapter](Simulator& s) { return s.addAdapter(adapter); },
-                       [self = QPointer<FieldBinding>(binding)](const Result& r) {
-                           if (!self) return;
-                           self->adapterReady_ = true;
-                           if (!r) {
-                               Q_EMIT self->answered(false, QString::fromStdString(r.message));
-                           }
-                       });
+        // Commands are queued in order behind this task, so the adapters exist before them.
+        worker.runTask(
+            [adapters](Simulator& s) {
+                for (const AdapterSpec& adapter : adapters) {
+                    if (Result r = s.addAdapter(adapter); !r) return r;
+                }
+                return Result::success();
+            },
+            [self = QPointer<FieldBinding>(binding)](const Result& r) {
+                if (!self) return;
+                self->adapterReady_ = true;
+                if (!r) Q_EMIT self->answered(false, QString::fromStdString(r.message));
+            });
+    } else if (model) {
+        binding->trigger_ = effective.trigger.toStdString();
     }
     // The widget leaves with its binding and the binding with its widget.
     connect(widget, &QObject::destroyed, binding, &QObject::deleteLater);
@@ -285,75 +415,116 @@ FieldBinding* FieldBinding::create(SimulationWorker& worker, SteeringController&
 }
 
 bool FieldBinding::wire(QWidget* widget, QString* reason) {
-    auto bind = [this]<typename W, typename V>(W* w, V*) {
-        connect(w, &W::valueChanged, this, [this](const V& v) { onUserValue(toValues(v)); });
-        if constexpr (requires { &W::editingFinished; }) {
-            connect(w, &W::editingFinished, this,
-                    [this, w] { onUserFinished(toValues(w->value())); });
-        }
-        show_ = [w](const Values& v) { w->setValue(fromValues<V>(v)); };
-        if constexpr (requires { w->isDragging(); }) {
-            dragging_ = [w] { return w->isDragging(); };
-        } else {
-            dragging_ = [] { return false; };
-        }
-    };
-    if (auto* w = qobject_cast<widgets::Vector3DWidget*>(widget)) {
-        bind(w, static_cast<widgets::Vec3*>(nullptr));
-    } else if (auto* w2 = qobject_cast<widgets::TorquePadWidget*>(widget)) {
-        bind(w2, static_cast<widgets::Vec3*>(nullptr));
-    } else if (auto* w3 = qobject_cast<widgets::AnalemmaWidget*>(widget)) {
-        bind(w3, static_cast<widgets::Vec3*>(nullptr));
-    } else if (auto* w4 = qobject_cast<widgets::KnobWidget*>(widget)) {
-        bind(w4, static_cast<double*>(nullptr));
-    } else if (auto* w5 = qobject_cast<widgets::SliderWidget*>(widget)) {
-        bind(w5, static_cast<double*>(nullptr));
-    } else if (auto* w6 = qobject_cast<widgets::IrradianceWidget*>(widget)) {
-        bind(w6, static_cast<double*>(nullptr));
-    } else if (auto* w7 = qobject_cast<widgets::QuaternionWidget*>(widget)) {
-        bind(w7, static_cast<widgets::Quat*>(nullptr));
-    } else if (auto* w8 = qobject_cast<widgets::ToggleWidget*>(widget)) {
-        bind(w8, static_cast<bool*>(nullptr));
-    } else {
-        if (reason) *reason = tr("the widget %1 cannot be bound yet").arg(spec_.widgetType);
+    auto refuse = [reason](const QString& why) {
+        if (reason) *reason = why;
         return false;
+    };
+    const QMetaObject* meta = widget->metaObject();
+    const QString type = QStringLiteral("%1 (%2)").arg(spec_.widgetType,
+                                                       QLatin1String(meta->className()));
+    const QMetaProperty value = meta->userProperty();
+    if (!value.isValid()) {
+        return refuse(tr("the widget %1 cannot be bound: it declares no USER property (the "
+                         "steering contract of widgets/steering_value.h)")
+                          .arg(type));
+    }
+    if (value.metaType() != QMetaType::fromType<QList<double>>()) {
+        return refuse(tr("the widget %1 cannot be bound: its USER property %2 is a %3, not a "
+                         "QList<double>")
+                          .arg(type, QLatin1String(value.name()), QLatin1String(value.typeName())));
+    }
+    if (!value.isReadable() || !value.isWritable() || !value.hasNotifySignal()) {
+        return refuse(tr("the widget %1 cannot be bound: its USER property %2 needs READ, WRITE "
+                         "and NOTIFY")
+                          .arg(type, QLatin1String(value.name())));
+    }
+    const qsizetype size = value.read(widget).value<QList<double>>().size();
+    if (size != static_cast<qsizetype>(elementCount_)) {
+        return refuse(tr("the widget %1 steers %2 numbers, %3 has %4")
+                          .arg(type)
+                          .arg(size)
+                          .arg(spec_.fieldPath)
+                          .arg(elementCount_));
+    }
+    const int dragging = meta->indexOfProperty(widgets::steering::kDraggingProperty);
+    if (dragging >= 0) {
+        const QMetaProperty property = meta->property(dragging);
+        if (property.metaType() != QMetaType::fromType<bool>() || !property.isReadable()) {
+            return refuse(tr("the widget %1 cannot be bound: its dragging property is not a "
+                             "readable bool")
+                              .arg(type));
+        }
+        draggingProperty_ = property;
+    }
+    valueProperty_ = value;
+    const QMetaObject& self = staticMetaObject;
+    connect(widget, value.notifySignal(), this,
+            self.method(self.indexOfSlot("onWidgetValueChanged()")));
+    const int finished = meta->indexOfSignal(widgets::steering::kFinishedSignal);
+    if (finished >= 0) {
+        connect(widget, meta->method(finished), this,
+                self.method(self.indexOfSlot("onWidgetEditingFinished()")));
     }
     return true;
 }
 
 void FieldBinding::configureWidget(const Field& field) {
     const FieldMeta& meta = field.meta();
-    const QString unit = QString::fromStdString(meta.unit);
-    const bool bounded = std::isfinite(meta.min) && std::isfinite(meta.max) && meta.min < meta.max;
-    if (auto* knob = qobject_cast<widgets::KnobWidget*>(widget_)) {
-        if (meta.unit == "rad") {
-            knob->setRange(0.0, 2.0 * std::numbers::pi);
-            knob->setSingleStep(0.01);
-            knob->setDecimals(3);
-        } else if (bounded) {
-            knob->setRange(meta.min, meta.max);
-            knob->setWrapping(false);
-        }
-        knob->setUnit(unit);
-    } else if (auto* slider = qobject_cast<widgets::SliderWidget*>(widget_)) {
-        if (bounded) slider->setRange(meta.min, meta.max);
-        slider->setUnit(unit);
-    } else if (auto* vector = qobject_cast<widgets::Vector3DWidget*>(widget_)) {
-        // A magnitude of 1 is the field's present length (1 AU for the Sun).
-        if (auto v = fieldValue(worker_.frame()); v && v->size() == 3) {
-            const double length = std::hypot((*v)[0], (*v)[1], (*v)[2]);
-            if (length > 0.0) vector->setScale(length, unit);
+    const QMetaObject* widgetMeta = widget_->metaObject();
+    const int index = widgetMeta->indexOfProperty(widgets::steering::kFieldProperty);
+    if (index >= 0) {
+        const QMetaProperty property = widgetMeta->property(index);
+        if (property.metaType() == QMetaType::fromType<widgets::SteeringField>() &&
+            property.isWritable()) {
+            widgets::SteeringField described;
+            described.path = QString::fromStdString(field.path());
+            described.unit = QString::fromStdString(meta.unit);
+            described.minimum = meta.min;
+            described.maximum = meta.max;
+            if (auto v = fieldValue(worker_.frame())) described.value = QList<double>(v->begin(), v->end());
+            described.description = QString::fromStdString(meta.description);
+            property.write(widget_, QVariant::fromValue(described));
         }
     }
     widget_->setToolTip(QString::fromStdString(field.path() + " — " + meta.description));
 }
 
+Values FieldBinding::widgetValue() const {
+    if (!widget_) return {};
+    const QList<double> list = valueProperty_.read(widget_).value<QList<double>>();
+    return Values(list.begin(), list.end());
+}
+
+void FieldBinding::showValue(const Values& value) {
+    if (!widget_) return;
+    valueProperty_.write(widget_, QVariant::fromValue(QList<double>(value.begin(), value.end())));
+    // What the widget shows, as it fitted it (wrapped angles): the base a model binding's next
+    // change is compared with.
+    reference_ = widgetValue();
+}
+
+bool FieldBinding::isDragging() const {
+    return widget_ && draggingProperty_.isValid() && draggingProperty_.read(widget_).toBool();
+}
+
+void FieldBinding::onWidgetValueChanged() {
+    if (widget_) onUserValue(widgetValue());
+}
+
+void FieldBinding::onWidgetEditingFinished() {
+    if (widget_) onUserFinished(widgetValue());
+}
+
 std::optional<Values> FieldBinding::fieldValue(const views::SimulationFrame& frame) const {
     const views::FrameLayout& layout = worker_.layout();
-    if (!layout.holds(frame) || fieldIndex_ >= layout.fieldCount()) return std::nullopt;
-    Values v(elementCount_);
-    for (std::size_t i = 0; i < elementCount_; ++i) {
-        v[i] = layout.elementAsDouble(frame, fieldIndex_, i);
+    if (!layout.holds(frame)) return std::nullopt;
+    Values v;
+    v.reserve(elementCount_);
+    for (const Part& part : parts_) {
+        if (part.index >= layout.fieldCount()) return std::nullopt;
+        for (std::size_t i = 0; i < part.count; ++i) {
+            v.push_back(layout.elementAsDouble(frame, part.index, i));
+        }
     }
     if (spec_.useAdapter && spec_.scale != 0.0) {  // show the adapter's input, not its output
         for (double& x : v) x = (x - spec_.bias) / spec_.scale;
@@ -362,7 +533,7 @@ std::optional<Values> FieldBinding::fieldValue(const views::SimulationFrame& fra
 }
 
 void FieldBinding::onUserValue(const Values& value) {
-    if (dragging_ && dragging_()) {
+    if (isDragging()) {
         // One command per frame: send now if none went out since the last frame, else keep it.
         if (sentThisFrame_) {
             pending_ = value;
@@ -395,30 +566,56 @@ void FieldBinding::onFrame(const views::SimulationFrame& frame) {
         sendValue(v);
         return;
     }
-    if (!widget_ || inFlight_ > 0 || (dragging_ && dragging_())) return;
-    if (auto v = fieldValue(frame)) show_(*v);
+    if (!widget_ || inFlight_ > 0 || isDragging()) return;
+    if (auto v = fieldValue(frame)) showValue(*v);
 }
 
 void FieldBinding::sendValue(const Values& value) {
-    SteeringCommand command;
-    command.action = spec_.force ? SteeringAction::Force : SteeringAction::Set;
-    command.target = target_;
-    const bool integer = kind_ == widgets::ValueKind::Integer;
-    auto text = [&](double x) {
-        if (kind_ == widgets::ValueKind::Bool) return std::string(x != 0.0 ? "true" : "false");
-        if (integer) return std::to_string(std::llround(x));
-        return formatDouble(x);
-    };
-    command.value.isList = value.size() > 1;
-    for (double x : value) command.value.items.push_back(text(x));
+    const SteeringAction action = spec_.force ? SteeringAction::Force : SteeringAction::Set;
+    std::vector<SteeringCommand> commands;
+    std::size_t offset = 0;
+    for (const Part& part : parts_) {
+        // A model binding sends only the fields that change (one gesture moves one element, so
+        // its commands merge into one undo entry); a field binding always sends its value.
+        bool changed = !model_ || reference_.size() != value.size();
+        for (std::size_t i = 0; !changed && i < part.count && offset + i < value.size(); ++i) {
+            changed = value[offset + i] != reference_[offset + i];
+        }
+        if (changed) {
+            SteeringCommand command;
+            command.action = action;
+            command.target = part.target;
+            auto text = [&part](double x) {
+                if (part.kind == widgets::ValueKind::Bool) {
+                    return std::string(x != 0.0 ? "true" : "false");
+                }
+                if (part.kind == widgets::ValueKind::Integer) return std::to_string(std::llround(x));
+                return formatDouble(x);
+            };
+            command.value.isList = part.count > 1;
+            for (std::size_t i = 0; i < part.count && offset + i < value.size(); ++i) {
+                command.value.items.push_back(text(value[offset + i]));
+            }
+            commands.push_back(std::move(command));
+        }
+        offset += part.count;
+    }
+    if (commands.empty()) return;  // a model binding's value that changes no field
+    // Without adapters a model binding fires its trigger itself, after the elements.
+    if (model_ && !trigger_.empty()) commands.push_back({SteeringAction::Trigger, trigger_, {}});
     sentThisFrame_ = true;
-    ++inFlight_;
     ++commandsSent_;
     sentAtSerials_.push_back(lastSerial_);
     lastSent_ = value;
-    Q_EMIT commandSent(command);
+    reference_ = value;
     // One gesture from the press to the release (onUserFinished): the drag is one undo entry.
-    if (dragging_ && dragging_() && gesture_ == 0) gesture_ = steering_.beginGesture();
+    if (isDragging() && gesture_ == 0) gesture_ = steering_.beginGesture();
+    for (const SteeringCommand& command : commands) sendCommand(command);
+}
+
+void FieldBinding::sendCommand(const SteeringCommand& command) {
+    ++inFlight_;
+    Q_EMIT commandSent(command);
     steering_.send(command, gesture_, [self = QPointer<FieldBinding>(this)](const Result& r) {
         if (!self) return;
         --self->inFlight_;
