@@ -25,6 +25,8 @@ std::unique_ptr<Simulator> loadForCli(const std::string& scenario,
                                       const ModelRegistry& registry);
 // Reads, checks and schedules a journal file; entries must come after `after` when given.
 bool scheduleJournalFile(Simulator& sim, const std::string& path, std::optional<Nanoseconds> after);
+// Checks the run's --fields, --print-final and --break against the simulator, with a message.
+bool checkRunOptions(const Simulator& sim, const Options& options);
 // Runs to --until with CSV recording, snapshots, breakpoints, final values and the summary.
 int driveRun(Simulator& sim, const Options& options, SessionRecorder* recorder);
 

@@ -32,7 +32,9 @@ bool resolveGlobs(const Simulator& sim, const std::vector<std::string>& globs,
     for (const auto& glob : globs) {
         auto matched = sim.fieldsMatching(glob);
         if (matched.empty()) {
-            error = "no field matches \"" + glob + "\"";
+            const bool pattern = glob.find_first_of("*?[") != std::string::npos;
+            error = "no field matches \"" + glob + "\"" +
+                    (pattern ? " (leme-cli fields SCENARIO lists them)" : sim.suggestField(glob));
             return false;
         }
         for (Field* f : matched) {
@@ -226,6 +228,32 @@ int commandFields(const Options& options, const ModelRegistry& registry) {
                   << '\t' << meta.description << '\n';
     }
     return 0;
+}
+
+bool checkRunOptions(const Simulator& sim, const Options& options) {
+    std::vector<const Field*> fields;
+    std::string error;
+    if (options.record && !resolveGlobs(sim, options.recordFields, fields, error)) {
+        fail("--fields: " + error);
+        return false;
+    }
+    if (!resolveGlobs(sim, options.printFinal, fields, error)) {
+        fail("--print-final: " + error);
+        return false;
+    }
+    BreakpointSet probe;  // resolved against the simulator, then dropped
+    for (const std::string& text : options.breaks) {
+        BreakRule rule;
+        if (!parseBreakRule(text, rule, error)) {
+            fail("--break: " + error);
+            return false;
+        }
+        if (Result r = probe.add({"probe", {rule}, false, true}, sim); !r) {
+            fail("--break " + text + ": " + r.message);
+            return false;
+        }
+    }
+    return true;
 }
 
 int driveRun(Simulator& sim, const Options& options, SessionRecorder* recorder) {

@@ -69,8 +69,10 @@ int commandBranch(const Options& options, const ModelRegistry& registry) {
 
     SessionNode child{session.nextChildId(parent->id), parent->id, at, at,
                       options.title.empty() ? "branch of " + parent->id : options.title};
-    // The journal is checked before the node exists: a refused branch leaves the session as it was.
+    // The journal and the run options are checked before the node exists: a refused branch
+    // leaves the session as it was.
     if (options.journal && !scheduleJournalFile(*sim, *options.journal, at)) return kExitError;
+    if (!checkRunOptions(*sim, options)) return kExitError;
     SessionRecorder recorder(*sim, session, child);
     if (Result r = recorder.start(); !r) return fail(r.message);
     Options run = options;

@@ -67,6 +67,8 @@ class Simulator {
     Model* findModel(const std::string& path) const;
     const std::vector<Field*>& fields() const { return fields_; }  // in publication order
     std::vector<Field*> fieldsMatching(const std::string& glob) const;
+    // For a path that names no field: "; did you mean X? (leme-cli fields ...)".
+    std::string suggestField(const std::string& path) const;
     const std::vector<std::unique_ptr<Model>>& models() const { return models_; }
 
     void configure();  // Building -> Connecting (models' Configure; declared dependencies checked)
@@ -185,7 +187,6 @@ class Simulator {
     Result resolveUnlink(const std::string& destinationPath) const;
     Result resolveReschedule(const SteeringCommand& command, Resolved& out) const;
     Result apply(const SteeringCommand& command, Resolved& resolved);
-    std::string suggestField(const std::string& path) const;  // "; did you mean ...?"
     void insertLink(const FieldLink& link);
     void replaceLinks(const std::vector<FieldLink>& links);
     void resolveDependencies();

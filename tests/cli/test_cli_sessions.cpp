@@ -144,3 +144,27 @@ TEST(CliSessions, SessionFieldsAreCheckedBeforeTheFolderIsMade) {
     EXPECT_NE(alone.err.find("--session-fields goes with --session DIR"), std::string::npos)
         << alone.err;
 }
+
+// Issue 22: a refused branch leaves the session exactly as it was: no empty node in the tree,
+// whether the journal, a --print-final glob or a --break rule is what it refuses.
+TEST(CliSessions, ARefusedBranchLeavesTheSessionAsItWas) {
+    const fs::path session = freshSession("refused-branch");
+    ASSERT_EQ(cli("run " + kTesting + " --until 5 --session " + session.string()).exitCode, 0);
+    const std::string tree = cli("tree " + session.string()).out;
+    const fs::path early = scratch() / "early.jnl";
+    std::ofstream(early) << "1 set Spring.Osc_P_Mass 4\n";  // before the branch time
+    const std::string branch = "branch " + session.string() + " --from 0 --at 2 --until 3";
+    for (const std::string& bad :
+         {" --journal " + early.string(), std::string(" --print-final Spring.Osc_Y_Positon"),
+          std::string(" --break 'Spring.Nope > 1'")}) {
+        const CliResult r = cli(branch + bad);
+        EXPECT_EQ(r.exitCode, 2) << bad;
+        EXPECT_EQ(cli("tree " + session.string()).out, tree) << bad;
+    }
+    // The glob typo gets the closest name.
+    const CliResult typo = cli(branch + " --print-final Spring.Osc_Y_Positon");
+    EXPECT_NE(typo.err.find("did you mean Spring.Osc_Y_Position?"), std::string::npos) << typo.err;
+    // And a good branch still works after them.
+    EXPECT_EQ(cli(branch).exitCode, 0);
+    EXPECT_NE(cli("tree " + session.string()).out, tree);
+}

@@ -203,4 +203,29 @@ TEST(CliSteering, AJournalIsCheckedWholeAndEveryErrorHasItsColumn) {
     EXPECT_NE(r.err.find("3 errors; nothing was run"), std::string::npos) << r.err;
 }
 
+// Issue 22's silent surprises: each now says what happened.
+TEST(CliSteering, SurprisesAreReportedNotSilent) {
+    // A set on an input a link overwrites lasts one step: a warning says so.
+    const CliResult linked =
+        cli("run " + kScenario + " --until 0.1 --set 'Sun_J2BF.FrameRot_U_Vector_J=[0,1,0]'");
+    EXPECT_EQ(linked.exitCode, 0) << linked.err;
+    EXPECT_NE(linked.err.find("warning: --set"), std::string::npos) << linked.err;
+    EXPECT_NE(linked.err.find("is linked from Sun.Sun_Y_Direction_J"), std::string::npos)
+        << linked.err;
+    // An adapter's clamp is in the answer (docs/sessions.md: min 6478137 m).
+    const CliResult clamped = cli("run " + kScenario + " --until 0 --set @SemiMajorAxis=7078");
+    EXPECT_EQ(clamped.exitCode, 0) << clamped.err;
+    EXPECT_NE(clamped.err.find("clamped 7078 -> 6478137"), std::string::npos) << clamped.err;
+    // A snapshot time the run never reaches.
+    const fs::path never = scratch() / "never.snap";
+    const CliResult late = cli("run " + kScenario + " --until 1 --snapshot-at 5=" + never.string());
+    EXPECT_EQ(late.exitCode, 0) << late.err;
+    EXPECT_NE(late.err.find("after --until 1; no snapshot taken"), std::string::npos) << late.err;
+    EXPECT_FALSE(fs::exists(never));
+    // A typo in a path gets the closest name.
+    const CliResult typo = cli("run " + kScenario + " --until 0 --set SAG1.SAG_P_Widht=1");
+    EXPECT_EQ(typo.exitCode, 2);
+    EXPECT_NE(typo.err.find("did you mean SAG1.SAG_P_Width?"), std::string::npos) << typo.err;
+}
+
 }  // namespace

@@ -15,6 +15,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <functional>
+#include <initializer_list>
 #include <limits>
 
 #include "kernel/field.h"
@@ -38,7 +39,17 @@ LinkageDialog::LinkageDialog(const Simulator& simulator, const widgets::WidgetFa
                              QWidget* parent)
     : QDialog(parent), simulator_(simulator), factory_(factory) {
     setWindowTitle(tr("Bind widget"));
-    for (const Field* f : simulator.fields()) paths_ << QString::fromStdString(f->path());
+    QString lastModel;
+    for (const Field* f : simulator.fields()) {
+        const QString path = QString::fromStdString(f->path());
+        const QString model = path.left(path.lastIndexOf(QLatin1Char('.')));
+        if (model != lastModel) {
+            lastModel = model;
+            const Model* m = simulator.findModel(model.toStdString());
+            if (m && !typesForModel(factory, *m).isEmpty()) paths_ << model;
+        }
+        paths_ << path;
+    }
 
     search_ = new QLineEdit(this);
     search_->setPlaceholderText(tr("Search fields"));
@@ -145,7 +156,10 @@ void LinkageDialog::refilter() {
         if (!all) continue;
         if (!widget.isEmpty()) {
             const Field* field = simulator_.findField(path.toStdString());
-            if (!field || !factory_.isCompatible(widget, describeField(*field))) continue;
+            const Model* model = field ? nullptr : simulator_.findModel(path.toStdString());
+            const bool fits = field ? factory_.isCompatible(widget, describeField(*field))
+                                    : model && typesForModel(factory_, *model).contains(widget);
+            if (!fits) continue;
         }
         fields_->addItem(path);
     }
@@ -154,11 +168,56 @@ void LinkageDialog::refilter() {
     onFieldChanged();
 }
 
+const Model* LinkageDialog::selectedModel() const {
+    if (!fields_->currentItem()) return nullptr;
+    const std::string path = fields_->currentItem()->text().toStdString();
+    return simulator_.findField(path) ? nullptr : simulator_.findModel(path);
+}
+
 void LinkageDialog::onFieldChanged() {
     types_->clear();
     const Field* field = fields_->currentItem()
                              ? simulator_.findField(fields_->currentItem()->text().toStdString())
                              : nullptr;
+    // A model is steered whole: the adapters only fire its entry point, so their transfer
+    // options do not apply.
+    const Model* model = selectedModel();
+    for (QWidget* option : std::initializer_list<QWidget*>{scale_, bias_, useMin_, min_, useMax_,
+                                                           max_, threshold_}) {
+        option->setEnabled(!model);
+    }
+    if (model) {
+        const QStringList compatible = typesForModel(factory_, *model);
+        for (const QString& name : compatible) {
+            const widgets::WidgetType* type = factory_.type(name);
+            types_->addItem(type && !type->description.isEmpty()
+                                ? QStringLiteral("%1 — %2").arg(name, type->description)
+                                : name,
+                            name);
+        }
+        const int chosen = types_->findData(widgetFilter_->currentData());
+        if (chosen >= 0) types_->setCurrentIndex(chosen);
+        const widgets::WidgetType* type = factory_.type(types_->currentData().toString());
+        std::vector<const Field*> elements;
+        QStringList names;
+        if (type && resolveElements(*model, *type, &elements)) {
+            for (const Field* f : elements) names << QString::fromStdString(f->name());
+        }
+        const QString trigger = type ? defaultTrigger(*model, *type) : QString();
+        fieldInfo_->setText(
+            trigger.isEmpty()
+                ? tr("%1 (model): %2").arg(QString::fromStdString(model->path()),
+                                           names.join(QStringLiteral(", ")))
+                : tr("%1 (model): %2, then %3")
+                      .arg(QString::fromStdString(model->path()),
+                           names.join(QStringLiteral(", ")), trigger));
+        if (!trigger.isEmpty()) {
+            adapter_->setChecked(true);
+            trigger_->setCurrentIndex(std::max(0, trigger_->findData(trigger)));
+        }
+        buttons_->button(QDialogButtonBox::Ok)->setEnabled(!compatible.isEmpty());
+        return;
+    }
     if (!field) {
         fieldInfo_->setText(tr("Choose a field to steer."));
         buttons_->button(QDialogButtonBox::Ok)->setEnabled(false);
@@ -194,12 +253,13 @@ BindingSpec LinkageDialog::spec() const {
     s.widgetType = types_->currentData().toString();
     s.force = force_->isChecked();
     s.useAdapter = adapter_->isChecked();
+    s.trigger = trigger_->currentData().toString();
+    if (selectedModel()) return s;  // a model binding's adapters only fire the trigger
     s.scale = scale_->value();
     s.bias = bias_->value();
     if (useMin_->isChecked()) s.min = min_->value();
     if (useMax_->isChecked()) s.max = max_->value();
     s.threshold = threshold_->value();
-    s.trigger = trigger_->currentData().toString();
     return s;
 }
 

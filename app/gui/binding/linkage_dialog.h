@@ -2,7 +2,9 @@
 // The linkage dialog (thesis Fig 5.19): pick a field (a search box filters the paths), a widget
 // type that can steer it, set or force, and the options of an optional steering adapter. The
 // other way round works too: choose a widget type first and the list keeps only the fields it can
-// steer (type, size, unit dimension).
+// steer (type, size, unit dimension). A model that a widget steers as a whole (SCDynamics for
+// OrbitalElements) is listed before its fields; chosen, the binding goes through adapters that
+// fire the model's entry point (UpdateStateVector), as the thesis's orbital adapters do.
 
 #include <QDialog>
 #include <QStringList>
@@ -20,8 +22,9 @@ class QRadioButton;
 class QGroupBox;
 
 namespace leme {
+class Model;
 class Simulator;
-}
+}  // namespace leme
 
 namespace leme::gui::binding {
 
@@ -43,10 +46,11 @@ class LinkageDialog : public QDialog {
   private:
     void refilter();
     void onFieldChanged();
+    const Model* selectedModel() const;
 
     const Simulator& simulator_;
     const widgets::WidgetFactory& factory_;
-    QStringList paths_;
+    QStringList paths_;  // fields, and before its fields each model a widget steers whole
     QLineEdit* search_;
     QComboBox* widgetFilter_;
     QListWidget* fields_;
