@@ -163,32 +163,34 @@ void Simulator::resolveDependencies() {
     }
 }
 
-std::vector<const Field*> Simulator::directDependents(const Field& field) const {
+namespace {
+
+// The fields at the other end of `field`'s edges: downstream (what it feeds) or upstream.
+std::vector<const Field*> neighbours(
+    const Field& field, bool downstream,
+    const std::vector<std::pair<const Field*, const Field*>>& declared,
+    const std::vector<FieldLink>& links) {
     std::vector<const Field*> out;
-    auto add = [&](const Field* f) {
-        if (std::find(out.begin(), out.end(), f) == out.end()) out.push_back(f);
+    auto add = [&](const Field* from, const Field* to) {
+        const Field* near = downstream ? from : to;
+        const Field* far = downstream ? to : from;
+        if (near == &field && std::find(out.begin(), out.end(), far) == out.end()) {
+            out.push_back(far);
+        }
     };
-    for (const auto& [source, output] : declaredEdges_) {
-        if (source == &field) add(output);
-    }
-    for (const FieldLink& l : links_) {
-        if (l.source == &field) add(l.destination);
-    }
+    for (const auto& [source, output] : declared) add(source, output);
+    for (const FieldLink& l : links) add(l.source, l.destination);
     return out;
 }
 
+}  // namespace
+
+std::vector<const Field*> Simulator::directDependents(const Field& field) const {
+    return neighbours(field, true, declaredEdges_, links_);
+}
+
 std::vector<const Field*> Simulator::directSources(const Field& field) const {
-    std::vector<const Field*> out;
-    auto add = [&](const Field* f) {
-        if (std::find(out.begin(), out.end(), f) == out.end()) out.push_back(f);
-    };
-    for (const auto& [source, output] : declaredEdges_) {
-        if (output == &field) add(source);
-    }
-    for (const FieldLink& l : links_) {
-        if (l.destination == &field) add(l.source);
-    }
-    return out;
+    return neighbours(field, false, declaredEdges_, links_);
 }
 
 std::vector<const Field*> Simulator::affectedBy(const Field& field) const {
