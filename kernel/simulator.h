@@ -24,6 +24,7 @@
 #include "kernel/breakpoint.h"
 #include "kernel/event_manager.h"
 #include "kernel/field_link.h"
+#include "kernel/inspection.h"
 #include "kernel/journal.h"
 #include "kernel/logger.h"
 #include "kernel/model.h"
@@ -91,6 +92,10 @@ class Simulator {
     std::vector<const Field*> affectedBy(const Field& field) const;
     void connect();     // models' Connect
     void initialise();  // Initialising -> Standby (models' Initialise)
+
+    // The first model that answers `topic` (kernel/inspection.h) fills `table`; false if none.
+    // On the simulation thread.
+    bool inspect(const std::string& topic, InspectionTable& table) const;
 
     // --- Services ---
     Logger& logger() { return logger_; }
@@ -191,6 +196,9 @@ class Simulator {
     void replaceLinks(const std::vector<FieldLink>& links);
     void resolveDependencies();
     Result executeThroughAdapter(const SteeringCommand& command);
+    // The `reschedule TASK SECONDS` an adapter's reschedule option sends for a value.
+    Result rescheduleCommand(const AdapterSpec& spec, const std::string& seconds,
+                             SteeringCommand& out) const;
     void applyState(StateReader& reader);
 
     void publishTree(Model& model);

@@ -1,5 +1,6 @@
 // Simulator: the topology a user can steer while running. Links (whole fields or one element
-// each), the dependencies the models declare, and the rescheduling of tasks.
+// each), the dependencies the models declare, the rescheduling of tasks; and what models show
+// viewers by inspection.
 
 #include <algorithm>
 #include <set>
@@ -138,6 +139,16 @@ void Simulator::replaceLinks(const std::vector<FieldLink>& links) {
     }
     links_.clear();
     for (const FieldLink& l : links) insertLink(l);
+}
+
+// -------------------------------------------------------------------------------- inspection
+
+bool Simulator::inspect(const std::string& topic, InspectionTable& table) const {
+    for (const Model* model : allModels_) {
+        const auto* inspectable = dynamic_cast<const Inspectable*>(model);
+        if (inspectable && inspectable->inspect(topic, table)) return true;
+    }
+    return false;
 }
 
 // ------------------------------------------------------------------------------ dependencies

@@ -232,4 +232,32 @@ Eigen::Vector3d Albedo::sensorNormalEarthFixed(std::size_t sensor) const {
     return j2000ToEarthFixed_ * attitude_.normalized().toRotationMatrix() * n.normalized();
 }
 
+bool Albedo::inspect(const std::string& topic, InspectionTable& table) const {
+    if (topic != "albedo-grid" || grid_.size() == 0) return false;
+    table.rows = grid_.latitudeCount();
+    table.columns = grid_.longitudeCount();
+    table.names = {"reflectivity", "sun_cosine", "visibility"};
+    table.quantities.assign(3, std::vector<double>(grid_.size()));
+    const Eigen::Vector3d spacecraft = spacecraftEarthFixed();
+    std::array<Eigen::Vector3d, kSensorCount> normals;
+    for (std::size_t i = 0; i < normals.size(); ++i) normals[i] = sensorNormalEarthFixed(i);
+    for (std::size_t cell = 0; cell < grid_.size(); ++cell) {
+        table.quantities[0][cell] = grid_.reflectivity(cell);
+        table.quantities[1][cell] = grid_.sunCosine(cell);
+        // A cell at R n is above the spacecraft's horizon when n . (s - R n) > 0; a sensor sees
+        // it when it also lies in front of the sensor's plane (as AlbedoGrid::planeIrradiance).
+        const Eigen::Vector3d& n = grid_.normal(cell);
+        const Eigen::Vector3d toCell = AlbedoGrid::kEarthRadius * n - spacecraft;
+        unsigned flags = 0;
+        if (-n.dot(toCell) > 0.0) {
+            flags = 1;
+            for (std::size_t i = 0; i < normals.size(); ++i) {
+                if (normals[i].dot(toCell) > 0.0) flags |= 1u << (1 + i);
+            }
+        }
+        table.quantities[2][cell] = flags;
+    }
+    return true;
+}
+
 }  // namespace leme::models

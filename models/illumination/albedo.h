@@ -16,13 +16,17 @@
 #include <cstdint>
 #include <optional>
 
+#include "kernel/inspection.h"
 #include "kernel/model.h"
 #include "models/illumination/albedo_grid.h"
 #include "models/illumination/reflectivity_table.h"
 
 namespace leme::models {
 
-class Albedo : public Model {
+// Inspection topic "albedo-grid": the grid's cells (latitude rows × longitude columns) with
+// "reflectivity", "sun_cosine" and "visibility" (bit 0: above the spacecraft's horizon; bit
+// 1 + i: also in front of CSS i + 1's plane), as of the last entry point.
+class Albedo : public Model, public Inspectable {
   public:
     enum class Table : std::int32_t { TomsMean, CeresAllSky, CeresClearSky, Uniform };
 
@@ -34,6 +38,7 @@ class Albedo : public Model {
     void albedoSC();
 
     const AlbedoGrid& grid() const { return grid_; }
+    bool inspect(const std::string& topic, InspectionTable& table) const override;
     // For the 3D view's layers (issue 8), as of the last entry point: the spacecraft and each
     // sensor's normal in the grid's Earth-fixed frame (zero for a sensor without a normal).
     Eigen::Vector3d spacecraftEarthFixed() const {

@@ -154,5 +154,34 @@ TEST(BaselineSteering, TheOrbitMovedToATenSecondTaskStaysWithinOneMetre) {
     EXPECT_EQ(slow->findEntryPoint("SCDynamics.Step")->runs, 601u);
 }
 
+// A viewer reads the albedo grid through the kernel's inspection interface (no model class):
+// the baseline's 1 deg x 5 deg grid is 180 x 72 cells, and from 700 km the spacecraft sees the
+// cap within arccos(R / (R + h)) = 26.6 deg of its nadir: about 5.3 % of the sphere's cells.
+TEST(BaselineSteering, TheAlbedoGridIsInspectedByTopic) {
+    auto sim = loadBaseline();
+    ASSERT_TRUE(sim->run(at(1)));
+    InspectionTable table;
+    EXPECT_FALSE(sim->inspect("no-such-topic", table));
+    ASSERT_TRUE(sim->inspect("albedo-grid", table));
+    EXPECT_EQ(table.rows, 180u);
+    EXPECT_EQ(table.columns, 72u);
+    const auto* visibility = table.quantity("visibility");
+    const auto* reflectivity = table.quantity("reflectivity");
+    ASSERT_TRUE(visibility && reflectivity);
+    ASSERT_EQ(visibility->size(), 12960u);
+    double seenArea = 0.0;
+    double area = 0.0;
+    for (std::size_t cell = 0; cell < visibility->size(); ++cell) {
+        // Equal-angle cells: a cell's area goes as the cosine of its latitude.
+        const double latitude = (double(cell / 72) + 0.5) * M_PI / 180.0 - M_PI / 2.0;
+        area += std::cos(latitude);
+        if ((static_cast<unsigned>((*visibility)[cell]) & 1u) != 0) seenArea += std::cos(latitude);
+        EXPECT_GE((*reflectivity)[cell], 0.0);
+        EXPECT_LE((*reflectivity)[cell], 1.0);
+    }
+    const double cap = (1.0 - 6378137.0 / 7078137.0) / 2.0;  // the cap's share of the sphere
+    EXPECT_NEAR(seenArea / area, cap, 0.004);
+}
+
 }  // namespace
 }  // namespace leme

@@ -6,7 +6,6 @@
 
 #include "app/gui/simulation_worker.h"
 #include "kernel/simulator.h"
-#include "models/illumination/albedo.h"
 #include "views/3d/orbit_view.h"
 
 namespace leme::gui::panels {
@@ -21,40 +20,29 @@ struct LayerCopy {
     QList<quint16> visibility;
 };
 
-// On the simulation thread: the first Albedo model's grid as its last entry point left it.
+// On the simulation thread: the albedo grid as its model's last entry point left it, by the
+// kernel's inspection interface (no model class is named here).
 Result copyLayer(Simulator& simulator, LayerCopy& copy) {
-    const models::Albedo* albedo = nullptr;
-    for (const auto& model : simulator.models()) {
-        albedo = dynamic_cast<const models::Albedo*>(model.get());
-        if (albedo) break;
+    InspectionTable table;
+    if (!simulator.inspect("albedo-grid", table)) {
+        return Result::failure("no model of the scenario shows an albedo grid");
     }
-    if (!albedo) return Result::failure("the scenario has no albedo model");
-    const models::AlbedoGrid& grid = albedo->grid();
-    if (grid.size() == 0) return Result::failure("the albedo grid is not built yet");
-    copy.rows = static_cast<int>(grid.latitudeCount());
-    copy.columns = static_cast<int>(grid.longitudeCount());
-    const Eigen::Vector3d spacecraft = albedo->spacecraftEarthFixed();
-    std::array<Eigen::Vector3d, models::Albedo::kSensorCount> normals;
-    for (std::size_t i = 0; i < normals.size(); ++i) normals[i] = albedo->sensorNormalEarthFixed(i);
-    const auto cells = static_cast<qsizetype>(grid.size());
+    const auto* reflectivity = table.quantity("reflectivity");
+    const auto* sunCosines = table.quantity("sun_cosine");
+    const auto* visibility = table.quantity("visibility");
+    if (!reflectivity || !sunCosines || !visibility) {
+        return Result::failure("the albedo grid lacks a quantity the layers draw");
+    }
+    copy.rows = static_cast<int>(table.rows);
+    copy.columns = static_cast<int>(table.columns);
+    const auto cells = static_cast<qsizetype>(reflectivity->size());
     copy.reflectivity.reserve(cells);
     copy.sunCosines.reserve(cells);
     copy.visibility.reserve(cells);
-    for (std::size_t cell = 0; cell < grid.size(); ++cell) {
-        copy.reflectivity << static_cast<float>(grid.reflectivity(cell));
-        copy.sunCosines << static_cast<float>(grid.sunCosine(cell));
-        // A cell at R n is above the spacecraft's horizon when n . (s - R n) > 0; a sensor sees
-        // it when it also lies in front of the sensor's plane (as AlbedoGrid::planeIrradiance).
-        const Eigen::Vector3d& n = grid.normal(cell);
-        const Eigen::Vector3d toCell = models::AlbedoGrid::kEarthRadius * n - spacecraft;
-        quint16 flags = 0;
-        if (-n.dot(toCell) > 0.0) {
-            flags = views::AlbedoLayerEntity::kSeenBySpacecraft;
-            for (std::size_t i = 0; i < normals.size(); ++i) {
-                if (normals[i].dot(toCell) > 0.0) flags |= static_cast<quint16>(1u << (1 + i));
-            }
-        }
-        copy.visibility << flags;
+    for (std::size_t cell = 0; cell < reflectivity->size(); ++cell) {
+        copy.reflectivity << static_cast<float>((*reflectivity)[cell]);
+        copy.sunCosines << static_cast<float>((*sunCosines)[cell]);
+        copy.visibility << static_cast<quint16>((*visibility)[cell]);
     }
     return Result::success();
 }
