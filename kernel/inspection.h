@@ -10,7 +10,7 @@
 namespace leme {
 
 struct InspectionTable {
-    std::size_t rows = 0;     // a grid's shape (rows × columns cells), or rows = count, columns = 1
+    std::size_t rows = 0;  // a grid's shape (rows × columns cells), or rows = count, columns = 1
     std::size_t columns = 0;
     std::vector<std::string> names;               // the quantities
     std::vector<std::vector<double>> quantities;  // one per name, rows × columns values, row-major

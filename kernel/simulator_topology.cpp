@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <set>
-#include <unordered_map>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "kernel/simulator.h"
 
@@ -60,8 +60,7 @@ Result Simulator::resolveLink(const std::string& sourceText, const std::string& 
         const bool toOne = to->element || destination->count() == 1;
         if (!fromOne || !toOne || source->elementKind() != destination->elementKind()) {
             return Result::failure("cannot link " + sourceText + " (" + describeType(*source) +
-                                   ") to " + destinationText + " (" +
-                                   describeType(*destination) +
+                                   ") to " + destinationText + " (" + describeType(*destination) +
                                    "): an element links to one element of the same kind");
         }
         link.sourceElement = from->element.value_or(0);
@@ -236,9 +235,10 @@ Result Simulator::resolveReschedule(const SteeringCommand& command, Resolved& ou
         // A model's name stands for the one task that runs its entry points and nothing else.
         if (const Model* model = findModel(command.target)) {
             for (const auto& t : scheduler_.tasks()) {
-                const bool all = !t->entryPoints.empty() &&
-                                 std::all_of(t->entryPoints.begin(), t->entryPoints.end(),
-                                             [&](const EntryPoint* ep) { return ep->owner == model; });
+                const bool all =
+                    !t->entryPoints.empty() &&
+                    std::all_of(t->entryPoints.begin(), t->entryPoints.end(),
+                                [&](const EntryPoint* ep) { return ep->owner == model; });
                 if (!all) continue;
                 if (task) {
                     return Result::failure("model " + command.target +
@@ -265,7 +265,8 @@ Result Simulator::resolveReschedule(const SteeringCommand& command, Resolved& ou
     }
     if (!event) return Result::failure("task " + task->name + " is not scheduled");
     if (event->repeat == 0) {
-        return Result::failure("task " + task->name + " runs once more only; nothing to reschedule");
+        return Result::failure("task " + task->name +
+                               " runs once more only; nothing to reschedule");
     }
     // The new times are offset + k * period, from the instant the command first affects on.
     const Nanoseconds from = effectiveTime();

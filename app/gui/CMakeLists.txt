@@ -22,7 +22,7 @@ add_library(leme_gui STATIC
 target_sources(leme_gui PRIVATE panels/albedo_layer_source.cpp panels/breakpoints_dialog.cpp
   panels/frame_fields.cpp panels/plot_chart_view.cpp panels/plot_docks.cpp panels/plot_panel.cpp
   panels/scheduler_panel.cpp panels/serial_obc_panel.cpp panels/views_3d_feeder.cpp
-  panels/view_3d_holder.cpp panels/view_inputs.cpp panels/workbench_panels.cpp)
+  panels/view_3d_holder.cpp panels/view_inputs.cpp panels/view_inputs_panel.cpp panels/workbench_panels.cpp)
 target_link_libraries(leme_gui PUBLIC leme_views3d Qt6::Charts)
 target_link_libraries(leme_gui PUBLIC leme_views leme_widgets leme_kernel leme_models Qt6::Widgets
                       PRIVATE leme_warnings)

@@ -16,6 +16,7 @@
 #include "app/gui/panels/breakpoints_dialog.h"
 #include "app/gui/panels/plot_panel.h"
 #include "app/gui/panels/scheduler_panel.h"
+#include "app/gui/panels/view_inputs_panel.h"
 #include "app/gui/panels/views_3d_feeder.h"
 #include "app/gui/panels/workbench_panels.h"
 #include "gui_test_support.h"
@@ -358,6 +359,61 @@ class PanelsTest : public QObject {
         QTRY_VERIFY_WITH_TIMEOUT(other.worker()->frame().simulationTime >= kSecond, 20000);
         QCOMPARE(other.panels()->attitudeView()->attitude(), QQuaternion());
         QCOMPARE(other.panels()->feeder()->trailSize(), 0);
+    }
+
+    // Views follow the scenario, not the baseline's names: the baseline with its dynamics model
+    // renamed shows its inputs unresolved with the reason, and its views once workbench.ini
+    // names the fields under [views].
+    void viewsFollowTheScenariosNames() {
+        QTemporaryDir copy;
+        QDir root(copy.path());
+        QVERIFY(root.mkpath(QStringLiteral("body")) && root.mkpath(QStringLiteral("common")));
+        auto renamed = [](const QString& from, const QString& to) {
+            QFile in(from);
+            QFile out(to);
+            if (!in.open(QIODevice::ReadOnly) || !out.open(QIODevice::WriteOnly)) return false;
+            // The instance, not its type: "model Body : SCDynamics", "Body.SCDyn_...".
+            out.write(QString::fromUtf8(in.readAll())
+                          .replace(QStringLiteral("model SCDynamics :"), QStringLiteral("model Body :"))
+                          .replace(QStringLiteral("SCDynamics."), QStringLiteral("Body."))
+                          .toUtf8());
+            return true;
+        };
+        const QString scenarios = QStringLiteral(LEME_SOURCE_DIR "/scenarios/");
+        QVERIFY(renamed(scenarios + QStringLiteral("baseline/scenario.leme"),
+                        root.filePath(QStringLiteral("body/scenario.leme"))));
+        for (const char* name : {"time.leme", "obsw.leme"}) {
+            QVERIFY(renamed(scenarios + QStringLiteral("common/") + QLatin1String(name),
+                            root.filePath(QStringLiteral("common/")) + QLatin1String(name)));
+        }
+        const QString scenario = root.filePath(QStringLiteral("body"));
+        auto inputStatus = [](MainWindow& window, const QString& role) {
+            QTableWidget* table = window.panels()->viewInputs()->table();
+            for (int i = 0; i < table->rowCount(); ++i) {
+                if (table->item(i, 0)->text() == role) return table->item(i, 3)->text();
+            }
+            return QString();
+        };
+        {
+            MainWindow window;
+            window.show();
+            QVERIFY(testing::openAndWait(window, scenario));
+            QCOMPARE(inputStatus(window, QStringLiteral("attitude")),
+                     QStringLiteral("no field SCDynamics.SCDyn_Y_Attitude_J"));
+            QVERIFY(window.panels()->viewInputs()->unresolved() >= 2);  // attitude, position
+        }
+        QFile ini(root.filePath(QStringLiteral("body/workbench.ini")));
+        QVERIFY(ini.open(QIODevice::WriteOnly));
+        ini.write("[views]\nattitude=Body.SCDyn_Y_Attitude_J\nposition=Body.SCDyn_Y_Position_J\n");
+        ini.close();
+        MainWindow window;
+        window.show();
+        QVERIFY(testing::openAndWait(window, scenario));
+        QCOMPARE(inputStatus(window, QStringLiteral("attitude")), QStringLiteral("fed"));
+        QCOMPARE(window.panels()->viewInputs()->unresolved(), 0);
+        window.worker()->runUntil(kSecond);
+        QTRY_VERIFY_WITH_TIMEOUT(window.worker()->frame().simulationTime >= kSecond, 20000);
+        QTRY_VERIFY_WITH_TIMEOUT(window.panels()->feeder()->trailSize() > 0, 5000);
     }
 
   private:

@@ -20,49 +20,59 @@ struct Role {
 // The roles and the baseline's names for them (scenarios/baseline/scenario.leme).
 const std::vector<Role>& roles() {
     static const std::vector<Role> list = {
-        {"attitude", "attitude quaternion, J2000 to body", "SCDynamics.SCDyn_Y_Attitude_J", 4},
-        {"sun_body", "Sun direction, body frame", "Sun_J2BF.FrameRot_Y_Vector_B", 3},
-        {"determined_sun", "determined Sun direction, body frame", "SunDet.SunDet_Y_SunVector_B",
-         3},
-        {"position", "spacecraft position, J2000", "SCDynamics.SCDyn_Y_Position_J", 3},
-        {"sun_direction", "Sun direction, J2000", "Sun.Sun_Y_Direction_J", 3},
-        {"wing1_angle", "wing 1 angle", "SAG1.SAG_Y_Angle", 1},
-        {"wing1_offset", "wing 1 offset", "SAG1.SAG_Y_Offset", 1},
-        {"wing1_width", "wing 1 width", "SAG1.SAG_Y_Width", 1},
-        {"wing1_height", "wing 1 height", "SAG1.SAG_Y_Height", 1},
-        {"wing1_side", "wing 1 side", "SAG1.SAG_Y_Side", 1},
-        {"wing2_angle", "wing 2 angle", "SAG2.SAG_Y_Angle", 1},
-        {"wing2_offset", "wing 2 offset", "SAG2.SAG_Y_Offset", 1},
-        {"wing2_width", "wing 2 width", "SAG2.SAG_Y_Width", 1},
-        {"wing2_height", "wing 2 height", "SAG2.SAG_Y_Height", 1},
-        {"wing2_side", "wing 2 side", "SAG2.SAG_Y_Side", 1},
+        {"attitude", QT_TRANSLATE_NOOP("ViewInputs", "attitude quaternion, J2000 to body"),
+         "SCDynamics.SCDyn_Y_Attitude_J", 4},
+        {"sun_body", QT_TRANSLATE_NOOP("ViewInputs", "Sun direction, body frame"),
+         "Sun_J2BF.FrameRot_Y_Vector_B", 3},
+        {"determined_sun", QT_TRANSLATE_NOOP("ViewInputs", "determined Sun direction, body frame"),
+         "SunDet.SunDet_Y_SunVector_B", 3},
+        {"position", QT_TRANSLATE_NOOP("ViewInputs", "spacecraft position, J2000"),
+         "SCDynamics.SCDyn_Y_Position_J", 3},
+        {"sun_direction", QT_TRANSLATE_NOOP("ViewInputs", "Sun direction, J2000"),
+         "Sun.Sun_Y_Direction_J", 3},
+        {"wing1_angle", QT_TRANSLATE_NOOP("ViewInputs", "wing 1 angle"), "SAG1.SAG_Y_Angle", 1},
+        {"wing1_offset", QT_TRANSLATE_NOOP("ViewInputs", "wing 1 offset"), "SAG1.SAG_Y_Offset", 1},
+        {"wing1_width", QT_TRANSLATE_NOOP("ViewInputs", "wing 1 width"), "SAG1.SAG_Y_Width", 1},
+        {"wing1_height", QT_TRANSLATE_NOOP("ViewInputs", "wing 1 height"), "SAG1.SAG_Y_Height", 1},
+        {"wing1_side", QT_TRANSLATE_NOOP("ViewInputs", "wing 1 side"), "SAG1.SAG_Y_Side", 1},
+        {"wing2_angle", QT_TRANSLATE_NOOP("ViewInputs", "wing 2 angle"), "SAG2.SAG_Y_Angle", 1},
+        {"wing2_offset", QT_TRANSLATE_NOOP("ViewInputs", "wing 2 offset"), "SAG2.SAG_Y_Offset", 1},
+        {"wing2_width", QT_TRANSLATE_NOOP("ViewInputs", "wing 2 width"), "SAG2.SAG_Y_Width", 1},
+        {"wing2_height", QT_TRANSLATE_NOOP("ViewInputs", "wing 2 height"), "SAG2.SAG_Y_Height", 1},
+        {"wing2_side", QT_TRANSLATE_NOOP("ViewInputs", "wing 2 side"), "SAG2.SAG_Y_Side", 1},
     };
     return list;
 }
 
-QString tr(const char* text) { return QCoreApplication::translate("ViewInputs", text); }
+// The role descriptions, marked with QT_TRANSLATE_NOOP above, in the same context.
+QString translated(const char* text) { return QCoreApplication::translate("ViewInputs", text); }
 
 }  // namespace
 
 void ViewInputs::resolve(const views::FrameLayout& layout, const LayoutStore& store) {
     inputs_.clear();
     auto named = [&store](const char* key, const char* fallback) {
-        const QVariant v = store.isOpen() ? store.value(QStringLiteral("views/") +
-                                                        QLatin1String(key))
-                                          : QVariant();
+        const QVariant v = store.isOpen()
+                               ? store.value(QStringLiteral("views/") + QLatin1String(key))
+                               : QVariant();
         return v.isValid() && !v.toString().isEmpty() ? v.toString() : QLatin1String(fallback);
     };
     for (const Role& role : roles()) {
-        ViewInput input{QLatin1String(role.key), tr(role.description), named(role.key, role.baseline),
-                        std::nullopt, {}};
+        ViewInput input{QLatin1String(role.key),
+                        translated(role.description),
+                        named(role.key, role.baseline),
+                        std::nullopt,
+                        {}};
         const auto index = findFieldIndex(layout, input.path.toStdString());
         if (!index) {
-            input.problem = tr("no field %1").arg(input.path);
+            input.problem =
+                QCoreApplication::translate("ViewInputs", "no field %1").arg(input.path);
         } else if (layout.field(*index).count() < role.elements) {
-            input.problem = tr("%1 has %2 elements, %3 needed")
-                                .arg(input.path)
-                                .arg(layout.field(*index).count())
-                                .arg(role.elements);
+            input.problem =
+                QCoreApplication::translate("ViewInputs", "%1 has %2 elements, %3 needed")
+                    .arg(input.path)
+                    .arg(layout.field(*index).count())
+                    .arg(role.elements);
         } else {
             input.field = index;
         }
@@ -70,8 +80,12 @@ void ViewInputs::resolve(const views::FrameLayout& layout, const LayoutStore& st
     }
 
     // The sensors: <prefix><n>.CSS_Y_Shadow and their masks, n = 1..8.
-    ViewInput sensors{QStringLiteral("sensors"), tr("coarse Sun sensors (prefix of CSS1..CSS8)"),
-                      named("sensors", "CSSAsbShadow/CSS"), std::nullopt, {}};
+    ViewInput sensors{
+        QStringLiteral("sensors"),
+        QCoreApplication::translate("ViewInputs", "coarse Sun sensors (prefix of CSS1..CSS8)"),
+        named("sensors", "CSSAsbShadow/CSS"),
+        std::nullopt,
+        {}};
     sensors_.assign(kSensors, {});
     std::optional<std::size_t> first;
     for (int n = 1; n <= kSensors; ++n) {
@@ -87,7 +101,9 @@ void ViewInputs::resolve(const views::FrameLayout& layout, const LayoutStore& st
         if (s.shadow && !first) first = s.shadow;
     }
     sensors.field = first;
-    if (!first) sensors.problem = tr("no field %1").arg(sensors.path + QStringLiteral("1.CSS_Y_Shadow"));
+    if (!first)
+        sensors.problem = QCoreApplication::translate("ViewInputs", "no field %1")
+                              .arg(sensors.path + QStringLiteral("1.CSS_Y_Shadow"));
     inputs_.push_back(sensors);
 }
 

@@ -18,6 +18,7 @@
 #include "app/gui/panels/scheduler_panel.h"
 #include "app/gui/panels/serial_obc_panel.h"
 #include "app/gui/panels/view_3d_holder.h"
+#include "app/gui/panels/view_inputs_panel.h"
 #include "app/gui/panels/views_3d_feeder.h"
 #include "app/gui/thermal/thermal_panel.h"
 #include "app/gui/simulation_worker.h"
@@ -97,6 +98,12 @@ WorkbenchPanels::WorkbenchPanels(QMainWindow* window, SimulationWorker* worker,
                              Qt::RightDockWidgetArea);
     serialObcDock_->hide();
 
+    // Which fields feed the 3D views, and why one is not fed (with the scenario's other docks).
+    viewInputs_ = new ViewInputsPanel(window);
+    viewInputsDock_ = addDock(viewInputs_, tr("View inputs"), QStringLiteral("ViewInputsDock"),
+                              Qt::RightDockWidgetArea);
+    viewInputsDock_->hide();
+
     // The thermal panel (issue 15) docks at the bottom, opened for scenarios with a network.
     thermal_ = new thermal::ThermalPanel(window);
     thermalDock_ = addDock(thermal_, tr("Thermal"), QStringLiteral("ThermalDock"),
@@ -168,6 +175,7 @@ void WorkbenchPanels::scenarioClosed() {
 
 void WorkbenchPanels::scenarioLoaded() {
     feeder_->setLayout(&worker_->layout(), worker_->epoch(), LayoutStore(worker_->scenario()));
+    viewInputs_->show(feeder_->inputs());
     plotDocks_->setFrameLayout(&worker_->layout());
     serialObc_->setFrameLayout(&worker_->layout());
     thermal_->setFrameLayout(&worker_->layout());

@@ -32,6 +32,7 @@ class PlotPanel;
 class SchedulerPanel;
 class SerialObcPanel;
 class Views3DFeeder;
+class ViewInputsPanel;
 }  // namespace leme::gui::panels
 namespace leme::gui::thermal {
 class ThermalPanel;
@@ -62,6 +63,7 @@ class WorkbenchPanels : public QObject {
     SchedulerPanel* scheduler() const { return scheduler_; }
     SerialObcPanel* serialObc() const { return serialObc_; }
     thermal::ThermalPanel* thermal() const { return thermal_; }
+    ViewInputsPanel* viewInputs() const { return viewInputs_; }
     QDockWidget* thermalDock() const { return thermalDock_; }
     QDockWidget* plotsDock() const;
 
@@ -85,6 +87,8 @@ class WorkbenchPanels : public QObject {
     SchedulerPanel* scheduler_;
     SerialObcPanel* serialObc_;
     thermal::ThermalPanel* thermal_ = nullptr;
+    ViewInputsPanel* viewInputs_ = nullptr;
+    QDockWidget* viewInputsDock_ = nullptr;
     QDockWidget* thermalDock_ = nullptr;
     QDockWidget* serialObcDock_;
     QAction* breakpointsAction_;

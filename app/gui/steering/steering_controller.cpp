@@ -85,8 +85,8 @@ void SteeringController::send(const SteeringCommand& command, int gesture, Answe
         if (answer) answer(result);
         if (!self || !result.ok || !undoable) return;
         // Undo and redo answer through answered(), like any command.
-        self->undo_.push(new SteeringUndoCommand(self->unrecorded_, command, previous, wasForced,
-                                                 {}, gesture));
+        self->undo_.push(
+            new SteeringUndoCommand(self->unrecorded_, command, previous, wasForced, {}, gesture));
     });
 }
 

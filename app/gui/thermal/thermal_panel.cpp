@@ -77,9 +77,9 @@ QString ThermalPanel::nodeAt(const QPoint& point) const {
         const Network& n = networks_[row];
         const QRect r = stripRect(row);
         if (n.kelvin.size() < 2 || !r.contains(point)) continue;
-        const auto k = std::min(n.kelvin.size() - 1,
-                                std::size_t(double(point.x() - r.left()) / r.width() *
-                                            double(n.kelvin.size())));
+        const auto k = std::min(
+            n.kelvin.size() - 1,
+            std::size_t(double(point.x() - r.left()) / r.width() * double(n.kelvin.size())));
         return QStringLiteral("%1[%2]").arg(n.path).arg(k);
     }
     return {};
@@ -141,17 +141,15 @@ void ThermalPanel::paintEvent(QPaintEvent*) {
                                   -metrics.horizontalAdvance(QStringLiteral("0000.0 K ")), 0),
                    gradient);
         p.setPen(palette().windowText().color());
-        p.drawText(scale, Qt::AlignLeft | Qt::AlignVCenter,
-                   tr("%1 K").arg(low, 0, 'f', 1));
-        p.drawText(scale, Qt::AlignRight | Qt::AlignVCenter,
-                   tr("%1 K").arg(low + span, 0, 'f', 1));
+        p.drawText(scale, Qt::AlignLeft | Qt::AlignVCenter, tr("%1 K").arg(low, 0, 'f', 1));
+        p.drawText(scale, Qt::AlignRight | Qt::AlignVCenter, tr("%1 K").arg(low + span, 0, 'f', 1));
     }
     // Heaters, on one line at the bottom.
     int x = kMargin;
     const int y = height() - kMargin - metrics.height();
     for (const Heater& h : heaters_) {
-        const QString text = tr("%1: %2").arg(h.path.section(QLatin1Char('.'), 0, 0),
-                                               h.on ? tr("on") : tr("off"));
+        const QString text =
+            tr("%1: %2").arg(h.path.section(QLatin1Char('.'), 0, 0), h.on ? tr("on") : tr("off"));
         p.setBrush(h.on ? QColor(230, 80, 30) : palette().mid().color());
         p.setPen(Qt::NoPen);
         p.drawEllipse(QRect(x, y + 2, metrics.height() - 4, metrics.height() - 4));
