@@ -1,5 +1,6 @@
-// Kernel overhead: what the scheduler costs per entry point it dispatches, and what a link costs
-// per copy. Targets (issue 2): under 50 ns per dispatch, under 10 ns per scalar link copy.
+// Kernel overhead: what the scheduler costs per entry point it dispatches, what a link costs per
+// copy, what a steering command costs, and what reading a forced output through effective()
+// costs. Targets (issue 2): under 50 ns per dispatch, under 10 ns per scalar link copy.
 //   build/release/bench/bench_kernel
 
 #include <benchmark/benchmark.h>
@@ -109,6 +110,49 @@ void BM_LinkCopyForcedDestination(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_LinkCopyForcedDestination);
+
+// One steering command applied between instants: resolved once (field, element, bytes), applied,
+// journaled. The journal grows, as it does in a session.
+void BM_SteeringSet(benchmark::State& state) {
+    Simulator sim;
+    sim.addModel(std::make_unique<Tiny>("A"));
+    sim.configure();
+    sim.connect();
+    sim.initialise();
+    const SteeringCommand command{SteeringAction::Set, "A.U_Vec", *parseLiteral("[1,2,3]")};
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(sim.execute(command));
+    }
+}
+BENCHMARK(BM_SteeringSet);
+
+// Where a model derives an output from its own output: the effective() read it pays when one of
+// its outputs is forced (unforced, it is one comparison).
+class Deriving : public Model {
+  public:
+    using Model::Model;
+    void publish(Publisher& p) override {
+        p.field("Y_Position", position, {.kind = FieldKind::Output});
+        p.field("Y_Distance", distance, {.kind = FieldKind::Output});
+        p.dependsOn("Y_Distance", {"Y_Position"});
+        p.entryPoint("Step", [this] { distance = effective(position).norm(); }, "distance");
+    }
+    Eigen::Vector3d position{1, 2, 3};
+    double distance = 0.0;
+};
+
+void BM_EffectiveRead(benchmark::State& state) {
+    Simulator sim;
+    auto& m = static_cast<Deriving&>(sim.addModel(std::make_unique<Deriving>("D")));
+    sim.configure();
+    if (state.range(0) != 0) sim.findField("D.Y_Position")->force(*parseLiteral("[0,3,4]"));
+    EntryPoint& step = *sim.findEntryPoint("D.Step");
+    for (auto _ : state) {
+        step.body();
+        benchmark::DoNotOptimize(m.distance);
+    }
+}
+BENCHMARK(BM_EffectiveRead)->Arg(0)->Arg(1);
 
 }  // namespace
 
