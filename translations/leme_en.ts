@@ -24,6 +24,81 @@
     </message>
 </context>
 <context>
+    <name>ViewInputs</name>
+    <message>
+        <source>attitude quaternion, J2000 to body</source>
+        <translation>attitude quaternion, J2000 to body</translation>
+    </message>
+    <message>
+        <source>Sun direction, body frame</source>
+        <translation>Sun direction, body frame</translation>
+    </message>
+    <message>
+        <source>determined Sun direction, body frame</source>
+        <translation>determined Sun direction, body frame</translation>
+    </message>
+    <message>
+        <source>spacecraft position, J2000</source>
+        <translation>spacecraft position, J2000</translation>
+    </message>
+    <message>
+        <source>Sun direction, J2000</source>
+        <translation>Sun direction, J2000</translation>
+    </message>
+    <message>
+        <source>wing 1 angle</source>
+        <translation>wing 1 angle</translation>
+    </message>
+    <message>
+        <source>wing 1 offset</source>
+        <translation>wing 1 offset</translation>
+    </message>
+    <message>
+        <source>wing 1 width</source>
+        <translation>wing 1 width</translation>
+    </message>
+    <message>
+        <source>wing 1 height</source>
+        <translation>wing 1 height</translation>
+    </message>
+    <message>
+        <source>wing 1 side</source>
+        <translation>wing 1 side</translation>
+    </message>
+    <message>
+        <source>wing 2 angle</source>
+        <translation>wing 2 angle</translation>
+    </message>
+    <message>
+        <source>wing 2 offset</source>
+        <translation>wing 2 offset</translation>
+    </message>
+    <message>
+        <source>wing 2 width</source>
+        <translation>wing 2 width</translation>
+    </message>
+    <message>
+        <source>wing 2 height</source>
+        <translation>wing 2 height</translation>
+    </message>
+    <message>
+        <source>wing 2 side</source>
+        <translation>wing 2 side</translation>
+    </message>
+    <message>
+        <source>no field %1</source>
+        <translation>no field %1</translation>
+    </message>
+    <message>
+        <source>%1 has %2 elements, %3 needed</source>
+        <translation>%1 has %2 elements, %3 needed</translation>
+    </message>
+    <message>
+        <source>coarse Sun sensors (prefix of CSS1..CSS8)</source>
+        <translation>coarse Sun sensors (prefix of CSS1..CSS8)</translation>
+    </message>
+</context>
+<context>
     <name>leme::gui::HistoryPanel</name>
     <message>
         <source>Node</source>
@@ -631,8 +706,64 @@
         <translation>the field %1 is not in the frames</translation>
     </message>
     <message>
-        <source>the widget %1 cannot be bound yet</source>
-        <translation>the widget %1 cannot be bound yet</translation>
+        <source>%1 steers one field; %2 is a model</source>
+        <translation>%1 steers one field; %2 is a model</translation>
+    </message>
+    <message>
+        <source>%1: the %2 of %3 could be any of %4</source>
+        <translation>%1: the %2 of %3 could be any of %4</translation>
+    </message>
+    <message>
+        <source>%1 needs a field %2 (or ending in _%2) in %3</source>
+        <translation>%1 needs a field %2 (or ending in _%2) in %3</translation>
+    </message>
+    <message>
+        <source> or </source>
+        <translation> or </translation>
+    </message>
+    <message>
+        <source>%1: %2 %3</source>
+        <translation>%1: %2 %3</translation>
+    </message>
+    <message>
+        <source>no widget type '%1'</source>
+        <translation>no widget type '%1'</translation>
+    </message>
+    <message>
+        <source>a binding to the fields of %1 takes no scale, bias, limits or threshold</source>
+        <translation>a binding to the fields of %1 takes no scale, bias, limits or threshold</translation>
+    </message>
+    <message>
+        <source>no entry point %1 to trigger</source>
+        <translation>no entry point %1 to trigger</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1: %2, then %3</source>
+        <translation>%1: %2, then %3</translation>
+    </message>
+    <message>
+        <source>the widget %1 cannot be bound: it declares no USER property (the steering contract of widgets/steering_value.h)</source>
+        <translation>the widget %1 cannot be bound: it declares no USER property (the steering contract of widgets/steering_value.h)</translation>
+    </message>
+    <message>
+        <source>the widget %1 cannot be bound: its USER property %2 is a %3, not a QList&lt;double&gt;</source>
+        <translation>the widget %1 cannot be bound: its USER property %2 is a %3, not a QList&lt;double&gt;</translation>
+    </message>
+    <message>
+        <source>the widget %1 cannot be bound: its USER property %2 needs READ, WRITE and NOTIFY</source>
+        <translation>the widget %1 cannot be bound: its USER property %2 needs READ, WRITE and NOTIFY</translation>
+    </message>
+    <message>
+        <source>the widget %1 steers %2 numbers, %3 has %4</source>
+        <translation>the widget %1 steers %2 numbers, %3 has %4</translation>
+    </message>
+    <message>
+        <source>the widget %1 cannot be bound: its dragging property is not a readable bool</source>
+        <translation>the widget %1 cannot be bound: its dragging property is not a readable bool</translation>
     </message>
 </context>
 <context>
@@ -712,6 +843,14 @@
     <message>
         <source>Fields a %1 can steer</source>
         <translation>Fields a %1 can steer</translation>
+    </message>
+    <message>
+        <source>%1 (model): %2</source>
+        <translation>%1 (model): %2</translation>
+    </message>
+    <message>
+        <source>%1 (model): %2, then %3</source>
+        <translation>%1 (model): %2, then %3</translation>
     </message>
 </context>
 <context>
@@ -1044,6 +1183,33 @@ received  %2</translation>
     </message>
 </context>
 <context>
+    <name>leme::gui::panels::ViewInputsPanel</name>
+    <message>
+        <source>Input</source>
+        <translation>Input</translation>
+    </message>
+    <message>
+        <source>What</source>
+        <translation>What</translation>
+    </message>
+    <message>
+        <source>Field</source>
+        <translation>Field</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <source>A scenario names these fields in its workbench.ini, section [views] (key = input).</source>
+        <translation>A scenario names these fields in its workbench.ini, section [views] (key = input).</translation>
+    </message>
+    <message>
+        <source>fed</source>
+        <translation>fed</translation>
+    </message>
+</context>
+<context>
     <name>leme::gui::panels::WorkbenchPanels</name>
     <message>
         <source>Attitude</source>
@@ -1068,6 +1234,53 @@ received  %2</translation>
     <message>
         <source>Serial OBC</source>
         <translation>Serial OBC</translation>
+    </message>
+    <message>
+        <source>View inputs</source>
+        <translation>View inputs</translation>
+    </message>
+    <message>
+        <source>Thermal</source>
+        <translation>Thermal</translation>
+    </message>
+    <message>
+        <source>Breakpoint on %1</source>
+        <translation>Breakpoint on %1</translation>
+    </message>
+    <message>
+        <source>Rule (PATH OP VALUE with OP one of &lt; &lt;= &gt; &gt;= == != crosses, or PATH changes; ';' between rules):</source>
+        <translation>Rule (PATH OP VALUE with OP one of &lt; &lt;= &gt; &gt;= == != crosses, or PATH changes; ';' between rules):</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::thermal::ThermalPanel</name>
+    <message>
+        <source>Click a node of a strip to plot its temperature</source>
+        <translation>Click a node of a strip to plot its temperature</translation>
+    </message>
+    <message>
+        <source>This scenario has no thermal network.</source>
+        <translation>This scenario has no thermal network.</translation>
+    </message>
+    <message>
+        <source>%1 K (%2 °C)</source>
+        <translation>%1 K (%2 °C)</translation>
+    </message>
+    <message>
+        <source>%1 K</source>
+        <translation>%1 K</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>on</source>
+        <translation>on</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>off</translation>
     </message>
 </context>
 <context>
@@ -1404,6 +1617,14 @@ Affects, directly or through links:
     <message>
         <source>Unlink</source>
         <translation>Unlink</translation>
+    </message>
+    <message>
+        <source>Bind a widget…</source>
+        <translation>Bind a widget…</translation>
+    </message>
+    <message>
+        <source>Add a breakpoint…</source>
+        <translation>Add a breakpoint…</translation>
     </message>
 </context>
 <context>

@@ -24,6 +24,81 @@
     </message>
 </context>
 <context>
+    <name>ViewInputs</name>
+    <message>
+        <source>attitude quaternion, J2000 to body</source>
+        <translation>quatérnion de atitude, J2000 para o corpo</translation>
+    </message>
+    <message>
+        <source>Sun direction, body frame</source>
+        <translation>direção do Sol, referencial do corpo</translation>
+    </message>
+    <message>
+        <source>determined Sun direction, body frame</source>
+        <translation>direção do Sol determinada, referencial do corpo</translation>
+    </message>
+    <message>
+        <source>spacecraft position, J2000</source>
+        <translation>posição do satélite, J2000</translation>
+    </message>
+    <message>
+        <source>Sun direction, J2000</source>
+        <translation>direção do Sol, J2000</translation>
+    </message>
+    <message>
+        <source>wing 1 angle</source>
+        <translation>ângulo da asa 1</translation>
+    </message>
+    <message>
+        <source>wing 1 offset</source>
+        <translation>afastamento da asa 1</translation>
+    </message>
+    <message>
+        <source>wing 1 width</source>
+        <translation>largura da asa 1</translation>
+    </message>
+    <message>
+        <source>wing 1 height</source>
+        <translation>altura da asa 1</translation>
+    </message>
+    <message>
+        <source>wing 1 side</source>
+        <translation>lado da asa 1</translation>
+    </message>
+    <message>
+        <source>wing 2 angle</source>
+        <translation>ângulo da asa 2</translation>
+    </message>
+    <message>
+        <source>wing 2 offset</source>
+        <translation>afastamento da asa 2</translation>
+    </message>
+    <message>
+        <source>wing 2 width</source>
+        <translation>largura da asa 2</translation>
+    </message>
+    <message>
+        <source>wing 2 height</source>
+        <translation>altura da asa 2</translation>
+    </message>
+    <message>
+        <source>wing 2 side</source>
+        <translation>lado da asa 2</translation>
+    </message>
+    <message>
+        <source>no field %1</source>
+        <translation>não há o campo %1</translation>
+    </message>
+    <message>
+        <source>%1 has %2 elements, %3 needed</source>
+        <translation>%1 tem %2 elementos, %3 necessários</translation>
+    </message>
+    <message>
+        <source>coarse Sun sensors (prefix of CSS1..CSS8)</source>
+        <translation>sensores solares grosseiros (prefixo de CSS1..CSS8)</translation>
+    </message>
+</context>
+<context>
     <name>leme::gui::HistoryPanel</name>
     <message>
         <source>Node</source>
@@ -631,8 +706,64 @@
         <translation>o campo %1 não está nos quadros</translation>
     </message>
     <message>
-        <source>the widget %1 cannot be bound yet</source>
-        <translation>o widget %1 ainda não pode ser vinculado</translation>
+        <source>%1 steers one field; %2 is a model</source>
+        <translation>%1 controla um campo; %2 é um modelo</translation>
+    </message>
+    <message>
+        <source>%1: the %2 of %3 could be any of %4</source>
+        <translation>%1: o %2 de %3 pode ser qualquer um de %4</translation>
+    </message>
+    <message>
+        <source>%1 needs a field %2 (or ending in _%2) in %3</source>
+        <translation>%1 precisa de um campo %2 (ou terminado em _%2) em %3</translation>
+    </message>
+    <message>
+        <source> or </source>
+        <translation> ou </translation>
+    </message>
+    <message>
+        <source>%1: %2 %3</source>
+        <translation>%1: %2 %3</translation>
+    </message>
+    <message>
+        <source>no widget type '%1'</source>
+        <translation>não há o tipo de widget '%1'</translation>
+    </message>
+    <message>
+        <source>a binding to the fields of %1 takes no scale, bias, limits or threshold</source>
+        <translation>um vínculo aos campos de %1 não aceita escala, deslocamento, limites nem limiar</translation>
+    </message>
+    <message>
+        <source>no entry point %1 to trigger</source>
+        <translation>não há o ponto de entrada %1 a disparar</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1: %2, then %3</source>
+        <translation>%1: %2, depois %3</translation>
+    </message>
+    <message>
+        <source>the widget %1 cannot be bound: it declares no USER property (the steering contract of widgets/steering_value.h)</source>
+        <translation>o widget %1 não pode ser vinculado: não declara uma propriedade USER (o contrato de controle de widgets/steering_value.h)</translation>
+    </message>
+    <message>
+        <source>the widget %1 cannot be bound: its USER property %2 is a %3, not a QList&lt;double&gt;</source>
+        <translation>o widget %1 não pode ser vinculado: sua propriedade USER %2 é um %3, não um QList&lt;double&gt;</translation>
+    </message>
+    <message>
+        <source>the widget %1 cannot be bound: its USER property %2 needs READ, WRITE and NOTIFY</source>
+        <translation>o widget %1 não pode ser vinculado: sua propriedade USER %2 precisa de READ, WRITE e NOTIFY</translation>
+    </message>
+    <message>
+        <source>the widget %1 steers %2 numbers, %3 has %4</source>
+        <translation>o widget %1 controla %2 números, %3 tem %4</translation>
+    </message>
+    <message>
+        <source>the widget %1 cannot be bound: its dragging property is not a readable bool</source>
+        <translation>o widget %1 não pode ser vinculado: sua propriedade dragging não é um bool legível</translation>
     </message>
 </context>
 <context>
@@ -712,6 +843,14 @@
     <message>
         <source>Fields a %1 can steer</source>
         <translation>Campos que um %1 pode controlar</translation>
+    </message>
+    <message>
+        <source>%1 (model): %2</source>
+        <translation>%1 (modelo): %2</translation>
+    </message>
+    <message>
+        <source>%1 (model): %2, then %3</source>
+        <translation>%1 (modelo): %2, depois %3</translation>
     </message>
 </context>
 <context>
@@ -1044,6 +1183,33 @@ recebido  %2</translation>
     </message>
 </context>
 <context>
+    <name>leme::gui::panels::ViewInputsPanel</name>
+    <message>
+        <source>Input</source>
+        <translation>Entrada</translation>
+    </message>
+    <message>
+        <source>What</source>
+        <translation>O quê</translation>
+    </message>
+    <message>
+        <source>Field</source>
+        <translation>Campo</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Estado</translation>
+    </message>
+    <message>
+        <source>A scenario names these fields in its workbench.ini, section [views] (key = input).</source>
+        <translation>Um cenário nomeia estes campos no seu workbench.ini, seção [views] (chave = entrada).</translation>
+    </message>
+    <message>
+        <source>fed</source>
+        <translation>alimentada</translation>
+    </message>
+</context>
+<context>
     <name>leme::gui::panels::WorkbenchPanels</name>
     <message>
         <source>Attitude</source>
@@ -1068,6 +1234,53 @@ recebido  %2</translation>
     <message>
         <source>Serial OBC</source>
         <translation>OBC serial</translation>
+    </message>
+    <message>
+        <source>View inputs</source>
+        <translation>Entradas das vistas</translation>
+    </message>
+    <message>
+        <source>Thermal</source>
+        <translation>Térmico</translation>
+    </message>
+    <message>
+        <source>Breakpoint on %1</source>
+        <translation>Ponto de parada em %1</translation>
+    </message>
+    <message>
+        <source>Rule (PATH OP VALUE with OP one of &lt; &lt;= &gt; &gt;= == != crosses, or PATH changes; ';' between rules):</source>
+        <translation>Regra (CAMINHO OP VALOR com OP um de &lt; &lt;= &gt; &gt;= == != crosses, ou CAMINHO changes; ';' entre regras):</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::thermal::ThermalPanel</name>
+    <message>
+        <source>Click a node of a strip to plot its temperature</source>
+        <translation>Clique num nó de uma faixa para traçar sua temperatura</translation>
+    </message>
+    <message>
+        <source>This scenario has no thermal network.</source>
+        <translation>Este cenário não tem rede térmica.</translation>
+    </message>
+    <message>
+        <source>%1 K (%2 °C)</source>
+        <translation>%1 K (%2 °C)</translation>
+    </message>
+    <message>
+        <source>%1 K</source>
+        <translation>%1 K</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>on</source>
+        <translation>ligado</translation>
+    </message>
+    <message>
+        <source>off</source>
+        <translation>desligado</translation>
     </message>
 </context>
 <context>
@@ -1404,6 +1617,14 @@ Afeta, diretamente ou por ligações:
     <message>
         <source>Unlink</source>
         <translation>Desligar</translation>
+    </message>
+    <message>
+        <source>Bind a widget…</source>
+        <translation>Ligar um widget…</translation>
+    </message>
+    <message>
+        <source>Add a breakpoint…</source>
+        <translation>Adicionar um ponto de parada…</translation>
     </message>
 </context>
 <context>

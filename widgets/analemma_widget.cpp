@@ -47,6 +47,13 @@ AnalemmaWidget::AnalemmaWidget(QWidget* parent)
     dateTime_ = QDateTime(QDate(year_, 3, 20), timeOfDay_, Qt::UTC);
     recomputeCurve();
     showDateTime();
+    connect(this, &AnalemmaWidget::valueChanged, this,
+            [this] { Q_EMIT steeringValueChanged(steeringValue()); });
+}
+
+void AnalemmaWidget::setSteeringValue(const QList<double>& value) {
+    Vec3 v;
+    if (fromSteeringList(value, v)) setValue(v);
 }
 
 QList<ValueSignature> AnalemmaWidget::acceptedValues() {

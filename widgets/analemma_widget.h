@@ -19,6 +19,9 @@ namespace leme::widgets {
 
 class AnalemmaWidget : public QWidget {
     Q_OBJECT
+    Q_PROPERTY(QList<double> steeringValue READ steeringValue WRITE setSteeringValue NOTIFY
+                   steeringValueChanged USER true)
+    Q_PROPERTY(bool dragging READ isDragging)
   public:
     explicit AnalemmaWidget(QWidget* parent = nullptr);
 
@@ -37,6 +40,10 @@ class AnalemmaWidget : public QWidget {
     Vec3 value() const;
 
     bool isDragging() const { return dragging_; }
+
+    /// The steering contract (steering_value.h): the value as the Sun position x, y, z (m).
+    QList<double> steeringValue() const { return steeringList(value()); }
+    void setSteeringValue(const QList<double>& value);
 
     /// Where the analemma is plotted, and the screen point of a day on it.
     QRectF plotArea() const;
@@ -57,6 +64,7 @@ class AnalemmaWidget : public QWidget {
     /// Geocentric Sun position in metres, for each user pick.
     void valueChanged(const leme::widgets::Vec3& position);
     void editingFinished();
+    void steeringValueChanged(const QList<double>& value);
 
   protected:
     void paintEvent(QPaintEvent* event) override;

@@ -41,6 +41,12 @@ IrradianceWidget::IrradianceWidget(QWidget* parent)
         Q_EMIT editingFinished();
     });
     recompute();
+    connect(this, &IrradianceWidget::valueChanged, this,
+            [this] { Q_EMIT steeringValueChanged(steeringValue()); });
+}
+
+void IrradianceWidget::setSteeringValue(const QList<double>& value) {
+    if (value.size() == 1) setValue(value.front());
 }
 
 QList<ValueSignature> IrradianceWidget::acceptedValues() {

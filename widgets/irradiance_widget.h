@@ -17,6 +17,9 @@ namespace leme::widgets {
 
 class IrradianceWidget : public QWidget {
     Q_OBJECT
+    Q_PROPERTY(QList<double> steeringValue READ steeringValue WRITE setSteeringValue NOTIFY
+                   steeringValueChanged USER true)
+    Q_PROPERTY(bool dragging READ isDragging)
   public:
     explicit IrradianceWidget(QWidget* parent = nullptr);
 
@@ -43,6 +46,10 @@ class IrradianceWidget : public QWidget {
     QList<QDate> datesAtLevel() const;
 
     bool isDragging() const { return dragging_; }
+
+    /// The steering contract (steering_value.h): the value as the distance (m).
+    QList<double> steeringValue() const { return steeringList(value()); }
+    void setSteeringValue(const QList<double>& value);
     QRectF plotArea() const;
     /// Screen height of a level in the plot.
     double yForLevel(double wattsPerSquareMetre) const;
@@ -60,6 +67,7 @@ class IrradianceWidget : public QWidget {
     void valueChanged(double metres);
     void levelChanged(double wattsPerSquareMetre);
     void editingFinished();
+    void steeringValueChanged(const QList<double>& value);
 
   protected:
     void paintEvent(QPaintEvent* event) override;

@@ -18,6 +18,25 @@ constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;
 KnobWidget::KnobWidget(QWidget* parent) : QWidget(parent) {
     setFocusPolicy(Qt::StrongFocus);
     setUnit(QStringLiteral("°"));
+    connect(this, &KnobWidget::valueChanged, this,
+            [this] { Q_EMIT steeringValueChanged(steeringValue()); });
+}
+
+void KnobWidget::setSteeringValue(const QList<double>& value) {
+    if (value.size() == 1) setValue(value.front());
+}
+
+void KnobWidget::setSteeringField(const SteeringField& field) {
+    steeringField_ = field;
+    if (field.unit == QLatin1String("rad")) {
+        setRange(0.0, 2.0 * std::numbers::pi);
+        setSingleStep(0.01);
+        setDecimals(3);
+    } else if (field.isBounded()) {
+        setRange(field.minimum, field.maximum);
+        setWrapping(false);
+    }
+    setUnit(field.unit);
 }
 
 QList<ValueSignature> KnobWidget::acceptedValues() {

@@ -12,6 +12,10 @@ namespace leme::widgets {
 
 class KnobWidget : public QWidget {
     Q_OBJECT
+    Q_PROPERTY(QList<double> steeringValue READ steeringValue WRITE setSteeringValue NOTIFY
+                   steeringValueChanged USER true)
+    Q_PROPERTY(bool dragging READ isDragging)
+    Q_PROPERTY(leme::widgets::SteeringField steeringField READ steeringField WRITE setSteeringField)
   public:
     explicit KnobWidget(QWidget* parent = nullptr);
 
@@ -42,6 +46,14 @@ class KnobWidget : public QWidget {
 
     bool isDragging() const { return dragging_; }
 
+    /// The steering contract (steering_value.h): the value as one number.
+    QList<double> steeringValue() const { return steeringList(value_); }
+    void setSteeringValue(const QList<double>& value);
+    /// A field in radians makes the knob an angle over [0, 2 pi), wrapping; a bounded field
+    /// sets the range (no wrapping); the unit is the field's.
+    SteeringField steeringField() const { return steeringField_; }
+    void setSteeringField(const SteeringField& field);
+
     /// Angle of the pointer for a value, in degrees clockwise from 12 o'clock.
     double pointerAngle(double value) const;
     /// The screen point at `angle` (degrees clockwise from 12 o'clock), `fraction` of the radius
@@ -58,6 +70,7 @@ class KnobWidget : public QWidget {
   Q_SIGNALS:
     void valueChanged(double value);
     void editingFinished();
+    void steeringValueChanged(const QList<double>& value);
 
   protected:
     void paintEvent(QPaintEvent* event) override;
@@ -84,6 +97,7 @@ class KnobWidget : public QWidget {
     bool fineStepSet_ = false;
     int decimals_ = 2;
     QString unit_;
+    SteeringField steeringField_;
 
     bool dragging_ = false;
     double dragLastAngle_ = 0.0;

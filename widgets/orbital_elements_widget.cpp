@@ -97,10 +97,33 @@ OrbitalElementsWidget::OrbitalElementsWidget(QWidget* parent)
     grabGesture(Qt::PanGesture);
     elements_ = fitted(elements_);
     showElements();
+    connect(this, &OrbitalElementsWidget::valueChanged, this,
+            [this] { Q_EMIT steeringValueChanged(steeringValue()); });
 }
 
 QList<ValueSignature> OrbitalElementsWidget::acceptedValues() {
     return {{ValueKind::DoubleArray, 6, {}}};
+}
+
+ModelSignature OrbitalElementsWidget::acceptedModel() {
+    const ValueSignature length{ValueKind::Double, 1, {dimension::kLength}};
+    const ValueSignature number{ValueKind::Double, 1, {dimension::kDimensionless}};
+    return {{{{QStringLiteral("SemiMajorAxis")}, length},
+             {{QStringLiteral("Eccentricity")}, number},
+             {{QStringLiteral("Inclination")}, number},
+             {{QStringLiteral("RAAN"), QStringLiteral("RightAscensionOfAscendingNode")}, number},
+             {{QStringLiteral("ArgPerigee"), QStringLiteral("ArgumentOfPerigee")}, number},
+             {{QStringLiteral("MeanAnomaly")}, number}},
+            {QStringLiteral("UpdateStateVector")}};
+}
+
+bool OrbitalElementsWidget::isDragging() const {
+    return drag_ != Drag::None || touchGesture_ || meanAnomalyKnob_->isDragging();
+}
+
+void OrbitalElementsWidget::setSteeringValue(const QList<double>& value) {
+    std::array<double, 6> elements{};
+    if (fromSteeringList(value, elements)) setValue(KeplerianElements::fromArray(elements));
 }
 
 KeplerianElements OrbitalElementsWidget::fitted(KeplerianElements elements) {
@@ -114,7 +137,7 @@ KeplerianElements OrbitalElementsWidget::fitted(KeplerianElements elements) {
 }
 
 void OrbitalElementsWidget::setValue(const KeplerianElements& elements) {
-    if (isDragging() || meanAnomalyKnob_->isDragging()) return;
+    if (isDragging()) return;
     elements_ = fitted(elements);
     fitScale();
     showElements();
@@ -394,6 +417,7 @@ bool OrbitalElementsWidget::handleGesture(QGestureEvent* event) {
         finished = finished || pan->state() == Qt::GestureFinished;
         event->accept(pan);
     }
+    touchGesture_ = !finished;
     applyUserEdit(changed);
     if (finished) Q_EMIT editingFinished();
     return true;

@@ -27,15 +27,27 @@ class KnobWidget;
 
 class OrbitalElementsWidget : public QWidget {
     Q_OBJECT
+    Q_PROPERTY(QList<double> steeringValue READ steeringValue WRITE setSteeringValue NOTIFY
+                   steeringValueChanged USER true)
+    Q_PROPERTY(bool dragging READ isDragging)
   public:
     explicit OrbitalElementsWidget(QWidget* parent = nullptr);
 
     /// A 6-element double array: a, e, i, RAAN, argument of perigee, mean anomaly.
     static QList<ValueSignature> acceptedValues();
+    /// Or the six fields of a model, then its UpdateStateVector (SCDynamics: SCDyn_P_SemiMajorAxis,
+    /// _Eccentricity, _Inclination, _RAAN, _ArgPerigee, _MeanAnomaly).
+    static ModelSignature acceptedModel();
 
     KeplerianElements value() const { return elements_; }
 
-    bool isDragging() const { return drag_ != Drag::None; }
+    /// A drag on the drawing, on the mean-anomaly knob or a touch gesture is in progress.
+    bool isDragging() const;
+
+    /// The steering contract (steering_value.h): a, e, i, RAAN, argument of perigee, mean
+    /// anomaly (m, rad).
+    QList<double> steeringValue() const { return steeringList(elements_.toArray()); }
+    void setSteeringValue(const QList<double>& value);
 
     /// Geometry of the drawing, in widget coordinates.
     QRectF orbitArea() const;
@@ -58,6 +70,7 @@ class OrbitalElementsWidget : public QWidget {
   Q_SIGNALS:
     void valueChanged(const leme::widgets::KeplerianElements& elements);
     void editingFinished();
+    void steeringValueChanged(const QList<double>& value);
 
   protected:
     bool event(QEvent* event) override;
@@ -85,6 +98,7 @@ class OrbitalElementsWidget : public QWidget {
     double pixelsPerMetre_ = 1e-4;  // frozen during a drag, so the orbit visibly stretches
 
     Drag drag_ = Drag::None;
+    bool touchGesture_ = false;  // a pinch or pan has started and not finished
     QPointF pressPosition_;
     KeplerianElements pressElements_;
 

@@ -61,6 +61,13 @@ QuaternionWidget::QuaternionWidget(QWidget* parent)
     layout->addStretch(1);  // the trackball is painted above the fields
     layout->addWidget(fieldPanel_);
     showValueInFields();
+    connect(this, &QuaternionWidget::valueChanged, this,
+            [this] { Q_EMIT steeringValueChanged(steeringValue()); });
+}
+
+void QuaternionWidget::setSteeringValue(const QList<double>& value) {
+    Quat q;
+    if (fromSteeringList(value, q)) setValue(q);
 }
 
 QList<ValueSignature> QuaternionWidget::acceptedValues() {

@@ -17,6 +17,9 @@ namespace leme::widgets {
 
 class QuaternionWidget : public QWidget {
     Q_OBJECT
+    Q_PROPERTY(QList<double> steeringValue READ steeringValue WRITE setSteeringValue NOTIFY
+                   steeringValueChanged USER true)
+    Q_PROPERTY(bool dragging READ isDragging)
   public:
     explicit QuaternionWidget(QWidget* parent = nullptr);
 
@@ -28,6 +31,10 @@ class QuaternionWidget : public QWidget {
     Euler321 euler() const { return toEuler321(value_); }
 
     bool isDragging() const { return dragging_; }
+
+    /// The steering contract (steering_value.h): the value as x, y, z, w.
+    QList<double> steeringValue() const { return steeringList(value_); }
+    void setSteeringValue(const QList<double>& value);
 
     /// Where the trackball is drawn, in widget coordinates.
     QRectF trackballArea() const;
@@ -44,6 +51,7 @@ class QuaternionWidget : public QWidget {
     /// Emitted for every change the user makes (always normalised), never for setValue().
     void valueChanged(const leme::widgets::Quat& value);
     void editingFinished();
+    void steeringValueChanged(const QList<double>& value);
 
   protected:
     void paintEvent(QPaintEvent* event) override;

@@ -39,6 +39,32 @@ SliderWidget::SliderWidget(QWidget* parent)
         Q_EMIT editingFinished();
     });
     setRange(0.0, 100.0);
+    connect(this, &SliderWidget::valueChanged, this,
+            [this] { Q_EMIT steeringValueChanged(steeringValue()); });
+}
+
+void SliderWidget::setSteeringValue(const QList<double>& value) {
+    if (value.size() == 1) setValue(value.front());
+}
+
+void SliderWidget::setSteeringField(const SteeringField& field) {
+    steeringField_ = field;
+    if (field.isBounded()) {
+        setRange(field.minimum, field.maximum);
+    } else {
+        // An open side reaches twice the present value's size (1 for zero), so the value is
+        // inside the range and not clamped to the default [0, 100].
+        const double present = field.value.size() == 1 ? field.value.front() : 0.0;
+        const double reach =
+            present != 0.0 && std::isfinite(present) ? 2.0 * std::abs(present) : 1.0;
+        const double low = std::isfinite(field.minimum) ? field.minimum
+                           : present < 0.0              ? -reach
+                                                        : 0.0;
+        const double high =
+            std::isfinite(field.maximum) ? field.maximum : std::max(reach, low + reach);
+        setRange(low, high);
+    }
+    setUnit(field.unit);
 }
 
 QList<ValueSignature> SliderWidget::acceptedValues() {

@@ -15,6 +15,10 @@ namespace leme::widgets {
 
 class SliderWidget : public QWidget {
     Q_OBJECT
+    Q_PROPERTY(QList<double> steeringValue READ steeringValue WRITE setSteeringValue NOTIFY
+                   steeringValueChanged USER true)
+    Q_PROPERTY(bool dragging READ isDragging)
+    Q_PROPERTY(leme::widgets::SteeringField steeringField READ steeringField WRITE setSteeringField)
   public:
     explicit SliderWidget(QWidget* parent = nullptr);
 
@@ -32,6 +36,13 @@ class SliderWidget : public QWidget {
 
     bool isDragging() const;
 
+    /// The steering contract (steering_value.h): the value as one number.
+    QList<double> steeringValue() const { return steeringList(value_); }
+    void setSteeringValue(const QList<double>& value);
+    /// A bounded field sets the range; the unit is the field's.
+    SteeringField steeringField() const { return steeringField_; }
+    void setSteeringField(const SteeringField& field);
+
     /// Positions across the slider's travel (for the slider's own integer steps).
     static constexpr int kSliderSteps = 10000;
 
@@ -47,6 +58,7 @@ class SliderWidget : public QWidget {
   Q_SIGNALS:
     void valueChanged(double value);
     void editingFinished();
+    void steeringValueChanged(const QList<double>& value);
 
   private:
     void applyUserEdit(double value);
@@ -56,6 +68,7 @@ class SliderWidget : public QWidget {
     double minimum_ = 0.0;
     double maximum_ = 100.0;
     double value_ = 0.0;
+    SteeringField steeringField_;
 
     QLabel* label_;
     QSlider* slider_;

@@ -15,6 +15,12 @@ ToggleWidget::ToggleWidget(QWidget* parent)
     : QWidget(parent), onText_(tr("On")), offText_(tr("Off")) {
     setFocusPolicy(Qt::StrongFocus);
     setCursor(Qt::PointingHandCursor);
+    connect(this, &ToggleWidget::valueChanged, this,
+            [this] { Q_EMIT steeringValueChanged(steeringValue()); });
+}
+
+void ToggleWidget::setSteeringValue(const QList<double>& value) {
+    if (value.size() == 1) setValue(value.front() != 0.0);
 }
 
 QList<ValueSignature> ToggleWidget::acceptedValues() { return {{ValueKind::Bool, 1, {}}}; }
@@ -69,8 +75,26 @@ void ToggleWidget::mouseReleaseEvent(QMouseEvent* event) {
         toggleByUser();
 }
 
+namespace {
+bool isFlipKey(const QKeyEvent& event) {
+    return (event.modifiers() & ~Qt::KeypadModifier) == Qt::NoModifier &&
+           (event.key() == Qt::Key_Space || event.key() == Qt::Key_Return ||
+            event.key() == Qt::Key_Enter);
+}
+}  // namespace
+
+bool ToggleWidget::event(QEvent* event) {
+    // Focused, the toggle takes Space and Enter even where a window uses them as shortcuts
+    // (Leme's Run/Hold is Space).
+    if (event->type() == QEvent::ShortcutOverride && isFlipKey(*static_cast<QKeyEvent*>(event))) {
+        event->accept();
+        return true;
+    }
+    return QWidget::event(event);
+}
+
 void ToggleWidget::keyPressEvent(QKeyEvent* event) {
-    if (event->key() == Qt::Key_Space || event->key() == Qt::Key_Return) {
+    if (isFlipKey(*event)) {
         toggleByUser();
         return;
     }

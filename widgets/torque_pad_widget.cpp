@@ -35,6 +35,13 @@ TorquePadWidget::TorquePadWidget(QWidget* parent)
         if (!latched && !isDragging()) applyUserEdit({0.0, 0.0, 0.0});
     });
     showReadout();
+    connect(this, &TorquePadWidget::valueChanged, this,
+            [this] { Q_EMIT steeringValueChanged(steeringValue()); });
+}
+
+void TorquePadWidget::setSteeringValue(const QList<double>& value) {
+    Vec3 v;
+    if (fromSteeringList(value, v)) setValue(v);
 }
 
 QList<ValueSignature> TorquePadWidget::acceptedValues() {

@@ -16,6 +16,9 @@ namespace leme::widgets {
 
 class TorquePadWidget : public QWidget {
     Q_OBJECT
+    Q_PROPERTY(QList<double> steeringValue READ steeringValue WRITE setSteeringValue NOTIFY
+                   steeringValueChanged USER true)
+    Q_PROPERTY(bool dragging READ isDragging)
   public:
     explicit TorquePadWidget(QWidget* parent = nullptr);
 
@@ -36,6 +39,10 @@ class TorquePadWidget : public QWidget {
 
     bool isDragging() const { return drag_ != Drag::None; }
 
+    /// The steering contract (steering_value.h): the value as x, y, z (N m).
+    QList<double> steeringValue() const { return steeringList(value_); }
+    void setSteeringValue(const QList<double>& value);
+
     QRectF padArea() const;
     QRectF thirdAxisArea() const;
 
@@ -49,6 +56,7 @@ class TorquePadWidget : public QWidget {
   Q_SIGNALS:
     void valueChanged(const leme::widgets::Vec3& torque);
     void editingFinished();
+    void steeringValueChanged(const QList<double>& value);
 
   protected:
     void paintEvent(QPaintEvent* event) override;

@@ -6,6 +6,7 @@
 #include <QMouseEvent>
 #include <QPainter>
 #include <QVBoxLayout>
+#include <cmath>
 
 #include "sphere_painter.h"
 
@@ -63,6 +64,21 @@ Vector3DWidget::Vector3DWidget(QWidget* parent)
         connect(field, &QDoubleSpinBox::valueChanged, this, &Vector3DWidget::onFieldEdited);
     setMouseTracking(false);
     setScale(1.0);
+    connect(this, &Vector3DWidget::valueChanged, this,
+            [this] { Q_EMIT steeringValueChanged(steeringValue()); });
+}
+
+void Vector3DWidget::setSteeringValue(const QList<double>& value) {
+    Vec3 v;
+    if (fromSteeringList(value, v)) setValue(v);
+}
+
+void Vector3DWidget::setSteeringField(const SteeringField& field) {
+    steeringField_ = field;
+    if (field.value.size() == 3) {
+        const double length = std::hypot(field.value[0], field.value[1], field.value[2]);
+        if (length > 0.0 && std::isfinite(length)) setScale(length, field.unit);
+    }
 }
 
 QList<ValueSignature> Vector3DWidget::acceptedValues() {

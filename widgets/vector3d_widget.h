@@ -16,6 +16,10 @@ namespace leme::widgets {
 
 class Vector3DWidget : public QWidget {
     Q_OBJECT
+    Q_PROPERTY(QList<double> steeringValue READ steeringValue WRITE setSteeringValue NOTIFY
+                   steeringValueChanged USER true)
+    Q_PROPERTY(bool dragging READ isDragging)
+    Q_PROPERTY(leme::widgets::SteeringField steeringField READ steeringField WRITE setSteeringField)
   public:
     explicit Vector3DWidget(QWidget* parent = nullptr);
 
@@ -37,6 +41,13 @@ class Vector3DWidget : public QWidget {
 
     bool isDragging() const { return drag_ != Drag::None; }
 
+    /// The steering contract (steering_value.h): the value as x, y, z.
+    QList<double> steeringValue() const { return steeringList(value_); }
+    void setSteeringValue(const QList<double>& value);
+    /// A magnitude of 1 becomes the field's present length, in its unit (1 AU for the Sun).
+    SteeringField steeringField() const { return steeringField_; }
+    void setSteeringField(const SteeringField& field);
+
     /// Where the unit sphere is drawn, in widget coordinates.
     QRectF sphereArea() const;
     /// Screen position of the arrow tip.
@@ -55,6 +66,7 @@ class Vector3DWidget : public QWidget {
     void valueChanged(const leme::widgets::Vec3& value);
     /// The user released the arrow or committed a field.
     void editingFinished();
+    void steeringValueChanged(const QList<double>& value);
 
   protected:
     void paintEvent(QPaintEvent* event) override;
@@ -75,6 +87,7 @@ class Vector3DWidget : public QWidget {
     double magnitude_ = 1.0;
     double scale_ = 1.0;
     QString unit_;
+    SteeringField steeringField_;
     QStringList axisNames_{QStringLiteral("X"), QStringLiteral("Y"), QStringLiteral("Z")};
     QString frameName_;
 

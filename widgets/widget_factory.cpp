@@ -18,8 +18,10 @@ namespace {
 
 template <typename Widget>
 WidgetType builtin(const QString& name, const QString& description) {
-    return {name, description, Widget::acceptedValues(),
-            [](QWidget* parent) -> QWidget* { return new Widget(parent); }};
+    WidgetType type{name, description, Widget::acceptedValues(),
+                    [](QWidget* parent) -> QWidget* { return new Widget(parent); }};
+    if constexpr (requires { Widget::acceptedModel(); }) type.model = Widget::acceptedModel();
+    return type;
 }
 
 }  // namespace

@@ -19,8 +19,10 @@ namespace leme::widgets {
 struct WidgetType {
     QString name;  ///< "Vector3D", "Knob", ... unique in a factory
     QString description;
-    QList<ValueSignature> accepted;
+    QList<ValueSignature> accepted;  ///< the single fields it can steer
     std::function<QWidget*(QWidget* parent)> create;
+    /// The model it can steer as a whole, one field per element (empty: none).
+    ModelSignature model = {};
 };
 
 class WidgetFactory {

@@ -2,26 +2,34 @@
 // with the factory's reason; a Vector3D widget forcing the Sun position moves the Sun in the
 // kernel; a knob forcing the BAPTA commanded angle turns the solar array; dragging sends at most
 // one command per frame and always the value on release; bindings come back with the scenario.
+// Issue 14: every widget type the factory offers binds, by its properties alone, to a field of
+// the baseline (OrbitalElements to the six elements of SCDynamics, firing UpdateStateVector) and
+// a user change on it reaches the kernel; a widget without the steering contract is refused.
 
+#include <QCheckBox>
 #include <QComboBox>
+#include <QDateTimeEdit>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QGroupBox>
 #include <QListWidget>
 #include <QMouseEvent>
 #include <QStringList>
+#include <QUndoStack>
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
 
 #include "app/gui/binding/binding_manager.h"
 #include "app/gui/binding/field_binding.h"
 #include "app/gui/binding/linkage_dialog.h"
+#include "app/gui/steering/steering_controller.h"
 #include "gui_test_support.h"
-// The widgets library uses Qt's keywords; the GUI targets are built with QT_NO_KEYWORDS.
-#define signals Q_SIGNALS
-#define slots Q_SLOTS
 #include "widgets/knob_widget.h"
+#include "widgets/orbital_elements_widget.h"
+#include "widgets/torque_pad_widget.h"
 #include "widgets/vector3d_widget.h"
-#undef signals
-#undef slots
 
 using namespace leme;
 using namespace leme::gui;
@@ -56,6 +64,47 @@ void turnKnob(widgets::KnobWidget* knob, double degrees, int moves, int waitMs) 
     }
     mouse(knob, QEvent::MouseButtonRelease, knob->pointAt(angle), Qt::NoButton);
 }
+
+// The kernel's value of a field as numbers (a bool is 0 or 1).
+std::vector<double> kernelNumbers(SimulationWorker& worker, const QString& path) {
+    const QString text = testing::kernelValue(worker, path.toStdString());
+    if (text == QLatin1String("true")) return {1.0};
+    if (text == QLatin1String("false")) return {0.0};
+    return numbers(text);
+}
+
+// The kernel's values of the binding's fields, one after the other.
+std::vector<double> kernelNumbers(SimulationWorker& worker, const FieldBinding& binding) {
+    std::vector<double> out;
+    for (const QString& path : binding.fieldPaths()) {
+        const std::vector<double> v = kernelNumbers(worker, path);
+        out.insert(out.end(), v.begin(), v.end());
+    }
+    return out;
+}
+
+bool near(const std::vector<double>& a, const std::vector<double>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        if (std::abs(a[i] - b[i]) > 1e-9 * std::max(1.0, std::abs(b[i]))) return false;
+    }
+    return true;
+}
+
+QString text(const std::vector<double>& v) {
+    QStringList items;
+    for (double x : v) items << QString::number(x, 'g', 17);
+    return items.join(QStringLiteral(", "));
+}
+
+template <typename Field = QDoubleSpinBox>
+Field* field(QWidget* w, const char* name) {
+    auto* f = w->findChild<Field*>(QLatin1String(name));
+    if (!f) qWarning("no field %s in %s", name, w->metaObject()->className());
+    return f;
+}
+
+void key(QWidget* w, Qt::Key k) { QTest::keyClick(w, k); }
 
 bool allDistinct(const std::vector<std::uint64_t>& serials, std::size_t count) {
     for (std::size_t i = 1; i < count && i < serials.size(); ++i) {
@@ -317,6 +366,274 @@ class BindingTest : public QObject {
         window_ = std::make_unique<MainWindow>();
         QVERIFY(testing::openAndWait(*window_, testing::scenarioPath("baseline")));
         QVERIFY(window_->bindings()->bindings().empty());
+    }
+
+    // Issue 14: one row per factory type, a compatible field of the baseline and a user change.
+    void everyFactoryWidgetBindsAndSteers() {
+        SimulationWorker* worker = window_->worker();
+        struct Row {
+            const char* type;
+            const char* target;
+            bool force;
+            bool adapter;
+            std::function<void(QWidget*)> change;
+        };
+        const std::vector<Row> rows = {
+            {"Vector3D", "Sun.Sun_Y_Position_J", true, false,
+             [](QWidget* w) { field(w, "azimuth")->stepBy(20); }},
+            {"Quaternion", "SCDynamics.SCDyn_Y_Attitude_J", false, false,
+             [](QWidget* w) { field(w, "yaw")->stepBy(15); }},
+            // Through adapters that fire UpdateStateVector, as the linkage dialog proposes.
+            {"OrbitalElements", "SCDynamics", false, true,
+             [](QWidget* w) { field(w, "raan")->stepBy(10); }},
+            {"Analemma", "Sun.Sun_Y_Position_J", true, false,
+             [](QWidget* w) {
+                 auto* date = w->findChild<QDateTimeEdit*>();
+                 date->setDateTime(date->dateTime().addDays(40));
+             }},
+            {"Irradiance", "Sun.Sun_Y_Distance", true, false,
+             [](QWidget* w) { field(w, "level")->stepBy(5); }},
+            {"Knob", "BaptaController.Bapta_Y_CommandedAngle", true, false,
+             [](QWidget* w) {
+                 for (int i = 0; i < 5; ++i) key(w, Qt::Key_Up);
+             }},
+            {"Slider", "SunIrradiance.SunIrr_P_SolarConstant", false, false,
+             [](QWidget* w) { field(w, "field")->stepBy(3); }},
+            {"Toggle", "CSSAsbShadow.CSS_P_PanelShadows", false, false,
+             [](QWidget* w) {
+                 mouse(w, QEvent::MouseButtonPress, w->rect().center(), Qt::LeftButton);
+                 mouse(w, QEvent::MouseButtonRelease, w->rect().center(), Qt::NoButton);
+             }},
+            {"TorquePad", "SCDynamics.SCDyn_U_PerturbationTorque_B", true, false,
+             [](QWidget* w) {
+                 auto* pad = qobject_cast<widgets::TorquePadWidget*>(w);
+                 pad->setLatched(true);  // the torque stays after the release
+                 const QPointF centre = pad->padArea().center();
+                 const double r = 0.5 * pad->padArea().width();
+                 mouse(pad, QEvent::MouseButtonPress, centre + QPointF(0.2 * r, 0), Qt::LeftButton);
+                 mouse(pad, QEvent::MouseMove, centre + QPointF(0.5 * r, -0.3 * r), Qt::LeftButton);
+                 mouse(pad, QEvent::MouseButtonRelease, centre + QPointF(0.5 * r, -0.3 * r),
+                       Qt::NoButton);
+             }},
+        };
+        // Every type the factory offers has its row: a new widget type fails here until it does.
+        QStringList covered;
+        for (const Row& row : rows) covered << QLatin1String(row.type);
+        QStringList offered = window_->bindings()->factory().typeNames();
+        offered.sort();
+        covered.sort();
+        QCOMPARE(covered, offered);
+
+        const std::vector<double> position0 =
+            kernelNumbers(*worker, QStringLiteral("SCDynamics.SCDyn_Y_Position_J"));
+        for (const Row& row : rows) {
+            const QString type = QLatin1String(row.type);
+            BindingSpec spec;
+            spec.fieldPath = QLatin1String(row.target);
+            spec.widgetType = type;
+            spec.force = row.force;
+            spec.useAdapter = row.adapter;
+            QString reason;
+            FieldBinding* binding = window_->bindings()->bind(spec, &reason);
+            QVERIFY2(binding, qPrintable(type + QStringLiteral(": ") + reason));
+            QWidget* widget = binding->widget();
+            QTRY_VERIFY2(widget->isVisible() && widget->width() > 20 && widget->height() > 10,
+                         qPrintable(type));
+            // Bound by its properties: the USER property is the value, as numbers.
+            const QMetaProperty user = widget->metaObject()->userProperty();
+            QVERIFY2(user.isValid(), qPrintable(type));
+            // The widget shows the kernel's value before the user touches it (the analemma the
+            // day whose Sun direction is nearest).
+            QTRY_VERIFY2(type == QLatin1String("Analemma") ||
+                             near(kernelNumbers(*worker, *binding),
+                                  [&] {
+                                      const auto l = user.read(widget).value<QList<double>>();
+                                      return std::vector<double>(l.begin(), l.end());
+                                  }()),
+                         qPrintable(type));
+            const std::uint64_t sent = binding->commandsSent();
+            row.change(widget);
+            QTRY_VERIFY2(binding->commandsSent() > sent, qPrintable(type));
+            const QList<double> shown = user.read(widget).value<QList<double>>();
+            QCOMPARE(binding->lastSentValue(), std::vector<double>(shown.begin(), shown.end()));
+            // The change reached the kernel.
+            QTRY_VERIFY2_WITH_TIMEOUT(
+                near(kernelNumbers(*worker, *binding), binding->lastSentValue()),
+                qPrintable(type + QStringLiteral(": kernel ") +
+                           text(kernelNumbers(*worker, *binding)) + QStringLiteral(", sent ") +
+                           text(binding->lastSentValue())),
+                5000);
+            // Closing the dock removes the binding, so the next widget has the room.
+            window_->bindings()->dockOf(binding)->close();
+            QTRY_VERIFY(window_->bindings()->bindings().empty());
+        }
+        // The RAAN change went through the adapters and their trigger: the orbit moved.
+        const std::vector<double> position1 =
+            kernelNumbers(*worker, QStringLiteral("SCDynamics.SCDyn_Y_Position_J"));
+        QCOMPARE(position1.size(), std::size_t{3});
+        QVERIFY2(std::hypot(position1[0] - position0[0], position1[1] - position0[1],
+                            position1[2] - position0[2]) > 1e3,
+                 qPrintable(text(position0) + QStringLiteral(" -> ") + text(position1)));
+    }
+
+    // The linkage dialog offers SCDynamics to OrbitalElements; the binding steers its six
+    // elements, fires UpdateStateVector through one adapter each, and comes back with the layout.
+    void orbitalElementsBindTheSixElements() {
+        SimulationWorker* worker = window_->worker();
+        LinkageDialog dialog(*worker->simulator(), window_->bindings()->factory());
+        dialog.setWidgetFilter(QStringLiteral("OrbitalElements"));
+        QStringList listed;
+        for (int i = 0; i < dialog.fieldList()->count(); ++i) {
+            listed << dialog.fieldList()->item(i)->text();
+        }
+        QVERIFY2(listed.contains(QStringLiteral("SCDynamics")), qPrintable(listed.join(',')));
+        dialog.selectField(QStringLiteral("SCDynamics"));
+        const BindingSpec spec = dialog.spec();
+        QCOMPARE(spec.fieldPath, QStringLiteral("SCDynamics"));
+        QCOMPARE(spec.widgetType, QStringLiteral("OrbitalElements"));
+        QVERIFY(spec.useAdapter);
+        QCOMPARE(spec.trigger, QStringLiteral("SCDynamics.UpdateStateVector"));
+        // A field chosen next does not keep the adapter the model turned on.
+        dialog.setWidgetFilter(QString());
+        dialog.selectField(QStringLiteral("SCDynamics.SCDyn_P_Inclination"));
+        QVERIFY(!dialog.spec().useAdapter);
+        QVERIFY(dialog.spec().trigger.isEmpty());
+        dialog.selectField(QStringLiteral("SCDynamics"));
+        QCOMPARE(dialog.spec().widgetType, QStringLiteral("OrbitalElements"));
+        QVERIFY(dialog.spec().useAdapter);
+
+        QString reason;
+        FieldBinding* binding = window_->bindings()->bind(spec, &reason);
+        QVERIFY2(binding, qPrintable(reason));
+        QVERIFY(binding->isModelBinding());
+        const QStringList six{QStringLiteral("SCDynamics.SCDyn_P_SemiMajorAxis"),
+                              QStringLiteral("SCDynamics.SCDyn_P_Eccentricity"),
+                              QStringLiteral("SCDynamics.SCDyn_P_Inclination"),
+                              QStringLiteral("SCDynamics.SCDyn_P_RAAN"),
+                              QStringLiteral("SCDynamics.SCDyn_P_ArgPerigee"),
+                              QStringLiteral("SCDynamics.SCDyn_P_MeanAnomaly")};
+        QCOMPARE(binding->fieldPaths(), six);
+        QCOMPARE(binding->adapterNames().size(), 6);
+        auto* orbit = qobject_cast<widgets::OrbitalElementsWidget*>(binding->widget());
+        QVERIFY(orbit);
+        QTRY_VERIFY(orbit->isVisible() && orbit->width() > 100);
+        // The widget shows the scenario's orbit (700 km, 98.2 deg).
+        QTRY_VERIFY(std::abs(orbit->value().semiMajorAxis - 7078137.0) < 1e-6);
+        QVERIFY(std::abs(orbit->value().inclination - 1.7139133254584316) < 1e-12);
+
+        // The spacecraft is at the ascending node (M = omega = 0): a new inclination turns its
+        // velocity, not its position.
+        const std::vector<double> velocity0 =
+            kernelNumbers(*worker, QStringLiteral("SCDynamics.SCDyn_Y_Velocity_J"));
+        QSignalSpy commands(binding, &FieldBinding::commandSent);
+        field(orbit, "inclination")->setValue(60.0);  // a committed field: one element
+        QTRY_COMPARE(testing::kernelValue(*worker, "SCDynamics.SCDyn_P_Inclination").toDouble(),
+                     orbit->value().inclination);
+        // One command, to the inclination's adapter; the others keep their value.
+        QCOMPARE(commands.count(), 1);
+        const auto command = commands.front().front().value<SteeringCommand>();
+        QCOMPARE(QString::fromStdString(command.target),
+                 QLatin1Char('@') + binding->adapterNames().at(2));
+        QCOMPARE(testing::kernelValue(*worker, "SCDynamics.SCDyn_P_SemiMajorAxis").toDouble(),
+                 7078137.0);
+        // The adapter fired UpdateStateVector: the spacecraft is on the new orbit.
+        const std::vector<double> velocity1 =
+            kernelNumbers(*worker, QStringLiteral("SCDynamics.SCDyn_Y_Velocity_J"));
+        QCOMPARE(velocity1.size(), std::size_t{3});
+        QVERIFY2(std::hypot(velocity1[0] - velocity0[0], velocity1[1] - velocity0[1],
+                            velocity1[2] - velocity0[2]) > 100.0,
+                 qPrintable(text(velocity0) + QStringLiteral(" -> ") + text(velocity1)));
+
+        // Saved with the layout as the model path, and restored.
+        window_->close();
+        window_ = std::make_unique<MainWindow>();
+        window_->show();
+        QVERIFY(testing::openAndWait(*window_, testing::scenarioPath("baseline")));
+        QCOMPARE(window_->bindings()->bindings().size(), std::size_t{1});
+        FieldBinding* restored = window_->bindings()->bindings().front();
+        QCOMPARE(restored->spec().fieldPath, QStringLiteral("SCDynamics"));
+        QCOMPARE(restored->spec().trigger, QStringLiteral("SCDynamics.UpdateStateVector"));
+        QCOMPARE(restored->fieldPaths(), six);
+    }
+
+    // Without adapters a model binding sends the changed element, then the trigger command; a
+    // drag of the perigee is one gesture and one undo entry.
+    void orbitalDragIsOneUndoEntry() {
+        SimulationWorker* worker = window_->worker();
+        BindingSpec spec;
+        spec.fieldPath = QStringLiteral("SCDynamics");
+        spec.widgetType = QStringLiteral("OrbitalElements");
+        QString reason;
+        FieldBinding* binding = window_->bindings()->bind(spec, &reason);
+        QVERIFY2(binding, qPrintable(reason));
+        QCOMPARE(binding->spec().trigger, QStringLiteral("SCDynamics.UpdateStateVector"));
+        auto* orbit = qobject_cast<widgets::OrbitalElementsWidget*>(binding->widget());
+        QTRY_VERIFY(orbit->isVisible() && orbit->width() > 100);
+        QTRY_VERIFY(std::abs(orbit->value().semiMajorAxis - 7078137.0) < 1e-6);
+        QUndoStack* undo = window_->undoStack();
+        const int entries = undo->count();
+        const std::vector<double> position0 =
+            kernelNumbers(*worker, QStringLiteral("SCDynamics.SCDyn_Y_Position_J"));
+        QSignalSpy commands(binding, &FieldBinding::commandSent);
+
+        const QPointF focus = orbit->focusPosition();
+        const QPointF perigee = orbit->perigeePosition();
+        const QPointF arm = perigee - focus;
+        mouse(orbit, QEvent::MouseButtonPress, perigee, Qt::LeftButton);
+        QVERIFY(orbit->isDragging());
+        QPointF at = perigee;
+        for (int i = 1; i <= 10; ++i) {  // a quarter turn round the focus
+            const double turn = -0.05 * std::numbers::pi * i;
+            at = focus + QPointF(arm.x() * std::cos(turn) - arm.y() * std::sin(turn),
+                                 arm.x() * std::sin(turn) + arm.y() * std::cos(turn));
+            mouse(orbit, QEvent::MouseMove, at, Qt::LeftButton);
+            QTest::qWait(20);
+        }
+        mouse(orbit, QEvent::MouseButtonRelease, at, Qt::NoButton);
+        const double perigeeArgument = orbit->value().argumentOfPerigee;
+        QVERIFY(std::abs(perigeeArgument) > 0.5);
+        QTRY_COMPARE(testing::kernelValue(*worker, "SCDynamics.SCDyn_P_ArgPerigee").toDouble(),
+                     perigeeArgument);
+        // Only the argument of perigee and the trigger went out.
+        QVERIFY(commands.count() >= 2);
+        for (const QList<QVariant>& sent : commands) {
+            const auto command = sent.front().value<SteeringCommand>();
+            QVERIFY2(command.target == "SCDynamics.SCDyn_P_ArgPerigee" ||
+                         (command.action == SteeringAction::Trigger &&
+                          command.target == "SCDynamics.UpdateStateVector"),
+                     command.target.c_str());
+        }
+        const auto last = commands.back().front().value<SteeringCommand>();
+        QVERIFY(last.action == SteeringAction::Trigger);
+        const std::vector<double> position1 =
+            kernelNumbers(*worker, QStringLiteral("SCDynamics.SCDyn_Y_Position_J"));
+        QVERIFY(std::hypot(position1[0] - position0[0], position1[1] - position0[1],
+                           position1[2] - position0[2]) > 1e3);
+        QTRY_COMPARE(undo->count(), entries + 1);
+        undo->undo();
+        QTRY_COMPARE(testing::kernelValue(*worker, "SCDynamics.SCDyn_P_ArgPerigee").toDouble(),
+                     0.0);
+    }
+
+    void refusesAWidgetWithoutTheContract() {
+        widgets::WidgetFactory factory;
+        factory.registerType({QStringLiteral("Plain"),
+                              QStringLiteral("A widget without steeringValue"),
+                              {{widgets::ValueKind::Double, 1, {}}},
+                              [](QWidget* parent) { return new QWidget(parent); }});
+        BindingSpec spec;
+        spec.fieldPath = QStringLiteral("SunIrradiance.SunIrr_P_SolarConstant");
+        spec.widgetType = QStringLiteral("Plain");
+        QString reason;
+        QVERIFY(!FieldBinding::create(*window_->worker(), *window_->steering(), factory, spec,
+                                      nullptr, &reason));
+        QVERIFY2(reason.contains(QStringLiteral("USER property")), qPrintable(reason));
+        QVERIFY2(reason.contains(QStringLiteral("Plain")), qPrintable(reason));
+        // And a model for a widget that steers one field.
+        spec.fieldPath = QStringLiteral("SCDynamics");
+        spec.widgetType = QStringLiteral("Knob");
+        QVERIFY(!window_->bindings()->bind(spec, &reason));
+        QVERIFY2(reason.contains(QStringLiteral("model")), qPrintable(reason));
     }
 
   private:

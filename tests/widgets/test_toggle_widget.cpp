@@ -1,3 +1,5 @@
+#include <QApplication>
+#include <QKeyEvent>
 #include <QTest>
 
 #include "widget_test_support.h"
@@ -31,6 +33,20 @@ class ToggleWidgetTest : public QObject {
         QTest::keyClick(&toggle, Qt::Key_Space);
         QCOMPARE(changes.count, 2);
         QCOMPARE(toggle.value(), false);
+    }
+
+    void takesSpaceBeforeTheWindowsShortcuts() {
+        // A window's Space shortcut (Leme's Run/Hold) must not steal the focused toggle's key.
+        ToggleWidget toggle;
+        QKeyEvent override(QEvent::ShortcutOverride, Qt::Key_Space, Qt::NoModifier,
+                           QStringLiteral(" "));
+        override.ignore();
+        QApplication::sendEvent(&toggle, &override);
+        QVERIFY(override.isAccepted());
+        QKeyEvent other(QEvent::ShortcutOverride, Qt::Key_Space, Qt::ControlModifier);
+        other.ignore();
+        QApplication::sendEvent(&toggle, &other);
+        QVERIFY(!other.isAccepted());
     }
 
     void renders() {

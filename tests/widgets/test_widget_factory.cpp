@@ -1,7 +1,12 @@
+#include <QDoubleSpinBox>
+#include <QMetaProperty>
+#include <QSignalSpy>
 #include <QTest>
+#include <memory>
 
 #include "widget_test_support.h"
 #include "widgets/knob_widget.h"
+#include "widgets/orbital_elements_widget.h"
 #include "widgets/torque_pad_widget.h"
 #include "widgets/widget_factory.h"
 
@@ -75,6 +80,61 @@ class WidgetFactoryTest : public QObject {
         std::unique_ptr<QWidget> pad(factory.create("TorquePad"));
         QVERIFY(qobject_cast<TorquePadWidget*>(pad.get()) != nullptr);
         QCOMPARE(factory.create("Teapot"), nullptr);
+    }
+
+    // The steering contract of steering_value.h, which the application binds by: every built-in
+    // type has it, so the linkage dialog can bind whatever the factory offers.
+    void everyTypeDeclaresTheSteeringContract() {
+        const WidgetFactory factory = WidgetFactory::withBuiltinWidgets();
+        for (const QString& name : factory.typeNames()) {
+            std::unique_ptr<QWidget> widget(factory.create(name));
+            const QMetaObject* meta = widget->metaObject();
+            const QMetaProperty value = meta->userProperty();
+            QVERIFY2(value.isValid(), qPrintable(name));
+            QCOMPARE(QLatin1String(value.name()), QLatin1String("steeringValue"));
+            QVERIFY2(value.metaType() == QMetaType::fromType<QList<double>>(), qPrintable(name));
+            QVERIFY2(value.isWritable() && value.hasNotifySignal(), qPrintable(name));
+            const int dragging = meta->indexOfProperty(steering::kDraggingProperty);
+            QVERIFY2(dragging >= 0, qPrintable(name));
+            QCOMPARE(meta->property(dragging).read(widget.get()).toBool(), false);
+            // Its length is one of the shapes it accepts (or its model's element count).
+            const QList<double> shown = value.read(widget.get()).value<QList<double>>();
+            const WidgetType* type = factory.type(name);
+            bool fits = false;
+            for (const ValueSignature& s : type->accepted) fits = fits || s.size == shown.size();
+            QVERIFY2(fits, qPrintable(name));
+            // A WRITE never emits.
+            QSignalSpy notified(widget.get(), value.notifySignal());
+            QList<double> other = shown;
+            for (double& x : other) x = x == 0.0 ? 0.5 : -x;  // a toggle's 0 becomes 0.5: true
+            QVERIFY(value.write(widget.get(), QVariant::fromValue(other)));
+            QCOMPARE(notified.count(), 0);
+            // A list of the wrong length is ignored.
+            const QList<double> now = value.read(widget.get()).value<QList<double>>();
+            QVERIFY(value.write(widget.get(), QVariant::fromValue(QList<double>(now.size() + 1))));
+            QCOMPARE(value.read(widget.get()).value<QList<double>>(), now);
+        }
+    }
+
+    void theUserChangeNotifiesTheSteeringValue() {
+        OrbitalElementsWidget widget;
+        QSignalSpy notified(&widget, &OrbitalElementsWidget::steeringValueChanged);
+        widget.findChild<QDoubleSpinBox*>(QStringLiteral("inclination"))->setValue(45.0);
+        QCOMPARE(notified.count(), 1);
+        const QList<double> value = notified.front().front().value<QList<double>>();
+        QCOMPARE(value.size(), 6);
+        QCOMPARE(value[2], widget.value().inclination);
+        QCOMPARE(value, widget.property("steeringValue").value<QList<double>>());
+    }
+
+    void orbitalElementsSteerAModel() {
+        const WidgetFactory factory = WidgetFactory::withBuiltinWidgets();
+        const ModelSignature model = factory.type("OrbitalElements")->model;
+        QCOMPARE(model.elements.size(), 6);
+        QCOMPARE(model.elements[0].names.front(), QStringLiteral("SemiMajorAxis"));
+        QCOMPARE(model.elements[0].accepted.unitDimensions, QStringList{dimension::kLength});
+        QCOMPARE(model.applyEntryPoints, QStringList{"UpdateStateVector"});
+        QVERIFY(factory.type("Knob")->model.isEmpty());
     }
 
     void acceptsTypesFromOutside() {

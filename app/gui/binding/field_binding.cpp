@@ -192,7 +192,8 @@ bool resolveElements(const Model& model, const widgets::WidgetType& type,
     };
     const QString modelPath = QString::fromStdString(model.path());
     if (type.model.isEmpty()) {
-        return refuse(FieldBinding::tr("%1 steers one field; %2 is a model").arg(type.name, modelPath));
+        return refuse(
+            FieldBinding::tr("%1 steers one field; %2 is a model").arg(type.name, modelPath));
     }
     std::vector<const Field*> found;
     for (const widgets::ElementSignature& element : type.model.elements) {
@@ -212,9 +213,9 @@ bool resolveElements(const Model& model, const widgets::WidgetType& type,
                                    ambiguous.join(QStringLiteral(", "))));
         }
         if (!match) {
-            return refuse(FieldBinding::tr("%1 needs a field %2 (or ending in _%2) in %3")
-                              .arg(type.name,
-                                   element.names.join(FieldBinding::tr(" or ")), modelPath));
+            return refuse(
+                FieldBinding::tr("%1 needs a field %2 (or ending in _%2) in %3")
+                    .arg(type.name, element.names.join(FieldBinding::tr(" or ")), modelPath));
         }
         QString why;
         if (!widgets::accepts(element.accepted, describeField(*match), &why)) {
@@ -249,8 +250,8 @@ QString defaultTrigger(const Model& model, const widgets::WidgetType& type) {
 
 // ------------------------------------------------------------------------------- FieldBinding
 
-FieldBinding::FieldBinding(SimulationWorker& worker, SteeringController& steering,
-                           BindingSpec spec, QObject* owner)
+FieldBinding::FieldBinding(SimulationWorker& worker, SteeringController& steering, BindingSpec spec,
+                           QObject* owner)
     : QObject(owner), worker_(worker), steering_(steering), spec_(std::move(spec)) {}
 
 FieldBinding::~FieldBinding() = default;
@@ -361,11 +362,11 @@ FieldBinding* FieldBinding::create(SimulationWorker& worker, SteeringController&
     if (model) {
         QStringList names;
         for (const Field* f : fields) names << QString::fromStdString(f->name());
-        widget->setToolTip(effective.trigger.isEmpty()
-                               ? tr("%1: %2").arg(spec.fieldPath, names.join(QStringLiteral(", ")))
-                               : tr("%1: %2, then %3")
-                                     .arg(spec.fieldPath, names.join(QStringLiteral(", ")),
-                                          effective.trigger));
+        widget->setToolTip(
+            effective.trigger.isEmpty()
+                ? tr("%1: %2").arg(spec.fieldPath, names.join(QStringLiteral(", ")))
+                : tr("%1: %2, then %3")
+                      .arg(spec.fieldPath, names.join(QStringLiteral(", ")), effective.trigger));
     } else {
         binding->configureWidget(*fields.front());
     }
@@ -420,8 +421,8 @@ bool FieldBinding::wire(QWidget* widget, QString* reason) {
         return false;
     };
     const QMetaObject* meta = widget->metaObject();
-    const QString type = QStringLiteral("%1 (%2)").arg(spec_.widgetType,
-                                                       QLatin1String(meta->className()));
+    const QString type =
+        QStringLiteral("%1 (%2)").arg(spec_.widgetType, QLatin1String(meta->className()));
     const QMetaProperty value = meta->userProperty();
     if (!value.isValid()) {
         return refuse(tr("the widget %1 cannot be bound: it declares no USER property (the "
@@ -481,7 +482,8 @@ void FieldBinding::configureWidget(const Field& field) {
             described.unit = QString::fromStdString(meta.unit);
             described.minimum = meta.min;
             described.maximum = meta.max;
-            if (auto v = fieldValue(worker_.frame())) described.value = QList<double>(v->begin(), v->end());
+            if (auto v = fieldValue(worker_.frame()))
+                described.value = QList<double>(v->begin(), v->end());
             described.description = QString::fromStdString(meta.description);
             property.write(widget_, QVariant::fromValue(described));
         }
@@ -589,7 +591,8 @@ void FieldBinding::sendValue(const Values& value) {
                 if (part.kind == widgets::ValueKind::Bool) {
                     return std::string(x != 0.0 ? "true" : "false");
                 }
-                if (part.kind == widgets::ValueKind::Integer) return std::to_string(std::llround(x));
+                if (part.kind == widgets::ValueKind::Integer)
+                    return std::to_string(std::llround(x));
                 return formatDouble(x);
             };
             command.value.isList = part.count > 1;

@@ -100,9 +100,8 @@ class FieldBinding : public QObject {
     // Commands go through `steering` (the workbench's one steering path); a drag's commands are
     // one gesture there, so one undo entry.
     static FieldBinding* create(SimulationWorker& worker, SteeringController& steering,
-                                const widgets::WidgetFactory& factory,
-                                const BindingSpec& spec, QWidget* parent, QString* reason,
-                                QObject* owner = nullptr);
+                                const widgets::WidgetFactory& factory, const BindingSpec& spec,
+                                QWidget* parent, QString* reason, QObject* owner = nullptr);
     ~FieldBinding() override;
 
     const BindingSpec& spec() const { return spec_; }
@@ -168,8 +167,8 @@ class FieldBinding : public QObject {
     BindingSpec spec_;
     QPointer<QWidget> widget_;
     std::vector<Part> parts_;
-    bool model_ = false;      // a model binding: only the changed fields are sent, then the trigger
-    std::string trigger_;     // a model binding's trigger command, without adapters
+    bool model_ = false;   // a model binding: only the changed fields are sent, then the trigger
+    std::string trigger_;  // a model binding's trigger command, without adapters
     std::size_t elementCount_ = 0;
     bool adapterReady_ = true;
 

@@ -182,8 +182,8 @@ void LinkageDialog::onFieldChanged() {
     // A model is steered whole: the adapters only fire its entry point, so their transfer
     // options do not apply.
     const Model* model = selectedModel();
-    for (QWidget* option : std::initializer_list<QWidget*>{scale_, bias_, useMin_, min_, useMax_,
-                                                           max_, threshold_}) {
+    for (QWidget* option :
+         std::initializer_list<QWidget*>{scale_, bias_, useMin_, min_, useMax_, max_, threshold_}) {
         option->setEnabled(!model);
     }
     if (model) {
@@ -206,17 +206,23 @@ void LinkageDialog::onFieldChanged() {
         const QString trigger = type ? defaultTrigger(*model, *type) : QString();
         fieldInfo_->setText(
             trigger.isEmpty()
-                ? tr("%1 (model): %2").arg(QString::fromStdString(model->path()),
-                                           names.join(QStringLiteral(", ")))
+                ? tr("%1 (model): %2")
+                      .arg(QString::fromStdString(model->path()), names.join(QStringLiteral(", ")))
                 : tr("%1 (model): %2, then %3")
-                      .arg(QString::fromStdString(model->path()),
-                           names.join(QStringLiteral(", ")), trigger));
+                      .arg(QString::fromStdString(model->path()), names.join(QStringLiteral(", ")),
+                           trigger));
         if (!trigger.isEmpty()) {
+            adapterForModel_ = adapterForModel_ || !adapter_->isChecked();
             adapter_->setChecked(true);
             trigger_->setCurrentIndex(std::max(0, trigger_->findData(trigger)));
         }
         buttons_->button(QDialogButtonBox::Ok)->setEnabled(!compatible.isEmpty());
         return;
+    }
+    if (adapterForModel_) {  // a field after a model: no adapter firing the model's trigger
+        adapterForModel_ = false;
+        adapter_->setChecked(false);
+        trigger_->setCurrentIndex(0);
     }
     if (!field) {
         fieldInfo_->setText(tr("Choose a field to steer."));

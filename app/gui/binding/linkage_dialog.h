@@ -68,6 +68,7 @@ class LinkageDialog : public QDialog {
     QDoubleSpinBox* threshold_;
     QComboBox* trigger_;
     QDialogButtonBox* buttons_;
+    bool adapterForModel_ = false;  // the adapter was turned on for a model, not by the user
 };
 
 }  // namespace leme::gui::binding
