@@ -558,11 +558,39 @@ class BindingTest : public QObject {
 
     // Without adapters a model binding sends the changed element, then the trigger command; a
     // drag of the perigee is one gesture and one undo entry.
-    void orbitalDragIsOneUndoEntry() {
+    void orbitalDragIsOneUndoEntry() { dragPerigeeAndUndo(false); }
+    // Through the thesis's adapters (one per element, each triggering UpdateStateVector), undo
+    // sends the adapter its input from before the drag, which recomputes the state vector too.
+    void orbitalDragThroughAdaptersIsUndone() { dragPerigeeAndUndo(true); }
+
+    void refusesAWidgetWithoutTheContract() {
+        widgets::WidgetFactory factory;
+        factory.registerType({QStringLiteral("Plain"),
+                              QStringLiteral("A widget without steeringValue"),
+                              {{widgets::ValueKind::Double, 1, {}}},
+                              [](QWidget* parent) { return new QWidget(parent); }});
+        BindingSpec spec;
+        spec.fieldPath = QStringLiteral("SunIrradiance.SunIrr_P_SolarConstant");
+        spec.widgetType = QStringLiteral("Plain");
+        QString reason;
+        QVERIFY(!FieldBinding::create(*window_->worker(), *window_->steering(), factory, spec,
+                                      nullptr, &reason));
+        QVERIFY2(reason.contains(QStringLiteral("USER property")), qPrintable(reason));
+        QVERIFY2(reason.contains(QStringLiteral("Plain")), qPrintable(reason));
+        // And a model for a widget that steers one field.
+        spec.fieldPath = QStringLiteral("SCDynamics");
+        spec.widgetType = QStringLiteral("Knob");
+        QVERIFY(!window_->bindings()->bind(spec, &reason));
+        QVERIFY2(reason.contains(QStringLiteral("model")), qPrintable(reason));
+    }
+
+  private:
+    void dragPerigeeAndUndo(bool adapters) {
         SimulationWorker* worker = window_->worker();
         BindingSpec spec;
         spec.fieldPath = QStringLiteral("SCDynamics");
         spec.widgetType = QStringLiteral("OrbitalElements");
+        spec.useAdapter = adapters;
         QString reason;
         FieldBinding* binding = window_->bindings()->bind(spec, &reason);
         QVERIFY2(binding, qPrintable(reason));
@@ -594,17 +622,23 @@ class BindingTest : public QObject {
         QVERIFY(std::abs(perigeeArgument) > 0.5);
         QTRY_COMPARE(testing::kernelValue(*worker, "SCDynamics.SCDyn_P_ArgPerigee").toDouble(),
                      perigeeArgument);
-        // Only the argument of perigee and the trigger went out.
-        QVERIFY(commands.count() >= 2);
+        // Only the argument of perigee and the trigger went out (the adapter carries it).
+        QVERIFY(commands.count() >= (adapters ? 1 : 2));
         for (const QList<QVariant>& sent : commands) {
             const auto command = sent.front().value<SteeringCommand>();
+            if (adapters) {
+                QVERIFY2(command.target.rfind('@', 0) == 0, command.target.c_str());
+                continue;
+            }
             QVERIFY2(command.target == "SCDynamics.SCDyn_P_ArgPerigee" ||
                          (command.action == SteeringAction::Trigger &&
                           command.target == "SCDynamics.UpdateStateVector"),
                      command.target.c_str());
         }
-        const auto last = commands.back().front().value<SteeringCommand>();
-        QVERIFY(last.action == SteeringAction::Trigger);
+        if (!adapters) {
+            const auto last = commands.back().front().value<SteeringCommand>();
+            QVERIFY(last.action == SteeringAction::Trigger);
+        }
         const std::vector<double> position1 =
             kernelNumbers(*worker, QStringLiteral("SCDynamics.SCDyn_Y_Position_J"));
         QVERIFY(std::hypot(position1[0] - position0[0], position1[1] - position0[1],
@@ -613,30 +647,16 @@ class BindingTest : public QObject {
         undo->undo();
         QTRY_COMPARE(testing::kernelValue(*worker, "SCDynamics.SCDyn_P_ArgPerigee").toDouble(),
                      0.0);
+        // The state vector was computed again from the elements as they were (held: same time).
+        QTRY_VERIFY_WITH_TIMEOUT(
+            [&] {
+                const auto p = kernelNumbers(*worker, QStringLiteral("SCDynamics.SCDyn_Y_Position_J"));
+                return std::hypot(p[0] - position0[0], p[1] - position0[1], p[2] - position0[2]) <
+                       1e-3;
+            }(),
+            5000);
     }
 
-    void refusesAWidgetWithoutTheContract() {
-        widgets::WidgetFactory factory;
-        factory.registerType({QStringLiteral("Plain"),
-                              QStringLiteral("A widget without steeringValue"),
-                              {{widgets::ValueKind::Double, 1, {}}},
-                              [](QWidget* parent) { return new QWidget(parent); }});
-        BindingSpec spec;
-        spec.fieldPath = QStringLiteral("SunIrradiance.SunIrr_P_SolarConstant");
-        spec.widgetType = QStringLiteral("Plain");
-        QString reason;
-        QVERIFY(!FieldBinding::create(*window_->worker(), *window_->steering(), factory, spec,
-                                      nullptr, &reason));
-        QVERIFY2(reason.contains(QStringLiteral("USER property")), qPrintable(reason));
-        QVERIFY2(reason.contains(QStringLiteral("Plain")), qPrintable(reason));
-        // And a model for a widget that steers one field.
-        spec.fieldPath = QStringLiteral("SCDynamics");
-        spec.widgetType = QStringLiteral("Knob");
-        QVERIFY(!window_->bindings()->bind(spec, &reason));
-        QVERIFY2(reason.contains(QStringLiteral("model")), qPrintable(reason));
-    }
-
-  private:
     QTemporaryDir settingsDir_;
     std::unique_ptr<MainWindow> window_;
 };

@@ -604,6 +604,23 @@ void FieldBinding::sendValue(const Values& value) {
         offset += part.count;
     }
     if (commands.empty()) return;  // a model binding's value that changes no field
+    // An adapter's previous input is the binding's own (the frames show only its output field).
+    std::vector<std::optional<SteeringController::Previous>> previous(commands.size());
+    for (std::size_t c = 0, first = 0; c < parts_.size(); first += parts_[c].count, ++c) {
+        for (std::size_t k = 0; k < commands.size(); ++k) {
+            if (commands[k].target != parts_[c].target || parts_[c].target.rfind('@', 0) != 0 ||
+                reference_.size() != value.size()) {
+                continue;
+            }
+            Literal before;
+            before.isList = parts_[c].count > 1;
+            for (std::size_t i = 0; i < parts_[c].count; ++i) {
+                before.items.push_back(formatDouble(reference_[first + i]));
+            }
+            previous[k] = SteeringController::Previous{
+                QString::fromStdString(before.toText()), spec_.force && !firstSend_};
+        }
+    }
     // Without adapters a model binding fires its trigger itself, after the elements.
     if (model_ && !trigger_.empty()) commands.push_back({SteeringAction::Trigger, trigger_, {}});
     sentThisFrame_ = true;
@@ -611,19 +628,31 @@ void FieldBinding::sendValue(const Values& value) {
     sentAtSerials_.push_back(lastSerial_);
     lastSent_ = value;
     reference_ = value;
-    // One gesture from the press to the release (onUserFinished): the drag is one undo entry.
-    if (isDragging() && gesture_ == 0) gesture_ = steering_.beginGesture();
-    for (const SteeringCommand& command : commands) sendCommand(command);
+    // One gesture from the press to the release (onUserFinished): the drag is one undo entry;
+    // so are the several commands of one change (an element and the trigger).
+    if ((isDragging() || commands.size() > 1) && gesture_ == 0) {
+        gesture_ = steering_.beginGesture();
+    }
+    previous.resize(commands.size());  // the trigger, if any, came after
+    for (std::size_t k = 0; k < commands.size(); ++k) sendCommand(commands[k], previous[k]);
+    firstSend_ = false;
+    if (!isDragging()) gesture_ = 0;
 }
 
-void FieldBinding::sendCommand(const SteeringCommand& command) {
+void FieldBinding::sendCommand(const SteeringCommand& command,
+                               const std::optional<SteeringController::Previous>& previous) {
     ++inFlight_;
     Q_EMIT commandSent(command);
-    steering_.send(command, gesture_, [self = QPointer<FieldBinding>(this)](const Result& r) {
+    auto answer = [self = QPointer<FieldBinding>(this)](const Result& r) {
         if (!self) return;
         --self->inFlight_;
         Q_EMIT self->answered(r.ok, QString::fromStdString(r.message));
-    });
+    };
+    if (previous) {
+        steering_.send(command, gesture_, *previous, std::move(answer));
+    } else {
+        steering_.send(command, gesture_, std::move(answer));
+    }
 }
 
 }  // namespace leme::gui::binding

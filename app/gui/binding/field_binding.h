@@ -21,6 +21,7 @@
 #include <optional>
 #include <vector>
 
+#include "app/gui/steering/steering_controller.h"
 #include "kernel/steering_adapter.h"
 #include "kernel/steering_command.h"
 #include "widgets/steering_value.h"
@@ -42,7 +43,6 @@ struct SimulationFrame;
 
 namespace leme::gui {
 class SimulationWorker;
-class SteeringController;
 
 namespace binding {
 
@@ -158,7 +158,8 @@ class FieldBinding : public QObject {
     void onUserFinished(const std::vector<double>& value);
     void onFrame(const views::SimulationFrame& frame);
     void sendValue(const std::vector<double>& value);
-    void sendCommand(const SteeringCommand& command);
+    void sendCommand(const SteeringCommand& command,
+                     const std::optional<SteeringController::Previous>& previous);
     std::optional<std::vector<double>> fieldValue(const views::SimulationFrame& frame) const;
 
     SimulationWorker& worker_;
@@ -175,6 +176,7 @@ class FieldBinding : public QObject {
     QMetaProperty valueProperty_;     // the USER property, QList<double>
     QMetaProperty draggingProperty_;  // invalid: never dragging
     std::vector<double> reference_;   // what the kernel has, as far as the binding knows
+    bool firstSend_ = true;            // a forced binding's first command is what forces it
 
     std::uint64_t lastSerial_ = 0;
     bool sentThisFrame_ = false;

@@ -74,19 +74,38 @@ void SteeringController::send(const SteeringCommand& command, Answer answer) {
 }
 
 void SteeringController::send(const SteeringCommand& command, int gesture, Answer answer) {
+    Previous previous;
+    previousOf(command, previous.value, previous.forced);
+    sendRecorded(command, gesture, previous, std::move(answer));
+}
+
+void SteeringController::send(const SteeringCommand& command, int gesture,
+                              const Previous& previous, Answer answer) {
+    sendRecorded(command, gesture, previous, std::move(answer));
+}
+
+bool SteeringController::topIsGesture(int gesture) const {
+    if (gesture <= 0 || undo_.index() == 0) return false;
+    const auto* top = dynamic_cast<const SteeringUndoCommand*>(undo_.command(undo_.index() - 1));
+    return top && top->gesture() == gesture;
+}
+
+void SteeringController::sendRecorded(const SteeringCommand& command, int gesture,
+                                      const Previous& previous, Answer answer) {
     if (refuseInPlayback(command, answer)) return;
-    QString previous;
-    bool wasForced = false;
-    previousOf(command, previous, wasForced);
-    const bool undoable = SteeringUndoCommand::inverse(command, previous, wasForced).has_value();
+    // A trigger has no inverse: it joins its gesture's entry (to be fired again), or none.
+    const bool undoable =
+        SteeringUndoCommand::inverse(command, previous.value, previous.forced).has_value();
     QPointer<SteeringController> self(this);
-    dispatch(command, [self, command, gesture, undoable, previous, wasForced,
+    dispatch(command, [self, command, gesture, undoable, previous,
                        answer = std::move(answer)](const Result& result) {
         if (answer) answer(result);
-        if (!self || !result.ok || !undoable) return;
+        if (!self || !result.ok) return;
+        const bool joins = command.action == SteeringAction::Trigger && self->topIsGesture(gesture);
+        if (!undoable && !joins) return;
         // Undo and redo answer through answered(), like any command.
-        self->undo_.push(
-            new SteeringUndoCommand(self->unrecorded_, command, previous, wasForced, {}, gesture));
+        self->undo_.push(new SteeringUndoCommand(self->unrecorded_, command, previous.value,
+                                                 previous.forced, {}, gesture));
     });
 }
 

@@ -35,8 +35,18 @@ class SteeringController : public QObject, public views::CommandSender {
 
     // One command, one gesture (views::CommandSender).
     void send(const SteeringCommand& command, Answer answer) override;
-    // A command of gesture `gesture` (from beginGesture()); 0 is a gesture of its own.
+    // A command of gesture `gesture` (from beginGesture()); 0 is a gesture of its own. Every
+    // command of a gesture, whatever its target, joins one undo entry; a trigger in it is fired
+    // again after the entry is undone or redone.
     void send(const SteeringCommand& command, int gesture, Answer answer);
+    // The value the target had before, when the frames cannot tell it: an adapter's input
+    // ("@SemiMajorAxis" takes kilometres where the field holds metres).
+    struct Previous {
+        QString value;
+        bool forced = false;
+    };
+    void send(const SteeringCommand& command, int gesture, const Previous& previous,
+              Answer answer);
     int beginGesture() { return ++lastGesture_; }
 
     // While a recorded session plays back, every command is refused with `reason`.
@@ -63,6 +73,9 @@ class SteeringController : public QObject, public views::CommandSender {
     // The target's value and forcing as the newest frame shows them.
     bool previousOf(const SteeringCommand& command, QString& value, bool& forced) const;
     bool refuseInPlayback(const SteeringCommand& command, const Answer& answer);
+    void sendRecorded(const SteeringCommand& command, int gesture, const Previous& previous,
+                      Answer answer);
+    bool topIsGesture(int gesture) const;
     void dispatch(const SteeringCommand& command, Answer answer);
 
     views::CommandSender& kernel_;

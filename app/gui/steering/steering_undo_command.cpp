@@ -1,5 +1,7 @@
 #include "app/gui/steering/steering_undo_command.h"
 
+#include <algorithm>
+
 #include "kernel/literal.h"
 
 namespace leme::gui {
@@ -18,12 +20,17 @@ SteeringUndoCommand::SteeringUndoCommand(views::CommandSender& sender,
                                          const QString& previousValue, bool wasForced,
                                          views::CommandSender::Answer answer, int gesture)
     : sender_(sender),
-      command_(command),
-      inverse_(inverse(command, previousValue, wasForced)),
+      steps_{{command, inverse(command, previousValue, wasForced)}},
       answer_(std::move(answer)),
       gesture_(gesture) {
-    setText(describe(command));
-    if (!inverse_) setObsolete(true);
+    setDescription();
+    if (!steps_.front().inverse && command.action != SteeringAction::Trigger) setObsolete(true);
+}
+
+void SteeringUndoCommand::setDescription() {
+    QString text = describe(steps_.front().command);
+    if (steps_.size() > 1) text += QStringLiteral(" (+%1)").arg(steps_.size() - 1);
+    setText(text);
 }
 
 std::optional<SteeringCommand> SteeringUndoCommand::inverse(const SteeringCommand& command,
@@ -53,24 +60,41 @@ std::optional<SteeringCommand> SteeringUndoCommand::inverse(const SteeringComman
 
 bool SteeringUndoCommand::mergeWith(const QUndoCommand* other) {
     const auto* next = dynamic_cast<const SteeringUndoCommand*>(other);
-    if (!next || next->gesture_ != gesture_ || next->command_.target != command_.target ||
-        next->command_.action != command_.action) {
-        return false;
+    if (!next || gesture_ <= 0 || next->gesture_ != gesture_) return false;
+    for (const Step& step : next->steps_) {
+        auto same = [&](const Step& mine) {
+            return mine.command.target == step.command.target &&
+                   mine.command.action == step.command.action &&
+                   mine.command.source == step.command.source;
+        };
+        if (auto it = std::find_if(steps_.begin(), steps_.end(), same); it != steps_.end()) {
+            it->command = step.command;  // the inverse stays: back to before the gesture
+        } else {
+            steps_.push_back(step);
+        }
     }
-    // Undo goes back to before the gesture (this entry's inverse); redo to its last value.
-    command_ = next->command_;
-    setText(next->text());
+    setDescription();
     return true;
 }
 
 void SteeringUndoCommand::undo() {
-    if (inverse_) sender_.send(*inverse_, answer_);
+    for (auto it = steps_.rbegin(); it != steps_.rend(); ++it) {
+        if (it->inverse) sender_.send(*it->inverse, answer_);
+    }
+    for (const Step& step : steps_) {
+        if (step.command.action == SteeringAction::Trigger) sender_.send(step.command, answer_);
+    }
     applied_ = false;
 }
 
 void SteeringUndoCommand::redo() {
     if (applied_) return;
-    sender_.send(command_, answer_);
+    for (const Step& step : steps_) {
+        if (step.command.action != SteeringAction::Trigger) sender_.send(step.command, answer_);
+    }
+    for (const Step& step : steps_) {
+        if (step.command.action == SteeringAction::Trigger) sender_.send(step.command, answer_);
+    }
     applied_ = true;
 }
 
