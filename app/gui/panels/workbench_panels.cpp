@@ -108,6 +108,8 @@ WorkbenchPanels::WorkbenchPanels(QMainWindow* window, SimulationWorker* worker,
     thermal_ = new thermal::ThermalPanel(window);
     thermalDock_ = addDock(thermal_, tr("Thermal"), QStringLiteral("ThermalDock"),
                            Qt::BottomDockWidgetArea);
+    // A tab beside the plots: a strip of hundreds of nodes wants the width.
+    window->tabifyDockWidget(plotsDock, thermalDock_);
     thermalDock_->hide();
     connect(thermal_, &thermal::ThermalPanel::plotRequested, this,
             [this](const QString& path) { plotDocks_->plotField(path); });
@@ -191,7 +193,10 @@ void WorkbenchPanels::layoutRestored() {
         serialObcDock_->show();
         serialObcDock_->raise();
     }
-    if (thermal_->hasNetworks()) thermalDock_->show();
+    if (thermal_->hasNetworks()) {
+        thermalDock_->show();
+        thermalDock_->raise();
+    }
 }
 
 void WorkbenchPanels::showFrame(const views::SimulationFrame& frame) {

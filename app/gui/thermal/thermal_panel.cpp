@@ -32,6 +32,7 @@ QColor falseColour(double u) {
 ThermalPanel::ThermalPanel(QWidget* parent) : QWidget(parent) {
     setObjectName(QStringLiteral("ThermalPanel"));
     setMinimumHeight(120);
+    setMinimumWidth(kLabelWidth + 300);  // a strip narrower than this cannot show its scale
     setToolTip(tr("Click a node of a strip to plot its temperature"));
 }
 
