@@ -15,3 +15,8 @@ target_link_libraries(bench_obc_link PRIVATE leme_models leme_obc_app benchmark:
 add_executable(bench_hitl_jitter bench_hitl_jitter.cpp)
 target_link_libraries(bench_hitl_jitter PRIVATE leme_models leme_kernel leme_warnings)
 target_compile_definitions(bench_hitl_jitter PRIVATE LEME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Thermal networks on SUNDIALS (issue 15): the 500-node bar at 1 s and scenarios/thermal whole.
+add_executable(bench_thermal bench_thermal.cpp)
+target_link_libraries(bench_thermal PRIVATE leme_models leme_kernel benchmark::benchmark leme_warnings)
+target_compile_definitions(bench_thermal PRIVATE LEME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -87,6 +87,7 @@ class Builder {
                 error(type.where, "unknown model type " + type.text + " (known: " + known + ")");
                 continue;
             }
+            if (!describe(*model, st)) continue;
             try {
                 sim_->addModel(std::move(model));
                 declared[name.text] = name.where;
@@ -95,6 +96,26 @@ class Builder {
             }
         }
         return errors_.size() == before;
+    }
+
+    // The block's description lines, for a type that reads them (before it publishes).
+    bool describe(Model& model, const ScenarioStatement& st) {
+        if (st.description.empty()) return true;
+        auto* described = dynamic_cast<ScenarioDescribed*>(&model);
+        if (!described) {
+            for (const DescriptionLine& line : st.description) {
+                error(line.size() > 1 ? line[1].where : line[0].where, "expected FIELD = VALUE");
+            }
+            return false;
+        }
+        std::vector<DescriptionError> problems;
+        try {
+            problems = described->describe(st.description, st.where);
+        } catch (const std::exception& e) {
+            problems.push_back({st.where, e.what()});
+        }
+        for (const DescriptionError& p : problems) error(p.where, p.message);
+        return problems.empty();
     }
 
     // Parameters and initial values: in file order, so a later set (a variant) wins.
@@ -127,9 +148,14 @@ class Builder {
             if (st.kind == Kind::Link) {
                 const Token& src = st.tokens[0];
                 const Token& dst = st.tokens[1];
-                if (!sim_->findField(src.text)) {
+                // Either end may be one element ("Bar.Thermal_Y_Temperature[24]").
+                auto known = [&](const std::string& text) {
+                    auto address = parseFieldAddress(text);
+                    return address && sim_->findField(address->path);
+                };
+                if (!known(src.text)) {
                     error(src.where, "unknown field " + src.text);
-                } else if (!sim_->findField(dst.text)) {
+                } else if (!known(dst.text)) {
                     error(dst.where, "unknown field " + dst.text);
                 } else if (Result r = sim_->addLink(src.text, dst.text); !r) {
                     error(st.where, r.message);

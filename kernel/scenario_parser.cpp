@@ -190,9 +190,11 @@ class FileParser {
             block->tokens.push_back(t.front());
             return;
         }
-        // A parameter line of a model block: FIELD = VALUE, or Child.FIELD = VALUE.
+        // A parameter line of a model block: FIELD = VALUE, or Child.FIELD = VALUE. Any other
+        // line is a description line, for the model type to read (the loader refuses it with
+        // "expected FIELD = VALUE" for a type that takes none).
         if (t.size() < 2 || t[1].text != "=") {
-            error(t.size() > 1 ? t[1].where : t[0].where, "expected FIELD = VALUE");
+            block->description.push_back(std::move(t));
             return;
         }
         ScenarioStatement st;

@@ -27,6 +27,26 @@ struct Token {
     SourceLocation where;
 };
 
+// A line of a model block that is not FIELD = VALUE: the words of a description that the model
+// type reads before it publishes (a thermal network's nodes and conductors, docs/thermal.md).
+using DescriptionLine = std::vector<Token>;
+
+struct DescriptionError {
+    SourceLocation where;
+    std::string message;
+};
+
+// A model type that takes description lines in its block implements this as well as Model. The
+// loader hands it the lines (and the `model` line's place, for errors about the whole block)
+// before Publish, so what it publishes may depend on them (a double[N] of N nodes), and reports
+// every error returned at its file:line:column. A type without it refuses such lines.
+class ScenarioDescribed {
+  public:
+    virtual ~ScenarioDescribed() = default;
+    virtual std::vector<DescriptionError> describe(const std::vector<DescriptionLine>& lines,
+                                                   const SourceLocation& block) = 0;
+};
+
 struct ScenarioStatement {
     enum class Kind {
         Epoch,
@@ -45,9 +65,11 @@ struct ScenarioStatement {
     SourceLocation where;  // the keyword (or the first token of an indented parameter line)
     // Model: name, type.  Set/Force: path.  Link: source, destination.  Unlink: destination.
     // Task: name, then the entry points.  Schedule: task.  Epoch/MissionStart: the UTC text.
+    // Model: its description lines too (below).
     // Adapter: the words after "adapter".  Breakpoint: name, mode (any/all), then one token per
     // rule line (its text; `where` of each token points at the rule).
     std::vector<Token> tokens;
+    std::vector<DescriptionLine> description;  // Model: indented lines that are not FIELD = VALUE
     Literal value;  // Set/Force
     SourceLocation valueWhere;
     // Schedule

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <stdexcept>
 #include <thread>
 
@@ -290,7 +291,13 @@ Result Simulator::executeThroughAdapter(const SteeringCommand& command) {
     if (!adapter) return Result::failure("unknown adapter " + command.target);
     const AdapterSpec& spec = adapter->spec();
     if (command.action == SteeringAction::Unforce) {
-        return execute({SteeringAction::Unforce, spec.target, {}});
+        if (Result r = execute({SteeringAction::Unforce, spec.target, {}}); !r) return r;
+        if (spec.reschedule.empty()) return Result::success();
+        // The field has its value from before the force back: so has the task's period.
+        const Field* field = findField(parseFieldAddress(spec.target)->path);
+        SteeringCommand again;
+        if (Result r = rescheduleCommand(spec, field->valueText(), again); !r) return r;
+        return execute(again);
     }
     if (!command.needsValue()) {
         return Result::failure("adapter " + command.target + " takes set or force");
@@ -301,14 +308,43 @@ Result Simulator::executeThroughAdapter(const SteeringCommand& command) {
         logger_.info("Steering", t.message);
         return Result::success(t.message);
     }
-    // The journal records what reached the field (and the trigger), so a replay needs no adapter.
+    // A value the task cannot take as its period is refused before the field changes.
+    SteeringCommand reschedule;
+    if (!spec.reschedule.empty()) {
+        if (Result r = rescheduleCommand(spec, t.value.items.front(), reschedule); !r) return r;
+        Resolved check;
+        if (Result r = resolve(reschedule, check); !r) return r;
+    }
+    // The journal records what reached the field (and the trigger and the reschedule), so a
+    // replay needs no adapter.
     if (Result r = execute({command.action, spec.target, t.value}); !r) return r;
     adapter->commit(t.value);
     if (!t.message.empty()) logger_.warning("Steering", t.message);
+    if (!spec.reschedule.empty()) {
+        if (Result r = execute(reschedule); !r) return r;
+    }
     if (!spec.trigger.empty()) {
         if (Result r = execute({SteeringAction::Trigger, spec.trigger, {}}); !r) return r;
     }
     return Result::success(t.message);
+}
+
+Result Simulator::rescheduleCommand(const AdapterSpec& spec, const std::string& seconds,
+                                    SteeringCommand& out) const {
+    double period = 0.0;
+    const char* end = seconds.data() + seconds.size();
+    auto [ptr, ec] = std::from_chars(seconds.data(), end, period);
+    if (ec != std::errc() || ptr != end || !(period > 0.0) ||
+        secondsToNanoseconds(period) <= 0) {
+        return Result::failure("adapter @" + spec.name + ": " + seconds +
+                               " s cannot be the period of task " + spec.reschedule +
+                               " (it must be at least 1 ns)");
+    }
+    out = {};
+    out.action = SteeringAction::Reschedule;
+    out.target = spec.reschedule;
+    out.period = secondsToNanoseconds(period);
+    return Result::success();
 }
 
 Result Simulator::addAdapter(const AdapterSpec& spec) {
@@ -322,6 +358,21 @@ Result Simulator::addAdapter(const AdapterSpec& spec) {
     }
     if (!spec.trigger.empty() && !findEntryPoint(spec.trigger)) {
         return Result::failure("adapter @" + spec.name + ": unknown entry point " + spec.trigger);
+    }
+    if (!spec.reschedule.empty()) {
+        // The value is the task's period: one number, in seconds.
+        if (address->element || field->count() != 1 ||
+            field->elementKind() != ElementKind::Double) {
+            return Result::failure("adapter @" + spec.name + ": reschedule needs a double field " +
+                                   "(seconds) to take the period from; " + spec.target +
+                                   " is not one");
+        }
+        Resolved check;
+        SteeringCommand probe{SteeringAction::Reschedule, spec.reschedule, {}};
+        probe.period = 1'000'000'000;
+        if (Result r = resolveReschedule(probe, check); !r) {
+            return Result::failure("adapter @" + spec.name + ": " + r.message);
+        }
     }
     adapters_.push_back(std::make_unique<SteeringAdapter>(spec));
     return Result::success();

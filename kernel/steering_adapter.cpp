@@ -49,6 +49,7 @@ std::string AdapterSpec::toText() const {
     }
     if (azimuthElevation) text += " azel";
     if (!trigger.empty()) text += " trigger " + trigger;
+    if (!reschedule.empty()) text += " reschedule " + reschedule;
     if (inhibited) text += " inhibited";
     return text;
 }
@@ -63,7 +64,8 @@ bool parseAdapterSpec(const std::vector<std::string>& words, AdapterSpec& spec,
     if (words.size() < 3 || words[1] != "->") {
         return fail(words.empty() ? 0 : std::min<std::size_t>(1, words.size() - 1),
                     "expected: adapter NAME -> FIELD [scale S] [bias B] [noise MEAN STD [seed N]] "
-                    "[min A] [max B] [azel] [threshold T] [trigger ENTRYPOINT] [inhibited]");
+                    "[min A] [max B] [azel] [threshold T] [trigger ENTRYPOINT] [reschedule TASK] "
+                    "[inhibited]");
     }
     spec = AdapterSpec{};
     spec.name = words[0];
@@ -111,6 +113,10 @@ bool parseAdapterSpec(const std::vector<std::string>& words, AdapterSpec& spec,
             spec.trigger = value;
             continue;
         }
+        if (key == "reschedule") {
+            spec.reschedule = value;
+            continue;
+        }
         double number = 0;
         if (!toDouble(value, number))
             return fail(i, key + ": expected a number, got \"" + value + "\"");
@@ -128,7 +134,7 @@ bool parseAdapterSpec(const std::vector<std::string>& words, AdapterSpec& spec,
         } else {
             return fail(i - 1, "unknown adapter option \"" + key +
                                    "\" (expected scale, bias, noise, min, max, azel, threshold, "
-                                   "trigger, inhibited)");
+                                   "trigger, reschedule, inhibited)");
         }
     }
     if (spec.min && spec.max && *spec.min > *spec.max) {

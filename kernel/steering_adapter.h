@@ -5,7 +5,8 @@
 // into a unit vector (thesis 6.5 places the Sun at azimuth 70 deg, elevation -2 deg), passes a
 // rule (not inhibited; changed by at least the threshold since the last value that passed) and,
 // when it passes, is applied to the field and an optional entry point is triggered, so a model
-// can keep its state coherent (a new orbital element recomputes the state vector).
+// can keep its state coherent (a new orbital element recomputes the state vector), and an
+// optional task is rescheduled to the value as its period (a model's output step).
 // Inputs address an adapter as "@Name"; the journal records the final value on the field.
 
 #include <cstdint>
@@ -29,6 +30,10 @@ struct AdapterSpec {
     double threshold = 0.0;  // 0: every value passes
     bool inhibited = false;
     std::string trigger;  // "Instance.EntryPoint", empty for none
+    // A task (or a model with a task of its own), empty for none: each value that passes, read
+    // as seconds, becomes the task's period too (`reschedule TASK VALUE`), so a model's time-step
+    // parameter and its schedule stay one (thesis 6.12's specialised trigger).
+    std::string reschedule;
     // Gaussian noise added after scale and bias, each value its own draw, from a generator
     // seeded here: the same commands give the same noise, and the journal has the results.
     double noiseMean = 0.0;
@@ -39,7 +44,8 @@ struct AdapterSpec {
     // -> [cos el cos az, cos el sin az, sin el]
     bool azimuthElevation = false;
 
-    // "NAME -> TARGET scale 1000 min 6.6e6 trigger SCDyn.UpdateStateVector" (scenario syntax)
+    // "NAME -> TARGET scale 1000 min 6.6e6 trigger SCDyn.UpdateStateVector" (scenario syntax);
+    // "NAME -> Bar.Thermal_P_SimTimeStep min 0.1 reschedule BarThermal"
     std::string toText() const;
 };
 

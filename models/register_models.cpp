@@ -25,6 +25,7 @@ void registerAllModels(ModelRegistry& registry) {
     registerIlluminationModels(registry);
     registerObcModels(registry);
     registerHitlModels(registry);
+    registerThermalModels(registry);
 }
 
 }  // namespace leme::models

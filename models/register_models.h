@@ -13,6 +13,7 @@ void registerEnvironmentModels(ModelRegistry& registry);   // models/environment
 void registerIlluminationModels(ModelRegistry& registry);  // models/illumination
 void registerObcModels(ModelRegistry& registry);           // models/obc
 void registerHitlModels(ModelRegistry& registry);          // models/hitl
+void registerThermalModels(ModelRegistry& registry);       // models/thermal
 void registerAllModels(ModelRegistry& registry);
 
 }  // namespace leme::models

@@ -8,7 +8,7 @@ LEME_PACKAGES=(
   qt6-base-dev qt6-3d-dev qt6-charts-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools
   libqt6opengl6-dev libqt6svg6-dev qt6-qpa-plugins libgl1-mesa-dri libxcb-cursor0 libxkbcommon-x11-0
   xplanet-images
-  libgl-dev libeigen3-dev libsundials-dev libassimp-dev libserialport-dev zlib1g-dev
+  libgl-dev libeigen3-dev libsundials-dev libsuitesparse-dev libassimp-dev libserialport-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
   xvfb xauth

@@ -7,10 +7,12 @@
 #include <QFile>
 #include <QGuiApplication>
 #include <QScreen>
+#include <QSignalSpy>
 #include <QTableWidget>
 #include <QUndoStack>
 #include <Qt3DExtras/Qt3DWindow>
 #include <algorithm>
+#include <map>
 
 #include "app/gui/panels/albedo_layer_source.h"
 #include "app/gui/panels/breakpoints_dialog.h"
@@ -19,6 +21,7 @@
 #include "app/gui/panels/view_inputs_panel.h"
 #include "app/gui/panels/views_3d_feeder.h"
 #include "app/gui/panels/workbench_panels.h"
+#include "app/gui/thermal/thermal_panel.h"
 #include "gui_test_support.h"
 #include "kernel/literal.h"
 #include "views/3d/attitude_view.h"
@@ -414,6 +417,36 @@ class PanelsTest : public QObject {
         window.worker()->runUntil(kSecond);
         QTRY_VERIFY_WITH_TIMEOUT(window.worker()->frame().simulationTime >= kSecond, 20000);
         QTRY_VERIFY_WITH_TIMEOUT(window.panels()->feeder()->trailSize() > 0, 5000);
+    }
+
+    // The thermal panel finds the scenario's networks by their fields (issue 15, Fig 6.56): the
+    // bar's 500 nodes as a strip, the tank as one node; a click on the strip plots that node.
+    void thermalPanelShowsTheNetworks() {
+        MainWindow window;
+        window.show();
+        QVERIFY(testing::openAndWait(window, testing::scenarioPath("thermal")));
+        thermal::ThermalPanel* panel = window.panels()->thermal();
+        QVERIFY(panel->hasNetworks());
+        QTRY_VERIFY(window.panels()->thermalDock()->isVisible());
+        window.worker()->runUntil(secondsToNanoseconds(100));
+        QTRY_VERIFY_WITH_TIMEOUT(
+            window.worker()->frame().simulationTime >= secondsToNanoseconds(100), 20000);
+        QTRY_VERIFY(!panel->networks().empty() && !panel->networks().front().kelvin.empty());
+        std::map<QString, std::size_t> nodes;
+        for (const auto& n : panel->networks()) nodes[n.path] = n.kelvin.size();
+        QCOMPARE(nodes[QStringLiteral("Bar.Thermal_Y_Temperature")], std::size_t{500});
+        QCOMPARE(nodes[QStringLiteral("Tank.Thermal_Y_Temperature")], std::size_t{1});
+        QCOMPARE(panel->heaters().size(), std::size_t{1});
+        // Kelvin everywhere: every node is a plausible temperature.
+        for (const auto& n : panel->networks()) {
+            for (double t : n.kelvin) QVERIFY2(t > 3.0 && t < 1000.0, qPrintable(n.path));
+        }
+        const QString node = panel->nodeAt(QPoint(panel->width() - 12, 30));
+        QVERIFY2(node.startsWith(QStringLiteral("Bar.Thermal_Y_Temperature[")), qPrintable(node));
+        QSignalSpy plotted(panel, &thermal::ThermalPanel::plotRequested);
+        QTest::mouseClick(panel, Qt::LeftButton, {}, QPoint(panel->width() - 12, 30));
+        QCOMPARE(plotted.count(), 1);
+        QTRY_COMPARE(window.panels()->plots()->seriesCount(), 1);
     }
 
   private:
