@@ -127,24 +127,28 @@ Result checkEntry(const Simulator& sim, const JournalEntry& e, std::set<std::str
     if (Result r = sim.check(c); !r) return r;
     const auto address = parseFieldAddress(c.target);
     if (!address || c.target[0] == '@') return Result::success();
-    const std::string whole = address->path;
-    if (c.action == SteeringAction::Force) forced.insert(c.target);
-    if (c.action == SteeringAction::Unforce) {
-        if (address->element) {
-            forced.erase(c.target);
-        } else {
-            std::erase_if(forced, [&](const std::string& t) { return t.rfind(whole, 0) == 0; });
+    // Forcing is per element: "Path" for a scalar, "Path[i]" for each element of the others.
+    const Field* field = sim.findField(address->path);
+    std::vector<std::string> keys;
+    if (field && field->count() == 1) {
+        keys.push_back(address->path);
+    } else if (field) {
+        for (std::size_t i = 0; i < field->count(); ++i) {
+            if (!address->element || *address->element == i) {
+                keys.push_back(address->path + "[" + std::to_string(i) + "]");
+            }
         }
     }
+    if (c.action == SteeringAction::Force) forced.insert(keys.begin(), keys.end());
+    if (c.action == SteeringAction::Unforce) {
+        for (const std::string& key : keys) forced.erase(key);
+    }
     if (c.action == SteeringAction::Set) {
-        const bool held = forced.count(whole) || forced.count(c.target) ||
-                          (!address->element &&
-                           std::any_of(forced.begin(), forced.end(), [&](const std::string& t) {
-                               return t.rfind(whole + "[", 0) == 0;
-                           }));
-        if (held) {
-            return Result::failure(c.target + " is forced at this time; force the new value, or "
-                                              "unforce it first");
+        for (const std::string& key : keys) {
+            if (forced.count(key)) {
+                return Result::failure(c.target + " is forced at this time; force the new value, "
+                                                  "or unforce it first");
+            }
         }
     }
     return Result::success();

@@ -1,5 +1,6 @@
 #include "kernel/journal.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace leme {
@@ -49,14 +50,15 @@ std::string SteeringCommand::argumentsText() const {
 
 std::string formatJournalEntry(const JournalEntry& entry) {
     const SteeringCommand& c = entry.command;
-    char buffer[512];
     const std::string first = c.action == SteeringAction::Link ? c.source : c.target;
-    // "reschedule" is wider than the action column: it keeps one space after it.
-    std::string action = steeringActionName(c.action);
-    if (action.size() >= 9) action += ' ';
-    std::snprintf(buffer, sizeof buffer, "%-10s%-9s%-34s", formatSeconds(entry.time).c_str(),
-                  action.c_str(), first.c_str());
-    std::string line = buffer;
+    // Columns for people; a word as wide as its column keeps one space after it, so the line
+    // always reads back.
+    auto column = [](std::string word, std::size_t width) {
+        word.resize(std::max(word.size() + 1, width), ' ');
+        return word;
+    };
+    std::string line = column(formatSeconds(entry.time), 10) +
+                       column(steeringActionName(c.action), 9) + column(first, 34);
     if (c.needsValue()) {
         line += c.value.toText();
     } else if (c.action == SteeringAction::Link) {

@@ -167,7 +167,7 @@ void Simulator::initialise() {
     }
     // The scenario's wiring is part of its identity; links made from here on are steering,
     // journaled and kept in snapshots.
-    for (const FieldLink& link : links_) scenarioLinks_ += "link " + link.text() + "\n";
+    for (const FieldLink& link : links_) scenarioLinks_.push_back("link " + link.text());
     linksFrozen_ = true;
     setState(SimulatorState::Standby);
 }
@@ -192,6 +192,14 @@ Result Simulator::resolve(const SteeringCommand& command, Resolved& out) const {
             }
             const SteeringAdapter::Transfer t = a->transfer(command.value);
             if (t.outcome == SteeringAdapter::Outcome::Refused) return Result::failure(t.message);
+            if (!a->spec().reschedule.empty() && !t.value.items.empty()) {
+                // The value is also the task's period: checked as execute() will apply it.
+                SteeringCommand reschedule;
+                if (Result r = rescheduleCommand(a->spec(), t.value.items.front(), reschedule); !r)
+                    return r;
+                Resolved task;
+                if (Result r = resolveReschedule(reschedule, task); !r) return r;
+            }
             return resolve({command.action, a->spec().target, t.value}, out);
         }
         return Result::failure("unknown adapter " + command.target);

@@ -81,6 +81,8 @@ class Simulator {
     Result removeLinkTo(const std::string& destinationPath);
     const FieldLink* linkTo(const Field* destination) const;  // the first link into it
     const std::vector<FieldLink>& links() const { return links_; }
+    // Changes whenever the links do (a command, a replayed journal, a restore), for viewers.
+    std::uint64_t linksRevision() const { return linksRevision_; }
 
     // --- Dependencies: declared by the models, plus the links ---
     // What `field` feeds directly: the outputs its model declares as computed from it, and the
@@ -225,8 +227,9 @@ class Simulator {
     std::map<std::string, Field*> fieldIndex_;
     std::map<std::string, EntryPoint*> entryIndex_;
     std::vector<FieldLink> links_;
-    std::string scenarioLinks_;  // the links as the scenario made them, for identity()
+    std::vector<std::string> scenarioLinks_;  // the links as the scenario made them (identity)
     bool linksFrozen_ = false;   // set at Initialise: later links are steering
+    std::uint64_t linksRevision_ = 0;
     std::vector<std::pair<const Field*, const Field*>> declaredEdges_;  // source -> output
 
     std::vector<JournalEntry> journal_;

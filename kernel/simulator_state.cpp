@@ -59,10 +59,11 @@ std::uint64_t Simulator::identity() const {
     // The wiring too: a snapshot or a session replayed with other links would not be the run
     // that was recorded, though every field would still fit.
     // Links made by steering after Initialise are not the scenario: snapshots carry them.
+    // One entry a link, as before links could change: older sessions keep their identity.
     if (linksFrozen_) {
-        f.add(scenarioLinks_);
+        for (const std::string& link : scenarioLinks_) f.add(link);
     } else {
-        for (const FieldLink& link : links_) f.add("link " + link.text() + "\n");
+        for (const FieldLink& link : links_) f.add("link " + link.text());
     }
     return f.value;
 }

@@ -84,6 +84,7 @@ Result Simulator::resolveLink(const std::string& sourceText, const std::string& 
 }
 
 void Simulator::insertLink(const FieldLink& link) {
+    ++linksRevision_;
     links_.push_back(link);
     findModel(ownerPath(link.destination->path()))->addIncomingLink(link);
 }
@@ -117,6 +118,7 @@ Result Simulator::removeLinkTo(const std::string& destinationText) {
     if (Result r = resolveUnlink(destinationText); !r) return r;
     const auto to = parseFieldAddress(destinationText);
     const Field* destination = findField(to->path);
+    ++linksRevision_;
     std::erase_if(links_, [&](const FieldLink& l) {
         return l.destination == destination &&
                (!to->element || (!l.wholeField() && l.destinationElement == *to->element));
@@ -133,6 +135,7 @@ const FieldLink* Simulator::linkTo(const Field* destination) const {
 }
 
 void Simulator::replaceLinks(const std::vector<FieldLink>& links) {
+    ++linksRevision_;
     for (const FieldLink& l : links_) {
         findModel(ownerPath(l.destination->path()))->removeIncomingLinks(l.destination, {});
     }
@@ -227,6 +230,10 @@ std::vector<const Field*> Simulator::affectedBy(const Field& field) const {
 // -------------------------------------------------------------------------------- scheduling
 
 Result Simulator::resolveReschedule(const SteeringCommand& command, Resolved& out) const {
+    if (command.period <= 0 || command.offset < 0) {
+        return Result::failure("reschedule " + command.target +
+                               ": the period must be > 0 and the offset >= 0");
+    }
     const Task* task = nullptr;
     for (const auto& t : scheduler_.tasks()) {
         if (t->name == command.target) task = t.get();

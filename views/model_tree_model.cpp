@@ -50,7 +50,8 @@ void ModelTreeModel::setSimulator(const Simulator* simulator, const FrameLayout*
             fieldIndexOf[simulator->fields()[i]] = i;
         }
         for (const auto& model : simulator->models()) addModel(*model, -1, fieldIndexOf);
-        dependencies_ = readDependencies(*simulator);
+        // Read on the simulation thread, after the links may change (setDependencies).
+        dependencies_.clear();
         for (std::size_t i = 0; i < nodes_.size(); ++i) {
             if (!nodes_[i].children.empty()) groups_.push_back(static_cast<int>(i));
         }

@@ -55,7 +55,8 @@ class ModelTreeModel : public QAbstractItemModel {
     // Reads the simulator's dependency graph (declared + links). Call where the simulator may
     // be read: the GUI thread before the run starts, or the simulation thread.
     static DependencyMap readDependencies(const Simulator& simulator);
-    // After a live link or unlink: the graph as it is now.
+    // The graph as it is now: at load and after the wiring changed (read on the simulation
+    // thread, as the links may change while the GUI runs).
     void setDependencies(DependencyMap dependencies) { dependencies_ = std::move(dependencies); }
 
     bool isInput(const QModelIndex& index) const;

@@ -36,6 +36,7 @@ void FrameLayout::capture(const Simulator& simulator, SimulationFrame& frame) co
     frame.simulationTime = simulator.simulationTime();
     frame.instants = simulator.instantsExecuted();
     frame.overruns = simulator.overruns();
+    frame.linksRevision = simulator.linksRevision();
     frame.values.resize(valueBytes_);
     frame.forced.resize(elementCount_);
     for (std::size_t i = 0; i < fields_.size(); ++i) {

@@ -22,6 +22,7 @@ struct SimulationFrame {
     Nanoseconds simulationTime = 0;
     std::uint64_t instants = 0;
     std::uint64_t overruns = 0;
+    std::uint64_t linksRevision = 0;  // Simulator::linksRevision(): the wiring changed
     std::vector<std::byte> values;      // every field's effective elements, packed
     std::vector<unsigned char> forced;  // one flag per element, packed
 };

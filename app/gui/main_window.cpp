@@ -589,12 +589,13 @@ void MainWindow::showSteeringAnswer(const SteeringCommand& command, bool ok,
 }
 
 void MainWindow::offerBranchHere(const QString& reason) {
-    if (errorsToStderr_) return;  // headless runs have no one to ask
+    if (errorsToStderr_ || branchOffer_) return;  // headless runs have no one to ask
     auto* box = new QMessageBox(QMessageBox::Information, tr("Steering during playback"), reason,
                                 QMessageBox::Close, this);
     QPushButton* branch = box->addButton(tr("Branch here"), QMessageBox::AcceptRole);
     box->setAttribute(Qt::WA_DeleteOnClose);
     connect(branch, &QPushButton::clicked, this, [this] { sessions_->branchHere(QString()); });
+    branchOffer_ = box;
     box->open();  // not modal: the run and the panels go on
 }
 

@@ -6,6 +6,8 @@
 // scenario (layout_store.h).
 
 #include <QMainWindow>
+#include <QMessageBox>
+#include <QPointer>
 #include <QStringList>
 #include <functional>
 
@@ -131,6 +133,7 @@ class MainWindow : public QMainWindow {
     HistoryPanel* history_ = nullptr;
     QUndoStack* undo_;
     SteeringController* steering_ = nullptr;
+    QPointer<QMessageBox> branchOffer_;  // one at a time: a drag in playback is many refusals
     QMenu* viewMenu_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     QProgressDialog* loadProgress_ = nullptr;

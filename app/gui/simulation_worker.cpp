@@ -74,6 +74,7 @@ void SimulationWorker::finishLoading(int generation, bool ok, const QStringList&
     loading_ = false;
     ready_ = ok;
     lastLogSequence_ = 0;
+    shownLinksRevision_ = ~std::uint64_t{0};
     if (ok) {
         timer_.start();
         tick();
@@ -170,13 +171,6 @@ void SimulationWorker::send(const SteeringCommand& command, Answer answer) {
         if (answer) answer(Result::failure(tr("no scenario is open").toStdString()));
         return;
     }
-    if (command.action == SteeringAction::Link || command.action == SteeringAction::Unlink) {
-        QPointer<SimulationWorker> self(this);
-        answer = [self, inner = std::move(answer)](const Result& result) {
-            if (inner) inner(result);
-            if (self && result.ok) Q_EMIT self->topologyChanged();
-        };
-    }
     pending_.push_back({simulator_->post(command), std::move(answer)});
     postCapture();
 }
@@ -201,7 +195,14 @@ void SimulationWorker::tick() {
             haveNew = true;
         }
     }
-    if (haveNew) Q_EMIT frameReady(front_);
+    if (haveNew) {
+        // New wiring (a command, a replayed journal, a restore, or the scenario just loaded).
+        if (front_.linksRevision != shownLinksRevision_) {
+            shownLinksRevision_ = front_.linksRevision;
+            Q_EMIT topologyChanged();
+        }
+        Q_EMIT frameReady(front_);
+    }
     pollAnswers();
     pollLog();
 }

@@ -73,7 +73,7 @@ class SimulationWorker : public QObject, public views::CommandSender {
     void frameReady(const leme::views::SimulationFrame& frame);
     void logEntries(const std::vector<leme::LogEntry>& entries);
     void breakpointHit(const QString& message);
-    // A link or unlink sent through send() was applied: the wiring changed.
+    // The wiring changed, or a scenario's first frame came: what shows links reads them again.
     void topologyChanged();
     // In close(), once the simulation thread has stopped and before the simulator goes: what
     // only that thread used may now be finished on the GUI thread.
@@ -105,6 +105,7 @@ class SimulationWorker : public QObject, public views::CommandSender {
     int openGeneration_ = 0;  // a load that finishes after close() or a newer open() is dropped
     bool loading_ = false;
     bool ready_ = false;
+    std::uint64_t shownLinksRevision_ = ~std::uint64_t{0};  // none yet: the first frame tells
     Speed speed_;
 
     // Closing while the thread still loads: it must not enter serve() once close() has run.

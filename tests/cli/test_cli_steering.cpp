@@ -228,4 +228,21 @@ TEST(CliSteering, SurprisesAreReportedNotSilent) {
     EXPECT_NE(typo.err.find("did you mean SAG1.SAG_P_Width?"), std::string::npos) << typo.err;
 }
 
+// The whole-journal check follows forcing element by element, and by whole names only.
+TEST(CliSteering, TheJournalCheckFollowsForcingPerElement) {
+    const fs::path ok = journalFile("elements.jnl",
+                                    "1 force   Sun.Sun_Y_Position_J [1,2,3]\n"
+                                    "2 unforce Sun.Sun_Y_Position_J[1]\n"
+                                    "3 set     Sun.Sun_Y_Position_J[1] 5\n");
+    const CliResult released = cli("run " + kScenario + " --until 4 --journal " + ok.string());
+    EXPECT_EQ(released.exitCode, 0) << released.err;
+    const fs::path held = journalFile("prefix.jnl",
+                                      "1 force   Sun.Sun_Y_Distance 5\n"
+                                      "2 unforce Sun.Sun_Y\n"
+                                      "3 set     Sun.Sun_Y_Distance 3\n");
+    const CliResult r = cli("run " + kScenario + " --until 4 --journal " + held.string());
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_NE(r.err.find("prefix.jnl:3:"), std::string::npos) << r.err;  // still forced at 3
+}
+
 }  // namespace

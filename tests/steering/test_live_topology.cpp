@@ -60,6 +60,25 @@ TEST(LiveTopology, JournalReadsAndWritesTheNewCommands) {
     EXPECT_NE(error.find("period"), std::string::npos) << error;
 }
 
+// A word as wide as its column keeps a space after it: every line written reads back.
+TEST(LiveTopology, WideWordsInAJournalLineStillReadBack) {
+    JournalEntry entry;
+    entry.time = 12345'678901'000;  // 12345.678901 s: ten characters or more
+    entry.command = SteeringCommand{SteeringAction::Link, "Bb.Some_Long_Input_Field_Name_Here[2]", {}};
+    entry.command.source = "Aa.Some_Long_Output_Field_Name_Here[1]";
+    std::vector<JournalEntry> back;
+    std::string error;
+    ASSERT_TRUE(parseJournal(formatJournalEntry(entry) + "\n", "j", back, error)) << error;
+    ASSERT_EQ(back.size(), 1u);
+    EXPECT_EQ(back[0].time, entry.time);
+    EXPECT_EQ(back[0].command.source, entry.command.source);
+    EXPECT_EQ(back[0].command.target, entry.command.target);
+    // A period of zero is refused, however the command was made.
+    TwoProbes p;
+    SteeringCommand zero{SteeringAction::Reschedule, "Main", {}};
+    EXPECT_FALSE(p.sim->execute(zero));
+}
+
 TEST(LiveTopology, LinkAndUnlinkWhileRunningAreRefusedWithTheReason) {
     TwoProbes p;
     Simulator& sim = *p.sim;
