@@ -99,10 +99,11 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
         const std::string& flag = args[i];
         // Which command takes which option.
         static const std::vector<std::string> runOnly = {
-            "--mode",    "--epoch",   "--set",           "--force",       "--write-journal",
-            "--record",  "--fields",  "--every",         "--snapshot-at", "--restore",
-            "--break",   "--session", "--snapshot-every", "--unforce",    "--trigger",
-            "--link",    "--unlink",  "--reschedule",    "--session-fields"};
+            "--mode",           "--epoch",      "--set",           "--force",
+            "--write-journal",  "--record",     "--fields",        "--every",
+            "--snapshot-at",    "--restore",    "--break",         "--session",
+            "--snapshot-every", "--unforce",    "--trigger",       "--link",
+            "--unlink",         "--reschedule", "--session-fields"};
         const bool forRun = o.command == "run";
         const bool forBranch =
             o.command == "branch" &&

@@ -4,8 +4,8 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -52,20 +52,10 @@ bool applySteering(Simulator& sim, const std::vector<SteeringOption>& options) {
             fail(o.flag + " " + o.original + ": " + r.message);
             return false;
         }
-        if (!r.message.empty()) std::cerr << "leme-cli: " << o.flag << " " << o.original << ": "
-                                          << r.message << '\n';
-        // A set on a linked input lasts until the link's next copy: say so rather than let the
-        // run end as if it had acted.
-        if (o.command.action == SteeringAction::Set) {
-            const auto address = parseFieldAddress(o.command.target);
-            const Field* f = address ? sim.findField(address->path) : nullptr;
-            const FieldLink* link = f ? sim.linkTo(f) : nullptr;
-            if (link && f->meta().kind == FieldKind::Input) {
-                std::cerr << "leme-cli: warning: " << o.flag << " " << o.original << ": "
-                          << f->path() << " is linked from " << link->source->path()
-                          << ", which overwrites it before its model's next step; use --force, "
-                             "or --unlink it first\n";
-            }
+        // The kernel's note on an applied command (a clamp, a set a link will overwrite).
+        if (!r.message.empty()) {
+            std::cerr << "leme-cli: warning: " << o.flag << " " << o.original << ": " << r.message
+                      << '\n';
         }
     }
     return true;
@@ -146,8 +136,9 @@ Result checkEntry(const Simulator& sim, const JournalEntry& e, std::set<std::str
     if (c.action == SteeringAction::Set) {
         for (const std::string& key : keys) {
             if (forced.count(key)) {
-                return Result::failure(c.target + " is forced at this time; force the new value, "
-                                                  "or unforce it first");
+                return Result::failure(c.target +
+                                       " is forced at this time; force the new value, "
+                                       "or unforce it first");
             }
         }
     }
@@ -196,8 +187,7 @@ bool scheduleJournalFile(Simulator& sim, const std::string& path,
                                    r.message.find("does not exist") != std::string::npos;
             const int column = !aboutPath && e.valueColumn ? e.valueColumn : e.targetColumn;
             byLine[e.line].push_back(path + ":" + std::to_string(e.line) + ":" +
-                                     std::to_string(std::max(column, 1)) + ": error: " +
-                                     r.message);
+                                     std::to_string(std::max(column, 1)) + ": error: " + r.message);
         }
     }
     std::size_t errors = 0;
@@ -234,6 +224,27 @@ int commandFields(const Options& options, const ModelRegistry& registry) {
     return 0;
 }
 
+namespace {
+
+// The --break rules, "break1", "break2"..., resolved into `set`; false with the message said.
+bool addBreaks(BreakpointSet& set, const Simulator& sim, const std::vector<std::string>& breaks) {
+    for (std::size_t i = 0; i < breaks.size(); ++i) {
+        BreakRule rule;
+        std::string error;
+        if (!parseBreakRule(breaks[i], rule, error)) {
+            fail("--break: " + error);
+            return false;
+        }
+        if (Result r = set.add({"break" + std::to_string(i + 1), {rule}, false, true}, sim); !r) {
+            fail("--break " + breaks[i] + ": " + r.message);
+            return false;
+        }
+    }
+    return true;
+}
+
+}  // namespace
+
 bool checkRunOptions(const Simulator& sim, const Options& options) {
     std::vector<const Field*> fields;
     std::string error;
@@ -246,18 +257,7 @@ bool checkRunOptions(const Simulator& sim, const Options& options) {
         return false;
     }
     BreakpointSet probe;  // resolved against the simulator, then dropped
-    for (const std::string& text : options.breaks) {
-        BreakRule rule;
-        if (!parseBreakRule(text, rule, error)) {
-            fail("--break: " + error);
-            return false;
-        }
-        if (Result r = probe.add({"probe", {rule}, false, true}, sim); !r) {
-            fail("--break " + text + ": " + r.message);
-            return false;
-        }
-    }
-    return true;
+    return addBreaks(probe, sim, options.breaks);
 }
 
 int driveRun(Simulator& sim, const Options& options, SessionRecorder* recorder) {
@@ -279,17 +279,7 @@ int driveRun(Simulator& sim, const Options& options, SessionRecorder* recorder) 
             return fail("--print-final: " + error);
         }
     }
-    for (std::size_t i = 0; i < options.breaks.size(); ++i) {
-        Breakpoint breakpoint;
-        breakpoint.name = "break" + std::to_string(i + 1);
-        BreakRule rule;
-        std::string error;
-        if (!parseBreakRule(options.breaks[i], rule, error)) return fail("--break: " + error);
-        breakpoint.rules.push_back(rule);
-        if (Result r = sim.breakpoints().add(breakpoint, sim); !r) {
-            return fail("--break " + options.breaks[i] + ": " + r.message);
-        }
-    }
+    if (!addBreaks(sim.breakpoints(), sim, options.breaks)) return kExitError;
 
     // Automatic snapshots every N seconds of simulation time, named by their time.
     Nanoseconds nextSnapshot = 0;
@@ -328,14 +318,14 @@ int driveRun(Simulator& sim, const Options& options, SessionRecorder* recorder) 
     bool going = true;
     for (const SnapshotAt& s : snapshots) {
         if (options.until && s.time > *options.until) {
-            std::cerr << "leme-cli: warning: --snapshot-at " << formatSeconds(s.time) << "=" << s.file
-                      << ": after --until " << formatSeconds(*options.until)
+            std::cerr << "leme-cli: warning: --snapshot-at " << formatSeconds(s.time) << "="
+                      << s.file << ": after --until " << formatSeconds(*options.until)
                       << "; no snapshot taken\n";
             continue;
         }
         if (s.time < sim.simulationTime()) {
-            std::cerr << "leme-cli: warning: --snapshot-at " << formatSeconds(s.time) << "=" << s.file
-                      << ": before the start time " << formatSeconds(sim.simulationTime())
+            std::cerr << "leme-cli: warning: --snapshot-at " << formatSeconds(s.time) << "="
+                      << s.file << ": before the start time " << formatSeconds(sim.simulationTime())
                       << "; no snapshot taken\n";
             continue;
         }
@@ -392,8 +382,9 @@ int commandRun(const Options& options, const ModelRegistry& registry) {
             return fail("--restore: " + r.message);
         }
         if (options.until && *options.until < sim->simulationTime()) {
-            return fail("--until " + formatSeconds(*options.until) + " is before the snapshot's time " +
-                        formatSeconds(sim->simulationTime()) + " s: nothing would run");
+            return fail("--until " + formatSeconds(*options.until) +
+                        " is before the snapshot's time " + formatSeconds(sim->simulationTime()) +
+                        " s: nothing would run");
         }
     }
     if (!applySteering(*sim, options.steering)) return kExitError;

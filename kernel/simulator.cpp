@@ -226,8 +226,8 @@ Result Simulator::resolve(const SteeringCommand& command, Resolved& out) const {
         return Result::failure("unknown field " + address->path + suggestField(address->path));
     }
     if (command.action == SteeringAction::Unforce) {
-        if (address->element && (*address->element >= out.field->count() ||
-                                 out.field->count() == 1)) {
+        if (address->element &&
+            (*address->element >= out.field->count() || out.field->count() == 1)) {
             return Result::failure(out.field->path() + ": element [" +
                                    std::to_string(*address->element) + "] does not exist");
         }
@@ -277,8 +277,20 @@ Result Simulator::apply(const SteeringCommand& command, Resolved& resolved) {
                 return Result::failure(command.target + ": " + e.what());
             }
             return Result::success();
-        case SteeringAction::Set:
-            return resolved.field->setBytes(resolved.bytes, resolved.element);
+        case SteeringAction::Set: {
+            Result r = resolved.field->setBytes(resolved.bytes, resolved.element);
+            if (!r) return r;
+            // A set on a linked input lasts until the link's next copy: every front end says so.
+            for (const FieldLink& link : links_) {
+                if (link.destination != resolved.field) continue;
+                if (resolved.element && !link.writes(*resolved.element)) continue;
+                r.message = resolved.field->path() + " is linked from " + link.source->path() +
+                            ", which overwrites it before its model's next step; force it, or "
+                            "unlink it first";
+                break;
+            }
+            return r;
+        }
         case SteeringAction::Force:
             return resolved.field->forceBytes(resolved.bytes, resolved.element);
         case SteeringAction::Unforce:
@@ -342,8 +354,7 @@ Result Simulator::rescheduleCommand(const AdapterSpec& spec, const std::string& 
     double period = 0.0;
     const char* end = seconds.data() + seconds.size();
     auto [ptr, ec] = std::from_chars(seconds.data(), end, period);
-    if (ec != std::errc() || ptr != end || !(period > 0.0) ||
-        secondsToNanoseconds(period) <= 0) {
+    if (ec != std::errc() || ptr != end || !(period > 0.0) || secondsToNanoseconds(period) <= 0) {
         return Result::failure("adapter @" + spec.name + ": " + seconds +
                                " s cannot be the period of task " + spec.reschedule +
                                " (it must be at least 1 ns)");
@@ -406,10 +417,11 @@ Result Simulator::execute(const SteeringCommand& command) {
     // Stamped before applying: a reschedule may move the next instant.
     JournalEntry entry{effectiveTime(), command, 0};
     if (command.action == SteeringAction::Reschedule) entry.command.target = resolved.taskName;
-    if (Result r = apply(entry.command, resolved); !r) return r;
+    const Result applied = apply(entry.command, resolved);
+    if (!applied) return applied;
     logger_.info("Steering", formatJournalEntry(entry));
     journal_.push_back(std::move(entry));
-    return Result::success();
+    return applied;
 }
 
 void Simulator::scheduleJournal(std::vector<JournalEntry> entries, std::string source) {

@@ -66,8 +66,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             [this](const SteeringCommand& command, bool ok, const QString& message) {
                 showSteeringAnswer(command, ok, message);
             });
-    connect(steering_, &SteeringController::refusedInPlayback, this,
-            &MainWindow::offerBranchHere);
+    connect(steering_, &SteeringController::refusedInPlayback, this, &MainWindow::offerBranchHere);
 
     createActions();
     createDocks();

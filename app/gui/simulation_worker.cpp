@@ -1,7 +1,5 @@
 #include "app/gui/simulation_worker.h"
 
-#include <QPointer>
-
 #include <QThread>
 #include <chrono>
 

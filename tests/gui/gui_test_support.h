@@ -3,7 +3,9 @@
 // of a field on the simulation thread.
 
 #include <QCoreApplication>
+#include <QApplication>
 #include <QDir>
+#include <QMouseEvent>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -18,6 +20,13 @@
 #include "kernel/simulator.h"
 
 namespace leme::gui::testing {
+
+// A mouse event as a user's hand makes it (press, move with the button held, release).
+inline void mouse(QWidget* w, QEvent::Type type, QPointF at, Qt::MouseButtons buttons) {
+    const Qt::MouseButton button = type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton;
+    QMouseEvent event(type, at, w->mapToGlobal(at), button, buttons, Qt::NoModifier);
+    QApplication::sendEvent(w, &event);
+}
 
 inline QString scenarioPath(const char* name) {
     return QDir(QStringLiteral(LEME_SOURCE_DIR))

@@ -33,6 +33,7 @@
 
 using namespace leme;
 using namespace leme::gui;
+using leme::gui::testing::mouse;
 using namespace leme::gui::binding;
 
 namespace {
@@ -45,12 +46,6 @@ std::vector<double> numbers(const QString& text) {
         out.push_back(item.trimmed().toDouble());
     }
     return out;
-}
-
-void mouse(QWidget* w, QEvent::Type type, QPointF at, Qt::MouseButtons buttons) {
-    const Qt::MouseButton button = type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton;
-    QMouseEvent event(type, at, w->mapToGlobal(at), button, buttons, Qt::NoModifier);
-    QApplication::sendEvent(w, &event);
 }
 
 // Turns the knob by `degrees` of its dial in `moves` steps, waiting `waitMs` between moves.

@@ -18,16 +18,11 @@
 
 using namespace leme;
 using namespace leme::gui;
+using leme::gui::testing::mouse;
 using leme::gui::binding::BindingSpec;
 using leme::gui::binding::FieldBinding;
 
 namespace {
-
-void mouse(QWidget* w, QEvent::Type type, QPointF at, Qt::MouseButtons buttons) {
-    const Qt::MouseButton button = type == QEvent::MouseMove ? Qt::NoButton : Qt::LeftButton;
-    QMouseEvent event(type, at, w->mapToGlobal(at), button, buttons, Qt::NoModifier);
-    QApplication::sendEvent(w, &event);
-}
 
 double value(SimulationWorker& worker, const std::string& path, bool* forced = nullptr) {
     return testing::kernelValue(worker, path, forced).toDouble();

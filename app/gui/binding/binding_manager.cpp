@@ -51,7 +51,8 @@ void BindingManager::showDialog() {
 
 FieldBinding* BindingManager::bind(const BindingSpec& spec, QString* reason) {
     auto* dock = new QDockWidget(&window_);
-    FieldBinding* binding = FieldBinding::create(worker_, steering_, factory_, spec, dock, reason, this);
+    FieldBinding* binding =
+        FieldBinding::create(worker_, steering_, factory_, spec, dock, reason, this);
     if (!binding) {
         delete dock;
         return nullptr;

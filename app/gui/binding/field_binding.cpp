@@ -575,11 +575,14 @@ void FieldBinding::onFrame(const views::SimulationFrame& frame) {
 void FieldBinding::sendValue(const Values& value) {
     const SteeringAction action = spec_.force ? SteeringAction::Force : SteeringAction::Set;
     std::vector<SteeringCommand> commands;
+    // An adapter's previous input is the binding's own (the frames show only its output field).
+    std::vector<std::optional<SteeringController::Previous>> previous;
+    const bool known = reference_.size() == value.size();
     std::size_t offset = 0;
     for (const Part& part : parts_) {
         // A model binding sends only the fields that change (one gesture moves one element, so
         // its commands merge into one undo entry); a field binding always sends its value.
-        bool changed = !model_ || reference_.size() != value.size();
+        bool changed = !model_ || !known;
         for (std::size_t i = 0; !changed && i < part.count && offset + i < value.size(); ++i) {
             changed = value[offset + i] != reference_[offset + i];
         }
@@ -596,33 +599,27 @@ void FieldBinding::sendValue(const Values& value) {
                 return formatDouble(x);
             };
             command.value.isList = part.count > 1;
+            Literal before;
+            before.isList = command.value.isList;
             for (std::size_t i = 0; i < part.count && offset + i < value.size(); ++i) {
                 command.value.items.push_back(text(value[offset + i]));
+                if (known) before.items.push_back(formatDouble(reference_[offset + i]));
+            }
+            previous.emplace_back();
+            if (known && part.target.rfind('@', 0) == 0) {
+                previous.back() = SteeringController::Previous{
+                    QString::fromStdString(before.toText()), spec_.force && !firstSend_};
             }
             commands.push_back(std::move(command));
         }
         offset += part.count;
     }
     if (commands.empty()) return;  // a model binding's value that changes no field
-    // An adapter's previous input is the binding's own (the frames show only its output field).
-    std::vector<std::optional<SteeringController::Previous>> previous(commands.size());
-    for (std::size_t c = 0, first = 0; c < parts_.size(); first += parts_[c].count, ++c) {
-        for (std::size_t k = 0; k < commands.size(); ++k) {
-            if (commands[k].target != parts_[c].target || parts_[c].target.rfind('@', 0) != 0 ||
-                reference_.size() != value.size()) {
-                continue;
-            }
-            Literal before;
-            before.isList = parts_[c].count > 1;
-            for (std::size_t i = 0; i < parts_[c].count; ++i) {
-                before.items.push_back(formatDouble(reference_[first + i]));
-            }
-            previous[k] = SteeringController::Previous{
-                QString::fromStdString(before.toText()), spec_.force && !firstSend_};
-        }
-    }
     // Without adapters a model binding fires its trigger itself, after the elements.
-    if (model_ && !trigger_.empty()) commands.push_back({SteeringAction::Trigger, trigger_, {}});
+    if (model_ && !trigger_.empty()) {
+        commands.push_back({SteeringAction::Trigger, trigger_, {}});
+        previous.emplace_back();
+    }
     sentThisFrame_ = true;
     ++commandsSent_;
     sentAtSerials_.push_back(lastSerial_);
@@ -633,7 +630,6 @@ void FieldBinding::sendValue(const Values& value) {
     if ((isDragging() || commands.size() > 1) && gesture_ == 0) {
         gesture_ = steering_.beginGesture();
     }
-    previous.resize(commands.size());  // the trigger, if any, came after
     for (std::size_t k = 0; k < commands.size(); ++k) sendCommand(commands[k], previous[k]);
     firstSend_ = false;
     if (!isDragging()) gesture_ = 0;

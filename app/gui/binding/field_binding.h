@@ -176,7 +176,7 @@ class FieldBinding : public QObject {
     QMetaProperty valueProperty_;     // the USER property, QList<double>
     QMetaProperty draggingProperty_;  // invalid: never dragging
     std::vector<double> reference_;   // what the kernel has, as far as the binding knows
-    bool firstSend_ = true;            // a forced binding's first command is what forces it
+    bool firstSend_ = true;           // a forced binding's first command is what forces it
 
     std::uint64_t lastSerial_ = 0;
     bool sentThisFrame_ = false;

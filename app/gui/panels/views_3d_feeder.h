@@ -13,8 +13,8 @@
 #include <array>
 #include <optional>
 
-#include "kernel/calendar.h"
 #include "app/gui/panels/view_inputs.h"
+#include "kernel/calendar.h"
 #include "views/simulation_frame.h"
 
 namespace leme::views {

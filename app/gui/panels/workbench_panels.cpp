@@ -3,8 +3,8 @@
 #include <QAction>
 #include <QDockWidget>
 #include <QInputDialog>
-#include <QLineEdit>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMainWindow>
 #include <QOpenGLContext>
 #include <QRegularExpression>
@@ -20,8 +20,8 @@
 #include "app/gui/panels/view_3d_holder.h"
 #include "app/gui/panels/view_inputs_panel.h"
 #include "app/gui/panels/views_3d_feeder.h"
-#include "app/gui/thermal/thermal_panel.h"
 #include "app/gui/simulation_worker.h"
+#include "app/gui/thermal/thermal_panel.h"
 #include "views/3d/attitude_view.h"
 #include "views/3d/orbit_view.h"
 #include "views/model_tree_model.h"
@@ -106,8 +106,8 @@ WorkbenchPanels::WorkbenchPanels(QMainWindow* window, SimulationWorker* worker,
 
     // The thermal panel (issue 15) docks at the bottom, opened for scenarios with a network.
     thermal_ = new thermal::ThermalPanel(window);
-    thermalDock_ = addDock(thermal_, tr("Thermal"), QStringLiteral("ThermalDock"),
-                           Qt::BottomDockWidgetArea);
+    thermalDock_ =
+        addDock(thermal_, tr("Thermal"), QStringLiteral("ThermalDock"), Qt::BottomDockWidgetArea);
     // A tab beside the plots: a strip of hundreds of nodes wants the width.
     window->tabifyDockWidget(plotsDock, thermalDock_);
     thermalDock_->hide();
