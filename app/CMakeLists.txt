@@ -2,6 +2,9 @@
 add_library(leme_cli_commands STATIC cli_inspect.cpp cli_models.cpp cli_options.cpp cli_run.cpp
   cli_session.cpp)
 target_link_libraries(leme_cli_commands PUBLIC leme_kernel PRIVATE leme_warnings)
+# deps and describe without SCENARIO look at the baseline.
+target_compile_definitions(leme_cli_commands PRIVATE
+  LEME_DEFAULT_SCENARIO="${PROJECT_SOURCE_DIR}/scenarios/baseline")
 
 add_executable(leme-cli leme_cli.cpp)
 target_link_libraries(leme-cli PRIVATE leme_cli_commands leme_models leme_warnings)

@@ -10,8 +10,8 @@ std::string usage() {
     return "usage:\n"
            "  leme-cli validate SCENARIO\n"
            "  leme-cli fields   SCENARIO\n"
-           "  leme-cli deps     SCENARIO PATH      # the fields PATH affects, one a line\n"
-           "  leme-cli describe SCENARIO PATH      # type, unit, kind, range, links of a field\n"
+           "  leme-cli deps     [SCENARIO] PATH    # the fields PATH affects, one a line\n"
+           "  leme-cli describe [SCENARIO] PATH    # type, unit, kind, range, links of a field\n"
            "  leme-cli run      SCENARIO [--until SECONDS] "
            "[--mode afap|realtime|accelerated:FACTOR]\n"
            "                    [--epoch 2014-03-20T12:00:00Z] [--set PATH=VALUE]... "
@@ -80,6 +80,12 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
                 "models)";
         return false;
     }
+    if (onField && args.size() == 2 && args[1].rfind("--", 0) != 0) {
+        // "describe PATH": a field of the baseline, the scenario Leme opens by default.
+        o.scenario = LEME_DEFAULT_SCENARIO;
+        o.fieldPath = args[1];
+        return true;
+    }
     if (args.size() < 2 || args[1].rfind("--", 0) == 0) {
         error = o.command + (onSession ? ": missing SESSION" : ": missing SCENARIO");
         return false;
@@ -87,7 +93,9 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
     o.scenario = args[1];
     if (onField) {
         if (args.size() != 3 || args[2].rfind("--", 0) == 0) {
-            error = o.command + " takes SCENARIO PATH (a field path, as leme-cli fields lists)";
+            error = o.command +
+                    " takes [SCENARIO] PATH (a field path, as leme-cli fields lists; the "
+                    "baseline without SCENARIO)";
             return false;
         }
         o.fieldPath = args[2];

@@ -2,8 +2,9 @@
 // The leme-cli command line (the contract scripts, CI and benchmarks rely on):
 //   leme-cli validate SCENARIO
 //   leme-cli fields   SCENARIO
-//   leme-cli deps     SCENARIO PATH       # the fields PATH affects, directly or through links
-//   leme-cli describe SCENARIO PATH       # everything about one field
+//   leme-cli deps     [SCENARIO] PATH     # the fields PATH affects, directly or through links
+//   leme-cli describe [SCENARIO] PATH     # everything about one field (the baseline's without
+//                                         # SCENARIO)
 //   leme-cli run      SCENARIO [--until SECONDS] [--mode afap|realtime|accelerated:FACTOR]
 //                     [--epoch UTC] [--set PATH=VALUE]... [--force PATH=VALUE]...
 //                     [--unforce PATH]... [--trigger ENTRYPOINT]... [--link 'FROM -> TO']...

@@ -152,6 +152,10 @@ TEST(CliSteering, DescribeTellsEverythingAboutOneField) {
     EXPECT_NE(r.out.find("type         enum"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("RK4=0"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("initial      RK4\n"), std::string::npos) << r.out;  // a name, not 0
+    // Without SCENARIO, the baseline's field (the scenario Leme opens by default).
+    const CliResult alone = cli("describe SCDynamics.SCDyn_P_Solver");
+    EXPECT_EQ(alone.exitCode, 0) << alone.err;
+    EXPECT_EQ(alone.out, r.out);
     const CliResult linked = cli("describe " + kScenario + " SunDet.SunDet_U_Currents");
     EXPECT_NE(linked.out.find("link in      CSSAsbShadow.CSS_Y_Currents -> SunDet.SunDet_U_Currents"),
               std::string::npos)
