@@ -12,7 +12,7 @@ LEME_PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
   xvfb xauth
-  python3
+  python3 python3-matplotlib
 )
 
 missing=()
