@@ -1,8 +1,10 @@
 #include "app/cli_options.h"
 
 #include <algorithm>
+#include <charconv>
 
 #include "kernel/journal.h"
+#include "kernel/scheduler.h"
 
 namespace leme::cli {
 
@@ -19,6 +21,7 @@ std::string usage() {
            "                    [--unforce PATH]... [--trigger ENTRYPOINT]... "
            "[--link 'FROM -> TO']...\n"
            "                    [--unlink TO]... [--reschedule 'TASK PERIOD [OFFSET]']...\n"
+           "                    [--threads N] [--assign 'TASK THREAD']...\n"
            "                    [--journal FILE] [--record FILE.csv --fields GLOB[,GLOB...] "
            "[--every SECONDS]]\n"
            "                    [--print-final GLOB[,GLOB...]] [--write-journal FILE]\n"
@@ -107,11 +110,13 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
         const std::string& flag = args[i];
         // Which command takes which option.
         static const std::vector<std::string> runOnly = {
-            "--mode",           "--epoch",      "--set",           "--force",
-            "--write-journal",  "--record",     "--fields",        "--every",
-            "--snapshot-at",    "--restore",    "--break",         "--session",
-            "--snapshot-every", "--unforce",    "--trigger",       "--link",
-            "--unlink",         "--reschedule", "--session-fields"};
+            "--mode",           "--epoch",         "--set",
+            "--force",          "--write-journal", "--record",
+            "--fields",         "--every",         "--snapshot-at",
+            "--restore",        "--break",         "--session",
+            "--snapshot-every", "--unforce",       "--trigger",
+            "--link",           "--unlink",        "--reschedule",
+            "--session-fields", "--threads",       "--assign"};
         const bool forRun = o.command == "run";
         const bool forBranch =
             o.command == "branch" &&
@@ -189,6 +194,18 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
             if (!steering(SteeringAction::Unlink)) return false;
         } else if (flag == "--reschedule") {
             if (!steering(SteeringAction::Reschedule)) return false;
+        } else if (flag == "--assign") {
+            if (!steering(SteeringAction::Assign)) return false;
+        } else if (flag == "--threads") {
+            std::size_t n = 0;
+            auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), n);
+            if (ec != std::errc() || end != value.data() + value.size() || n < 1 ||
+                n > Scheduler::kMaxThreads) {
+                error = "--threads " + value + ": expected a count from 1 to " +
+                        std::to_string(Scheduler::kMaxThreads);
+                return false;
+            }
+            o.threads = n;
         } else if (flag == "--journal") {
             o.journal = value;
         } else if (flag == "--write-journal") {

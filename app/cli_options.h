@@ -51,6 +51,7 @@ struct Options {
     std::optional<Nanoseconds> until;
     Speed speed;
     std::optional<TaiNanoseconds> epoch;
+    std::optional<std::size_t> threads;  // run --threads N: overrides the scenario's count
     std::vector<SteeringOption> steering;
     std::string fieldPath;  // deps, describe
     std::optional<std::string> journal;

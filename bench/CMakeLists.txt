@@ -20,3 +20,17 @@ target_compile_definitions(bench_hitl_jitter PRIVATE LEME_SOURCE_DIR="${PROJECT_
 add_executable(bench_thermal bench_thermal.cpp)
 target_link_libraries(bench_thermal PRIVATE leme_models leme_kernel benchmark::benchmark leme_warnings)
 target_compile_definitions(bench_thermal PRIVATE LEME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The threaded scheduler (issue 17): scenarios/performance and the baseline on 1 and 2 threads.
+add_executable(bench_scheduler bench_scheduler.cpp)
+target_link_libraries(bench_scheduler PRIVATE leme_models leme_kernel benchmark::benchmark
+                      leme_warnings)
+target_compile_definitions(bench_scheduler PRIVATE LEME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Python models (issue 16): a Python entry point's cost per call beside C++ and numpy's beside C.
+if(TARGET leme_python)
+  add_executable(bench_python bench_python.cpp)
+  target_link_libraries(bench_python PRIVATE leme_models leme_kernel benchmark::benchmark
+                        leme_warnings)
+  target_compile_definitions(bench_python PRIVATE LEME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -27,10 +27,11 @@ std::unique_ptr<Simulator> load(const std::string& scenario) {
     return std::move(loaded.simulator);
 }
 
-// Each iteration runs `chunk` simulated seconds; the first 100 s (the bar's warm-up from a cold
-// start) are run before timing, so every iteration sees the heater cycling.
+// Each iteration runs `chunk` simulated seconds; the first 1010 s (the bar cooling from its
+// start at 325 °C to the heater's first switch-on) are run before timing, so the iterations see
+// the heater at work: a burst of switching every 500 s or so (docs/thermal.md).
 void runChunks(benchmark::State& state, Simulator& sim, double chunk) {
-    Nanoseconds t = 100 * kNanosecondsPerSecond;
+    Nanoseconds t = 1010 * kNanosecondsPerSecond;
     if (!sim.run(t)) state.SkipWithError("run failed");
     for (auto _ : state) {
         t += secondsToNanoseconds(chunk);

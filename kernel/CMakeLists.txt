@@ -9,6 +9,7 @@ add_library(leme_kernel STATIC
   frame_file.cpp
   field_type.cpp
   journal.cpp
+  journal_check.cpp
   literal.cpp
   logger.cpp
   model.cpp
@@ -18,6 +19,7 @@ add_library(leme_kernel STATIC
   scenario_loader.cpp
   scenario_parser.cpp
   scheduler.cpp
+  scheduler_service.cpp
   session.cpp
   session_branch.cpp
   session_history.cpp
@@ -28,6 +30,8 @@ add_library(leme_kernel STATIC
   simulator_topology.cpp
   snapshot_file.cpp
   steering_adapter.cpp
+  task_conflicts.cpp
+  task_threads.cpp
   time_keeper.cpp
 )
 target_include_directories(leme_kernel PUBLIC ${PROJECT_SOURCE_DIR})

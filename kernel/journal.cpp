@@ -1,6 +1,7 @@
 #include "kernel/journal.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
 
 namespace leme {
@@ -21,6 +22,10 @@ const char* steeringActionName(SteeringAction action) {
             return "unlink";
         case SteeringAction::Reschedule:
             return "reschedule";
+        case SteeringAction::Reload:
+            return "reload";
+        case SteeringAction::Assign:
+            return "assign";
     }
     return "set";
 }
@@ -33,6 +38,8 @@ std::optional<SteeringAction> parseSteeringAction(const std::string& word) {
     if (word == "link") return SteeringAction::Link;
     if (word == "unlink") return SteeringAction::Unlink;
     if (word == "reschedule") return SteeringAction::Reschedule;
+    if (word == "reload") return SteeringAction::Reload;
+    if (word == "assign") return SteeringAction::Assign;
     return std::nullopt;
 }
 
@@ -43,6 +50,10 @@ std::string SteeringCommand::argumentsText() const {
         case SteeringAction::Reschedule:
             return target + " " + formatSeconds(period) +
                    (offset != 0 ? " " + formatSeconds(offset) : std::string());
+        case SteeringAction::Reload:
+            return contentHash.empty() ? target : target + " " + contentHash;
+        case SteeringAction::Assign:
+            return target + " " + std::to_string(thread);
         default:
             return needsValue() ? target + " " + value.toText() : target;
     }
@@ -66,6 +77,10 @@ std::string formatJournalEntry(const JournalEntry& entry) {
     } else if (c.action == SteeringAction::Reschedule) {
         line += formatSeconds(c.period);
         if (c.offset != 0) line += " " + formatSeconds(c.offset);
+    } else if (c.action == SteeringAction::Reload) {
+        line += c.contentHash;
+    } else if (c.action == SteeringAction::Assign) {
+        line += std::to_string(c.thread);
     }
     while (!line.empty() && line.back() == ' ') line.pop_back();
     return line;
@@ -111,9 +126,12 @@ bool parseSteeringArguments(SteeringAction action, std::string_view text, Steeri
     const std::string first = cursor.word();
     const char* name = steeringActionName(action);
     if (first.empty()) {
-        return fail(firstColumn, action == SteeringAction::Reschedule ? "missing task name"
-                                 : action == SteeringAction::Trigger  ? "missing entry point"
-                                                                      : "missing field path");
+        return fail(firstColumn,
+                    action == SteeringAction::Reschedule || action == SteeringAction::Assign
+                        ? "missing task name"
+                    : action == SteeringAction::Trigger ? "missing entry point"
+                    : action == SteeringAction::Reload  ? "missing model instance"
+                                                        : "missing field path");
     }
     cursor.skipSpaces();
     const std::size_t restColumn = cursor.pos;
@@ -173,6 +191,35 @@ bool parseSteeringArguments(SteeringAction action, std::string_view text, Steeri
             if (cursor.pos != text.size()) return fail(cursor.pos, "unexpected text after OFFSET");
             return true;
         }
+        case SteeringAction::Reload: {
+            command.target = first;
+            command.contentHash = cursor.word();
+            if (!command.contentHash.empty() && valueColumn) {
+                *valueColumn = static_cast<int>(restColumn + 1);
+            }
+            cursor.skipSpaces();
+            if (cursor.pos != text.size()) {
+                return fail(cursor.pos, "unexpected text after HASH (reload INSTANCE [HASH])");
+            }
+            return true;
+        }
+        case SteeringAction::Assign: {
+            command.target = first;
+            const std::string threadText = cursor.word();
+            std::size_t thread = 0;
+            auto [end, ec] =
+                std::from_chars(threadText.data(), threadText.data() + threadText.size(), thread);
+            if (threadText.empty() || ec != std::errc() ||
+                end != threadText.data() + threadText.size()) {
+                return fail(restColumn, "expected a thread number >= 0, got \"" + threadText +
+                                            "\" (assign TASK THREAD)");
+            }
+            command.thread = thread;
+            if (valueColumn) *valueColumn = static_cast<int>(restColumn + 1);
+            cursor.skipSpaces();
+            if (cursor.pos != text.size()) return fail(cursor.pos, "unexpected text after THREAD");
+            return true;
+        }
     }
     return fail(0, "unknown command");
 }
@@ -205,7 +252,7 @@ bool parseJournalLine(std::string_view line, Nanoseconds previous, JournalEntry&
     if (!action) {
         return fail(actionColumn, "unknown command \"" + actionText +
                                       "\" (expected set, force, unforce, trigger, link, "
-                                      "unlink or reschedule)");
+                                      "unlink, reschedule, reload or assign)");
     }
     std::string why;
     std::size_t badOffset = 0;

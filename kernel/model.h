@@ -20,6 +20,7 @@
 #include "kernel/field.h"
 #include "kernel/persist.h"
 #include "kernel/publisher.h"
+#include "kernel/result.h"
 
 namespace leme {
 
@@ -73,6 +74,21 @@ class Model : public ForcingListener {
     // keeps privately (last run time, integrator memory, random generators), in a fixed order.
     virtual void store(StateWriter& /*writer*/) const {}
     virtual void restore(StateReader& /*reader*/) {}
+
+    // Algorithm experimentation (thesis 6.10): a model whose code can change while the
+    // simulation runs (a script) loads it again here, between instants, keeping its fields.
+    // A non-empty `expectedHash` (a replayed journal's) refuses other code. On success
+    // `loadedHash` is the content hash of the code now running; on failure the previous code
+    // goes on. The default: this model has no code to reload.
+    virtual bool canReloadCode() const { return false; }
+    // True when the code's source changed since it was loaded (a script file saved): the
+    // simulator then reloads it after the instant, journaled. Asked after every instant of a
+    // model that can reload, so it must be cheap (a script model looks at its file's time at
+    // most a few times a second).
+    virtual bool codeChanged() { return false; }
+    virtual Result reloadCode(const std::string& /*expectedHash*/, std::string& /*loadedHash*/) {
+        return Result::failure(path() + " has no code to reload (a script model has)");
+    }
 
     // Kernel side: runs before each of this model's entry points. Copies the incoming links and
     // re-applies forced inputs and parameters (thesis Fig 5.9).

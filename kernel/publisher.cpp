@@ -1,5 +1,6 @@
 #include "kernel/publisher.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "kernel/model.h"
@@ -72,6 +73,44 @@ void Publisher::entryPoint(const std::string& name, std::function<void()> body,
     ep->body = std::move(body);
     ep->owner = &model_;
     model_.entryPoints_.push_back(std::move(ep));
+}
+
+void Publisher::entryPoint(const std::string& name, std::function<void()> prepare,
+                           std::function<std::size_t()> parts,
+                           std::function<void(std::size_t)> part, std::function<void()> finish,
+                           std::string description) {
+    entryPoint(name, std::move(prepare), std::move(description));
+    EntryPoint& ep = *model_.entryPoints_.back();
+    ep.parts = std::move(parts);
+    ep.part = std::move(part);
+    ep.finish = std::move(finish);
+}
+
+void Publisher::independent(const std::vector<std::string>& entryPoints) {
+    std::vector<EntryPoint*> group;
+    for (const std::string& name : entryPoints) {
+        auto it = std::find_if(model_.entryPoints_.begin(), model_.entryPoints_.end(),
+                               [&](const auto& ep) { return ep->name == name; });
+        if (it == model_.entryPoints_.end()) {
+            throw std::invalid_argument(model_.path() + ": independent entry point " + name +
+                                        " is not published");
+        }
+        group.push_back(it->get());
+    }
+    std::shared_ptr<std::mutex> lock;  // one per model: its inputs are one memory
+    for (const auto& ep : model_.entryPoints_) {
+        if (ep->inputsLock) lock = ep->inputsLock;
+    }
+    if (!lock) lock = std::make_shared<std::mutex>();
+    for (EntryPoint* ep : group) {
+        ep->inputsLock = lock;
+        for (EntryPoint* other : group) {
+            if (other != ep && std::find(ep->independentOf.begin(), ep->independentOf.end(),
+                                         other) == ep->independentOf.end()) {
+                ep->independentOf.push_back(other);
+            }
+        }
+    }
 }
 
 void Publisher::dependsOn(const std::string& output, std::vector<std::string> sources) {

@@ -36,6 +36,15 @@ class Publisher {
     void field(const std::string& name, FieldString& value, FieldMeta meta);
 
     void entryPoint(const std::string& name, std::function<void()> body, std::string description);
+    // An entry point in parts that threads may share (EntryPoint::parts): `prepare` runs first,
+    // then part(i) for i < parts() in any order or at once, then `finish` in order.
+    void entryPoint(const std::string& name, std::function<void()> prepare,
+                    std::function<std::size_t()> parts, std::function<void(std::size_t)> part,
+                    std::function<void()> finish, std::string description);
+    // Declares that these entry points of the model touch disjoint memory, so the scheduler may
+    // run them at the same time on different threads. Unless declared, two entry points of one
+    // model never run at once.
+    void independent(const std::vector<std::string>& entryPoints);
 
     // Declares that `output` is computed from `sources` (inputs, parameters, other outputs; a
     // child's as "Child.Field"). The model reads an output source through effective(), so a

@@ -1,10 +1,12 @@
 #include "kernel/scenario_loader.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 
 #include "kernel/model_registry.h"
 #include "kernel/scenario_parser.h"
+#include "kernel/scheduler_service.h"
 
 namespace leme {
 
@@ -25,11 +27,11 @@ class Builder {
     std::unique_ptr<Simulator> build() {
         sim_ = std::make_unique<Simulator>();
         // Each phase reports all its errors; a phase with errors stops the build.
-        if (!phaseTime() || !phaseModels() || !phaseParameters()) return nullptr;
+        if (!phaseTime() || !phaseModels() || !phaseService() || !phaseParameters()) return nullptr;
         sim_->configure();
         if (!phaseLinks()) return nullptr;
         sim_->connect();
-        if (!phaseSchedule()) return nullptr;
+        if (!phaseSchedule() || !phaseThreads()) return nullptr;
         sim_->initialise();
         if (!phaseForcings() || !phaseSteering()) return nullptr;
         return std::move(sim_);
@@ -100,8 +102,9 @@ class Builder {
 
     // The block's description lines, for a type that reads them (before it publishes).
     bool describe(Model& model, const ScenarioStatement& st) {
-        if (st.description.empty()) return true;
         auto* described = dynamic_cast<ScenarioDescribed*>(&model);
+        if (described && !preview(*described, st)) return false;
+        if (st.description.empty()) return true;
         if (!described) {
             for (const DescriptionLine& line : st.description) {
                 error(line.size() > 1 ? line[1].where : line[0].where, "expected FIELD = VALUE");
@@ -113,6 +116,25 @@ class Builder {
             problems = described->describe(st.description, st.where);
         } catch (const std::exception& e) {
             problems.push_back({st.where, e.what()});
+        }
+        for (const DescriptionError& p : problems) error(p.where, p.message);
+        return problems.empty();
+    }
+
+    // The instance's sets, for a type whose fields depend on them (before it publishes).
+    bool preview(ScenarioDescribed& described, const ScenarioStatement& block) {
+        const std::string instance = block.tokens[0].text;
+        std::vector<const ScenarioStatement*> sets;
+        for (const auto& st : parsed_.statements) {
+            if (st.kind == Kind::Set && st.tokens[0].text.starts_with(instance + ".")) {
+                sets.push_back(&st);
+            }
+        }
+        std::vector<DescriptionError> problems;
+        try {
+            problems = described.preview(sets, block.where);
+        } catch (const std::exception& e) {
+            problems.push_back({block.where, e.what()});
         }
         for (const DescriptionError& p : problems) error(p.where, p.message);
         return problems.empty();
@@ -209,6 +231,47 @@ class Builder {
             }
         }
         return errors_.size() == before;
+    }
+
+    // The Scheduler service, with fields for each task the scenario declares (made later).
+    bool phaseService() {
+        std::vector<std::string> tasks;
+        for (const auto& st : parsed_.statements) {
+            if (st.kind == Kind::Task &&
+                std::find(tasks.begin(), tasks.end(), st.tokens[0].text) == tasks.end()) {
+                tasks.push_back(st.tokens[0].text);
+            }
+        }
+        try {
+            sim_->addSchedulerService(std::move(tasks));
+        } catch (const std::exception& e) {
+            SourceLocation where =
+                parsed_.statements.empty() ? SourceLocation{} : parsed_.statements[0].where;
+            for (const auto& st : parsed_.statements) {
+                if (st.kind == Kind::Model && st.tokens[0].text == SchedulerService::kName) {
+                    where = st.tokens[0].where;
+                }
+            }
+            error(where, e.what());
+            return false;
+        }
+        return true;
+    }
+
+    // The thread count, then each task's thread (a higher one makes the threads up to it).
+    bool phaseThreads() {
+        std::size_t threads = 1;
+        for (const auto& st : parsed_.statements) {
+            if (st.kind == Kind::Threads) threads = st.threads;  // the last one wins
+        }
+        sim_->scheduler().setThreadCount(options_.threads.value_or(threads));
+        for (const auto& st : parsed_.statements) {
+            if (st.kind != Kind::Schedule || st.thread == 0) continue;
+            if (Task* task = sim_->scheduler().findTask(st.tokens[0].text)) {
+                sim_->scheduler().assign(*task, st.thread);
+            }
+        }
+        return true;
     }
 
     bool phaseForcings() {

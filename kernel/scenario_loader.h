@@ -17,6 +17,7 @@ class ModelRegistry;
 
 struct ScenarioOptions {
     std::optional<TaiNanoseconds> epoch;  // overrides the scenario's epoch
+    std::optional<std::size_t> threads;   // overrides the scenario's thread count
 };
 
 struct LoadedScenario {

@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "kernel/literal.h"
+#include "kernel/scheduler.h"
 
 namespace leme {
 
@@ -308,14 +309,35 @@ class FileParser {
                         error(value.where, "repeat must be -1 (for ever) or a count >= 0");
                         return;
                     }
+                } else if (t[i].text == "thread") {
+                    auto [p, ec] = std::from_chars(
+                        value.text.data(), value.text.data() + value.text.size(), st.thread);
+                    if (ec != std::errc() || p != value.text.data() + value.text.size() ||
+                        st.thread >= Scheduler::kMaxThreads) {
+                        error(value.where, "thread must be a number from 0 to " +
+                                               std::to_string(Scheduler::kMaxThreads - 1));
+                        return;
+                    }
                 } else {
                     error(t[i].where, "unknown schedule option \"" + t[i].text +
-                                          "\" (expected period, offset or repeat)");
+                                          "\" (expected period, offset, repeat or thread)");
                     return;
                 }
             }
             if (!havePeriod && st.repeat != 0) {
                 error(keyword.where, "schedule needs a period (or repeat 0 for a single run)");
+                return;
+            }
+        } else if (k == "threads") {
+            if (!expectCount(2, "threads COUNT")) return;
+            st.kind = Kind::Threads;
+            st.tokens = {t[1]};
+            const std::string& n = t[1].text;
+            auto [p, ec] = std::from_chars(n.data(), n.data() + n.size(), st.threads);
+            if (ec != std::errc() || p != n.data() + n.size() || st.threads < 1 ||
+                st.threads > Scheduler::kMaxThreads) {
+                error(t[1].where, "threads must be a count from 1 to " +
+                                      std::to_string(Scheduler::kMaxThreads));
                 return;
             }
         } else if (k == "adapter") {
@@ -339,7 +361,8 @@ class FileParser {
         } else {
             error(keyword.where, "unknown statement \"" + k +
                                      "\" (expected include, epoch, mission_start, model, set, "
-                                     "force, link, unlink, task, schedule, adapter or breakpoint)");
+                                     "force, link, unlink, task, schedule, threads, adapter or "
+                                     "breakpoint)");
             return;
         }
         const bool opensBlock =

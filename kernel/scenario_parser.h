@@ -45,6 +45,15 @@ class ScenarioDescribed {
     virtual ~ScenarioDescribed() = default;
     virtual std::vector<DescriptionError> describe(const std::vector<DescriptionLine>& lines,
                                                    const SourceLocation& block) = 0;
+    // The scenario's FIELD = VALUE statements for this instance (its block's and later sets, in
+    // file order), also before Publish, for a type whose fields depend on a parameter's value
+    // (PythonModel's Python_P_Script names the script that declares them). They are applied as
+    // usual after Publish.
+    virtual std::vector<DescriptionError> preview(
+        const std::vector<const struct ScenarioStatement*>& /*sets*/,
+        const SourceLocation& /*block*/) {
+        return {};
+    }
 };
 
 struct ScenarioStatement {
@@ -59,7 +68,8 @@ struct ScenarioStatement {
         Task,
         Schedule,
         Adapter,
-        Breakpoint
+        Breakpoint,
+        Threads
     };
     Kind kind = Kind::Set;
     SourceLocation where;  // the keyword (or the first token of an indented parameter line)
@@ -76,6 +86,8 @@ struct ScenarioStatement {
     Nanoseconds period = 0;
     Nanoseconds offset = 0;
     std::int64_t repeat = -1;
+    std::size_t thread = 0;   // Schedule: the thread the task runs on
+    std::size_t threads = 1;  // Threads: how many
 };
 
 struct ParsedScenario {

@@ -6,18 +6,58 @@
 #include <stdexcept>
 
 #include "kernel/model.h"
+#include "kernel/task_conflicts.h"
+#include "kernel/task_threads.h"
 
 namespace leme {
 
 namespace {
+using Clock = std::chrono::steady_clock;
+
+std::int64_t nanosecondsSince(Clock::time_point start) {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - start).count();
+}
+
 // std heap functions build a max-heap: "later" events compare as smaller priority.
 bool later(const ScheduledEvent& a, const ScheduledEvent& b) {
     return a.nextTime != b.nextTime ? a.nextTime > b.nextTime : a.id > b.id;
 }
 }  // namespace
 
+Scheduler::Scheduler()
+    : conflicts_(std::make_unique<TaskConflicts>()),
+      threads_(std::make_unique<TaskThreads>()),
+      threadTiming_(1) {}
+
+Scheduler::~Scheduler() = default;
+
+std::size_t Scheduler::threadCount() const { return threads_->size(); }
+
+void Scheduler::setThreadCount(std::size_t count) {
+    // Never fewer than a task's thread: every task's thread exists.
+    for (const auto& task : tasks_) count = std::max(count, task->thread + 1);
+    count = std::clamp<std::size_t>(count, 1, kMaxThreads);
+    threads_->resize(count);
+    threadTiming_.resize(count);
+}
+
+Result Scheduler::assign(Task& task, std::size_t thread) {
+    if (thread >= kMaxThreads) {
+        return Result::failure("task " + task.name + ": thread " + std::to_string(thread) +
+                               " is beyond the last one, " + std::to_string(kMaxThreads - 1));
+    }
+    if (thread >= threadCount()) setThreadCount(thread + 1);
+    task.thread = thread;
+    return Result::success();
+}
+
+void Scheduler::topologyChanged() {
+    conflicts_->invalidate();
+    plannedTasks_.clear();
+}
+
 Task& Scheduler::addTask(std::string name, std::vector<EntryPoint*> entryPoints) {
-    tasks_.push_back(std::make_unique<Task>(Task{std::move(name), std::move(entryPoints), {}}));
+    tasks_.push_back(std::make_unique<Task>(Task{std::move(name), std::move(entryPoints), {}, 0}));
     return *tasks_.back();
 }
 
@@ -78,9 +118,7 @@ std::optional<Nanoseconds> Scheduler::nextTime() const {
 }
 
 void Scheduler::dispatch(EntryPoint& entryPoint) {
-    entryPoint.owner->prepareInputs();
-    entryPoint.body();
-    ++entryPoint.runs;
+    TaskThreads::runEntryPoint(entryPoint, nullptr);
 }
 
 std::size_t Scheduler::runInstant(Nanoseconds time) {
@@ -100,28 +138,51 @@ std::size_t Scheduler::runInstant(Nanoseconds time) {
             pushHeap(next);
         }
     }
+    const Clock::time_point started = threadCount() == 1 ? Clock::time_point{} : Clock::now();
+    busyNs_.assign(threadCount(), 0);
     std::size_t count = 0;
-    using Clock = std::chrono::steady_clock;
-    for (const ScheduledEvent& event : dueNow_) {
-        const Clock::time_point started = Clock::now();
-        for (EntryPoint* ep : event.task->entryPoints) {
-            try {
-                dispatch(*ep);
-            } catch (const std::exception& e) {
-                dispatches_ += count;
-                throw std::runtime_error(ep->path + ": " + e.what());
-            }
-            ++count;
-        }
-        TaskTiming& timing = event.task->timing;
-        timing.lastNs =
-            std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - started).count();
-        timing.maxNs = std::max(timing.maxNs, timing.lastNs);
-        timing.totalNs += timing.lastNs;
-        ++timing.runs;
+    try {
+        count = runDue();
+    } catch (const TaskFailure& failure) {
+        dispatches_ += failure.dispatched;
+        throw std::runtime_error(failure.what());
+    }
+    // One thread: the instant is its tasks, already timed (no clock read more).
+    instantTiming_.record(threadCount() == 1 ? busyNs_[0] : nanosecondsSince(started));
+    for (std::size_t k = 0; k < threadTiming_.size() && k < busyNs_.size(); ++k) {
+        threadTiming_[k].record(busyNs_[k]);
     }
     dispatches_ += count;
     return count;
+}
+
+std::size_t Scheduler::runDue() {
+    if (threadCount() == 1) {
+        // One thread: the schedule order itself, with nothing to wait for.
+        std::size_t count = 0;
+        for (const ScheduledEvent& event : dueNow_) {
+            const Clock::time_point started = Clock::now();
+            for (EntryPoint* ep : event.task->entryPoints) {
+                try {
+                    dispatch(*ep);
+                } catch (const std::exception& e) {
+                    throw TaskFailure(ep->path + ": " + e.what(), count);
+                }
+                ++count;
+            }
+            const std::int64_t elapsed = nanosecondsSince(started);
+            event.task->timing.record(elapsed);
+            busyNs_[0] += elapsed;
+        }
+        return count;
+    }
+    dueTasks_.clear();
+    for (const ScheduledEvent& event : dueNow_) dueTasks_.push_back(event.task);
+    if (dueTasks_ != plannedTasks_) {
+        conflicts_->waits(dueTasks_, waits_);
+        plannedTasks_ = dueTasks_;
+    }
+    return threads_->run(dueTasks_, waits_, busyNs_);
 }
 
 void Scheduler::replacePending(const std::vector<ScheduledEvent>& events, EventId nextId) {

@@ -3,9 +3,11 @@
 // points, first at a time, then every period, a number of times or for ever. Events due at the
 // same time run in the order they were scheduled, so results never depend on heap order.
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,13 +25,31 @@ struct TaskTiming {
     std::int64_t maxNs = 0;
     std::int64_t totalNs = 0;
     double meanNs() const { return runs ? double(totalNs) / double(runs) : 0.0; }
+    void record(std::int64_t ns) {
+        lastNs = ns;
+        maxNs = std::max(maxNs, ns);
+        totalNs += ns;
+        ++runs;
+    }
 };
 
 struct Task {
     std::string name;
     std::vector<EntryPoint*> entryPoints;
     TaskTiming timing;
+    std::size_t thread = 0;  // the thread it runs on (0: the simulation thread)
 };
+
+// An entry point threw: its path and message, and how many entry points ran in the instant.
+class TaskFailure : public std::runtime_error {
+  public:
+    TaskFailure(const std::string& message, std::size_t count)
+        : std::runtime_error(message), dispatched(count) {}
+    std::size_t dispatched;
+};
+
+class TaskConflicts;
+class TaskThreads;
 
 using EventId = std::int64_t;
 
@@ -43,6 +63,11 @@ struct ScheduledEvent {
 
 class Scheduler {
   public:
+    Scheduler();
+    ~Scheduler();
+    Scheduler(const Scheduler&) = delete;
+    Scheduler& operator=(const Scheduler&) = delete;
+
     Task& addTask(std::string name, std::vector<EntryPoint*> entryPoints);
     Task* findTask(const std::string& name);
     const std::vector<std::unique_ptr<Task>>& tasks() const { return tasks_; }
@@ -64,11 +89,34 @@ class Scheduler {
     // Snapshots: replaces the queue (events refer to tasks of this scheduler).
     void replacePending(const std::vector<ScheduledEvent>& events, EventId nextId);
 
-    // Runs one entry point as the scheduler would.
+    // Runs one entry point as the scheduler would (its parts one after the other).
     static void dispatch(EntryPoint& entryPoint);
+
+    // --- Threads (thesis 6.13; docs/design.md, "Threads") ---
+    // Thread 0 is the caller's; tasks run on the thread assigned to them, and the results are
+    // the same bits whatever the assignment and the count. Between instants only.
+    static constexpr std::size_t kMaxThreads = 16;
+    std::size_t threadCount() const;
+    void setThreadCount(std::size_t count);  // 1 .. kMaxThreads
+    // A thread number not yet made makes the threads up to it.
+    Result assign(Task& task, std::size_t thread);
+    // The links changed: which tasks wait for which is worked out again.
+    void topologyChanged();
+    // Busy time of each thread per instant, and the wall time of the whole instant.
+    const std::vector<TaskTiming>& threadTiming() const { return threadTiming_; }
+    const TaskTiming& instantTiming() const { return instantTiming_; }
 
   private:
     void pushHeap(const ScheduledEvent& event);
+    std::size_t runDue();
+    std::unique_ptr<TaskConflicts> conflicts_;
+    std::unique_ptr<TaskThreads> threads_;
+    std::vector<Task*> dueTasks_;
+    std::vector<Task*> plannedTasks_;  // the due tasks `waits_` was worked out for
+    std::vector<std::vector<std::uint32_t>> waits_;
+    std::vector<std::int64_t> busyNs_;
+    std::vector<TaskTiming> threadTiming_;
+    TaskTiming instantTiming_;
     std::vector<std::unique_ptr<Task>> tasks_;
     std::vector<ScheduledEvent> heap_;  // min-heap on (nextTime, id)
     std::vector<ScheduledEvent> dueNow_;

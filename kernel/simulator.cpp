@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "kernel/path_glob.h"
+#include "kernel/scheduler_service.h"
 
 namespace leme {
 
@@ -158,12 +159,23 @@ void Simulator::connect() {
     for (Model* model : allModels_) model->connect();
 }
 
+void Simulator::addSchedulerService(std::vector<std::string> taskNames) {
+    if (modelIndex_.count(SchedulerService::kName)) {
+        throw std::invalid_argument(std::string("instance ") + SchedulerService::kName +
+                                    " already exists: the name is the scheduler service's");
+    }
+    auto service = std::make_unique<SchedulerService>(scheduler_, std::move(taskNames));
+    schedulerService_ = service.get();
+    addModel(std::move(service));
+}
+
 void Simulator::initialise() {
     setState(SimulatorState::Initialising);
     // Inputs see their links' values before the first Initialise that reads them.
     for (Model* model : allModels_) {
         model->prepareInputs();
         model->initialise();
+        if (model->canReloadCode()) reloadable_.push_back(model);
     }
     // The scenario's wiring is part of its identity; links made from here on are steering,
     // journaled and kept in snapshots.
@@ -215,6 +227,16 @@ Result Simulator::resolve(const SteeringCommand& command, Resolved& out) const {
             return resolveUnlink(command.target);
         case SteeringAction::Reschedule:
             return resolveReschedule(command, out);
+        case SteeringAction::Assign:
+            return resolveAssign(command, out);
+        case SteeringAction::Reload:
+            out.model = findModel(command.target);
+            if (!out.model) return Result::failure("unknown model " + command.target);
+            if (!out.model->canReloadCode()) {
+                return Result::failure(command.target +
+                                       " has no code to reload (a script model has)");
+            }
+            return Result::success();
         default:
             break;
     }
@@ -302,6 +324,17 @@ Result Simulator::apply(const SteeringCommand& command, Resolved& resolved) {
             return removeLinkTo(command.target);
         case SteeringAction::Reschedule:
             return scheduler_.reschedule(resolved.event, resolved.nextTime, command.period);
+        case SteeringAction::Assign:
+            return scheduler_.assign(*scheduler_.findTask(resolved.taskName), command.thread);
+        case SteeringAction::Reload: {  // the model logs why its code did not load
+            Result r = resolved.model->reloadCode(command.contentHash, resolved.contentHash);
+            // Code that does not load holds the run, to be fixed in the same state (thesis 6.10).
+            if (!r) {
+                std::lock_guard lock(queueMutex_);
+                runRequest_ = RunRequest::Hold;
+            }
+            return r;
+        }
     }
     return Result::failure("unknown command");
 }
@@ -416,9 +449,13 @@ Result Simulator::execute(const SteeringCommand& command) {
     if (Result r = resolve(command, resolved); !r) return r;
     // Stamped before applying: a reschedule may move the next instant.
     JournalEntry entry{effectiveTime(), command, 0};
-    if (command.action == SteeringAction::Reschedule) entry.command.target = resolved.taskName;
+    if (command.action == SteeringAction::Reschedule || command.action == SteeringAction::Assign) {
+        entry.command.target = resolved.taskName;
+    }
     const Result applied = apply(entry.command, resolved);
     if (!applied) return applied;
+    // The journal says which code a reload brought in, so a replay can refuse other code.
+    if (command.action == SteeringAction::Reload) entry.command.contentHash = resolved.contentHash;
     logger_.info("Steering", formatJournalEntry(entry));
     journal_.push_back(std::move(entry));
     return applied;
@@ -462,6 +499,11 @@ void Simulator::post(ControlCommand command) {
 }
 
 Result Simulator::applyQueued() {
+    {
+        // Most instants have nothing queued: no deque made (a deque allocates when made).
+        std::lock_guard lock(queueMutex_);
+        if (queue_.empty()) return Result::success();
+    }
     std::deque<Posted> posted;
     {
         std::lock_guard lock(queueMutex_);
@@ -527,6 +569,7 @@ Result Simulator::executeInstant(Nanoseconds time) {
         return Result::failure(std::string("at t=") + formatSeconds(time) + " s: " + e.what());
     }
     ++instants_;
+    if (schedulerService_) schedulerService_->refresh();
     // Breakpoints first, so observers (recorders, keyframes, the GUI's frames) see the
     // breakpoints' memory of this instant and a hit.
     if (!breakpoints_.empty()) {
@@ -541,6 +584,10 @@ Result Simulator::executeInstant(Nanoseconds time) {
     }
     for (const auto& observer : instantObservers_) {
         if (observer) observer(time);
+    }
+    // Edited code comes in between this instant and the next, journaled (a failure holds).
+    for (Model* model : reloadable_) {
+        if (model->codeChanged()) execute({SteeringAction::Reload, model->path(), {}});
     }
     return Result::success();
 }

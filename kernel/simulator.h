@@ -93,6 +93,9 @@ class Simulator {
     // Everything `field` affects, directly or through links, in breadth-first order.
     std::vector<const Field*> affectedBy(const Field& field) const;
     void connect();     // models' Connect
+    // The Scheduler service's fields (kernel/scheduler_service.h), one set per task named: while
+    // building, like a model. Throws if a model already has its name.
+    void addSchedulerService(std::vector<std::string> taskNames);
     void initialise();  // Initialising -> Standby (models' Initialise)
 
     // The first model that answers `topic` (kernel/inspection.h) fills `table`; false if none.
@@ -187,12 +190,17 @@ class Simulator {
         EventId event = 0;
         Nanoseconds nextTime = 0;
         std::string taskName;
+        Model* model = nullptr;  // Reload: the model, and the hash of the code it loaded
+        std::string contentHash;
     };
     Result resolve(const SteeringCommand& command, Resolved& out) const;
     Result resolveLink(const std::string& sourcePath, const std::string& destinationPath,
                        FieldLink& out) const;
     Result resolveUnlink(const std::string& destinationPath) const;
     Result resolveReschedule(const SteeringCommand& command, Resolved& out) const;
+    Result resolveAssign(const SteeringCommand& command, Resolved& out) const;
+    // The task a command names: a task's name, or a model's that has one task of its own.
+    Result findTaskNamed(const std::string& name, const Task*& out) const;
     Result apply(const SteeringCommand& command, Resolved& resolved);
     void insertLink(const FieldLink& link);
     void replaceLinks(const std::vector<FieldLink>& links);
@@ -223,6 +231,8 @@ class Simulator {
     std::vector<std::unique_ptr<Model>> models_;
     std::map<std::string, Model*> modelIndex_;
     std::vector<Model*> allModels_;  // parents before children, in declaration order
+    std::vector<Model*> reloadable_;  // models with code that can change while running
+    class SchedulerService* schedulerService_ = nullptr;
     std::vector<Field*> fields_;
     std::map<std::string, Field*> fieldIndex_;
     std::map<std::string, EntryPoint*> entryIndex_;

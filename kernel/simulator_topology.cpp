@@ -85,6 +85,7 @@ Result Simulator::resolveLink(const std::string& sourceText, const std::string& 
 
 void Simulator::insertLink(const FieldLink& link) {
     ++linksRevision_;
+    scheduler_.topologyChanged();  // which tasks wait for which follows the links
     links_.push_back(link);
     findModel(ownerPath(link.destination->path()))->addIncomingLink(link);
 }
@@ -119,6 +120,7 @@ Result Simulator::removeLinkTo(const std::string& destinationText) {
     const auto to = parseFieldAddress(destinationText);
     const Field* destination = findField(to->path);
     ++linksRevision_;
+    scheduler_.topologyChanged();  // which tasks wait for which follows the links
     std::erase_if(links_, [&](const FieldLink& l) {
         return l.destination == destination &&
                (!to->element || (!l.wholeField() && l.destinationElement == *to->element));
@@ -136,6 +138,7 @@ const FieldLink* Simulator::linkTo(const Field* destination) const {
 
 void Simulator::replaceLinks(const std::vector<FieldLink>& links) {
     ++linksRevision_;
+    scheduler_.topologyChanged();  // which tasks wait for which follows the links
     for (const FieldLink& l : links_) {
         findModel(ownerPath(l.destination->path()))->removeIncomingLinks(l.destination, {});
     }
@@ -229,18 +232,14 @@ std::vector<const Field*> Simulator::affectedBy(const Field& field) const {
 
 // -------------------------------------------------------------------------------- scheduling
 
-Result Simulator::resolveReschedule(const SteeringCommand& command, Resolved& out) const {
-    if (command.period <= 0 || command.offset < 0) {
-        return Result::failure("reschedule " + command.target +
-                               ": the period must be > 0 and the offset >= 0");
-    }
-    const Task* task = nullptr;
+Result Simulator::findTaskNamed(const std::string& name, const Task*& task) const {
+    task = nullptr;
     for (const auto& t : scheduler_.tasks()) {
-        if (t->name == command.target) task = t.get();
+        if (t->name == name) task = t.get();
     }
     if (!task) {
         // A model's name stands for the one task that runs its entry points and nothing else.
-        if (const Model* model = findModel(command.target)) {
+        if (const Model* model = findModel(name)) {
             for (const auto& t : scheduler_.tasks()) {
                 const bool all =
                     !t->entryPoints.empty() &&
@@ -248,19 +247,41 @@ Result Simulator::resolveReschedule(const SteeringCommand& command, Resolved& ou
                                 [&](const EntryPoint* ep) { return ep->owner == model; });
                 if (!all) continue;
                 if (task) {
-                    return Result::failure("model " + command.target +
+                    return Result::failure("model " + name +
                                            " runs in more than one task; name the task");
                 }
                 task = t.get();
             }
             if (!task) {
-                return Result::failure("model " + command.target +
+                return Result::failure("model " + name +
                                        " has no task of its own; name the task to reschedule");
             }
         } else {
-            return Result::failure("unknown task " + command.target);
+            return Result::failure("unknown task " + name);
         }
     }
+    return Result::success();
+}
+
+Result Simulator::resolveAssign(const SteeringCommand& command, Resolved& out) const {
+    const Task* task = nullptr;
+    if (Result r = findTaskNamed(command.target, task); !r) return r;
+    if (command.thread >= Scheduler::kMaxThreads) {
+        return Result::failure("assign " + task->name + ": thread " +
+                               std::to_string(command.thread) + " is beyond the last one, " +
+                               std::to_string(Scheduler::kMaxThreads - 1));
+    }
+    out.taskName = task->name;
+    return Result::success();
+}
+
+Result Simulator::resolveReschedule(const SteeringCommand& command, Resolved& out) const {
+    if (command.period <= 0 || command.offset < 0) {
+        return Result::failure("reschedule " + command.target +
+                               ": the period must be > 0 and the offset >= 0");
+    }
+    const Task* task = nullptr;
+    if (Result r = findTaskNamed(command.target, task); !r) return r;
     const ScheduledEvent* event = nullptr;
     for (const ScheduledEvent& e : scheduler_.pending()) {
         if (e.task != task) continue;

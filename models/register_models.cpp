@@ -6,6 +6,9 @@
 #include "models/testing/gain_chain.h"
 #include "models/testing/harmonic_oscillator.h"
 #include "models/testing/spinner.h"
+#ifdef LEME_WITH_PYTHON
+#include "python/embed/register_python.h"
+#endif
 
 namespace leme::models {
 
@@ -26,6 +29,9 @@ void registerAllModels(ModelRegistry& registry) {
     registerObcModels(registry);
     registerHitlModels(registry);
     registerThermalModels(registry);
+#ifdef LEME_WITH_PYTHON
+    python::registerPythonModels(registry);
+#endif
 }
 
 }  // namespace leme::models

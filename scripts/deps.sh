@@ -13,6 +13,7 @@ LEME_PACKAGES=(
   gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
   xvfb xauth
   python3 python3-matplotlib
+  python3-dev pybind11-dev python3-numpy python3-pytest
 )
 
 missing=()

@@ -15,7 +15,8 @@ leme_test(test_kernel_values unit kernel/test_sim_time.cpp kernel/test_literal.c
           kernel/test_calendar.cpp)
 leme_test(test_kernel_fields unit kernel/test_field.cpp kernel/test_forcing.cpp
           kernel/test_string_field.cpp)
-leme_test(test_kernel_scheduler unit kernel/test_scheduler.cpp kernel/test_time_modes.cpp)
+leme_test(test_kernel_scheduler unit kernel/test_scheduler.cpp kernel/test_time_modes.cpp
+  kernel/test_task_threads.cpp)
 leme_test(test_kernel_journal unit kernel/test_journal.cpp)
 leme_test(test_scenario_errors scenario scenario/test_scenario_errors.cpp
           scenario/test_scenario_open_errors.cpp)
@@ -32,6 +33,9 @@ include(models/obc.cmake)
 include(models/thermal.cmake)
 include(hitl.cmake)
 include(case.cmake)
+if(TARGET leme_python)
+  include(python/python.cmake)  # script models, thesis 6.10, the leme module (docs/python.md)
+endif()
 if(LEME_BUILD_GUI)
   include(widgets/widgets.cmake)
   include(gui/gui.cmake)
@@ -43,4 +47,5 @@ leme_test(test_steering unit steering/test_adapters.cpp steering/test_breakpoint
 target_link_libraries(test_steering PRIVATE ZLIB::ZLIB)
 leme_test(test_sessions scenario steering/test_sessions.cpp steering/test_session_fields.cpp)
 leme_test(test_baseline_steering scenario steering/test_baseline_steering.cpp)
+leme_test(test_performance_scenario scenario scenario/test_performance_scenario.cpp)
 include(docs/docs.cmake)  # the examples of README.md and docs/*.md, run as written

@@ -99,6 +99,13 @@
     </message>
 </context>
 <context>
+    <name>leme::gui::HistoryFeature</name>
+    <message>
+        <source>History</source>
+        <translation>History</translation>
+    </message>
+</context>
+<context>
     <name>leme::gui::HistoryPanel</name>
     <message>
         <source>Node</source>
@@ -436,10 +443,6 @@
         <translation>The language changes the next time Leme starts.</translation>
     </message>
     <message>
-        <source>&amp;Bind widget…</source>
-        <translation>&amp;Bind widget…</translation>
-    </message>
-    <message>
         <source>Open &amp;session…</source>
         <translation>Open &amp;session…</translation>
     </message>
@@ -456,10 +459,6 @@
         <translation>Record the run from now on into a session folder (history tree, playback, branches)</translation>
     </message>
     <message>
-        <source>History</source>
-        <translation>History</translation>
-    </message>
-    <message>
         <source>Could not open the session: %1</source>
         <translation>Could not open the session: %1</translation>
     </message>
@@ -474,10 +473,6 @@
     <message>
         <source>Session: %1</source>
         <translation>Session: %1</translation>
-    </message>
-    <message>
-        <source>&amp;Bound widgets</source>
-        <translation>&amp;Bound widgets</translation>
     </message>
     <message>
         <source>&amp;Save layout as scenario default</source>
@@ -538,6 +533,30 @@
     <message>
         <source>Branch here</source>
         <translation>Branch here</translation>
+    </message>
+    <message>
+        <source>Replay &amp;journal…</source>
+        <translation>Replay &amp;journal…</translation>
+    </message>
+    <message>
+        <source>Schedule the commands of a journal file on this run (checked whole first)</source>
+        <translation>Schedule the commands of a journal file on this run (checked whole first)</translation>
+    </message>
+    <message>
+        <source>Replay journal</source>
+        <translation>Replay journal</translation>
+    </message>
+    <message>
+        <source>Leme journals (*.journal);;All files (*)</source>
+        <translation>Leme journals (*.journal);;All files (*)</translation>
+    </message>
+    <message>
+        <source>Journal %1 scheduled</source>
+        <translation>Journal %1 scheduled</translation>
+    </message>
+    <message>
+        <source>The journal %1 was not scheduled; nothing of it was applied.</source>
+        <translation>The journal %1 was not scheduled; nothing of it was applied.</translation>
     </message>
 </context>
 <context>
@@ -689,6 +708,17 @@
     <message>
         <source> (force)</source>
         <translation> (force)</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::binding::BindingsFeature</name>
+    <message>
+        <source>&amp;Bind widget…</source>
+        <translation>&amp;Bind widget…</translation>
+    </message>
+    <message>
+        <source>&amp;Bound widgets</source>
+        <translation>&amp;Bound widgets</translation>
     </message>
 </context>
 <context>
@@ -854,7 +884,7 @@
     </message>
 </context>
 <context>
-    <name>leme::gui::panels::BreakpointsDialog</name>
+    <name>leme::gui::breakpoints::BreakpointsDialog</name>
     <message>
         <source>Breakpoints</source>
         <translation>Breakpoints</translation>
@@ -945,7 +975,22 @@
     </message>
 </context>
 <context>
-    <name>leme::gui::panels::PlotDocks</name>
+    <name>leme::gui::breakpoints::BreakpointsFeature</name>
+    <message>
+        <source>&amp;Breakpoints…</source>
+        <translation>&amp;Breakpoints…</translation>
+    </message>
+    <message>
+        <source>Breakpoint on %1</source>
+        <translation>Breakpoint on %1</translation>
+    </message>
+    <message>
+        <source>Rule (PATH OP VALUE with OP one of &lt; &lt;= &gt; &gt;= == != crosses, or PATH changes; ';' between rules):</source>
+        <translation>Rule (PATH OP VALUE with OP one of &lt; &lt;= &gt; &gt;= == != crosses, or PATH changes; ';' between rules):</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::plots::PlotDocks</name>
     <message>
         <source>New &amp;plot</source>
         <translation>New &amp;plot</translation>
@@ -964,7 +1009,7 @@
     </message>
 </context>
 <context>
-    <name>leme::gui::panels::PlotPanel</name>
+    <name>leme::gui::plots::PlotPanel</name>
     <message>
         <source>Time (s)</source>
         <translation>Time (s)</translation>
@@ -972,6 +1017,14 @@
     <message>
         <source>Pause</source>
         <translation>Pause</translation>
+    </message>
+    <message>
+        <source>Follow</source>
+        <translation>Follow</translation>
+    </message>
+    <message>
+        <source>Fit the axes to the data as it comes; zoom (drag a rectangle, wheel) or pan (middle button, Shift+drag) to look closer</source>
+        <translation>Fit the axes to the data as it comes; zoom (drag a rectangle, wheel) or pan (middle button, Shift+drag) to look closer</translation>
     </message>
     <message>
         <source>Clear</source>
@@ -984,6 +1037,10 @@
     <message>
         <source>Export CSV…</source>
         <translation>Export CSV…</translation>
+    </message>
+    <message>
+        <source>Drag fields here from the model tree, or use its "Plot" action</source>
+        <translation>Drag fields here from the model tree, or use its "Plot" action</translation>
     </message>
     <message>
         <source>Export plot</source>
@@ -1001,21 +1058,16 @@
         <source>CSV files (*.csv)</source>
         <translation>CSV files (*.csv)</translation>
     </message>
+</context>
+<context>
+    <name>leme::gui::scheduler::SchedulerFeature</name>
     <message>
-        <source>Follow</source>
-        <translation>Follow</translation>
-    </message>
-    <message>
-        <source>Fit the axes to the data as it comes; zoom (drag a rectangle, wheel) or pan (middle button, Shift+drag) to look closer</source>
-        <translation>Fit the axes to the data as it comes; zoom (drag a rectangle, wheel) or pan (middle button, Shift+drag) to look closer</translation>
-    </message>
-    <message>
-        <source>Drag fields here from the model tree, or use its "Plot" action</source>
-        <translation>Drag fields here from the model tree, or use its "Plot" action</translation>
+        <source>Scheduler</source>
+        <translation>Scheduler</translation>
     </message>
 </context>
 <context>
-    <name>leme::gui::panels::SchedulerPanel</name>
+    <name>leme::gui::scheduler::SchedulerPanel</name>
     <message>
         <source>Task</source>
         <translation>Task</translation>
@@ -1035,26 +1087,6 @@
     <message>
         <source>Runs left</source>
         <translation>Runs left</translation>
-    </message>
-    <message>
-        <source>Refresh</source>
-        <translation>Refresh</translation>
-    </message>
-    <message>
-        <source>not scheduled</source>
-        <translation>not scheduled</translation>
-    </message>
-    <message>
-        <source>%1 s</source>
-        <translation>%1 s</translation>
-    </message>
-    <message>
-        <source>once</source>
-        <translation>once</translation>
-    </message>
-    <message>
-        <source>for ever</source>
-        <translation>for ever</translation>
     </message>
     <message>
         <source>Last (µs)</source>
@@ -1077,6 +1109,26 @@
         <translation>Processing time: wall-clock time of each task's run, and the share of its period it takes at real time</translation>
     </message>
     <message>
+        <source>Refresh</source>
+        <translation>Refresh</translation>
+    </message>
+    <message>
+        <source>not scheduled</source>
+        <translation>not scheduled</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>once</source>
+        <translation>once</translation>
+    </message>
+    <message>
+        <source>for ever</source>
+        <translation>for ever</translation>
+    </message>
+    <message>
         <source>Reschedule…</source>
         <translation>Reschedule…</translation>
     </message>
@@ -1090,7 +1142,56 @@
     </message>
 </context>
 <context>
-    <name>leme::gui::panels::SerialObcPanel</name>
+    <name>leme::gui::scripts::ScriptsFeature</name>
+    <message>
+        <source>Scripts</source>
+        <translation>Scripts</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::scripts::ScriptsPanel</name>
+    <message>
+        <source>Save and reload</source>
+        <translation>Save and reload</translation>
+    </message>
+    <message>
+        <source>Reload</source>
+        <translation>Reload</translation>
+    </message>
+    <message>
+        <source>Write the file; the simulation takes the new code between two instants</source>
+        <translation>Write the file; the simulation takes the new code between two instants</translation>
+    </message>
+    <message>
+        <source>Load the file again as it is on disk (journaled: reload INSTANCE)</source>
+        <translation>Load the file again as it is on disk (journaled: reload INSTANCE)</translation>
+    </message>
+    <message>
+        <source>This scenario has no Python model (docs/python.md).</source>
+        <translation>This scenario has no Python model (docs/python.md).</translation>
+    </message>
+    <message>
+        <source>Cannot read %1</source>
+        <translation>Cannot read %1</translation>
+    </message>
+    <message>
+        <source>Cannot write %1</source>
+        <translation>Cannot write %1</translation>
+    </message>
+    <message>
+        <source>%1 reloaded</source>
+        <translation>%1 reloaded</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::serial_obc::SerialObcFeature</name>
+    <message>
+        <source>Serial OBC</source>
+        <translation>Serial OBC</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::serial_obc::SerialObcPanel</name>
     <message>
         <source>Serial device of the on-board computer</source>
         <translation>Serial device of the on-board computer</translation>
@@ -1183,73 +1284,10 @@ received  %2</translation>
     </message>
 </context>
 <context>
-    <name>leme::gui::panels::ViewInputsPanel</name>
-    <message>
-        <source>Input</source>
-        <translation>Input</translation>
-    </message>
-    <message>
-        <source>What</source>
-        <translation>What</translation>
-    </message>
-    <message>
-        <source>Field</source>
-        <translation>Field</translation>
-    </message>
-    <message>
-        <source>Status</source>
-        <translation>Status</translation>
-    </message>
-    <message>
-        <source>A scenario names these fields in its workbench.ini, section [views] (key = input).</source>
-        <translation>A scenario names these fields in its workbench.ini, section [views] (key = input).</translation>
-    </message>
-    <message>
-        <source>fed</source>
-        <translation>fed</translation>
-    </message>
-</context>
-<context>
-    <name>leme::gui::panels::WorkbenchPanels</name>
-    <message>
-        <source>Attitude</source>
-        <translation>Attitude</translation>
-    </message>
-    <message>
-        <source>Orbit</source>
-        <translation>Orbit</translation>
-    </message>
-    <message>
-        <source>Scheduler</source>
-        <translation>Scheduler</translation>
-    </message>
-    <message>
-        <source>&amp;Breakpoints…</source>
-        <translation>&amp;Breakpoints…</translation>
-    </message>
-    <message>
-        <source>No OpenGL: the 3D view is not available.</source>
-        <translation>No OpenGL: the 3D view is not available.</translation>
-    </message>
-    <message>
-        <source>Serial OBC</source>
-        <translation>Serial OBC</translation>
-    </message>
-    <message>
-        <source>View inputs</source>
-        <translation>View inputs</translation>
-    </message>
+    <name>leme::gui::thermal::ThermalFeature</name>
     <message>
         <source>Thermal</source>
         <translation>Thermal</translation>
-    </message>
-    <message>
-        <source>Breakpoint on %1</source>
-        <translation>Breakpoint on %1</translation>
-    </message>
-    <message>
-        <source>Rule (PATH OP VALUE with OP one of &lt; &lt;= &gt; &gt;= == != crosses, or PATH changes; ';' between rules):</source>
-        <translation>Rule (PATH OP VALUE with OP one of &lt; &lt;= &gt; &gt;= == != crosses, or PATH changes; ';' between rules):</translation>
     </message>
 </context>
 <context>
@@ -1281,6 +1319,52 @@ received  %2</translation>
     <message>
         <source>off</source>
         <translation>off</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::views3d::ViewInputsPanel</name>
+    <message>
+        <source>Input</source>
+        <translation>Input</translation>
+    </message>
+    <message>
+        <source>What</source>
+        <translation>What</translation>
+    </message>
+    <message>
+        <source>Field</source>
+        <translation>Field</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <source>A scenario names these fields in its workbench.ini, section [views] (key = input).</source>
+        <translation>A scenario names these fields in its workbench.ini, section [views] (key = input).</translation>
+    </message>
+    <message>
+        <source>fed</source>
+        <translation>fed</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::views3d::Views3DFeature</name>
+    <message>
+        <source>No OpenGL: the 3D view is not available.</source>
+        <translation>No OpenGL: the 3D view is not available.</translation>
+    </message>
+    <message>
+        <source>Attitude</source>
+        <translation>Attitude</translation>
+    </message>
+    <message>
+        <source>Orbit</source>
+        <translation>Orbit</translation>
+    </message>
+    <message>
+        <source>View inputs</source>
+        <translation>View inputs</translation>
     </message>
 </context>
 <context>
@@ -1711,10 +1795,6 @@ Affects, directly or through links:
         <translation>Steer a running spacecraft simulation.</translation>
     </message>
     <message>
-        <source>Grab the whole window to FILE and quit.</source>
-        <translation>Grab the whole window to FILE and quit.</translation>
-    </message>
-    <message>
         <source>Simulated seconds to run (AFAP) before the screenshot.</source>
         <translation>Simulated seconds to run (AFAP) before the screenshot.</translation>
     </message>
@@ -1725,6 +1805,14 @@ Affects, directly or through links:
     <message>
         <source>Open the attitude and orbit docks (closed by default: without a GPU they are drawn in software).</source>
         <translation>Open the attitude and orbit docks (closed by default: without a GPU they are drawn in software).</translation>
+    </message>
+    <message>
+        <source>Grab the whole window to FILE and quit (with the scenario's own layout, as a new user sees it).</source>
+        <translation>Grab the whole window to FILE and quit (with the scenario's own layout, as a new user sees it).</translation>
+    </message>
+    <message>
+        <source>Replay the steering journal FILE on the scenario once it is open (checked whole first, as leme-cli run --journal does).</source>
+        <translation>Replay the steering journal FILE on the scenario once it is open (checked whole first, as leme-cli run --journal does).</translation>
     </message>
 </context>
 </TS>

@@ -99,6 +99,13 @@
     </message>
 </context>
 <context>
+    <name>leme::gui::HistoryFeature</name>
+    <message>
+        <source>History</source>
+        <translation>Histórico</translation>
+    </message>
+</context>
+<context>
     <name>leme::gui::HistoryPanel</name>
     <message>
         <source>Node</source>
@@ -436,10 +443,6 @@
         <translation>O idioma muda na próxima vez que o Leme for iniciado.</translation>
     </message>
     <message>
-        <source>&amp;Bind widget…</source>
-        <translation>&amp;Vincular widget…</translation>
-    </message>
-    <message>
         <source>Open &amp;session…</source>
         <translation>Abrir &amp;sessão…</translation>
     </message>
@@ -456,10 +459,6 @@
         <translation>Gravar a execução a partir de agora numa pasta de sessão (árvore de histórico, reprodução, ramos)</translation>
     </message>
     <message>
-        <source>History</source>
-        <translation>Histórico</translation>
-    </message>
-    <message>
         <source>Could not open the session: %1</source>
         <translation>Não foi possível abrir a sessão: %1</translation>
     </message>
@@ -474,10 +473,6 @@
     <message>
         <source>Session: %1</source>
         <translation>Sessão: %1</translation>
-    </message>
-    <message>
-        <source>&amp;Bound widgets</source>
-        <translation>&amp;Widgets vinculados</translation>
     </message>
     <message>
         <source>&amp;Save layout as scenario default</source>
@@ -538,6 +533,30 @@
     <message>
         <source>Branch here</source>
         <translation>Ramificar aqui</translation>
+    </message>
+    <message>
+        <source>Replay &amp;journal…</source>
+        <translation>Reproduzir &amp;diário…</translation>
+    </message>
+    <message>
+        <source>Schedule the commands of a journal file on this run (checked whole first)</source>
+        <translation>Agenda os comandos de um arquivo de diário nesta execução (verificado por inteiro antes)</translation>
+    </message>
+    <message>
+        <source>Replay journal</source>
+        <translation>Reproduzir diário</translation>
+    </message>
+    <message>
+        <source>Leme journals (*.journal);;All files (*)</source>
+        <translation>Diários do Leme (*.journal);;Todos os arquivos (*)</translation>
+    </message>
+    <message>
+        <source>Journal %1 scheduled</source>
+        <translation>Diário %1 agendado</translation>
+    </message>
+    <message>
+        <source>The journal %1 was not scheduled; nothing of it was applied.</source>
+        <translation>O diário %1 não foi agendado; nada dele foi aplicado.</translation>
     </message>
 </context>
 <context>
@@ -689,6 +708,17 @@
     <message>
         <source> (force)</source>
         <translation> (forçado)</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::binding::BindingsFeature</name>
+    <message>
+        <source>&amp;Bind widget…</source>
+        <translation>&amp;Vincular widget…</translation>
+    </message>
+    <message>
+        <source>&amp;Bound widgets</source>
+        <translation>&amp;Widgets vinculados</translation>
     </message>
 </context>
 <context>
@@ -854,7 +884,7 @@
     </message>
 </context>
 <context>
-    <name>leme::gui::panels::BreakpointsDialog</name>
+    <name>leme::gui::breakpoints::BreakpointsDialog</name>
     <message>
         <source>Breakpoints</source>
         <translation>Pontos de parada</translation>
@@ -945,7 +975,22 @@
     </message>
 </context>
 <context>
-    <name>leme::gui::panels::PlotDocks</name>
+    <name>leme::gui::breakpoints::BreakpointsFeature</name>
+    <message>
+        <source>&amp;Breakpoints…</source>
+        <translation>&amp;Pontos de parada…</translation>
+    </message>
+    <message>
+        <source>Breakpoint on %1</source>
+        <translation>Ponto de parada em %1</translation>
+    </message>
+    <message>
+        <source>Rule (PATH OP VALUE with OP one of &lt; &lt;= &gt; &gt;= == != crosses, or PATH changes; ';' between rules):</source>
+        <translation>Regra (CAMINHO OP VALOR com OP um de &lt; &lt;= &gt; &gt;= == != crosses, ou CAMINHO changes; ';' entre regras):</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::plots::PlotDocks</name>
     <message>
         <source>New &amp;plot</source>
         <translation>Novo &amp;gráfico</translation>
@@ -964,7 +1009,7 @@
     </message>
 </context>
 <context>
-    <name>leme::gui::panels::PlotPanel</name>
+    <name>leme::gui::plots::PlotPanel</name>
     <message>
         <source>Time (s)</source>
         <translation>Tempo (s)</translation>
@@ -972,6 +1017,14 @@
     <message>
         <source>Pause</source>
         <translation>Pausar</translation>
+    </message>
+    <message>
+        <source>Follow</source>
+        <translation>Acompanhar</translation>
+    </message>
+    <message>
+        <source>Fit the axes to the data as it comes; zoom (drag a rectangle, wheel) or pan (middle button, Shift+drag) to look closer</source>
+        <translation>Ajustar os eixos aos dados conforme chegam; amplie (arraste um retângulo, roda) ou desloque (botão do meio, Shift+arrastar) para ver de perto</translation>
     </message>
     <message>
         <source>Clear</source>
@@ -984,6 +1037,10 @@
     <message>
         <source>Export CSV…</source>
         <translation>Exportar CSV…</translation>
+    </message>
+    <message>
+        <source>Drag fields here from the model tree, or use its "Plot" action</source>
+        <translation>Arraste campos da árvore de modelos para cá, ou use sua ação "Plotar"</translation>
     </message>
     <message>
         <source>Export plot</source>
@@ -1001,21 +1058,16 @@
         <source>CSV files (*.csv)</source>
         <translation>Arquivos CSV (*.csv)</translation>
     </message>
+</context>
+<context>
+    <name>leme::gui::scheduler::SchedulerFeature</name>
     <message>
-        <source>Follow</source>
-        <translation>Acompanhar</translation>
-    </message>
-    <message>
-        <source>Fit the axes to the data as it comes; zoom (drag a rectangle, wheel) or pan (middle button, Shift+drag) to look closer</source>
-        <translation>Ajustar os eixos aos dados conforme chegam; amplie (arraste um retângulo, roda) ou desloque (botão do meio, Shift+arrastar) para ver de perto</translation>
-    </message>
-    <message>
-        <source>Drag fields here from the model tree, or use its "Plot" action</source>
-        <translation>Arraste campos da árvore de modelos para cá, ou use sua ação "Plotar"</translation>
+        <source>Scheduler</source>
+        <translation>Escalonador</translation>
     </message>
 </context>
 <context>
-    <name>leme::gui::panels::SchedulerPanel</name>
+    <name>leme::gui::scheduler::SchedulerPanel</name>
     <message>
         <source>Task</source>
         <translation>Tarefa</translation>
@@ -1035,26 +1087,6 @@
     <message>
         <source>Runs left</source>
         <translation>Execuções restantes</translation>
-    </message>
-    <message>
-        <source>Refresh</source>
-        <translation>Atualizar</translation>
-    </message>
-    <message>
-        <source>not scheduled</source>
-        <translation>não agendada</translation>
-    </message>
-    <message>
-        <source>%1 s</source>
-        <translation>%1 s</translation>
-    </message>
-    <message>
-        <source>once</source>
-        <translation>uma vez</translation>
-    </message>
-    <message>
-        <source>for ever</source>
-        <translation>sempre</translation>
     </message>
     <message>
         <source>Last (µs)</source>
@@ -1077,6 +1109,26 @@
         <translation>Tempo de processamento: tempo de relógio de cada execução da tarefa, e a fração do seu período que ela ocupa em tempo real</translation>
     </message>
     <message>
+        <source>Refresh</source>
+        <translation>Atualizar</translation>
+    </message>
+    <message>
+        <source>not scheduled</source>
+        <translation>não agendada</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>once</source>
+        <translation>uma vez</translation>
+    </message>
+    <message>
+        <source>for ever</source>
+        <translation>sempre</translation>
+    </message>
+    <message>
         <source>Reschedule…</source>
         <translation>Reprogramar…</translation>
     </message>
@@ -1090,7 +1142,56 @@
     </message>
 </context>
 <context>
-    <name>leme::gui::panels::SerialObcPanel</name>
+    <name>leme::gui::scripts::ScriptsFeature</name>
+    <message>
+        <source>Scripts</source>
+        <translation>Scripts</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::scripts::ScriptsPanel</name>
+    <message>
+        <source>Save and reload</source>
+        <translation>Salvar e recarregar</translation>
+    </message>
+    <message>
+        <source>Reload</source>
+        <translation>Recarregar</translation>
+    </message>
+    <message>
+        <source>Write the file; the simulation takes the new code between two instants</source>
+        <translation>Grava o arquivo; a simulação passa ao novo código entre dois instantes</translation>
+    </message>
+    <message>
+        <source>Load the file again as it is on disk (journaled: reload INSTANCE)</source>
+        <translation>Carrega de novo o arquivo como está no disco (no diário: reload INSTÂNCIA)</translation>
+    </message>
+    <message>
+        <source>This scenario has no Python model (docs/python.md).</source>
+        <translation>Este cenário não tem modelo em Python (docs/python.md).</translation>
+    </message>
+    <message>
+        <source>Cannot read %1</source>
+        <translation>Não foi possível ler %1</translation>
+    </message>
+    <message>
+        <source>Cannot write %1</source>
+        <translation>Não foi possível gravar %1</translation>
+    </message>
+    <message>
+        <source>%1 reloaded</source>
+        <translation>%1 recarregado</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::serial_obc::SerialObcFeature</name>
+    <message>
+        <source>Serial OBC</source>
+        <translation>OBC serial</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::serial_obc::SerialObcPanel</name>
     <message>
         <source>Serial device of the on-board computer</source>
         <translation>Dispositivo serial do computador de bordo</translation>
@@ -1183,73 +1284,10 @@ recebido  %2</translation>
     </message>
 </context>
 <context>
-    <name>leme::gui::panels::ViewInputsPanel</name>
-    <message>
-        <source>Input</source>
-        <translation>Entrada</translation>
-    </message>
-    <message>
-        <source>What</source>
-        <translation>O quê</translation>
-    </message>
-    <message>
-        <source>Field</source>
-        <translation>Campo</translation>
-    </message>
-    <message>
-        <source>Status</source>
-        <translation>Estado</translation>
-    </message>
-    <message>
-        <source>A scenario names these fields in its workbench.ini, section [views] (key = input).</source>
-        <translation>Um cenário nomeia estes campos no seu workbench.ini, seção [views] (chave = entrada).</translation>
-    </message>
-    <message>
-        <source>fed</source>
-        <translation>alimentada</translation>
-    </message>
-</context>
-<context>
-    <name>leme::gui::panels::WorkbenchPanels</name>
-    <message>
-        <source>Attitude</source>
-        <translation>Atitude</translation>
-    </message>
-    <message>
-        <source>Orbit</source>
-        <translation>Órbita</translation>
-    </message>
-    <message>
-        <source>Scheduler</source>
-        <translation>Escalonador</translation>
-    </message>
-    <message>
-        <source>&amp;Breakpoints…</source>
-        <translation>&amp;Pontos de parada…</translation>
-    </message>
-    <message>
-        <source>No OpenGL: the 3D view is not available.</source>
-        <translation>Sem OpenGL: a vista 3D não está disponível.</translation>
-    </message>
-    <message>
-        <source>Serial OBC</source>
-        <translation>OBC serial</translation>
-    </message>
-    <message>
-        <source>View inputs</source>
-        <translation>Entradas das vistas</translation>
-    </message>
+    <name>leme::gui::thermal::ThermalFeature</name>
     <message>
         <source>Thermal</source>
         <translation>Térmico</translation>
-    </message>
-    <message>
-        <source>Breakpoint on %1</source>
-        <translation>Ponto de parada em %1</translation>
-    </message>
-    <message>
-        <source>Rule (PATH OP VALUE with OP one of &lt; &lt;= &gt; &gt;= == != crosses, or PATH changes; ';' between rules):</source>
-        <translation>Regra (CAMINHO OP VALOR com OP um de &lt; &lt;= &gt; &gt;= == != crosses, ou CAMINHO changes; ';' entre regras):</translation>
     </message>
 </context>
 <context>
@@ -1281,6 +1319,52 @@ recebido  %2</translation>
     <message>
         <source>off</source>
         <translation>desligado</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::views3d::ViewInputsPanel</name>
+    <message>
+        <source>Input</source>
+        <translation>Entrada</translation>
+    </message>
+    <message>
+        <source>What</source>
+        <translation>O quê</translation>
+    </message>
+    <message>
+        <source>Field</source>
+        <translation>Campo</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Estado</translation>
+    </message>
+    <message>
+        <source>A scenario names these fields in its workbench.ini, section [views] (key = input).</source>
+        <translation>Um cenário nomeia estes campos no seu workbench.ini, seção [views] (chave = entrada).</translation>
+    </message>
+    <message>
+        <source>fed</source>
+        <translation>alimentada</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::views3d::Views3DFeature</name>
+    <message>
+        <source>No OpenGL: the 3D view is not available.</source>
+        <translation>Sem OpenGL: a vista 3D não está disponível.</translation>
+    </message>
+    <message>
+        <source>Attitude</source>
+        <translation>Atitude</translation>
+    </message>
+    <message>
+        <source>Orbit</source>
+        <translation>Órbita</translation>
+    </message>
+    <message>
+        <source>View inputs</source>
+        <translation>Entradas das vistas</translation>
     </message>
 </context>
 <context>
@@ -1711,10 +1795,6 @@ Afeta, diretamente ou por ligações:
         <translation>Conduza uma simulação de satélite em execução.</translation>
     </message>
     <message>
-        <source>Grab the whole window to FILE and quit.</source>
-        <translation>Captura a janela inteira em ARQUIVO e sai.</translation>
-    </message>
-    <message>
         <source>Simulated seconds to run (AFAP) before the screenshot.</source>
         <translation>Segundos simulados a executar (AFAP) antes da captura.</translation>
     </message>
@@ -1725,6 +1805,14 @@ Afeta, diretamente ou por ligações:
     <message>
         <source>Open the attitude and orbit docks (closed by default: without a GPU they are drawn in software).</source>
         <translation>Abre os painéis de atitude e de órbita (fechados por padrão: sem GPU são desenhados em software).</translation>
+    </message>
+    <message>
+        <source>Grab the whole window to FILE and quit (with the scenario's own layout, as a new user sees it).</source>
+        <translation>Captura a janela inteira em ARQUIVO e sai (com o arranjo do próprio cenário, como um novo usuário o vê).</translation>
+    </message>
+    <message>
+        <source>Replay the steering journal FILE on the scenario once it is open (checked whole first, as leme-cli run --journal does).</source>
+        <translation>Reproduz o diário de comandos ARQUIVO no cenário assim que aberto (verificado por inteiro antes, como faz leme-cli run --journal).</translation>
     </message>
 </context>
 </TS>

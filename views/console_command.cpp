@@ -41,7 +41,7 @@ ConsoleParse parseConsoleCommand(const std::string& input) {
     if (!action) {
         return failure(actionColumn, "unknown command \"" + actionText +
                                          "\" (expected set, force, unforce, trigger, link, "
-                                         "unlink or reschedule)");
+                                         "unlink, reschedule, reload or assign)");
     }
     SteeringCommand command;
     std::size_t bad = 0;

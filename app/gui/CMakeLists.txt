@@ -1,31 +1,48 @@
-# The leme workbench (issue 6): the simulation worker thread, the main window, and the executable.
-# leme_gui is a library so the GUI tests drive the same window the executable shows.
-add_library(leme_gui STATIC
-  binding/binding_manager.cpp
-  binding/field_binding.cpp
-  binding/linkage_dialog.cpp
+# The leme workbench (issue 6). leme_gui_core: what every feature uses (the simulation worker
+# thread, the one steering path, layouts, the field history, the feature interface). Each feature
+# (workbench_feature.h) is a library of its own folder; leme_gui is the main window that iterates
+# them, a library so the GUI tests drive the same window the executable shows.
+add_library(leme_gui_core STATIC
   field_history.cpp
-  history/history_panel.cpp
-  history/session_controller.cpp
-  history/span_bar_delegate.cpp
+  frame_fields.cpp
   layout_store.cpp
-  main_window.cpp
-  screenshot_run.cpp
   simulation_status.cpp
   simulation_worker.cpp
   steering/steering_controller.cpp
   steering/steering_undo_command.cpp
-  thermal/thermal_panel.cpp
   translations.cpp
+  workbench_feature.cpp
 )
-# Extra docks and dialogs: 3D views, breakpoints, plots, scheduler.
-target_sources(leme_gui PRIVATE panels/albedo_layer_source.cpp panels/breakpoints_dialog.cpp
-  panels/frame_fields.cpp panels/plot_chart_view.cpp panels/plot_docks.cpp panels/plot_panel.cpp
-  panels/scheduler_panel.cpp panels/serial_obc_panel.cpp panels/views_3d_feeder.cpp
-  panels/view_3d_holder.cpp panels/view_inputs.cpp panels/view_inputs_panel.cpp panels/workbench_panels.cpp)
-target_link_libraries(leme_gui PUBLIC leme_views3d Qt6::Charts)
-target_link_libraries(leme_gui PUBLIC leme_views leme_widgets leme_kernel leme_models Qt6::Widgets
+target_link_libraries(leme_gui_core PUBLIC leme_views leme_widgets leme_kernel leme_models Qt6::Widgets
                       PRIVATE leme_warnings)
+
+# leme_gui_feature(FOLDER sources...): the feature in app/gui/FOLDER, as leme_gui_FOLDER.
+function(leme_gui_feature folder)
+  list(TRANSFORM ARGN PREPEND ${folder}/)
+  add_library(leme_gui_${folder} STATIC ${ARGN})
+  target_link_libraries(leme_gui_${folder} PUBLIC leme_gui_core PRIVATE leme_warnings)
+endfunction()
+
+leme_gui_feature(plots plot_chart_view.cpp plot_docks.cpp plot_panel.cpp plots_feature.cpp)
+target_link_libraries(leme_gui_plots PUBLIC Qt6::Charts)
+leme_gui_feature(views3d albedo_layer_source.cpp view_3d_holder.cpp view_inputs.cpp
+                 view_inputs_panel.cpp views_3d_feeder.cpp views3d_feature.cpp)
+target_link_libraries(leme_gui_views3d PUBLIC leme_views3d)
+leme_gui_feature(binding binding_manager.cpp bindings_feature.cpp field_binding.cpp
+                 linkage_dialog.cpp)
+leme_gui_feature(history history_feature.cpp history_panel.cpp session_controller.cpp
+                 span_bar_delegate.cpp)
+leme_gui_feature(breakpoints breakpoints_dialog.cpp breakpoints_feature.cpp)
+leme_gui_feature(serial_obc serial_obc_feature.cpp serial_obc_panel.cpp)
+leme_gui_feature(scheduler scheduler_feature.cpp scheduler_panel.cpp)
+leme_gui_feature(thermal thermal_feature.cpp thermal_panel.cpp)
+leme_gui_feature(scripts python_highlighter.cpp script_editor.cpp scripts_feature.cpp
+                 scripts_panel.cpp)
+
+add_library(leme_gui STATIC dock_arrangement.cpp main_window.cpp screenshot_run.cpp)
+target_link_libraries(leme_gui PUBLIC leme_gui_core leme_gui_plots leme_gui_views3d leme_gui_binding
+                      leme_gui_history leme_gui_breakpoints leme_gui_serial_obc leme_gui_scheduler
+                      leme_gui_thermal leme_gui_scripts PRIVATE leme_warnings)
 
 add_executable(leme main.cpp)
 target_compile_definitions(leme PRIVATE LEME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -35,11 +52,7 @@ target_link_libraries(leme PRIVATE leme_gui leme_views leme_kernel leme_models Q
 # Every user-visible string of app/gui and views/, compiled into the executable under :/i18n.
 file(GLOB LEME_TRANSLATED_SOURCES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/app/gui/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/*.h
-     ${PROJECT_SOURCE_DIR}/app/gui/panels/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/panels/*.h
-     ${PROJECT_SOURCE_DIR}/app/gui/binding/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/binding/*.h
-     ${PROJECT_SOURCE_DIR}/app/gui/history/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/history/*.h
-     ${PROJECT_SOURCE_DIR}/app/gui/steering/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/steering/*.h
-     ${PROJECT_SOURCE_DIR}/app/gui/thermal/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/thermal/*.h
+     ${PROJECT_SOURCE_DIR}/app/gui/*/*.cpp ${PROJECT_SOURCE_DIR}/app/gui/*/*.h
      ${PROJECT_SOURCE_DIR}/views/*.cpp ${PROJECT_SOURCE_DIR}/views/*.h
      ${PROJECT_SOURCE_DIR}/views/3d/*.cpp ${PROJECT_SOURCE_DIR}/views/3d/*.h)
 qt_add_translations(leme

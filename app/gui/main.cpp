@@ -1,10 +1,13 @@
 // leme: the steering workbench.
-// `leme [SCENARIO|SESSION] [--with-3d] [--screenshot FILE --after SECONDS]`.
+// `leme [SCENARIO|SESSION] [--with-3d] [--journal FILE] [--screenshot FILE --after SECONDS]`.
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
 #include <QDockWidget>
+#include <QFileInfo>
+#include <QSettings>
+#include <QTemporaryDir>
 #include <QTimer>
 #include <iostream>
 
@@ -31,7 +34,9 @@ int main(int argc, char* argv[]) {
             "main", "Scenario folder, .leme file or session folder (default: the baseline)."));
     const QCommandLineOption screenshot(
         QStringLiteral("screenshot"),
-        QApplication::translate("main", "Grab the whole window to FILE and quit."),
+        QApplication::translate("main",
+                                "Grab the whole window to FILE and quit (with the scenario's own "
+                                "layout, as a new user sees it)."),
         QStringLiteral("FILE"));
     const QCommandLineOption after(
         QStringLiteral("after"),
@@ -42,6 +47,13 @@ int main(int argc, char* argv[]) {
         QApplication::translate("main",
                                 "Open the attitude and orbit docks (closed by default: without a "
                                 "GPU they are drawn in software)."));
+    const QCommandLineOption journal(
+        QStringLiteral("journal"),
+        QApplication::translate("main",
+                                "Replay the steering journal FILE on the scenario once it is "
+                                "open (checked whole first, as leme-cli run --journal does)."),
+        QStringLiteral("FILE"));
+    parser.addOption(journal);
     parser.addOption(screenshot);
     parser.addOption(after);
     parser.addOption(with3d);
@@ -60,10 +72,24 @@ int main(int argc, char* argv[]) {
         return 2;
     }
 
+    // A screenshot shows what a new user sees (the scenario's own workbench.ini, not this user's
+    // layout), and leaves this user's settings as they were.
+    QTemporaryDir freshSettings;
+    if (parser.isSet(screenshot)) {
+        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, freshSettings.path());
+    }
     // The 3D docks copy their rendered image into the window only for screenshots (a window
     // grab cannot see Qt 3D's native surfaces, and the copy costs a software-GL readback).
     application.setProperty("leme.screenshot", parser.isSet(screenshot));
     leme::gui::MainWindow window;
+    // Before the screenshot's run starts, so the journal's first commands are in time.
+    if (parser.isSet(journal)) {
+        const QString file = QFileInfo(parser.value(journal)).absoluteFilePath();
+        QObject::connect(&window, &leme::gui::MainWindow::scenarioLoaded, &window,
+                         [&window, file](bool ok) {
+                             if (ok) window.replayJournal(file);
+                         });
+    }
     if (parser.isSet(screenshot)) {
         window.setReportErrorsToStderr(true);
         new leme::gui::ScreenshotRun(window, parser.value(screenshot),

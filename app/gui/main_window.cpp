@@ -27,16 +27,24 @@
 #include <iostream>
 #include <memory>
 
-#include "app/gui/binding/binding_manager.h"
+#include "app/gui/binding/bindings_feature.h"
+#include "app/gui/breakpoints/breakpoints_feature.h"
+#include "app/gui/dock_arrangement.h"
+#include "app/gui/history/history_feature.h"
 #include "app/gui/history/history_panel.h"
 #include "app/gui/history/session_controller.h"
 #include "app/gui/layout_store.h"
-#include "app/gui/panels/plot_docks.h"
-#include "app/gui/panels/workbench_panels.h"
+#include "app/gui/plots/plots_feature.h"
+#include "app/gui/scheduler/scheduler_feature.h"
+#include "app/gui/scripts/scripts_feature.h"
+#include "app/gui/serial_obc/serial_obc_feature.h"
 #include "app/gui/simulation_status.h"
 #include "app/gui/simulation_worker.h"
 #include "app/gui/steering/steering_controller.h"
+#include "app/gui/thermal/thermal_feature.h"
+#include "app/gui/views3d/views3d_feature.h"
 #include "kernel/field.h"
+#include "kernel/journal_check.h"
 #include "kernel/model.h"
 #include "kernel/snapshot_file.h"
 #include "views/console_panel.h"
@@ -68,11 +76,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             });
     connect(steering_, &SteeringController::refusedInPlayback, this, &MainWindow::offerBranchHere);
 
+    bus_ = new WorkbenchBus(this);
     createActions();
     createDocks();
-    bindings_ = new binding::BindingManager(*this, *worker_, *steering_);
-    connect(treePanel_, &views::ModelTreePanel::bindRequested, bindings_,
-            [this](const QString&) { bindings_->showDialog(); });
+    createFeatures();
     createToolBar();
     status_ = new SimulationStatus(this);
     statusBar()->addPermanentWidget(status_);
@@ -166,7 +173,13 @@ void MainWindow::createActions() {
         tr("Record the run from now on into a session folder (history tree, playback, branches)"));
     connect(recordSession_, &QAction::triggered, this, &MainWindow::recordSession);
 
-    needsScenario_ = {storeSnapshot_, restoreSnapshot_, runHold_, step_, recordSession_};
+    replayJournal_ = new QAction(tr("Replay &journal…"), this);
+    replayJournal_->setToolTip(
+        tr("Schedule the commands of a journal file on this run (checked whole first)"));
+    connect(replayJournal_, &QAction::triggered, this, &MainWindow::chooseJournal);
+
+    needsScenario_ = {storeSnapshot_, restoreSnapshot_, replayJournal_, runHold_,
+                      step_,          recordSession_};
 }
 
 void MainWindow::createDocks() {
@@ -182,25 +195,65 @@ void MainWindow::createDocks() {
     splitDockWidget(log, console, Qt::Horizontal);
     resizeDocks({log}, {280}, Qt::Vertical);
     resizeDocks({log, console}, {640, 640}, Qt::Horizontal);
-    panels_ = new panels::WorkbenchPanels(this, worker_, steering_, treePanel_);
-    createHistoryDock();
+    // What the model tree asks of the features.
+    connect(treePanel_, &views::ModelTreePanel::plotRequested, bus_, &WorkbenchBus::plotRequested);
+    connect(treePanel_, &views::ModelTreePanel::breakpointRequested, bus_,
+            &WorkbenchBus::breakpointRequested);
+    connect(treePanel_, &views::ModelTreePanel::bindRequested, bus_, &WorkbenchBus::bindRequested);
 }
 
-void MainWindow::createHistoryDock() {
-    sessions_ = new SessionController(
-        *worker_, [this](const QString& scenario) { openScenario(scenario); }, this);
-    history_ = new HistoryPanel(*sessions_, this);
-    QDockWidget* dock =
-        addPanel(history_, tr("History"), QStringLiteral("HistoryDock"), Qt::BottomDockWidgetArea);
-    tabifyDockWidget(panels_->plotsDock(), dock);
+void MainWindow::createFeatures() {
+    WorkbenchContext context;
+    context.window = this;
+    context.worker = worker_;
+    context.steering = steering_;
+    context.sender = steering_;
+    context.tree = treePanel_;
+    context.undo = undo_;
+    context.bus = bus_;
+    context.openScenario = [this](const QString& scenario) { openScenario(scenario); };
+    features_.push_back(new plots::PlotsFeature(context));
+    features_.push_back(new views3d::Views3DFeature(context));
+    features_.push_back(new scheduler::SchedulerFeature(context));
+    features_.push_back(new serial_obc::SerialObcFeature(context));
+    features_.push_back(new thermal::ThermalFeature(context));
+    features_.push_back(new scripts::ScriptsFeature(context));
+    features_.push_back(new breakpoints::BreakpointsFeature(context));
+    features_.push_back(new binding::BindingsFeature(context));
+    history_ = new HistoryFeature(context);
+    features_.push_back(history_);
+    for (WorkbenchFeature* feature : features_) {
+        connect(feature, &WorkbenchFeature::dockAdded, this, [this](QDockWidget* dock) {
+            // After the dock it follows (another plot after the plots), else at the end.
+            const auto actions = viewMenu_->actions();
+            const qsizetype at = actions.indexOf(lastDockAction_);
+            QAction* before = at >= 0 && at + 1 < actions.size() ? actions[at + 1] : nullptr;
+            viewMenu_->insertAction(before, dock->toggleViewAction());
+            lastDockAction_ = dock->toggleViewAction();
+        });
+    }
     // The event log stays the tab in front; File > Open session raises the history.
     if (auto* log = findChild<QDockWidget*>(QStringLiteral("EventLogDock"))) log->raise();
-    connect(sessions_, &SessionController::opened, this, [this](bool ok, const QString& message) {
+    connectSessions();
+}
+
+binding::BindingManager* MainWindow::bindings() const {
+    return feature<binding::BindingsFeature>()->manager();
+}
+
+SessionController* MainWindow::sessions() const { return history_->sessions(); }
+
+HistoryPanel* MainWindow::historyPanel() const { return history_->panel(); }
+
+void MainWindow::connectSessions() {
+    SessionController* sessions = history_->sessions();
+    connect(sessions, &SessionController::opened, this, [this](bool ok, const QString& message) {
         if (ok) {
-            addRecent(sessions_->directory());
-            setWindowTitle(tr("%1 — Leme").arg(QFileInfo(sessions_->directory()).fileName()));
-            findChild<QDockWidget*>(QStringLiteral("HistoryDock"))->show();
-            findChild<QDockWidget*>(QStringLiteral("HistoryDock"))->raise();
+            addRecent(history_->sessions()->directory());
+            setWindowTitle(
+                tr("%1 — Leme").arg(QFileInfo(history_->sessions()->directory()).fileName()));
+            history_->dock()->show();
+            history_->dock()->raise();
             return;
         }
         statusBar()->showMessage(tr("Could not open the session: %1").arg(message));
@@ -211,14 +264,12 @@ void MainWindow::createHistoryDock() {
                                  tr("The session could not be opened: %1").arg(message));
         }
     });
-    connect(sessions_, &SessionController::failed, this, [this](const QString& message) {
+    connect(sessions, &SessionController::failed, this, [this](const QString& message) {
         statusBar()->showMessage(tr("Session: %1").arg(message), kStatusMessageMs);
     });
-    connect(sessions_, &SessionController::changed, this, &MainWindow::refreshState);
-    connect(sessions_, &SessionController::showingRecording, steering_,
+    connect(sessions, &SessionController::changed, this, &MainWindow::refreshState);
+    connect(bus_, &WorkbenchBus::playbackChanged, steering_,
             [this](bool recording) { steering_->setPlayback(recording); });
-    connect(sessions_, &SessionController::showingRecording, panels_->plotDocks(),
-            &panels::PlotDocks::setFrozen);
 }
 
 QDockWidget* MainWindow::addPanel(QWidget* panel, const QString& title, const QString& objectName,
@@ -240,6 +291,7 @@ void MainWindow::createMenus() {
     file->addSeparator();
     file->addAction(storeSnapshot_);
     file->addAction(restoreSnapshot_);
+    file->addAction(replayJournal_);
     QAction* exportLog = file->addAction(tr("&Export log…"));
     connect(exportLog, &QAction::triggered, logPanel_, &views::EventLogPanel::exportWithDialog);
     file->addSeparator();
@@ -264,29 +316,20 @@ void MainWindow::createMenus() {
     QMenu* simulation = menuBar()->addMenu(tr("&Simulation"));
     simulation->addAction(runHold_);
     simulation->addAction(step_);
-    simulation->addAction(panels_->breakpointsAction());
     simulation->addSeparator();
     simulation->addActions(modes_->actions());
     simulation->addSeparator();
-    needsScenario_ << simulation->addAction(tr("&Bind widget…"), this,
-                                            [this] { bindings_->showDialog(); });
+    for (WorkbenchFeature* feature : features_)
+        simulation->addActions(feature->simulationActions());
 
     viewMenu_ = menuBar()->addMenu(tr("&View"));
     for (QDockWidget* dock : findChildren<QDockWidget*>()) {
         viewMenu_->addAction(dock->toggleViewAction());
+        // Plots opened later are listed after the first.
+        if (dock->objectName() == QLatin1String("PlotsDock"))
+            lastDockAction_ = dock->toggleViewAction();
     }
-    // Plots opened later are listed with the first.
-    QAction* firstPlot = panels_->plotsDock()->toggleViewAction();
-    connect(panels_->plotDocks(), &panels::PlotDocks::dockAdded, this,
-            [this, firstPlot](QDockWidget* dock) {
-                const auto actions = viewMenu_->actions();
-                const qsizetype at = actions.indexOf(firstPlot);
-                QAction* before = at >= 0 && at + 1 < actions.size() ? actions[at + 1] : nullptr;
-                viewMenu_->insertAction(before, dock->toggleViewAction());
-            });
-    QMenu* bound = viewMenu_->addMenu(tr("&Bound widgets"));
-    bindings_->setMenu(bound);
-    viewMenu_->addAction(panels_->plotDocks()->newPlotAction());
+    for (WorkbenchFeature* feature : features_) viewMenu_->addActions(feature->viewActions());
     viewMenu_->addSeparator();
     QAction* saveDefault = viewMenu_->addAction(tr("&Save layout as scenario default"));
     saveDefault->setToolTip(
@@ -308,7 +351,7 @@ void MainWindow::createMenus() {
     connect(resetLayout, &QAction::triggered, this, [this] {
         if (worker_->isReady()) {
             LayoutStore(worker_->scenario()).forgetUserLayout();
-            bindings_->save();  // the bound widgets on screen stay the user's
+            for (WorkbenchFeature* feature : features_) feature->layoutReset();
             restoreLayout();
         } else {
             restoreState(defaultLayout_);
@@ -373,7 +416,7 @@ bool MainWindow::isSessionFolder(const QString& path) {
 
 void MainWindow::openPath(const QString& path) {
     if (isSessionFolder(path)) {
-        sessions_->open(path);
+        history_->sessions()->open(path);
     } else {
         openScenario(path);
     }
@@ -402,7 +445,7 @@ void MainWindow::recordSession() {
         QInputDialog::getText(this, tr("Record session"), tr("Title of the first node:"),
                               QLineEdit::Normal, tr("run"), &ok);
     if (!ok) return;
-    sessions_->record(folder, title);
+    history_->sessions()->record(folder, title);
 }
 
 void MainWindow::openScenario(const QString& path) {
@@ -410,7 +453,7 @@ void MainWindow::openScenario(const QString& path) {
     treeModel_->setSimulator(nullptr, nullptr, nullptr);
     steering_->setFrames(nullptr, nullptr);
     console_->setSender(nullptr);
-    panels_->scenarioClosed();
+    for (WorkbenchFeature* feature : features_) feature->closing();
     undo_->clear();
     logPanel_->clear();
     status_->reset();
@@ -454,7 +497,7 @@ void MainWindow::onLoaded(bool ok, const QStringList& errors) {
     const Simulator* sim = worker_->simulator();
     steering_->setFrames(&worker_->layout(), &worker_->frame());
     treeModel_->setSimulator(sim, &worker_->layout(), steering_);
-    panels_->scenarioLoaded();
+    for (WorkbenchFeature* feature : features_) feature->opened();
     onFrame(worker_->frame());  // the state at time 0 came before the tree existed
     console_->setSender(steering_);
     QStringList fieldPaths;
@@ -468,7 +511,7 @@ void MainWindow::onLoaded(bool ok, const QStringList& errors) {
     console_->setCompletions(fieldPaths, entryPaths);
     addRecent(path);
     restoreLayout();
-    panels_->layoutRestored();
+    for (WorkbenchFeature* feature : features_) feature->layoutRestored();
     applySpeed();
     statusBar()->showMessage(
         tr("Loaded %1: %2 fields").arg(QFileInfo(path).fileName()).arg(sim->fields().size()),
@@ -480,12 +523,12 @@ void MainWindow::onLoaded(bool ok, const QStringList& errors) {
 void MainWindow::onFrame(const views::SimulationFrame& frame) {
     treeModel_->showFrame(frame);
     status_->showFrame(frame, worker_->epoch());
-    panels_->showFrame(frame);
+    for (WorkbenchFeature* feature : features_) feature->frame(frame);
 }
 
 void MainWindow::onBreakpoint(const QString& message) {
     lastBreakpoint_ = message;
-    panels_->breakpointHit(message);
+    for (WorkbenchFeature* feature : features_) feature->breakpointHit(message);
     statusBar()->showMessage(tr("Breakpoint: %1").arg(message));
 }
 
@@ -494,7 +537,7 @@ void MainWindow::refreshState() {
     for (QAction* action : needsScenario_) action->setEnabled(ready);
     // A played-back node shows recorded values: running from them would not be the recorded
     // run; "Branch here" is the way back to live.
-    const bool playback = sessions_->mode() == SessionController::Mode::Playback;
+    const bool playback = history_->sessions()->mode() == SessionController::Mode::Playback;
     runHold_->setEnabled(ready && !playback);
     step_->setEnabled(ready && !playback);
     recordSession_->setEnabled(ready && !playback);
@@ -552,6 +595,49 @@ void MainWindow::restoreSnapshot() {
         tr("Snapshot restored from %1").arg(file));
 }
 
+void MainWindow::chooseJournal() {
+    const QString file = QFileDialog::getOpenFileName(
+        this, tr("Replay journal"), QFileInfo(worker_->scenario()).absolutePath(),
+        tr("Leme journals (*.journal);;All files (*)"));
+    if (!file.isEmpty()) replayJournal(file);
+}
+
+void MainWindow::replayJournal(const QString& path) {
+    const std::string file = path.toStdString();
+    auto errors = std::make_shared<std::vector<std::string>>();
+    worker_->runTask(
+        [file, errors](Simulator& sim) {
+            // At time 0 a journal may start at 0; later, only what is still ahead can be run.
+            const Nanoseconds now = sim.simulationTime();
+            std::vector<JournalEntry> entries;
+            *errors =
+                checkJournalFile(sim, file, now > 0 ? std::optional(now) : std::nullopt, entries);
+            if (errors->empty()) sim.scheduleJournal(std::move(entries), file);
+            return errors->empty() ? Result::success()
+                                   : Result::failure(std::to_string(errors->size()) + " error(s)");
+        },
+        [this, path, errors](const Result& result) {
+            if (result.ok) {
+                statusBar()->showMessage(tr("Journal %1 scheduled").arg(path), kStatusMessageMs);
+                return;
+            }
+            QStringList lines;
+            for (const std::string& e : *errors) lines << QString::fromStdString(e);
+            if (lines.isEmpty()) lines << QString::fromStdString(result.message);
+            if (errorsToStderr_) {
+                std::cerr << lines.join(QLatin1Char('\n')).toStdString() << '\n';
+                return;
+            }
+            QMessageBox box(
+                QMessageBox::Warning, tr("Replay journal"),
+                tr("The journal %1 was not scheduled; nothing of it was applied.").arg(path),
+                QMessageBox::Ok, this);
+            box.setInformativeText(lines.mid(0, 20).join(QLatin1Char('\n')));
+            box.setDetailedText(lines.join(QLatin1Char('\n')));
+            box.exec();
+        });
+}
+
 void MainWindow::runWithProgress(const QString& label, std::function<Result(Simulator&)> task,
                                  const QString& doneMessage) {
     auto* progress = new QProgressDialog(label, QString(), 0, 0, this);
@@ -593,7 +679,8 @@ void MainWindow::offerBranchHere(const QString& reason) {
                                 QMessageBox::Close, this);
     QPushButton* branch = box->addButton(tr("Branch here"), QMessageBox::AcceptRole);
     box->setAttribute(Qt::WA_DeleteOnClose);
-    connect(branch, &QPushButton::clicked, this, [this] { sessions_->branchHere(QString()); });
+    connect(branch, &QPushButton::clicked, this,
+            [this] { history_->sessions()->branchHere(QString()); });
     branchOffer_ = box;
     box->open();  // not modal: the run and the panels go on
 }
@@ -623,15 +710,27 @@ void MainWindow::saveLayout() {
     const LayoutStore store(worker_->scenario());
     store.setValue(QStringLiteral("window/state"), saveState());
     store.setValue(QStringLiteral("window/treeHeader"), treePanel_->view()->header()->saveState());
-    store.setValue(QStringLiteral("plots/fields"), panels_->plotDocks()->fieldLists());
+    for (WorkbenchFeature* feature : features_) feature->saveLayout(store);
 }
 
 void MainWindow::restoreLayout() {
     const LayoutStore store(worker_->scenario());
-    // The plots first: restoreState places only docks that exist.
-    panels_->plotDocks()->restoreFieldLists(store.value(QStringLiteral("plots/fields")).toList());
+    // The features first: restoreState places only docks that exist (the plots it names).
+    for (WorkbenchFeature* feature : features_) feature->restoreLayout(store);
     const QByteArray state = store.value(QStringLiteral("window/state")).toByteArray();
     restoreState(state.isEmpty() ? defaultLayout_ : state);
+    // No saved state: the scenario's first screen as its workbench.ini writes it.
+    if (state.isEmpty()) {
+        for (const QString& problem : DockArrangement::read(store).apply(*this)) {
+            LogEntry entry;
+            entry.simulationTime = worker_->frame().simulationTime;
+            entry.wallTime = std::chrono::system_clock::now();
+            entry.level = LogLevel::Warning;
+            entry.source = "Workbench";
+            entry.message = (store.defaultFile() + QStringLiteral(": ") + problem).toStdString();
+            logPanel_->append({entry});
+        }
+    }
     const QByteArray header = store.value(QStringLiteral("window/treeHeader")).toByteArray();
     if (!header.isEmpty()) treePanel_->view()->header()->restoreState(header);
 }
@@ -639,7 +738,6 @@ void MainWindow::restoreLayout() {
 bool MainWindow::saveLayoutAsScenarioDefault(QString* error) {
     if (!worker_->isReady()) return false;
     saveLayout();
-    bindings_->save();
     return LayoutStore(worker_->scenario()).saveAsScenarioDefault(error);
 }
 
@@ -650,7 +748,7 @@ void MainWindow::chooseLanguage(const QString& language) {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-    if (history_->hasUnsavedNote()) {
+    if (history_->panel()->hasUnsavedNote()) {
         const auto answer = QMessageBox::question(
             this, tr("Quit Leme"), tr("The note on this session's node is not saved."),
             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
@@ -658,7 +756,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
             event->ignore();
             return;
         }
-        if (answer == QMessageBox::Save) history_->saveNote();
+        if (answer == QMessageBox::Save) history_->panel()->saveNote();
     }
     QSettings settings;
     settings.setValue(QStringLiteral("window/geometry"), saveGeometry());

@@ -10,7 +10,9 @@
 #include <QPointer>
 #include <QStringList>
 #include <functional>
+#include <vector>
 
+#include "app/gui/workbench_feature.h"
 #include "kernel/result.h"
 #include "kernel/steering_command.h"
 #include "kernel/time_keeper.h"
@@ -37,14 +39,14 @@ struct SimulationFrame;
 
 namespace leme::gui {
 
+class HistoryFeature;
 class HistoryPanel;
 class SessionController;
 class SimulationStatus;
 class SimulationWorker;
 class SteeringController;
-namespace panels {
-class WorkbenchPanels;  // 3D views, breakpoints, plots, scheduler
-}
+class WorkbenchBus;
+class WorkbenchFeature;
 namespace binding {
 class BindingManager;
 }
@@ -60,11 +62,23 @@ class MainWindow : public QMainWindow {
     // A session folder (it holds session.txt) opens as a session, anything else as a scenario.
     void openPath(const QString& path);
     static bool isSessionFolder(const QString& path);
+    // Checks a journal file whole against the open scenario and schedules it (File > Replay
+    // journal, `leme --journal`); every error of the file is shown and nothing of it is applied.
+    void replayJournal(const QString& path);
     // Load errors go to stderr instead of a message box (the --screenshot mode).
     void setReportErrorsToStderr(bool toStderr) { errorsToStderr_ = toStderr; }
 
     SimulationWorker* worker() const { return worker_; }
-    binding::BindingManager* bindings() const { return bindings_; }
+    // The workbench's features (workbench_feature.h), in the order they were made.
+    const std::vector<WorkbenchFeature*>& features() const { return features_; }
+    template <class Feature>
+    Feature* feature() const {
+        for (WorkbenchFeature* f : features_) {
+            if (auto* wanted = qobject_cast<Feature*>(f)) return wanted;
+        }
+        return nullptr;
+    }
+    binding::BindingManager* bindings() const;
     views::ModelTreeModel* treeModel() const { return treeModel_; }
     views::ModelTreePanel* treePanel() const { return treePanel_; }
     views::EventLogPanel* logPanel() const { return logPanel_; }
@@ -75,9 +89,9 @@ class MainWindow : public QMainWindow {
     QAction* runHoldAction() const { return runHold_; }
     QAction* stepAction() const { return step_; }
     QString lastBreakpoint() const { return lastBreakpoint_; }
-    panels::WorkbenchPanels* panels() const { return panels_; }
-    SessionController* sessions() const { return sessions_; }
-    HistoryPanel* historyPanel() const { return history_; }
+    SessionController* sessions() const;
+    HistoryPanel* historyPanel() const;
+    WorkbenchBus* bus() const { return bus_; }
     // Writes the current layout as the scenario's default (workbench.ini beside it).
     bool saveLayoutAsScenarioDefault(QString* error);
 
@@ -92,13 +106,15 @@ class MainWindow : public QMainWindow {
     void createMenus();
     void createToolBar();
     void createDocks();
+    // Every feature, each in its folder under app/gui/ (plots first: others tab beside them).
+    void createFeatures();
     QDockWidget* addPanel(QWidget* panel, const QString& title, const QString& objectName,
                           Qt::DockWidgetArea area);
 
     void chooseScenario();
     void chooseSession();
     void recordSession();
-    void createHistoryDock();
+    void connectSessions();
     void onLoaded(bool ok, const QStringList& errors);
     void onFrame(const views::SimulationFrame& frame);
     void onBreakpoint(const QString& message);
@@ -107,6 +123,7 @@ class MainWindow : public QMainWindow {
     void applySpeed();
     void storeSnapshot();
     void restoreSnapshot();
+    void chooseJournal();
     void runWithProgress(const QString& label, std::function<Result(Simulator&)> task,
                          const QString& doneMessage);
     // Every steering answer, from every entry point: the status bar, and the event log for a
@@ -122,19 +139,19 @@ class MainWindow : public QMainWindow {
     void chooseLanguage(const QString& language);
 
     SimulationWorker* worker_;
-    binding::BindingManager* bindings_ = nullptr;  // issue 7: widgets bound to fields
     views::ModelTreeModel* treeModel_;
     views::ModelTreePanel* treePanel_ = nullptr;
     views::EventLogPanel* logPanel_ = nullptr;
     views::ConsolePanel* console_ = nullptr;
     SimulationStatus* status_ = nullptr;
-    panels::WorkbenchPanels* panels_ = nullptr;
-    SessionController* sessions_ = nullptr;
-    HistoryPanel* history_ = nullptr;
+    WorkbenchBus* bus_;
+    std::vector<WorkbenchFeature*> features_;
+    HistoryFeature* history_ = nullptr;  // File > Open session, Record session, the quit prompt
     QUndoStack* undo_;
     SteeringController* steering_ = nullptr;
     QPointer<QMessageBox> branchOffer_;  // one at a time: a drag in playback is many refusals
     QMenu* viewMenu_ = nullptr;
+    QAction* lastDockAction_ = nullptr;  // where View lists the next dock made later
     QMenu* recentMenu_ = nullptr;
     QProgressDialog* loadProgress_ = nullptr;
     QByteArray defaultLayout_;
@@ -144,6 +161,7 @@ class MainWindow : public QMainWindow {
     QAction* recordSession_ = nullptr;
     QAction* storeSnapshot_ = nullptr;
     QAction* restoreSnapshot_ = nullptr;
+    QAction* replayJournal_ = nullptr;
     QAction* runHold_ = nullptr;
     QAction* step_ = nullptr;
     QActionGroup* modes_ = nullptr;

@@ -8,8 +8,8 @@
 
 #include "app/gui/history/session_controller.h"
 #include "app/gui/main_window.h"
-#include "app/gui/panels/view_3d_holder.h"
 #include "app/gui/simulation_worker.h"
+#include "app/gui/views3d/view_3d_holder.h"
 
 namespace leme::gui {
 
@@ -71,17 +71,17 @@ void ScreenshotRun::check() {
 }
 
 void ScreenshotRun::refreshViews() {
-    for (panels::View3DHolder* holder : window_.findChildren<panels::View3DHolder*>()) {
+    for (views3d::View3DHolder* holder : window_.findChildren<views3d::View3DHolder*>()) {
         if (!holder->isVisible()) continue;
         ++viewsPending_;
         // A few frames, as tests/views3d does: the first ones may lack meshes and textures.
         auto left = std::make_shared<int>(kFreshFrames);
-        connect(holder, &panels::View3DHolder::frameCaptured, this, [this, holder, left] {
+        connect(holder, &views3d::View3DHolder::frameCaptured, this, [this, holder, left] {
             if (--*left > 0) {
                 holder->captureNow();
                 return;
             }
-            disconnect(holder, &panels::View3DHolder::frameCaptured, this, nullptr);
+            disconnect(holder, &views3d::View3DHolder::frameCaptured, this, nullptr);
             if (--viewsPending_ == 0) QTimer::singleShot(kRepaintMs, this, &ScreenshotRun::grab);
         });
         holder->captureNow();

@@ -12,9 +12,10 @@ namespace {
 
 const std::vector<std::string> kParityNames = {"None", "Odd", "Even"};
 const std::vector<std::string> kFlowNames = {"None", "RtsCts", "XonXoff"};
-// The OBC flies Sun pointing on its sensors alone; the other modes need the attitude, which the
-// link does not carry (thesis 6.1.4's HITL test is the Sun-pointing one).
-const std::vector<std::string> kModeNames = {"Standby", "SunPointing"};
+// The OBC flies Sun pointing on its sensors alone; nominal (nadir, thesis 6.8) also on the
+// attitude and the orbit of the navigation frame. Numbered as the flight core's ctrl_mode.
+const std::vector<std::string> kModeNames = {"Standby", "SunPointing", "Nominal"};
+constexpr std::int32_t kNominalMode = 2;
 
 std::string hex(const std::uint8_t* bytes, std::size_t size) {
     static const char* kDigits = "0123456789ABCDEF";
@@ -43,6 +44,25 @@ void ObcIF::publish(Publisher& p) {
              .kind = FieldKind::Input});
     p.field("ObcIF_U_RateValid", rateValid_,
             {.description = "the rate is usable (Gyro.Gyro_Y_Valid)", .kind = FieldKind::Input});
+    p.field("ObcIF_U_Attitude_J", attitude_,
+            {.description = "attitude x,y,z,w, body relative to J2000, sent to the OBC in nominal "
+                            "mode (STR.STR_Y_Attitude_J)",
+             .kind = FieldKind::Input});
+    p.field("ObcIF_U_AttitudeValid", attitudeValid_,
+            {.description = "the attitude is usable (STR.STR_Y_Valid)", .kind = FieldKind::Input});
+    p.field(
+        "ObcIF_U_Position_J", position_,
+        {.unit = "m",
+         .description = "navigation position, J2000, sent in nominal mode (GPS.GPS_Y_Position_J)",
+         .kind = FieldKind::Input});
+    p.field(
+        "ObcIF_U_Velocity_J", velocity_,
+        {.unit = "m/s",
+         .description = "navigation velocity, J2000, sent in nominal mode (GPS.GPS_Y_Velocity_J)",
+         .kind = FieldKind::Input});
+    p.field("ObcIF_U_NavigationValid", navigationValid_,
+            {.description = "the navigation fix is usable (GPS.GPS_Y_Valid)",
+             .kind = FieldKind::Input});
     auto refusal = [this] { return portRefusal(); };
     p.field("ObcIF_P_Device", device_,
             {.description = "serial device of the OBC (/dev/ttyACM0, a pseudo-terminal); empty: "
@@ -75,7 +95,8 @@ void ObcIF::publish(Publisher& p) {
              .kind = FieldKind::Parameter,
              .min = 0.1});
     p.enumeration("ObcIF_P_Mode", mode_,
-                  {.description = "controller mode commanded to the OBC in every sensor frame",
+                  {.description = "controller mode commanded to the OBC in every sensor frame; "
+                                  "Nominal also sends a navigation frame each step",
                    .kind = FieldKind::Parameter,
                    .enumNames = kModeNames});
     p.field("ObcIF_Y_Torque_B", torque_,
@@ -127,8 +148,10 @@ void ObcIF::publish(Publisher& p) {
             {.description = "the last command frame, hexadecimal", .kind = FieldKind::Output});
     // What goes to the OBC, and what comes back: the OBC computes its commands from the sensor
     // frames, so they depend on them a cycle or more later.
-    const std::vector<std::string> sensors = {"ObcIF_U_Currents", "ObcIF_U_Rate_B",
-                                              "ObcIF_U_RateValid", "ObcIF_P_Mode"};
+    const std::vector<std::string> sensors = {
+        "ObcIF_U_Currents",   "ObcIF_U_Rate_B",     "ObcIF_U_RateValid",
+        "ObcIF_P_Mode",       "ObcIF_U_Attitude_J", "ObcIF_U_AttitudeValid",
+        "ObcIF_U_Position_J", "ObcIF_U_Velocity_J", "ObcIF_U_NavigationValid"};
     const std::vector<std::string> port = {"ObcIF_P_Device", "ObcIF_P_Baud", "ObcIF_P_Parity",
                                            "ObcIF_P_FlowControl", "ObcIF_P_Connect"};
     std::vector<std::string> commands = sensors;
@@ -194,6 +217,26 @@ void ObcIF::takeCommands(Nanoseconds now) {
     }
 }
 
+// Sent before the sensor frame, so the OBC has this step's references when the sensors arrive.
+void ObcIF::sendNavigation(Nanoseconds now) {
+    obc_frame f{};
+    f.type = OBC_FRAME_NAVIGATION;
+    f.sequence = sequence_++;
+    f.time_ns = static_cast<std::uint64_t>(now);
+    f.count = OBC_NAV_COUNT;
+    f.values[OBC_NAV_ATTITUDE_VALID] = attitudeValid_ ? 1.0F : 0.0F;
+    const Eigen::Vector4d q = attitude_.coeffs();  // x, y, z, w
+    for (int i = 0; i < 4; ++i) f.values[OBC_NAV_ATTITUDE_X + i] = static_cast<float>(q[i]);
+    f.values[OBC_NAV_POSITION_VALID] = navigationValid_ ? 1.0F : 0.0F;
+    for (int i = 0; i < 3; ++i) {
+        f.values[OBC_NAV_POSITION_X + i] = static_cast<float>(position_[i]);
+        f.values[OBC_NAV_VELOCITY_X + i] = static_cast<float>(velocity_[i]);
+    }
+    std::vector<std::uint8_t> bytes(OBC_FRAME_MAX);
+    bytes.resize(obc_frame_encode(&f, bytes.data(), bytes.size()));
+    if (link_.isOpen()) link_.send(std::move(bytes), f.sequence);
+}
+
 void ObcIF::sendSensors(Nanoseconds now) {
     obc_frame f{};
     f.type = OBC_FRAME_SENSORS;
@@ -228,6 +271,7 @@ void ObcIF::step() {
     link_.drainLog(logLines_);
     for (const auto& line : logLines_) logger().log(line.level, path(), line.message);
     takeCommands(now);
+    if (mode_ == kNominalMode) sendNavigation(now);
     sendSensors(now);
     publishStats();
     // After a restore or a branch to an earlier time, the last command cannot be in the future.

@@ -1,8 +1,9 @@
 #pragma once
 // ObcIF: the simulator's side of the on-board computer in the loop (thesis 6.1.4, Fig 6.6). In
 // the HITL assembly it takes the place of the on-board models: each step it sends the sensor data
-// the OBC needs in a sensor frame (docs/obc-protocol.md) and publishes the last commands the OBC
-// sent back (torque, solar array angle) to the plant. The serial I/O runs in SerialLink's thread.
+// the OBC needs in a sensor frame (docs/obc-protocol.md), in nominal mode a navigation frame too,
+// and publishes the last commands the OBC sent back (torque, solar array angle) to the plant. The
+// serial I/O runs in SerialLink's thread.
 //
 // Time: the OBC keeps its own clock; the link timeout is counted in simulation time, so a run
 // accelerated together with the OBC's cycle (leme-obc --cycle) keeps its meaning.
@@ -33,13 +34,19 @@ class ObcIF : public Model {
     void applySettings();
     void takeCommands(Nanoseconds now);
     void sendSensors(Nanoseconds now);
+    void sendNavigation(Nanoseconds now);
     void publishStats();
     std::string portRefusal() const;
 
     // Inputs
-    std::array<double, kSensorCount> currents_{};  // ObcIF_U_Currents, mA
-    Eigen::Vector3d rate_{0.0, 0.0, 0.0};          // ObcIF_U_Rate_B, rad/s
-    bool rateValid_ = false;                       // ObcIF_U_RateValid
+    std::array<double, kSensorCount> currents_{};                  // ObcIF_U_Currents, mA
+    Eigen::Vector3d rate_{0.0, 0.0, 0.0};                          // ObcIF_U_Rate_B, rad/s
+    bool rateValid_ = false;                                       // ObcIF_U_RateValid
+    Eigen::Quaterniond attitude_{Eigen::Quaterniond::Identity()};  // ObcIF_U_Attitude_J
+    bool attitudeValid_ = false;                                   // ObcIF_U_AttitudeValid
+    Eigen::Vector3d position_{0.0, 0.0, 0.0};                      // ObcIF_U_Position_J, m
+    Eigen::Vector3d velocity_{0.0, 0.0, 0.0};                      // ObcIF_U_Velocity_J, m/s
+    bool navigationValid_ = false;                                 // ObcIF_U_NavigationValid
     // Parameters
     FieldString device_;          // ObcIF_P_Device
     std::int32_t baud_ = 115200;  // ObcIF_P_Baud

@@ -70,6 +70,14 @@ void Albedo::publish(Publisher& p) {
              .kind = FieldKind::Parameter,
              .min = -5.0,
              .max = 5.0});
+    p.field(
+        "Albedo_P_Bands", bands_,
+        {.description = "parts AlbedoMain and AlbedoSC split the grid into, for threads to share "
+                        "(thesis 6.13); the sums change in the last bits with it, never "
+                        "with the threads",
+         .kind = FieldKind::Parameter,
+         .min = 1,
+         .max = 64});
     p.field("Albedo_P_UniformReflectivity", uniformReflectivity_,
             {.description = "reflectivity of every cell when the table is Uniform",
              .kind = FieldKind::Parameter,
@@ -123,9 +131,12 @@ void Albedo::publish(Publisher& p) {
     p.dependsOn("Albedo_Y_Vector_J", reflected);
     p.dependsOn("Albedo_Y_SensorIrradiance", sensors);
     p.entryPoint(
-        "AlbedoMain", [this] { albedoMain(); }, "mark the cells the Sun lights");
+        "AlbedoMain", [this] { beginAlbedoMain(); }, [this] { return grid_.markLitParts(); },
+        [this](std::size_t part) { grid_.markLitPart(part); }, [this] { finishAlbedoMain(); },
+        "mark the cells the Sun lights");
     p.entryPoint(
-        "AlbedoSC", [this] { albedoSC(); },
+        "AlbedoSC", [this] { beginAlbedoSC(); }, [this] { return grid_.bandCount(); },
+        [this](std::size_t band) { grid_.reflectBand(band); }, [this] { finishAlbedoSC(); },
         "find the lit cells the spacecraft sees and the irradiance they send it");
 }
 
@@ -191,36 +202,63 @@ Eigen::Vector3d Albedo::toInertial(const Eigen::Vector3d& earthFixed) const {
 }
 
 void Albedo::albedoMain() {
+    beginAlbedoMain();
+    for (std::size_t part = 0; part < grid_.markLitParts(); ++part) grid_.markLitPart(part);
+    finishAlbedoMain();
+}
+
+void Albedo::beginAlbedoMain() {
     ensureGrid();
     const double gmst = greenwichMeanSiderealTime(time().julianDateUtc());
     const Eigen::Matrix3d ofDateToEarthFixed =
         Eigen::AngleAxisd(-gmst, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     j2000ToEarthFixed_ = ofDateToEarthFixed * precessionJ2000ToOfDate(time().julianDateTt());
     const double sunDistance = sunPosition_.norm();
+    const auto parts = static_cast<std::size_t>(std::max(bands_, 1));
     if (sunDistance > 0.0) {
-        grid_.markLit(toEarthFixed(sunPosition_ / sunDistance));
+        grid_.beginMarkLit(toEarthFixed(sunPosition_ / sunDistance), parts);
     } else {
-        grid_.markLit(Eigen::Vector3d::Zero());  // no Sun: nothing lit
+        grid_.beginMarkLit(Eigen::Vector3d::Zero(), parts);  // no Sun: nothing lit
     }
+}
+
+void Albedo::finishAlbedoMain() {
+    grid_.finishMarkLit();
     litCurrent_ = true;
     litCount_ = static_cast<std::int32_t>(grid_.litCount());
 }
 
 void Albedo::albedoSC() {
+    beginAlbedoSC();
+    for (std::size_t band = 0; band < grid_.bandCount(); ++band) grid_.reflectBand(band);
+    finishAlbedoSC();
+}
+
+void Albedo::beginAlbedoSC() {
     ensureGrid();
     if (!litCurrent_) albedoMain();  // the grid was rebuilt since AlbedoMain last ran
-    const auto reflection = grid_.reflect(toEarthFixed(spacecraftPosition_), sunIrradiance_);
-    irradiance_ = reflection.irradiance;
-    vector_ = toInertial(reflection.vector);
-    seenCount_ = static_cast<std::int32_t>(reflection.seenCount);
     const Eigen::Matrix3d bodyToEarthFixed =
         j2000ToEarthFixed_ * attitude_.normalized().toRotationMatrix();
-    for (std::size_t i = 0; i < sensorIrradiance_.size(); ++i) {
+    AlbedoGrid::SensorNormals normals;
+    for (std::size_t i = 0; i < normals.size(); ++i) {
         Eigen::Vector3d n(sensorNormals_[3 * i], sensorNormals_[3 * i + 1],
                           sensorNormals_[3 * i + 2]);
         const double length = n.norm();
-        sensorIrradiance_[i] =
-            length > 0.0 ? grid_.planeIrradiance(bodyToEarthFixed * n / length) : 0.0;
+        // A sensor without a normal sees nothing (a zero normal faces no cell).
+        normals[i] =
+            length > 0.0 ? Eigen::Vector3d(bodyToEarthFixed * n / length) : Eigen::Vector3d::Zero();
+    }
+    grid_.beginReflect(toEarthFixed(spacecraftPosition_), sunIrradiance_, normals,
+                       static_cast<std::size_t>(std::max(bands_, 1)));
+}
+
+void Albedo::finishAlbedoSC() {
+    const auto reflection = grid_.finishReflect();
+    irradiance_ = reflection.irradiance;
+    vector_ = toInertial(reflection.vector);
+    seenCount_ = static_cast<std::int32_t>(reflection.seenCount);
+    for (std::size_t i = 0; i < sensorIrradiance_.size(); ++i) {
+        sensorIrradiance_[i] = reflection.sensors[i];
     }
 }
 

@@ -3,7 +3,8 @@
 // uses it (6.1.1, 6.11). The Earth is a latitude/longitude grid of cells (AlbedoGrid) with
 // reflectivities from a table (ReflectivityTable). Two entry points, schedulable on their own
 // tasks or threads (thesis 6.13): AlbedoMain marks the cells the Sun lights; AlbedoSC finds
-// those the spacecraft sees and sums the irradiance they send it.
+// those the spacecraft sees and sums the irradiance they send it, in Albedo_P_Bands parts that
+// threads share (the bits depend on the number of bands, never on the threads).
 //
 // The grid is Earth-fixed; the J2000 inputs are turned into it by precession to the mean equator
 // of date (IAU 1976) and the Greenwich mean sidereal time (IAU 1982), both shared with
@@ -35,7 +36,7 @@ class Albedo : public Model, public Inspectable {
     void publish(Publisher& publisher) override;
     void configure() override;
     void albedoMain();
-    void albedoSC();
+    void albedoSC();  // all its parts, one after the other
 
     const AlbedoGrid& grid() const { return grid_; }
     bool inspect(const std::string& topic, InspectionTable& table) const override;
@@ -61,6 +62,10 @@ class Albedo : public Model, public Inspectable {
     const ReflectivityTable& table(Table which);
     Eigen::Vector3d toEarthFixed(const Eigen::Vector3d& inertial) const;
     Eigen::Vector3d toInertial(const Eigen::Vector3d& earthFixed) const;
+    void beginAlbedoMain();
+    void finishAlbedoMain();
+    void beginAlbedoSC();
+    void finishAlbedoSC();
 
     // Inputs
     Eigen::Vector3d sunPosition_{1.495978707e11, 0.0, 0.0};  // Albedo_U_SunPosition_J, m
@@ -72,6 +77,7 @@ class Albedo : public Model, public Inspectable {
     std::int32_t table_ = static_cast<std::int32_t>(Table::TomsMean);  // Albedo_P_Table
     double sigmaFactor_ = 0.0;          // Albedo_P_SigmaFactor: TOMS mean + k sigma
     double uniformReflectivity_ = 0.3;  // Albedo_P_UniformReflectivity (Table = Uniform)
+    std::int32_t bands_ = 1;            // Albedo_P_Bands: parts of AlbedoSC for threads
     // Outputs
     // Albedo_U_Attitude_J: body relative to J2000 (x,y,z,w), to turn the sensor normals.
     Eigen::Quaterniond attitude_{Eigen::Quaterniond::Identity()};

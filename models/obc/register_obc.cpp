@@ -7,6 +7,8 @@
 #include "models/obc/controller.h"
 #include "models/obc/fdir_monitor.h"
 #include "models/obc/sun_det.h"
+#include "models/obc/sun_det_mlp.h"
+#include "models/obc/sun_det_select.h"
 #include "models/register_models.h"
 
 namespace leme::models {
@@ -30,6 +32,11 @@ void registerObcModels(ModelRegistry& registry) {
     registry.add("FDIR", factoryOf<FdirMonitor>(),
                  "FDIR rules at 1 Hz with persistence counters (a wing slewing towards its "
                  "command within FDIR_P_SagRate is no SAG error); selects the AttDet mode");
+    registry.add("SunDetMLP", factoryOf<SunDetMLP>(),
+                 "Sun vector from the CSS currents by a neural network (thesis 6.10; weights in "
+                 "resources/mlp)");
+    registry.add("SunDetSelect", factoryOf<SunDetSelect>(),
+                 "the Sun determination in use, chosen live: least squares, MLP or a script");
 }
 
 }  // namespace leme::models

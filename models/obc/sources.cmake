@@ -36,6 +36,9 @@ target_compile_options(leme_flight_float PRIVATE ${LEME_FLIGHT_WARNINGS})
 target_sources(leme_models PRIVATE
   obc/register_obc.cpp
   obc/sun_det.cpp
+  obc/mlp_weights.cpp
+  obc/sun_det_mlp.cpp
+  obc/sun_det_select.cpp
   obc/bapta_controller.cpp
   obc/controller.cpp
   obc/att_det.cpp

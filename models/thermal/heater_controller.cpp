@@ -7,11 +7,13 @@ namespace leme::models::thermal {
 void HeaterController::publish(Publisher& p) {
     p.field("Heater_U_Sensor1", sensor1_,
             {.unit = "K",
-             .description = "thermistor of latch STS1 (T.150 in thesis Fig 6.54)",
+             .description =
+                 "thermistor of latch STS1 (Fig 6.54 names T.150; scenarios/thermal wires T.25)",
              .kind = FieldKind::Input});
     p.field("Heater_U_Sensor2", sensor2_,
             {.unit = "K",
-             .description = "thermistor of latch STS2 (T.25 in thesis Fig 6.54)",
+             .description =
+                 "thermistor of latch STS2 (Fig 6.54 names T.25; scenarios/thermal wires T.150)",
              .kind = FieldKind::Input});
     p.field("Heater_U_InhibitTemperature", inhibitTemperature_,
             {.unit = "K",
@@ -19,27 +21,27 @@ void HeaterController::publish(Publisher& p) {
              .kind = FieldKind::Input});
     p.field("Heater_P_Sensor1Upper", sensor1Upper_,
             {.unit = "K",
-             .description = "STS1 opens above this (STS1_UB)",
+             .description = "STS1 opens above this (STS1_UB: 360 °C)",
              .kind = FieldKind::Parameter,
              .min = 0.0});
     p.field("Heater_P_Sensor1Lower", sensor1Lower_,
             {.unit = "K",
-             .description = "STS1 closes below this (STS1_LB)",
+             .description = "STS1 closes below this (STS1_LB: 355 °C)",
              .kind = FieldKind::Parameter,
              .min = 0.0});
     p.field("Heater_P_Sensor2Upper", sensor2Upper_,
             {.unit = "K",
-             .description = "STS2 opens above this (STS2_UB)",
+             .description = "STS2 opens above this (STS2_UB: 315.15 °C)",
              .kind = FieldKind::Parameter,
              .min = 0.0});
     p.field("Heater_P_Sensor2Lower", sensor2Lower_,
             {.unit = "K",
-             .description = "STS2 closes below this (STS2_LB)",
+             .description = "STS2 closes below this (STS2_LB: 310.15 °C)",
              .kind = FieldKind::Parameter,
              .min = 0.0});
     p.field("Heater_P_InhibitLimit", inhibitLimit_,
             {.unit = "K",
-             .description = "no heating while the inhibit node is above this",
+             .description = "no heating while the inhibit node is above this (385 °C)",
              .kind = FieldKind::Parameter,
              .min = 0.0});
     p.field("Heater_P_Power", power_,

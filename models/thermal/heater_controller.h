@@ -6,8 +6,9 @@
 // an inhibit also switches a heater off, the safe reading of "shall not be turned on").
 // Heater_Y_Power is what a network's heat load input takes (Thermal_U_Load_<name>).
 //
-// Scenario 6.12 wires sensor 1 to T.150, sensor 2 to T.25 and the inhibit to T.1 (the node at
-// the heater), with the thresholds of Fig 6.54 in kelvin (docs/thermal.md).
+// The defaults are Fig 6.54's thresholds read as degrees Celsius (the unit Table 6.9 and the text
+// give), in kelvin. scenarios/thermal wires sensor 1 to T.25, sensor 2 to T.150 (Fig 6.54's two
+// node names exchanged) and the inhibit to T.1, the node at the heater: docs/thermal.md says why.
 
 #include <cstdint>
 
@@ -26,15 +27,15 @@ class HeaterController : public Model {
 
   private:
     // Inputs, K
-    double sensor1_ = 0.0;             // Heater_U_Sensor1 (T.150)
-    double sensor2_ = 0.0;             // Heater_U_Sensor2 (T.25)
+    double sensor1_ = 0.0;             // Heater_U_Sensor1 (T.25 in scenarios/thermal)
+    double sensor2_ = 0.0;             // Heater_U_Sensor2 (T.150 in scenarios/thermal)
     double inhibitTemperature_ = 0.0;  // Heater_U_InhibitTemperature (T.1)
-    // Parameters (Fig 6.54)
-    double sensor1Upper_ = 360.0;   // Heater_P_Sensor1Upper, K (STS1_UB)
-    double sensor1Lower_ = 355.0;   // Heater_P_Sensor1Lower, K (STS1_LB)
-    double sensor2Upper_ = 315.15;  // Heater_P_Sensor2Upper, K (STS2_UB)
-    double sensor2Lower_ = 310.15;  // Heater_P_Sensor2Lower, K (STS2_LB)
-    double inhibitLimit_ = 385.0;   // Heater_P_InhibitLimit, K
+    // Parameters (Fig 6.54, °C + 273.15)
+    double sensor1Upper_ = 633.15;  // Heater_P_Sensor1Upper, K (STS1_UB, 360 °C)
+    double sensor1Lower_ = 628.15;  // Heater_P_Sensor1Lower, K (STS1_LB, 355 °C)
+    double sensor2Upper_ = 588.30;  // Heater_P_Sensor2Upper, K (STS2_UB, 315.15 °C)
+    double sensor2Lower_ = 583.30;  // Heater_P_Sensor2Lower, K (STS2_LB, 310.15 °C)
+    double inhibitLimit_ = 658.15;  // Heater_P_InhibitLimit, K (385 °C)
     double power_ = 20.0;           // Heater_P_Power, W
     // Outputs
     bool sts1_ = true;           // Heater_Y_Sts1 (state): Fig 6.54 starts both latches closed

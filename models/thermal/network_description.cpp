@@ -95,12 +95,14 @@ class LineReader {
             radiation();
         } else if (k == "solar") {
             solar();
+        } else if (k == "earth") {
+            earth();
         } else if (k == "load") {
             load();
         } else {
             fail(line_[0], "unknown network line \"" + k +
-                               "\" (expected node, boundary, chain, conductor, radiation, solar "
-                               "or load; a field is set with FIELD = VALUE)");
+                               "\" (expected node, boundary, chain, conductor, radiation, solar, "
+                               "earth or load; a field is set with FIELD = VALUE)");
         }
     }
 
@@ -446,6 +448,45 @@ class LineReader {
                 return;
             }
             net_.solar.push_back({n, area, alpha});
+        }
+    }
+
+    // The Earth's infrared and albedo on NODES: a nadir-facing plate of `area`, a sphere of
+    // radius `sphere`, or either with a fixed `view` factor.
+    void earth() {
+        const std::string form =
+            "earth NODES (area A | sphere R) [view F] [absorptivity A] [emissivity E]";
+        if (!need(3, form)) return;
+        const auto on = nodes(line_[1]);
+        if (on.empty()) return;
+        auto o = options(2, {{"area", Rule::Positive},
+                             {"sphere", Rule::Positive},
+                             {"view", Rule::OpenFraction},
+                             {"absorptivity", Rule::Fraction},
+                             {"emissivity", Rule::Fraction}});
+        if (failed_) return;
+        if (o.count("area") == o.count("sphere")) {
+            fail(line_[0], "give one of area or sphere (" + form + ")");
+            return;
+        }
+        EarthLoad load;
+        const double r = o.count("sphere") ? o.at("sphere") : 0.0;
+        load.area = o.count("area") ? o.at("area") : 4.0 * kPi * r * r;
+        load.view = o.count("sphere") ? EarthView::Sphere : EarthView::NadirPlate;
+        if (o.count("view")) {
+            load.view = EarthView::Fixed;
+            load.viewFactor = o.at("view");
+        }
+        if (o.count("absorptivity")) load.absorptivity = o.at("absorptivity");
+        if (o.count("emissivity")) load.emissivity = o.at("emissivity");
+        for (std::size_t n : on) {
+            if (net_.nodes[n].boundary) {
+                fail(line_[1], "Earth loads on the boundary node " + net_.nodes[n].name +
+                                   " change nothing: its temperature is fixed");
+                return;
+            }
+            load.node = n;
+            net_.earth.push_back(load);
         }
     }
 

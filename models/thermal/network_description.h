@@ -45,11 +45,26 @@ struct SolarLoad {  // α·A·S·(1 − shadow)·(1 AU / d)^2 on a node
     std::optional<double> absorptivity;  // its own α; else the network's parameter
 };
 
+// How an Earth load's view factor F to the Earth comes about, r being the distance from the
+// Earth's centre and R its radius: a flat plate facing nadir sees F = (R/r)^2, a sphere
+// F = (1 − √(1 − (R/r)^2)) / 2 (both exact for a spherical Earth); or F given and fixed.
+enum class EarthView { NadirPlate, Sphere, Fixed };
+
+struct EarthLoad {  // the Earth's infrared ε·A·F·q_IR and albedo α·A·F·a·S·max(0, cos θ) on a node
+    std::size_t node = 0;
+    double area = 0.0;  // m^2: the plate's face, or the sphere's whole surface 4πR²
+    EarthView view = EarthView::NadirPlate;
+    double viewFactor = 0.0;             // Fixed only
+    std::optional<double> absorptivity;  // its own α for the albedo; else the network's
+    std::optional<double> emissivity;    // its own ε for the infrared; else the network's
+};
+
 struct NetworkDescription {
     std::vector<NetworkNode> nodes;  // in declaration order: diffusion nodes keep this order
     std::vector<NetworkConductor> conductors;
     std::vector<NetworkLoad> loads;
     std::vector<SolarLoad> solar;
+    std::vector<EarthLoad> earth;
 
     std::size_t diffusionCount() const;
     std::size_t boundaryCount() const;

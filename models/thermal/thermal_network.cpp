@@ -106,6 +106,24 @@ void ThermalNetwork::publish(Publisher& p) {
              .kind = FieldKind::Parameter,
              .min = 0.0,
              .max = 1e5});
+    p.field("Thermal_P_EarthInfrared", earthInfrared_,
+            {.unit = "W/m^2",
+             .description = "infrared the Earth emits (its mean outgoing longwave flux), on the "
+                            "nodes of the earth lines as ε·A·F·q",
+             .kind = FieldKind::Parameter,
+             .min = 0.0,
+             .max = 1e4});
+    p.field("Thermal_P_Albedo", albedo_,
+            {.description = "the Earth's mean albedo a: sunlight it reflects, on the nodes of "
+                            "the earth lines as α·A·F·a·S·max(0, cos θ)",
+             .kind = FieldKind::Parameter,
+             .min = 0.0,
+             .max = 1.0});
+    p.field("Thermal_P_EarthRadius", earthRadius_,
+            {.unit = "m",
+             .description = "the Earth's radius R for the view factors of the earth lines",
+             .kind = FieldKind::Parameter,
+             .min = 1.0});
     p.field("Thermal_P_RelativeTolerance", relativeTolerance_,
             {.description = "CVODE relative tolerance",
              .kind = FieldKind::Parameter,
@@ -173,6 +191,15 @@ void ThermalNetwork::publish(Publisher& p) {
             {.unit = "W",
              .description = "sunlight absorbed: Σ α·A·S·(1 − shadow)·(1 AU / d)^2",
              .kind = FieldKind::Output});
+    p.field("Thermal_Y_EarthInfraredPower", earthInfraredPower_,
+            {.unit = "W",
+             .description = "the Earth's infrared absorbed: Σ ε·A·F·q (0 with no position)",
+             .kind = FieldKind::Output});
+    p.field("Thermal_Y_AlbedoPower", albedoPower_,
+            {.unit = "W",
+             .description = "the Earth's albedo absorbed: Σ α·A·F·a·S·(1 AU / d_Sun)²·max(0, "
+                            "cos θ), θ the Sun's angle from the zenith below the spacecraft",
+             .kind = FieldKind::Output});
     p.field("Thermal_Y_RadiatedPower", radiatedPower_,
             {.unit = "W",
              .description = "radiated to the boundary nodes (deep space): Σ σ·ε·A·F·(T⁴ − Tb⁴)",
@@ -183,7 +210,8 @@ void ThermalNetwork::publish(Publisher& p) {
              .kind = FieldKind::Output});
     p.field("Thermal_Y_EnergyIn", energyIn_,
             {.unit = "J",
-             .description = "heat loads and sunlight put in since Initialise",
+             .description = "heat loads, sunlight and the Earth's infrared and albedo put in "
+                            "since Initialise",
              .kind = FieldKind::Output,
              .state = true});
     p.field("Thermal_Y_EnergyStored", energyStored_,
@@ -229,9 +257,10 @@ void ThermalNetwork::publish(Publisher& p) {
                    .kind = FieldKind::Output,
                    .enumNames = {"Auto", "Band", "Sparse", "Dense"}});
 
-    std::vector<std::string> inputs = {"Thermal_P_Emissivity",    "Thermal_P_Absorptivity",
-                                       "Thermal_P_SolarConstant", "Thermal_U_SunPosition_J",
-                                       "Thermal_U_Position_J",    "Thermal_U_ShadowFraction"};
+    std::vector<std::string> inputs = {
+        "Thermal_P_Emissivity",    "Thermal_P_Absorptivity", "Thermal_P_SolarConstant",
+        "Thermal_P_EarthInfrared", "Thermal_P_Albedo",       "Thermal_P_EarthRadius",
+        "Thermal_U_SunPosition_J", "Thermal_U_Position_J",   "Thermal_U_ShadowFraction"};
     std::vector<std::string> loads;
     for (const auto& node : network_.nodes) {
         if (node.boundary) inputs.push_back("Thermal_P_Boundary_" + node.name);
@@ -249,7 +278,16 @@ void ThermalNetwork::publish(Publisher& p) {
                                                "Thermal_U_SunPosition_J", "Thermal_U_Position_J",
                                                "Thermal_U_ShadowFraction"};
     p.dependsOn("Thermal_Y_SolarPower", sunlight);
+    const std::vector<std::string> earthward = {"Thermal_P_EarthInfrared", "Thermal_P_EarthRadius",
+                                                "Thermal_P_Emissivity", "Thermal_U_Position_J"};
+    p.dependsOn("Thermal_Y_EarthInfraredPower", earthward);
+    const std::vector<std::string> albedo = {"Thermal_P_Albedo",        "Thermal_P_EarthRadius",
+                                             "Thermal_P_Absorptivity",  "Thermal_P_SolarConstant",
+                                             "Thermal_U_SunPosition_J", "Thermal_U_Position_J"};
+    p.dependsOn("Thermal_Y_AlbedoPower", albedo);
     auto energyIn = sunlight;
+    energyIn.insert(energyIn.end(), earthward.begin(), earthward.end());
+    energyIn.insert(energyIn.end(), albedo.begin(), albedo.end());
     energyIn.insert(energyIn.end(), loads.begin(), loads.end());
     std::vector<std::string> radiated = {"Thermal_Y_Temperature", "Thermal_P_Emissivity"};
     std::vector<std::string> conducted = {"Thermal_Y_Temperature"};
@@ -346,6 +384,35 @@ void ThermalNetwork::updateEquations() {
         const double absorbed = s.absorptivity.value_or(absorptivity_) * s.area * flux;
         eq.power[diffusionOf_[s.node]] += absorbed;
         solarPower_ += absorbed;
+    }
+    addEarthLoads();
+}
+
+void ThermalNetwork::addEarthLoads() {
+    earthInfraredPower_ = 0.0;
+    albedoPower_ = 0.0;
+    const double r = position_.norm();
+    if (network_.earth.empty() || !(r > earthRadius_)) return;  // unlinked: no Earth
+    const double ratio = earthRadius_ / r;
+    const double sunDistance = sunPosition_.norm();
+    // Albedo: the sunlight the Earth gets, a of it reflected, seen as from the point below the
+    // spacecraft (cos θ of the Sun there; none on the night side): the usual approximation
+    // (Gilmore, Spacecraft Thermal Control Handbook, 2002, 2.3), least good near the terminator.
+    double reflected = 0.0;
+    if (sunDistance > 0.0) {
+        const double cosTheta = position_.dot(sunPosition_) / (r * sunDistance);
+        const double au = kAstronomicalUnit / sunDistance;
+        reflected = albedo_ * solarConstant_ * au * au * std::max(0.0, cosTheta);
+    }
+    for (const auto& e : network_.earth) {
+        double view = e.viewFactor;
+        if (e.view == EarthView::NadirPlate) view = ratio * ratio;
+        if (e.view == EarthView::Sphere) view = 0.5 * (1.0 - std::sqrt(1.0 - ratio * ratio));
+        const double infrared = e.emissivity.value_or(emissivity_) * e.area * view * earthInfrared_;
+        const double albedo = e.absorptivity.value_or(absorptivity_) * e.area * view * reflected;
+        equations_.power[diffusionOf_[e.node]] += infrared + albedo;
+        earthInfraredPower_ += infrared;
+        albedoPower_ += albedo;
     }
 }
 

@@ -4,7 +4,8 @@
 // block (docs/thermal.md); the model publishes one temperature per diffusion node
 // (Thermal_Y_Temperature, node k of a chain T at index k-1), an input per heat load
 // (Thermal_U_Load_<name>, W), a parameter per boundary node (Thermal_P_Boundary_<name>, K), the
-// Sun's inputs for its solar loads, the heat flows, the energy balance and the solver's counts.
+// Sun's and the spacecraft's positions for its solar and Earth loads (infrared and albedo), the
+// heat flows, the energy balance and the solver's counts.
 //
 // Time: each Step advances the network from the last time it ran to the current time, with
 // the inputs read at this Step held over that interval (design.md); CVODE takes its own steps
@@ -48,6 +49,7 @@ class ThermalNetwork : public Model, public ScenarioDescribed {
     NetworkSolver& solver();   // made again when the linear solver or a tolerance changes
     void updateOutputs();      // flows and powers from the temperatures readers see
     double solarFlux() const;  // W/m^2 at the spacecraft: S·(1 − shadow)·(1 AU / d)^2
+    void addEarthLoads();      // the Earth's infrared and albedo into the node powers
 
     NetworkDescription network_;
     std::vector<std::size_t> diffusionOf_;    // node index -> diffusion index (boundaries: npos)
@@ -59,6 +61,9 @@ class ThermalNetwork : public Model, public ScenarioDescribed {
     double emissivity_ = 1.0;                  // Thermal_P_Emissivity
     double absorptivity_ = 1.0;                // Thermal_P_Absorptivity
     double solarConstant_ = 1361.0;            // Thermal_P_SolarConstant, W/m^2 at 1 AU
+    double earthInfrared_ = 237.0;             // Thermal_P_EarthInfrared, W/m^2 at the Earth
+    double albedo_ = 0.30;                     // Thermal_P_Albedo
+    double earthRadius_ = 6378137.0;           // Thermal_P_EarthRadius, m (WGS-84 equatorial)
     double relativeTolerance_ = 1e-6;          // Thermal_P_RelativeTolerance
     double absoluteTolerance_ = 1e-6;          // Thermal_P_AbsoluteTolerance, K
     std::int32_t linearSolver_ = 0;            // Thermal_P_LinearSolver (LinearSolverKind)
@@ -73,6 +78,8 @@ class ThermalNetwork : public Model, public ScenarioDescribed {
     std::vector<double> nodeFlow_;        // Thermal_Y_NodeFlow, W into each node
     double loadPower_ = 0.0;              // Thermal_Y_LoadPower, W
     double solarPower_ = 0.0;             // Thermal_Y_SolarPower, W
+    double earthInfraredPower_ = 0.0;     // Thermal_Y_EarthInfraredPower, W
+    double albedoPower_ = 0.0;            // Thermal_Y_AlbedoPower, W
     double radiatedPower_ = 0.0;          // Thermal_Y_RadiatedPower, W
     double conductedPower_ = 0.0;         // Thermal_Y_ConductedPower, W
     double energyIn_ = 0.0;               // Thermal_Y_EnergyIn, J (state)

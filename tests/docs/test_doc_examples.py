@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
-"""Runs the examples of README.md and docs/*.md, so that every example runs as written.
+"""Runs the examples of README.md, docs/*.md, the user guide (docs/guide/*.md) and the scenarios'
+READMEs, so that every example runs as written.
 
 usage: test_doc_examples.py LEME_CLI SOURCE_DIR [DOC.md ...]
 
 Python 3 standard library only. Registered with CTest as `docs.examples` (label `scenario`,
-tests/docs/docs.cmake). Without DOC arguments it reads SOURCE_DIR/README.md and
-SOURCE_DIR/docs/*.md.
+tests/docs/docs.cmake). Without DOC arguments it reads SOURCE_DIR/README.md,
+SOURCE_DIR/docs/*.md, SOURCE_DIR/docs/guide/*.md and SOURCE_DIR/scenarios/**/README.md.
 
 The conventions the docs follow (say them again in the docs when you add an example):
 
@@ -346,7 +347,9 @@ def main(argv):
         return 2
     cli, source = argv[1], Path(argv[2])
     docs = [Path(d) for d in argv[3:]] or (
-        [source / "README.md"] + sorted((source / "docs").glob("*.md")))
+        [source / "README.md"] + sorted((source / "docs").glob("*.md"))
+        + sorted((source / "docs" / "guide").glob("*.md"))
+        + sorted((source / "scenarios").glob("**/README.md")))
     if not Path(cli).is_file():
         print(f"test_doc_examples: no leme-cli at {cli} (build the leme-cli target)",
               file=sys.stderr)

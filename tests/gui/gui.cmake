@@ -15,6 +15,17 @@ leme_gui_test(test_gui_workbench gui/test_gui_workbench.cpp gui/gui_test_support
 leme_gui_test(test_gui_stall gui/test_gui_stall.cpp gui/gui_test_support.h)
 # The stall measurement means something only on an otherwise idle machine.
 set_tests_properties(test_gui_stall PROPERTIES RUN_SERIAL TRUE)
+# The baseline's first screen with its 3D views: on xcb under its own Xvfb of 1920 x 1080 (the
+# offscreen platform has no OpenGL), and its stall measurement with the views open.
+find_program(LEME_XVFB_RUN_GUI xvfb-run REQUIRED)
+add_executable(test_gui_first_screen gui/test_gui_first_screen.cpp gui/gui_test_support.h)
+target_link_libraries(test_gui_first_screen PRIVATE leme_gui Qt6::Test leme_warnings)
+target_compile_definitions(test_gui_first_screen PRIVATE LEME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME test_gui_first_screen
+         COMMAND ${LEME_XVFB_RUN_GUI} -a -s "-screen 0 1920x1080x24"
+                 $<TARGET_FILE:test_gui_first_screen>)
+set_tests_properties(test_gui_first_screen PROPERTIES LABELS gui TIMEOUT 240 RUN_SERIAL TRUE
+                     ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")
 leme_gui_test(test_gui_translations gui/test_gui_translations.cpp)
 target_compile_definitions(test_gui_translations PRIVATE
   LEME_LUPDATE="$<TARGET_FILE:Qt6::lupdate>")
@@ -26,3 +37,6 @@ leme_gui_test(test_gui_binding gui/test_gui_binding.cpp gui/gui_test_support.h)
 leme_gui_test(test_gui_history gui/test_gui_history.cpp gui/gui_test_support.h)
 leme_gui_test(test_gui_serial_obc gui/test_gui_serial_obc.cpp)
 leme_gui_test(test_gui_steering gui/test_gui_steering.cpp gui/gui_test_support.h)
+if(TARGET leme_python)
+  leme_gui_test(test_gui_scripts gui/test_gui_scripts.cpp gui/gui_test_support.h)
+endif()

@@ -123,6 +123,12 @@ class BindingTest : public QObject {
         window_ = std::make_unique<MainWindow>();
         window_->show();
         QVERIFY(testing::openAndWait(*window_, testing::scenarioPath("baseline")));
+        // The baseline's first screen binds three widgets (its workbench.ini); closing their
+        // docks unbinds them, as a user would, so each test counts only its own.
+        for (FieldBinding* binding : std::vector(window_->bindings()->bindings())) {
+            window_->bindings()->dockOf(binding)->close();
+        }
+        QTRY_VERIFY(window_->bindings()->bindings().empty());
     }
 
     void cleanup() { window_.reset(); }
@@ -645,7 +651,8 @@ class BindingTest : public QObject {
         // The state vector was computed again from the elements as they were (held: same time).
         QTRY_VERIFY_WITH_TIMEOUT(
             [&] {
-                const auto p = kernelNumbers(*worker, QStringLiteral("SCDynamics.SCDyn_Y_Position_J"));
+                const auto p =
+                    kernelNumbers(*worker, QStringLiteral("SCDynamics.SCDyn_Y_Position_J"));
                 return std::hypot(p[0] - position0[0], p[1] - position0[1], p[2] - position0[2]) <
                        1e-3;
             }(),

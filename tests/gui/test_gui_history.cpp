@@ -17,11 +17,15 @@
 #include <QTreeWidget>
 #include <cmath>
 
+#include "app/gui/breakpoints/breakpoints_feature.h"
 #include "app/gui/history/history_panel.h"
 #include "app/gui/history/session_controller.h"
-#include "app/gui/panels/plot_docks.h"
-#include "app/gui/panels/plot_panel.h"
-#include "app/gui/panels/workbench_panels.h"
+#include "app/gui/plots/plot_docks.h"
+#include "app/gui/plots/plot_panel.h"
+#include "app/gui/plots/plots_feature.h"
+#include "app/gui/scheduler/scheduler_feature.h"
+#include "app/gui/thermal/thermal_feature.h"
+#include "app/gui/views3d/views3d_feature.h"
 #include "gui_test_support.h"
 
 using namespace leme;
@@ -190,7 +194,7 @@ class HistoryTest : public QObject {
         sessions->record(second, QStringLiteral("short run"));
         QTRY_COMPARE(sessions->mode(), Mode::Recording);
         QVERIFY(runTo(*window.worker(), 1.0));
-        panels::PlotDocks* plots = window.panels()->plotDocks();
+        plots::PlotDocks* plots = window.feature<plots::PlotsFeature>()->docks();
         QVERIFY(plots->plotField(QStringLiteral("Spring.Osc_Y_Position")));
         const int points = plots->first()->pointCount();
         QVERIFY(points >= 11);  // 0 to 1 s every 0.1 s, from the field history

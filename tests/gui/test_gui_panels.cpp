@@ -14,14 +14,19 @@
 #include <algorithm>
 #include <map>
 
-#include "app/gui/panels/albedo_layer_source.h"
-#include "app/gui/panels/breakpoints_dialog.h"
-#include "app/gui/panels/plot_panel.h"
-#include "app/gui/panels/scheduler_panel.h"
-#include "app/gui/panels/view_inputs_panel.h"
-#include "app/gui/panels/views_3d_feeder.h"
-#include "app/gui/panels/workbench_panels.h"
+#include "app/gui/breakpoints/breakpoints_dialog.h"
+#include "app/gui/breakpoints/breakpoints_feature.h"
+#include "app/gui/plots/plot_docks.h"
+#include "app/gui/plots/plot_panel.h"
+#include "app/gui/plots/plots_feature.h"
+#include "app/gui/scheduler/scheduler_feature.h"
+#include "app/gui/scheduler/scheduler_panel.h"
+#include "app/gui/thermal/thermal_feature.h"
 #include "app/gui/thermal/thermal_panel.h"
+#include "app/gui/views3d/albedo_layer_source.h"
+#include "app/gui/views3d/view_inputs_panel.h"
+#include "app/gui/views3d/views3d_feature.h"
+#include "app/gui/views3d/views_3d_feeder.h"
 #include "gui_test_support.h"
 #include "kernel/literal.h"
 #include "views/3d/attitude_view.h"
@@ -29,7 +34,8 @@
 
 using namespace leme;
 using namespace leme::gui;
-using namespace leme::gui::panels;
+using namespace leme::gui::views3d;
+using namespace leme::gui::plots;
 
 namespace {
 constexpr Nanoseconds kSecond = 1'000'000'000;
@@ -49,9 +55,10 @@ class PanelsTest : public QObject {
             if (auto* dock = window_->findChild<QDockWidget*>(QLatin1String(name))) dock->show();
         }
         QVERIFY(testing::openAndWait(*window_, testing::scenarioPath("baseline"), 120000));
-        QVERIFY(window_->panels());
+        QVERIFY(window_->feature<plots::PlotsFeature>());
         // A missing OpenGL fails, never skips.
-        QVERIFY2(window_->panels()->attitudeView() && window_->panels()->orbitView(),
+        QVERIFY2(window_->feature<views3d::Views3DFeature>()->attitudeView() &&
+                     window_->feature<views3d::Views3DFeature>()->orbitView(),
                  "no OpenGL: the 3D docks show a notice");
     }
 
@@ -62,7 +69,7 @@ class PanelsTest : public QObject {
             auto* dock = window_->findChild<QDockWidget*>(QLatin1String(name));
             QVERIFY2(dock, name);
         }
-        QVERIFY(window_->panels()->breakpointsAction());
+        QVERIFY(window_->feature<breakpoints::BreakpointsFeature>()->showAction());
     }
 
     void attitudeDockFollowsTheFrames() {
@@ -91,23 +98,31 @@ class PanelsTest : public QObject {
                                    float(layout.elementAsDouble(frame, *q, 1)),
                                    float(layout.elementAsDouble(frame, *q, 2)));
         const auto shows = [this, &expected] {
-            const QVector4D shown =
-                window_->panels()->attitudeView()->attitude().normalized().toVector4D();
+            const QVector4D shown = window_->feature<views3d::Views3DFeature>()
+                                        ->attitudeView()
+                                        ->attitude()
+                                        .normalized()
+                                        .toVector4D();
             const QVector4D wanted = expected.normalized().toVector4D();
             return qFuzzyCompare(shown, wanted) || qFuzzyCompare(shown, -wanted);
         };
         QTRY_VERIFY_WITH_TIMEOUT(shows(), 3000);
         // The orbit dock accumulated a trail and placed the spacecraft in Earth radii.
-        QVERIFY(window_->panels()->feeder()->trailSize() > 1);
-        const float r = window_->panels()->orbitView()->spacecraftScenePosition().length();
+        QVERIFY(window_->feature<views3d::Views3DFeature>()->feeder()->trailSize() > 1);
+        const float r = window_->feature<views3d::Views3DFeature>()
+                            ->orbitView()
+                            ->spacecraftScenePosition()
+                            .length();
         QVERIFY2(r > 1.0f && r < 10.0f, qPrintable(QString::number(r)));
     }
 
     void docksRenderTheScenes() {
         // Each dock draws its scene (not a blank frame); the whole screen is kept for a look.
         for (views::Scene3DWidget* view :
-             {static_cast<views::Scene3DWidget*>(window_->panels()->attitudeView()),
-              static_cast<views::Scene3DWidget*>(window_->panels()->orbitView())}) {
+             {static_cast<views::Scene3DWidget*>(
+                  window_->feature<views3d::Views3DFeature>()->attitudeView()),
+              static_cast<views::Scene3DWidget*>(
+                  window_->feature<views3d::Views3DFeature>()->orbitView())}) {
             const QImage frame = view->captureFrame();
             QVERIFY(!frame.isNull());
             const QRgb background = frame.pixel(0, 0);
@@ -133,7 +148,7 @@ class PanelsTest : public QObject {
         QTRY_VERIFY(worker->state() != SimulatorState::Executing);
         const double before = testing::kernelValue(*worker, "SAG1.SAG_P_Width").toDouble();
         QCOMPARE(before, 1.0);
-        views::AttitudeView* view = window_->panels()->attitudeView();
+        views::AttitudeView* view = window_->feature<views3d::Views3DFeature>()->attitudeView();
         view->setCameraMode(views::AttitudeView::CameraMode::Free);
         view->setEditMode(true);
         view->panelEditor()->setGridStep(0.25);
@@ -195,7 +210,8 @@ class PanelsTest : public QObject {
         QTRY_VERIFY_WITH_TIMEOUT(worker->state() != SimulatorState::Executing &&
                                      worker->frame().simulationTime >= start + kSecond,
                                  30000);
-        const views::SunSensorEntity& css1 = window_->panels()->attitudeView()->sensor(0);
+        const views::SunSensorEntity& css1 =
+            window_->feature<views3d::Views3DFeature>()->attitudeView()->sensor(0);
         QTRY_VERIFY(css1.mask(0) && css1.mask(0)->enabled);
         QCOMPARE(css1.mask(0)->azimuthMin, -0.5);
         QCOMPARE(css1.mask(0)->elevationMax, 0.9);
@@ -205,8 +221,8 @@ class PanelsTest : public QObject {
         // Figs 6.50, 6.51, 6.63: the cells the spacecraft sees, and those one sensor sees (a
         // subset: in front of its plane too), copied from the Albedo model; a new longitude
         // resolution rebuilds the layer (baseline 1 x 5 deg: 180 x 72 cells).
-        views::OrbitView* orbit = window_->panels()->orbitView();
-        AlbedoLayerSource* source = window_->panels()->albedoSource();
+        views::OrbitView* orbit = window_->feature<views3d::Views3DFeature>()->orbitView();
+        AlbedoLayerSource* source = window_->feature<views3d::Views3DFeature>()->albedoSource();
         QSignalSpy refreshed(source, &AlbedoLayerSource::refreshed);
         orbit->showAlbedoLayer(views::AlbedoLayerEntity::Layer::SeenBySpacecraft);
         QVERIFY2(refreshed.wait(10000), qPrintable(source->lastProblem()));
@@ -254,8 +270,9 @@ class PanelsTest : public QObject {
     }
 
     void breakpointHoldsAndIsHighlighted() {
-        BreakpointsDialog* dialog = window_->panels()->breakpoints();
-        window_->panels()->breakpointsAction()->trigger();
+        breakpoints::BreakpointsDialog* dialog =
+            window_->feature<breakpoints::BreakpointsFeature>()->dialog();
+        window_->feature<breakpoints::BreakpointsFeature>()->showAction()->trigger();
         QVERIFY(dialog->isVisible());
         dialog->addBreakpoint(QStringLiteral("moving"),
                               QStringLiteral("SCDynamics.SCDyn_Y_Position_J[0] changes"), false);
@@ -290,7 +307,8 @@ class PanelsTest : public QObject {
     }
 
     void plotGetsPointsWhileRunning() {
-        PlotPanel* plots = window_->panels()->plots();
+        // A plot of its own: the baseline's first screen has plots already.
+        PlotPanel* plots = window_->feature<plots::PlotsFeature>()->docks()->addPlot();
         QVERIFY(!plots->addField(QStringLiteral("No.Such_Field")));
         QVERIFY(plots->addField(QStringLiteral("SCDynamics.SCDyn_Y_Position_J")));
         QVERIFY(plots->addField(QStringLiteral("SAG1.SAG_Y_Angle")));
@@ -321,11 +339,12 @@ class PanelsTest : public QObject {
     }
 
     void schedulerListsTheTasks() {
-        SchedulerPanel* scheduler = window_->panels()->scheduler();
-        QSignalSpy refreshed(scheduler, &SchedulerPanel::refreshed);
-        scheduler->refresh();
+        scheduler::SchedulerPanel* schedulerPanel =
+            window_->feature<scheduler::SchedulerFeature>()->panel();
+        QSignalSpy refreshed(schedulerPanel, &scheduler::SchedulerPanel::refreshed);
+        schedulerPanel->refresh();
         QVERIFY(refreshed.wait(5000));
-        QTableWidget* table = scheduler->table();
+        QTableWidget* table = schedulerPanel->table();
         QVERIFY(table->rowCount() > 0);
         int atTenHertz = 0;
         for (int i = 0; i < table->rowCount(); ++i) {
@@ -343,7 +362,7 @@ class PanelsTest : public QObject {
         QVERIFY(longest > 0.0);
 
         // Rescheduled from the panel (thesis 6.12), the task shows its new period.
-        scheduler->reschedule(QStringLiteral("Monitoring"), QStringLiteral("0.5"));
+        schedulerPanel->reschedule(QStringLiteral("Monitoring"), QStringLiteral("0.5"));
         auto periodOf = [table](const QString& task) {
             for (int i = 0; i < table->rowCount(); ++i) {
                 if (table->item(i, 0)->text() == task) return table->item(i, 2)->text();
@@ -360,8 +379,9 @@ class PanelsTest : public QObject {
         QVERIFY(testing::openAndWait(other, testing::scenarioPath("testing")));
         other.worker()->runUntil(kSecond);
         QTRY_VERIFY_WITH_TIMEOUT(other.worker()->frame().simulationTime >= kSecond, 20000);
-        QCOMPARE(other.panels()->attitudeView()->attitude(), QQuaternion());
-        QCOMPARE(other.panels()->feeder()->trailSize(), 0);
+        QCOMPARE(other.feature<views3d::Views3DFeature>()->attitudeView()->attitude(),
+                 QQuaternion());
+        QCOMPARE(other.feature<views3d::Views3DFeature>()->feeder()->trailSize(), 0);
     }
 
     // Views follow the scenario, not the baseline's names: the baseline with its dynamics model
@@ -376,10 +396,11 @@ class PanelsTest : public QObject {
             QFile out(to);
             if (!in.open(QIODevice::ReadOnly) || !out.open(QIODevice::WriteOnly)) return false;
             // The instance, not its type: "model Body : SCDynamics", "Body.SCDyn_...".
-            out.write(QString::fromUtf8(in.readAll())
-                          .replace(QStringLiteral("model SCDynamics :"), QStringLiteral("model Body :"))
-                          .replace(QStringLiteral("SCDynamics."), QStringLiteral("Body."))
-                          .toUtf8());
+            out.write(
+                QString::fromUtf8(in.readAll())
+                    .replace(QStringLiteral("model SCDynamics :"), QStringLiteral("model Body :"))
+                    .replace(QStringLiteral("SCDynamics."), QStringLiteral("Body."))
+                    .toUtf8());
             return true;
         };
         const QString scenarios = QStringLiteral(LEME_SOURCE_DIR "/scenarios/");
@@ -391,7 +412,7 @@ class PanelsTest : public QObject {
         }
         const QString scenario = root.filePath(QStringLiteral("body"));
         auto inputStatus = [](MainWindow& window, const QString& role) {
-            QTableWidget* table = window.panels()->viewInputs()->table();
+            QTableWidget* table = window.feature<views3d::Views3DFeature>()->viewInputs()->table();
             for (int i = 0; i < table->rowCount(); ++i) {
                 if (table->item(i, 0)->text() == role) return table->item(i, 3)->text();
             }
@@ -403,7 +424,8 @@ class PanelsTest : public QObject {
             QVERIFY(testing::openAndWait(window, scenario));
             QCOMPARE(inputStatus(window, QStringLiteral("attitude")),
                      QStringLiteral("no field SCDynamics.SCDyn_Y_Attitude_J"));
-            QVERIFY(window.panels()->viewInputs()->unresolved() >= 2);  // attitude, position
+            QVERIFY(window.feature<views3d::Views3DFeature>()->viewInputs()->unresolved() >=
+                    2);  // attitude, position
         }
         QFile ini(root.filePath(QStringLiteral("body/workbench.ini")));
         QVERIFY(ini.open(QIODevice::WriteOnly));
@@ -413,10 +435,11 @@ class PanelsTest : public QObject {
         window.show();
         QVERIFY(testing::openAndWait(window, scenario));
         QCOMPARE(inputStatus(window, QStringLiteral("attitude")), QStringLiteral("fed"));
-        QCOMPARE(window.panels()->viewInputs()->unresolved(), 0);
+        QCOMPARE(window.feature<views3d::Views3DFeature>()->viewInputs()->unresolved(), 0);
         window.worker()->runUntil(kSecond);
         QTRY_VERIFY_WITH_TIMEOUT(window.worker()->frame().simulationTime >= kSecond, 20000);
-        QTRY_VERIFY_WITH_TIMEOUT(window.panels()->feeder()->trailSize() > 0, 5000);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            window.feature<views3d::Views3DFeature>()->feeder()->trailSize() > 0, 5000);
     }
 
     // The thermal panel finds the scenario's networks by their fields (issue 15, Fig 6.56): the
@@ -425,9 +448,9 @@ class PanelsTest : public QObject {
         MainWindow window;
         window.show();
         QVERIFY(testing::openAndWait(window, testing::scenarioPath("thermal")));
-        thermal::ThermalPanel* panel = window.panels()->thermal();
+        thermal::ThermalPanel* panel = window.feature<thermal::ThermalFeature>()->panel();
         QVERIFY(panel->hasNetworks());
-        QTRY_VERIFY(window.panels()->thermalDock()->isVisible());
+        QTRY_VERIFY(window.feature<thermal::ThermalFeature>()->dock()->isVisible());
         window.worker()->runUntil(secondsToNanoseconds(100));
         QTRY_VERIFY_WITH_TIMEOUT(
             window.worker()->frame().simulationTime >= secondsToNanoseconds(100), 20000);
@@ -444,9 +467,12 @@ class PanelsTest : public QObject {
         const QString node = panel->nodeAt(QPoint(panel->width() - 12, 30));
         QVERIFY2(node.startsWith(QStringLiteral("Bar.Thermal_Y_Temperature[")), qPrintable(node));
         QSignalSpy plotted(panel, &thermal::ThermalPanel::plotRequested);
+        // Into the current plot, beside what the scenario's first screen plots there.
+        PlotPanel* current = window.feature<plots::PlotsFeature>()->docks()->current();
+        const int before = current->seriesCount();
         QTest::mouseClick(panel, Qt::LeftButton, {}, QPoint(panel->width() - 12, 30));
         QCOMPARE(plotted.count(), 1);
-        QTRY_COMPARE(window.panels()->plots()->seriesCount(), 1);
+        QTRY_COMPARE(current->seriesCount(), before + 1);
     }
 
   private:

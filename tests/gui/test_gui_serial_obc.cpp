@@ -9,7 +9,7 @@
 #include <QtTest>
 #include <memory>
 
-#include "app/gui/panels/serial_obc_panel.h"
+#include "app/gui/serial_obc/serial_obc_panel.h"
 #include "kernel/simulator.h"
 #include "models/hitl/obc_if.h"
 #include "models/testing/counter.h"
@@ -53,7 +53,7 @@ class SerialObcPanelTest : public QObject {
         auto sim = withObcIf();
         DirectSender sender(*sim);
         views::FrameLayout layout(sim->fields());
-        gui::panels::SerialObcPanel panel(&sender);
+        gui::serial_obc::SerialObcPanel panel(&sender);
         panel.setFrameLayout(&layout);
         QVERIFY(panel.hasLink());
         panel.findChild<QComboBox*>(QStringLiteral("port"))
@@ -76,7 +76,7 @@ class SerialObcPanelTest : public QObject {
         auto sim = withObcIf();
         DirectSender sender(*sim);
         views::FrameLayout layout(sim->fields());
-        gui::panels::SerialObcPanel panel(&sender);
+        gui::serial_obc::SerialObcPanel panel(&sender);
         panel.setFrameLayout(&layout);
         panel.show();
         QVERIFY(sim->step());  // one sensor frame built (no device: not sent)
@@ -102,7 +102,7 @@ class SerialObcPanelTest : public QObject {
         sim.initialise();
         DirectSender sender(sim);
         views::FrameLayout layout(sim.fields());
-        gui::panels::SerialObcPanel panel(&sender);
+        gui::serial_obc::SerialObcPanel panel(&sender);
         panel.setFrameLayout(&layout);
         QVERIFY(!panel.hasLink());
         QVERIFY(!panel.findChild<QPushButton*>(QStringLiteral("connect"))->isEnabled());

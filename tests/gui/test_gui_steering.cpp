@@ -18,9 +18,9 @@
 
 using namespace leme;
 using namespace leme::gui;
-using leme::gui::testing::mouse;
 using leme::gui::binding::BindingSpec;
 using leme::gui::binding::FieldBinding;
+using leme::gui::testing::mouse;
 
 namespace {
 

@@ -16,12 +16,16 @@
 #include <cmath>
 
 #include "app/gui/binding/binding_manager.h"
+#include "app/gui/breakpoints/breakpoints_feature.h"
 #include "app/gui/layout_store.h"
-#include "app/gui/panels/plot_chart_view.h"
-#include "app/gui/panels/plot_docks.h"
-#include "app/gui/panels/plot_panel.h"
-#include "app/gui/panels/workbench_panels.h"
+#include "app/gui/plots/plot_chart_view.h"
+#include "app/gui/plots/plot_docks.h"
+#include "app/gui/plots/plot_panel.h"
+#include "app/gui/plots/plots_feature.h"
+#include "app/gui/scheduler/scheduler_feature.h"
 #include "app/gui/simulation_status.h"
+#include "app/gui/thermal/thermal_feature.h"
+#include "app/gui/views3d/views3d_feature.h"
 #include "gui_test_support.h"
 #include "views/console_panel.h"
 #include "views/event_log_model.h"
@@ -191,9 +195,9 @@ class WorkbenchTest : public QObject {
         worker->runUntil(secondsToNanoseconds(3.0));
         QTRY_VERIFY(worker->frame().simulationTime >= secondsToNanoseconds(3.0) &&
                     worker->state() != SimulatorState::Executing);
-        panels::PlotDocks* plots = window_->panels()->plotDocks();
+        plots::PlotDocks* plots = window_->feature<plots::PlotsFeature>()->docks();
         QVERIFY(plots->plotField(QStringLiteral("Spring.Osc_Y_Position")));
-        panels::PlotPanel* first = plots->first();
+        plots::PlotPanel* first = plots->first();
         // Opened late, the plot has the run from t = 0 (every 0.1 s instant) from the history.
         const QList<QPointF> past = first->points(0);
         QVERIFY2(past.size() >= 31, qPrintable(QString::number(past.size())));
@@ -242,7 +246,7 @@ class WorkbenchTest : public QObject {
         window_ = std::make_unique<MainWindow>();
         window_->show();
         QVERIFY(testing::openAndWait(*window_, testing::scenarioPath("testing")));
-        plots = window_->panels()->plotDocks();
+        plots = window_->feature<plots::PlotsFeature>()->docks();
         QCOMPARE(plots->plots().size(), std::size_t(2));
         QCOMPARE(plots->first()->seriesCount(), 2);
         QCOMPARE(plots->plots()[1]->fieldPaths(),
@@ -268,7 +272,8 @@ class WorkbenchTest : public QObject {
         window_->show();
         QVERIFY(testing::openAndWait(*window_, scenario));
         window_->findChild<QDockWidget*>(QStringLiteral("ConsoleDock"))->hide();
-        QVERIFY(window_->panels()->plotDocks()->plotField(QStringLiteral("Spring.Osc_Y_Position")));
+        QVERIFY(window_->feature<plots::PlotsFeature>()->docks()->plotField(
+            QStringLiteral("Spring.Osc_Y_Position")));
         binding::BindingSpec spec;
         spec.fieldPath = QStringLiteral("Spring.Osc_P_Mass");
         spec.widgetType = QStringLiteral("Slider");
@@ -287,7 +292,7 @@ class WorkbenchTest : public QObject {
         window_->show();
         QVERIFY(testing::openAndWait(*window_, scenario));
         QVERIFY(window_->findChild<QDockWidget*>(QStringLiteral("ConsoleDock"))->isHidden());
-        QCOMPARE(window_->panels()->plotDocks()->first()->fieldPaths(),
+        QCOMPARE(window_->feature<plots::PlotsFeature>()->docks()->first()->fieldPaths(),
                  QStringList{QStringLiteral("Spring.Osc_Y_Position")});
         QCOMPARE(window_->bindings()->bindings().size(), std::size_t(1));
         QCOMPARE(window_->bindings()->bindings().front()->spec().fieldPath, spec.fieldPath);

@@ -73,3 +73,49 @@ TEST(ObcApp, StandbyCommandsNoTorque) {
     const obc_frame c = decodeOne(out, obc_app_cycle(&app, out, sizeof out));
     for (int i = 0; i < 3; ++i) EXPECT_EQ(c.values[OBC_CMD_TORQUE_X + i], 0.0f);
 }
+
+// Nominal (nadir) mode from the navigation frame. Analytic case: at r = (R, 0, 0) with
+// v = (0, v, 0) the nadir frame has body +X along J2000 +Y, +Y along -Z and +Z along -X, a turn of
+// 120 deg about (-1, -1, 1)/sqrt 3 from the identity attitude; without a rate the torque is
+// Kp * 2 pi / 3 about that axis. Without a fresh navigation frame the mode has no references.
+TEST(ObcApp, NominalModeFliesToNadirFromTheNavigationFrame) {
+    static obc_app app;
+    obc_app_init(&app);
+    obc_frame sensors = sunAlongY(5);
+    sensors.values[OBC_SENS_MODE] = 2;  // nominal
+    sensors.values[OBC_SENS_RATE_VALID] = 0;
+    obc_frame nav{};
+    nav.type = OBC_FRAME_NAVIGATION;
+    nav.sequence = 4;
+    nav.count = OBC_NAV_COUNT;
+    nav.values[OBC_NAV_ATTITUDE_VALID] = 1;
+    nav.values[OBC_NAV_ATTITUDE_X + 3] = 1;  // identity: w = 1
+    nav.values[OBC_NAV_POSITION_VALID] = 1;
+    nav.values[OBC_NAV_POSITION_X] = 7078137.0f;
+    nav.values[OBC_NAV_VELOCITY_X + 1] = 7504.5f;
+
+    std::uint8_t in[2 * OBC_FRAME_MAX];
+    std::uint8_t out[OBC_FRAME_MAX];
+    std::size_t n = obc_frame_encode(&sensors, in, sizeof in);
+    obc_app_receive(&app, in, n);  // sensors alone: no nadir references
+    obc_frame c = decodeOne(out, obc_app_cycle(&app, out, sizeof out));
+    EXPECT_EQ(c.values[OBC_CMD_TORQUE_X + 2], 0.0f);
+
+    n = obc_frame_encode(&nav, in, sizeof in);
+    n += obc_frame_encode(&sensors, in + n, sizeof in - n);
+    obc_app_receive(&app, in, n);
+    c = decodeOne(out, obc_app_cycle(&app, out, sizeof out));
+    const float pi = 3.14159265f;
+    const float each = 100.0f * (2 * pi / 3) / std::sqrt(3.0f);
+    EXPECT_NEAR(c.values[OBC_CMD_POINTING_ERROR], 2 * pi / 3, 1e-5);
+    EXPECT_NEAR(c.values[OBC_CMD_TORQUE_X], -each, 1e-2);
+    EXPECT_NEAR(c.values[OBC_CMD_TORQUE_X + 1], -each, 1e-2);
+    EXPECT_NEAR(c.values[OBC_CMD_TORQUE_X + 2], each, 1e-2);
+
+    nav.values[OBC_NAV_ATTITUDE_VALID] = 0;  // a failed star tracker: no torque
+    n = obc_frame_encode(&nav, in, sizeof in);
+    n += obc_frame_encode(&sensors, in + n, sizeof in - n);
+    obc_app_receive(&app, in, n);
+    c = decodeOne(out, obc_app_cycle(&app, out, sizeof out));
+    EXPECT_EQ(c.values[OBC_CMD_TORQUE_X + 2], 0.0f);
+}

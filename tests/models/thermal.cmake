@@ -4,4 +4,5 @@ leme_test(test_thermal model
   models/thermal/test_thermal_closed_forms.cpp
   models/thermal/test_thermal_bar.cpp
   models/thermal/test_thermal_scenario.cpp
+  models/thermal/test_thermal_earth.cpp
 )

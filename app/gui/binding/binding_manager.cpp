@@ -21,8 +21,6 @@ BindingManager::BindingManager(QMainWindow& window, SimulationWorker& worker,
       worker_(worker),
       steering_(steering),
       factory_(widgets::WidgetFactory::withBuiltinWidgets()) {
-    // Connected after the window's own slot, so the window's layout is restored first.
-    connect(&worker_, &SimulationWorker::loaded, this, [this](bool ok) { onLoaded(ok); });
     connect(&worker_, &SimulationWorker::closed, this, [this] {
         saveState();
         clear();
@@ -88,16 +86,11 @@ QDockWidget* BindingManager::dockOf(const FieldBinding* binding) const {
                                  : docks_[static_cast<std::size_t>(at - bindings_.begin())];
 }
 
-void BindingManager::onLoaded(bool ok) {
+void BindingManager::restore() {
     clear();
-    if (!ok) {
-        scenario_.clear();
-        return;
-    }
     scenario_ = worker_.scenario();
     const LayoutStore store(scenario_);
     const QList<QVariantMap> saved = store.records(QStringLiteral("bindings/list"));
-    const QByteArray state = store.value(QStringLiteral("bindings/state")).toByteArray();
     nextDock_ = 1;
     for (const QVariantMap& item : saved) {
         QString reason;
@@ -106,10 +99,16 @@ void BindingManager::onLoaded(bool ok) {
         }
     }
     saveBindings();  // drops what no longer binds
-    if (!docks_.empty() && !state.isEmpty()) window_.restoreState(state);
     // Closing a binding's dock removes the binding, so every binding left is shown.
     for (QDockWidget* dock : docks_) dock->show();
     if (menu_) menu_->setEnabled(!docks_.empty());
+}
+
+void BindingManager::restoreDockState() {
+    // Layouts saved before the window's state held the binding docks kept them apart.
+    const QByteArray state = LayoutStore(scenario_).value(QStringLiteral("bindings/state")).toByteArray();
+    if (!docks_.empty() && !state.isEmpty()) window_.restoreState(state);
+    for (QDockWidget* dock : docks_) dock->show();
 }
 
 void BindingManager::saveBindings() const {

@@ -35,6 +35,11 @@ class BindingManager : public QObject {
     const std::vector<FieldBinding*>& bindings() const { return bindings_; }
     QDockWidget* dockOf(const FieldBinding* binding) const;
 
+    // Makes the open scenario's saved bindings again, each in its dock (BindingDock1, 2, ... in
+    // their order), before the window restores its dock state; then that of older layouts.
+    void restore();
+    void restoreDockState();
+
     // The menu that lists the binding docks (View > Bound widgets).
     void setMenu(QMenu* menu);
     // Saves the bindings and the dock state now (before the layout is written elsewhere).
@@ -47,7 +52,6 @@ class BindingManager : public QObject {
     bool eventFilter(QObject* watched, QEvent* event) override;
 
   private:
-    void onLoaded(bool ok);
     void saveBindings() const;
     void saveState() const;
     void clear();

@@ -79,8 +79,8 @@ void SteeringController::send(const SteeringCommand& command, int gesture, Answe
     sendRecorded(command, gesture, previous, std::move(answer));
 }
 
-void SteeringController::send(const SteeringCommand& command, int gesture,
-                              const Previous& previous, Answer answer) {
+void SteeringController::send(const SteeringCommand& command, int gesture, const Previous& previous,
+                              Answer answer) {
     sendRecorded(command, gesture, previous, std::move(answer));
 }
 

@@ -45,8 +45,7 @@ class SteeringController : public QObject, public views::CommandSender {
         QString value;
         bool forced = false;
     };
-    void send(const SteeringCommand& command, int gesture, const Previous& previous,
-              Answer answer);
+    void send(const SteeringCommand& command, int gesture, const Previous& previous, Answer answer);
     int beginGesture() { return ++lastGesture_; }
 
     // While a recorded session plays back, every command is refused with `reason`.

@@ -53,6 +53,8 @@ std::optional<SteeringCommand> SteeringUndoCommand::inverse(const SteeringComman
         case SteeringAction::Trigger:
         case SteeringAction::Unlink:      // the undo would need the link it removed
         case SteeringAction::Reschedule:  // and this the period it replaced
+        case SteeringAction::Reload:      // and this the code it replaced
+        case SteeringAction::Assign:      // and this the thread it left
             return std::nullopt;
     }
     return std::nullopt;

@@ -34,7 +34,7 @@ class SteeringUndoCommand : public QUndoCommand {
 
   private:
     struct Step {
-        SteeringCommand command;  // the last one of the gesture on this target
+        SteeringCommand command;                 // the last one of the gesture on this target
         std::optional<SteeringCommand> inverse;  // back to before the gesture's first
     };
     void setDescription();

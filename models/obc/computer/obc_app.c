@@ -30,6 +30,9 @@ void obc_app_receive(obc_app* app, const uint8_t* data, size_t size) {
             if (frame.type == OBC_FRAME_SENSORS && frame.count == OBC_SENS_COUNT) {
                 app->sensors = frame;
                 app->have_sensors = 1;
+            } else if (frame.type == OBC_FRAME_NAVIGATION && frame.count == OBC_NAV_COUNT) {
+                app->navigation = frame;
+                app->have_navigation = 1;
             }
         }
     }
@@ -45,8 +48,31 @@ static void css_boresights(sun_det_params* params) {
     }
 }
 
+/* Nominal (nadir) mode's references from the navigation frame: only a frame that came with
+ * this cycle's sensors counts, so a stale orbit or attitude never drives the controller. */
+static void navigation_inputs(obc_app* app, attitude_control_inputs* ctrl_in) {
+    if (!app->have_navigation) return;
+    app->have_navigation = 0;
+    const float* nav = app->navigation.values;
+    ctrl_in->attitude_j.x = (flight_real)nav[OBC_NAV_ATTITUDE_X];
+    ctrl_in->attitude_j.y = (flight_real)nav[OBC_NAV_ATTITUDE_X + 1];
+    ctrl_in->attitude_j.z = (flight_real)nav[OBC_NAV_ATTITUDE_X + 2];
+    ctrl_in->attitude_j.w = (flight_real)nav[OBC_NAV_ATTITUDE_X + 3];
+    ctrl_in->attitude_valid = nav[OBC_NAV_ATTITUDE_VALID] > 0.5f;
+    ctrl_in->position_j.x = (flight_real)nav[OBC_NAV_POSITION_X];
+    ctrl_in->position_j.y = (flight_real)nav[OBC_NAV_POSITION_X + 1];
+    ctrl_in->position_j.z = (flight_real)nav[OBC_NAV_POSITION_X + 2];
+    ctrl_in->velocity_j.x = (flight_real)nav[OBC_NAV_VELOCITY_X];
+    ctrl_in->velocity_j.y = (flight_real)nav[OBC_NAV_VELOCITY_X + 1];
+    ctrl_in->velocity_j.z = (flight_real)nav[OBC_NAV_VELOCITY_X + 2];
+    ctrl_in->navigation_valid = nav[OBC_NAV_POSITION_VALID] > 0.5f;
+}
+
 size_t obc_app_cycle(obc_app* app, uint8_t* out, size_t capacity) {
-    if (!app->have_sensors) return 0;
+    if (!app->have_sensors) {
+        app->have_navigation = 0;
+        return 0;
+    }
     app->have_sensors = 0;
     const float* in = app->sensors.values;
 
@@ -82,6 +108,7 @@ size_t obc_app_cycle(obc_app* app, uint8_t* out, size_t capacity) {
     ctrl_in.rate_b.y = (flight_real)in[OBC_SENS_RATE_X + 1];
     ctrl_in.rate_b.z = (flight_real)in[OBC_SENS_RATE_X + 2];
     ctrl_in.rate_valid = in[OBC_SENS_RATE_VALID] > 0.5f;
+    navigation_inputs(app, &ctrl_in);
     attitude_control_outputs ctrl;
     attitude_control_step(&ctrl_p, &ctrl_in, &ctrl);
 

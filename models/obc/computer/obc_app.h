@@ -20,8 +20,10 @@ extern "C" {
 
 typedef struct {
     obc_parser parser;
-    obc_frame sensors; /* the latest sensor frame */
-    int have_sensors;  /* a sensor frame arrived since the last cycle used one */
+    obc_frame sensors;    /* the latest sensor frame */
+    int have_sensors;     /* a sensor frame arrived since the last cycle used one */
+    obc_frame navigation; /* the latest navigation frame (nominal mode) */
+    int have_navigation;  /* one arrived since the last cycle: the nadir references are fresh */
     sun_det_state sun_state;
     bapta_state array_state;
     uint32_t cycles;

@@ -19,7 +19,7 @@ set(LEME_FIRMWARE_SOURCES
   ${_fw_dir}/link/obc_crc16.c
   ${_fw_dir}/link/obc_frame.c
   ${_fw_dir}/link/obc_parser.c
-  # The flight core the OBC flies (not attitude determination nor FDIR: Sun pointing only).
+  # The flight core the OBC flies (not attitude determination nor FDIR: Sun pointing and nadir).
   ${_fw_dir}/flight/flight_math.c
   ${_fw_dir}/flight/sun_determination.c
   ${_fw_dir}/flight/bapta_control.c

@@ -2,7 +2,7 @@
  *
  *   offset  size  field
  *   0       2     sync 0xEB 0x90
- *   2       1     type (OBC_FRAME_SENSORS, OBC_FRAME_COMMANDS)
+ *   2       1     type (OBC_FRAME_SENSORS, OBC_FRAME_COMMANDS, OBC_FRAME_NAVIGATION)
  *   3       2     sequence number, wraps at 65535
  *   5       1     payload length in bytes, a multiple of 4, at most OBC_MAX_PAYLOAD
  *   6       8     simulation time, integer nanoseconds
@@ -27,7 +27,11 @@ extern "C" {
 #define OBC_MAX_PAYLOAD (4u * OBC_MAX_VALUES)
 #define OBC_FRAME_MAX (OBC_HEADER_SIZE + OBC_MAX_PAYLOAD + OBC_CRC_SIZE)
 
-typedef enum { OBC_FRAME_SENSORS = 0x01, OBC_FRAME_COMMANDS = 0x02 } obc_frame_type;
+typedef enum {
+    OBC_FRAME_SENSORS = 0x01,
+    OBC_FRAME_COMMANDS = 0x02,
+    OBC_FRAME_NAVIGATION = 0x03
+} obc_frame_type;
 
 /* Sensor frame payload, simulator -> OBC. */
 enum {
@@ -36,6 +40,17 @@ enum {
     OBC_SENS_RATE_X = 2,     /* gyro rate, body frame, rad/s: x, y, z */
     OBC_SENS_CSS_0 = 5,      /* CSS1..CSS8 currents, mA */
     OBC_SENS_COUNT = 13
+};
+
+/* Navigation frame payload, simulator -> OBC, sent just before the sensor frame while the mode
+ * is nominal (nadir pointing needs the attitude and the orbit, thesis 6.8). */
+enum {
+    OBC_NAV_ATTITUDE_VALID = 0, /* 1: the star tracker attitude is usable */
+    OBC_NAV_ATTITUDE_X = 1,     /* attitude x, y, z, w: body relative to J2000 */
+    OBC_NAV_POSITION_VALID = 5, /* 1: the GPS fix is usable */
+    OBC_NAV_POSITION_X = 6,     /* position, J2000, m: x, y, z */
+    OBC_NAV_VELOCITY_X = 9,     /* velocity, J2000, m/s: x, y, z */
+    OBC_NAV_COUNT = 12
 };
 
 /* Command frame payload, OBC -> simulator. */

@@ -20,7 +20,7 @@ size_t obc_parser_feed(obc_parser* parser, const uint8_t* data, size_t size) {
 }
 
 static int known_type(uint8_t type) {
-    return type == OBC_FRAME_SENSORS || type == OBC_FRAME_COMMANDS;
+    return type == OBC_FRAME_SENSORS || type == OBC_FRAME_COMMANDS || type == OBC_FRAME_NAVIGATION;
 }
 
 int obc_parser_next(obc_parser* parser, obc_frame* frame) {

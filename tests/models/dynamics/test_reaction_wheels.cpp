@@ -81,4 +81,50 @@ TEST(ReactionWheels, BodyAndWheelsExchangeMomentumExactly) {
     EXPECT_NEAR(rig.vector("SC.SCDyn_Y_AngularMomentum_J").norm(), 0.0, 1e-12);
 }
 
+// Thesis 6.9, Table 6.7 node 0.2.1.1.2 ("Freeze RWx"): a frozen wheel keeps its speed whatever it
+// is commanded, so it exchanges no momentum with the body; the other wheels are unaffected, and
+// unfrozen it is driven again from the speed it kept.
+TEST(ReactionWheels, AFrozenWheelKeepsItsSpeedAndGivesNoTorque) {
+    WheelRig rig;
+    rig.set("RW.RW_U_TorqueCommand_B", "[0.2,0.1,0]");
+    ASSERT_TRUE(rig.runTo(1.0));
+    const double frozenAt = rig.speed().x();
+    EXPECT_NEAR(frozenAt, -0.2 / kWheelInertia * 1.0, 1e-9);
+    rig.set("RW.RW_P_FrozenX", "true");
+    ASSERT_TRUE(rig.runTo(3.0));
+    EXPECT_EQ(rig.speed().x(), frozenAt);
+    EXPECT_EQ(rig.reaction().x(), 0.0);
+    EXPECT_NEAR(rig.reaction().y(), 0.1, 1e-12);
+    EXPECT_NEAR(rig.speed().y(), -0.1 / kWheelInertia * 3.0, 1e-9);
+    rig.set("RW.RW_P_FrozenX", "false");
+    ASSERT_TRUE(rig.runTo(4.0));
+    EXPECT_NEAR(rig.speed().x(), frozenAt - 0.2 / kWheelInertia * 1.0, 1e-9);
+    EXPECT_NEAR(rig.reaction().x(), 0.2, 1e-9);
+}
+
+// A seized wheel stops within one step and its momentum passes to the body. Spun up from rest,
+// body and wheel hold equal and opposite momenta (I w + h = 0); when the wheel seizes, h = 0, so
+// conservation of angular momentum stops the body too.
+TEST(ReactionWheels, ASeizedWheelStopsAndItsMomentumStopsTheBody) {
+    testing::DynamicsRig rig;
+    rig.add<models::ReactionWheels>("RW");
+    rig.add<models::SCDynamics>("SC");
+    rig.set("SC.SCDyn_P_Inertia", "[20,0,0, 0,25,0, 0,0,15]");
+    rig.set("RW.RW_U_TorqueCommand_B", "[0,0,0.4]");
+    rig.link("RW.RW_Y_ReactionTorque_B", "SC.SCDyn_U_Torque_B");
+    rig.link("RW.RW_Y_Momentum_B", "SC.SCDyn_U_WheelMomentum_B");
+    rig.start({"RW.Step", "SC.Step"}, 100'000'000);
+    ASSERT_TRUE(rig.runTo(10.0));
+    EXPECT_NEAR(rig.value("SC.SCDyn_Y_Rate_B", 2), 0.4 * 10.0 / 15.0, 1e-9) << "spun up";
+    rig.set("RW.RW_P_FailedZ", "true");
+    ASSERT_TRUE(rig.runTo(10.1));
+    EXPECT_EQ(rig.value("RW.RW_Y_Speed", 2), 0.0);
+    EXPECT_NEAR(rig.value("RW.RW_Y_ReactionTorque_B", 2), -0.4 * 10.0 / 0.1, 1e-6)
+        << "the whole wheel momentum in one 0.1 s step";
+    EXPECT_NEAR(rig.value("SC.SCDyn_Y_Rate_B", 2), 0.0, 1e-12);
+    ASSERT_TRUE(rig.runTo(12.0));
+    EXPECT_EQ(rig.value("RW.RW_Y_ReactionTorque_B", 2), 0.0) << "a seized wheel gives no torque";
+    EXPECT_NEAR(rig.vector("SC.SCDyn_Y_AngularMomentum_J").norm(), 0.0, 1e-12);
+}
+
 }  // namespace leme

@@ -1,4 +1,4 @@
-// Sun pointing (thesis 6.6, 6.7) on scenarios/sun-pointing: determination accuracy, convergence
+// Sun pointing (thesis 6.6, 6.7) on scenarios/case-studies/04-sun-pointing: determination accuracy, convergence
 // from random attitudes, the torque limit, and the loss and recovery of two sensors (6.7.3).
 
 #include <gtest/gtest.h>
@@ -16,7 +16,7 @@ using namespace obc_test;
 namespace {
 
 std::unique_ptr<Simulator> sunPointingFrom(const Eigen::Quaterniond& attitude, double limit) {
-    auto sim = loadScenarioFolder("scenarios/sun-pointing");
+    auto sim = loadScenarioFolder("scenarios/case-studies/04-sun-pointing");
     if (!sim) return sim;
     noAlbedo(*sim);
     std::ostringstream q;

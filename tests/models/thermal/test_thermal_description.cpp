@@ -151,7 +151,7 @@ TEST(ThermalDescription, ErrorsNameFileLineAndColumn) {
     const std::string m = "model N : ThermalNetwork\n";
     EXPECT_EQ(errorOf(dir, m + "  nod T capacitance 1 temperature 300\n"),
               "s.leme:2:3: error: unknown network line \"nod\" (expected node, boundary, chain, "
-              "conductor, radiation, solar or load; a field is set with FIELD = VALUE)");
+              "conductor, radiation, solar, earth or load; a field is set with FIELD = VALUE)");
     EXPECT_EQ(errorOf(dir, m + "  node T capacitance -1 temperature 300\n"),
               "s.leme:2:22: error: capacitance must be greater than 0, got -1");
     EXPECT_EQ(errorOf(dir, m + "  node T capacitance 1 temperature hot\n"),
@@ -200,6 +200,15 @@ TEST(ThermalDescription, ErrorsNameFileLineAndColumn) {
                                "  solar S area 1\n"),
               "s.leme:4:9: error: sunlight on the boundary node S changes nothing: its "
               "temperature is fixed");
+    EXPECT_EQ(errorOf(dir, m + "  node T capacitance 1 temperature 3\n  boundary S 3\n"
+                               "  earth S area 1\n"),
+              "s.leme:4:9: error: Earth loads on the boundary node S change nothing: its "
+              "temperature is fixed");
+    EXPECT_EQ(errorOf(dir, m + "  node T capacitance 1 temperature 3\n  earth T area 1 view 0\n"),
+              "s.leme:3:23: error: view must be in (0, 1], got 0");
+    EXPECT_EQ(errorOf(dir, m + "  node T capacitance 1 temperature 3\n  earth T view 0.5\n"),
+              "s.leme:3:3: error: give one of area or sphere (earth NODES (area A | sphere R) "
+              "[view F] [absorptivity A] [emissivity E])");
     EXPECT_EQ(errorOf(dir, m + "  node T capacitance 1 temperature 3\n  load Heat.er T 1\n"),
               "s.leme:3:8: error: load name Heat.er must be letters, digits and _ (it names the "
               "input Thermal_U_Load_Heat.er)");

@@ -290,8 +290,9 @@ TEST(ThermalScenario, TheLinearSolversAgree) {
 namespace leme {
 
 // scenarios/thermal/thesis.journal after the first act (the bar at 1 Hz at the first switch-on,
-// t = 0 here): the switch-off at 23 s, the bar and the orbit back to 10 s at 3044 s, the tank's
-// emissivity to 0.6 at the end of the second orbit.
+// 1010 s here, thesis 6.12.2: "turned on for the first time at t = 1000s"): the switch-off at
+// 1071 s (thesis: paused "around t = 1057" after it), the bar and the orbit back to 10 s at
+// 3044 s, the tank's emissivity to 0.6 at the end of the second orbit.
 TEST(ThermalScenario, TheThesisSequenceReplays) {
     ThermalRig rig(repositoryPath("scenarios/thermal"));
     ASSERT_TRUE(rig.ok()) << rig.firstError();
@@ -307,12 +308,12 @@ TEST(ThermalScenario, TheThesisSequenceReplays) {
         if (switches >= 1 && firstOn < 0) firstOn = t;
         if (switches >= 2 && firstOff < 0) firstOff = t;
     });
-    ASSERT_TRUE(rig.runTo(0));
-    EXPECT_EQ(firstOn, 0.0);
+    ASSERT_TRUE(rig.runTo(1010));
+    EXPECT_EQ(firstOn, 1010.0);
     rig.set("@BarStep", "1");  // the breakpoint's act
     rig.sim->scheduleJournal(entries, "thesis.journal");
     ASSERT_TRUE(rig.runTo(3040));
-    EXPECT_EQ(firstOff, 23.0);
+    EXPECT_EQ(firstOff, 1071.0);
     EXPECT_EQ(periodOf(*rig.sim, "BarThermal"), kNanosecondsPerSecond);
     EXPECT_EQ(periodOf(*rig.sim, "Orbit"), 100'000'000);
     ASSERT_TRUE(rig.runTo(11860));
@@ -320,6 +321,39 @@ TEST(ThermalScenario, TheThesisSequenceReplays) {
     EXPECT_EQ(periodOf(*rig.sim, "Orbit"), 10 * kNanosecondsPerSecond);
     EXPECT_EQ(rig.value("Bar.Thermal_Y_Interval"), 10.0);
     EXPECT_EQ(rig.value("Tank.Thermal_P_Emissivity"), 0.6);
+}
+
+// thesis-whole.journal in one run gives the bits of the breakpoint's path that docs/thermal.md
+// walks: stop at the first switch-on, snapshot, restore in a fresh load, @BarStep 1 there, then
+// thesis.journal. Compared at 3100 s, past the journal's acts at 1010 and 3044 s.
+TEST(ThermalScenario, TheWholeJournalIsTheBreakpointsPath) {
+    auto journal = [](const std::string& name) {
+        std::vector<JournalEntry> entries;
+        std::string error;
+        std::ifstream in(repositoryPath("scenarios/thermal/" + name));
+        const std::string text((std::istreambuf_iterator<char>(in)),
+                               std::istreambuf_iterator<char>());
+        EXPECT_TRUE(parseJournal(text, name, entries, error)) << error;
+        return entries;
+    };
+    ThermalRig whole(repositoryPath("scenarios/thermal"));
+    ASSERT_TRUE(whole.ok()) << whole.firstError();
+    whole.sim->scheduleJournal(journal("thesis-whole.journal"), "thesis-whole.journal");
+    ASSERT_TRUE(whole.runTo(3100));
+
+    ThermalRig first(repositoryPath("scenarios/thermal"));
+    ASSERT_TRUE(first.ok());
+    ASSERT_TRUE(first.runTo(1010));
+    ASSERT_EQ(first.value("Heater.Heater_Y_Switches"), 1.0);  // the breakpoint: just on
+    const auto snapshot = encodeSnapshot(*first.sim);
+    ThermalRig stepped(repositoryPath("scenarios/thermal"));
+    ASSERT_TRUE(stepped.ok());
+    ASSERT_TRUE(restoreSnapshot(*stepped.sim, snapshot, "memory"));
+    stepped.set("@BarStep", "1");
+    stepped.sim->scheduleJournal(journal("thesis.journal"), "thesis.journal");
+    ASSERT_TRUE(stepped.runTo(3100));
+    EXPECT_EQ(everything(*stepped.sim), everything(*whole.sim));
+    EXPECT_EQ(stepped.value("Bar.Thermal_Y_Interval"), 10.0);
 }
 
 }  // namespace leme

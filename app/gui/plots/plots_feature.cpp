@@ -1,0 +1,69 @@
+#include "app/gui/plots/plots_feature.h"
+
+#include <QDockWidget>
+#include <QMainWindow>
+
+#include "app/gui/layout_store.h"
+#include "app/gui/plots/plot_docks.h"
+#include "app/gui/simulation_worker.h"
+
+namespace leme::gui::plots {
+
+namespace {
+// One record per plot, its fields as text: plots/list/1/fields=A.X, B.Y[2]
+const QString kPlotsKey = QStringLiteral("plots/list");
+const QString kFieldsKey = QStringLiteral("fields");
+const QString kOlderKey = QStringLiteral("plots/fields");  // a list of lists, before records
+}  // namespace
+
+PlotsFeature::PlotsFeature(const WorkbenchContext& context) : WorkbenchFeature(context) {
+    docks_ = new PlotDocks(window(), &worker()->history());
+    // A tab beside the event log, so the default layout keeps its shape.
+    if (auto* log = window()->findChild<QDockWidget*>(QStringLiteral("EventLogDock"))) {
+        window()->tabifyDockWidget(log, docks_->firstDock());
+    }
+    connect(docks_, &PlotDocks::dockAdded, this, &WorkbenchFeature::dockAdded);
+    connect(bus(), &WorkbenchBus::plotRequested, docks_,
+            [this](const QString& path) { docks_->plotField(path); });
+    // While a session plays back, the plots keep the live run.
+    connect(bus(), &WorkbenchBus::playbackChanged, docks_, &PlotDocks::setFrozen);
+}
+
+PlotPanel* PlotsFeature::first() const { return docks_->first(); }
+
+QList<QAction*> PlotsFeature::viewActions() const { return {docks_->newPlotAction()}; }
+
+void PlotsFeature::opened() { docks_->setFrameLayout(&worker()->layout()); }
+
+void PlotsFeature::closing() { docks_->setFrameLayout(nullptr); }
+
+void PlotsFeature::frame(const views::SimulationFrame& frame) { docks_->showFrame(frame); }
+
+void PlotsFeature::saveLayout(const LayoutStore& store) const {
+    QList<QVariantMap> records;
+    for (const QVariant& fields : docks_->fieldLists()) {
+        records << QVariantMap{{kFieldsKey, fields.toStringList()}};
+    }
+    store.setRecords(kPlotsKey, records);
+}
+
+void PlotsFeature::restoreLayout(const LayoutStore& store) {
+    const QList<QVariantMap> records = store.records(kPlotsKey);
+    if (records.isEmpty()) {
+        docks_->restoreFieldLists(store.value(kOlderKey).toList());
+        return;
+    }
+    QVariantList lists;
+    for (const QVariantMap& record : records) {
+        // One field reads back as a string, several as a list.
+        const QVariant fields = record.value(kFieldsKey);
+        QStringList paths = fields.typeId() == QMetaType::QStringList
+                                ? fields.toStringList()
+                                : fields.toString().split(QLatin1Char(','), Qt::SkipEmptyParts);
+        for (QString& path : paths) path = path.trimmed();
+        lists << paths;
+    }
+    docks_->restoreFieldLists(lists);
+}
+
+}  // namespace leme::gui::plots

@@ -1,0 +1,30 @@
+#pragma once
+// The script dock as a workbench feature (issue 16, thesis 6.10): the scenario's Python models
+// open in an editor; Save writes the file and reloads it into the running simulation through the
+// one steering path (`reload INSTANCE`, journaled with the code's hash); an error is marked at
+// its line.
+
+#include "app/gui/workbench_feature.h"
+
+namespace leme::gui::scripts {
+
+class ScriptsPanel;
+
+class ScriptsFeature : public WorkbenchFeature {
+    Q_OBJECT
+  public:
+    explicit ScriptsFeature(const WorkbenchContext& context);
+
+    ScriptsPanel* panel() const { return panel_; }
+    QDockWidget* dock() const { return dock_; }
+
+    void opened() override;
+    void closing() override;
+
+  private:
+    void reload(const QString& instance);
+    ScriptsPanel* panel_;
+    QDockWidget* dock_;
+};
+
+}  // namespace leme::gui::scripts

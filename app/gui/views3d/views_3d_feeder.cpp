@@ -1,0 +1,133 @@
+#include "app/gui/views3d/views_3d_feeder.h"
+
+#include <QRegularExpression>
+
+#include "app/gui/frame_fields.h"
+#include "kernel/calendar.h"
+#include "kernel/field.h"
+#include "models/environment/sidereal_time.h"
+#include "views/3d/attitude_view.h"
+#include "views/3d/orbit_view.h"
+
+namespace leme::gui::views3d {
+
+Views3DFeeder::Views3DFeeder(views::AttitudeView* attitude, views::OrbitView* orbit,
+                             QObject* parent)
+    : QObject(parent), attitude_(attitude), orbit_(orbit) {
+    trailing_.setSingleShot(true);
+    connect(&trailing_, &QTimer::timeout, this, &Views3DFeeder::feedLatest);
+}
+
+void Views3DFeeder::setLayout(const views::FrameLayout* layout, TaiNanoseconds epoch,
+                              const LayoutStore& store) {
+    layout_ = layout;
+    epoch_ = epoch;
+    trail_.clear();
+    lastTime_ = -1;
+    attitudeField_ = sunField_ = determinedSunField_ = positionField_ = sunDirectionField_ =
+        std::nullopt;
+    panels_ = {};
+    shadows_ = {};
+    masks_ = {};
+    inputs_.clear();
+    if (!layout_) return;
+    inputs_.resolve(*layout_, store);
+    attitudeField_ = inputs_.field(QStringLiteral("attitude"));
+    sunField_ = inputs_.field(QStringLiteral("sun_body"));
+    determinedSunField_ = inputs_.field(QStringLiteral("determined_sun"));
+    positionField_ = inputs_.field(QStringLiteral("position"));
+    sunDirectionField_ = inputs_.field(QStringLiteral("sun_direction"));
+    for (std::size_t i = 0; i < panels_.size(); ++i) {
+        const QString wing = QStringLiteral("wing%1_").arg(i + 1);
+        auto role = [&](const char* name) { return inputs_.field(wing + QLatin1String(name)); };
+        panels_[i] = {role("angle"), role("offset"), role("width"), role("height"), role("side")};
+    }
+    for (std::size_t i = 0; i < shadows_.size() && i < inputs_.sensors().size(); ++i) {
+        const ViewInputs::Sensor& sensor = inputs_.sensors()[i];
+        shadows_[i] = sensor.shadow;
+        for (std::size_t m = 0; m < 2; ++m) {
+            masks_[i].box[m] = sensor.mask[m];
+            masks_[i].enabled[m] = sensor.maskEnabled[m];
+        }
+    }
+}
+
+QVector3D Views3DFeeder::vector3(const views::SimulationFrame& frame, std::size_t field) const {
+    return QVector3D(float(layout_->elementAsDouble(frame, field, 0)),
+                     float(layout_->elementAsDouble(frame, field, 1)),
+                     float(layout_->elementAsDouble(frame, field, 2)));
+}
+
+double Views3DFeeder::scalar(const views::SimulationFrame& frame, const Index& field) const {
+    return field ? layout_->elementAsDouble(frame, *field, 0) : 0.0;
+}
+
+void Views3DFeeder::showFrame(const views::SimulationFrame& frame) {
+    // Qt 3D syncs its scene on the GUI thread and Mesa renders in software: feeding the views
+    // ten times a second keeps an AFAP run's GUI responsive. The newest frame in between is
+    // kept and fed when the interval ends, so the views always end on the last frame.
+    if (fed_.isValid() && fed_.elapsed() < kFeedIntervalMs) {
+        latest_ = frame;
+        if (!trailing_.isActive()) {
+            trailing_.start(static_cast<int>(kFeedIntervalMs - fed_.elapsed()) + 1);
+        }
+        return;
+    }
+    feed(frame);
+}
+
+void Views3DFeeder::feedLatest() { feed(latest_); }
+
+void Views3DFeeder::feed(const views::SimulationFrame& frame) {
+    trailing_.stop();
+    fed_.restart();
+    if (!attitude_ || !orbit_ || !layout_ || !layout_->holds(frame)) return;
+    if (attitudeField_) {
+        const std::size_t q = *attitudeField_;
+        attitude_->setAttitude(
+            layout_->elementAsDouble(frame, q, 0), layout_->elementAsDouble(frame, q, 1),
+            layout_->elementAsDouble(frame, q, 2), layout_->elementAsDouble(frame, q, 3));
+    }
+    if (sunField_) attitude_->setSunDirection(vector3(frame, *sunField_));
+    if (determinedSunField_) attitude_->setDeterminedSun(vector3(frame, *determinedSunField_));
+    for (std::size_t i = 0; i < panels_.size(); ++i) {
+        const Panel& p = panels_[i];
+        if (!p.angle || !p.offset || !p.width || !p.height) continue;
+        const double side = p.side ? scalar(frame, p.side) : (i == 0 ? 1.0 : -1.0);
+        attitude_->setPanel(i, scalar(frame, p.angle), scalar(frame, p.offset),
+                            scalar(frame, p.width), scalar(frame, p.height), side < 0.0 ? -1 : 1);
+    }
+    for (std::size_t i = 0; i < shadows_.size(); ++i) {
+        if (shadows_[i]) attitude_->setSensorShadowed(i, scalar(frame, shadows_[i]) != 0.0);
+        for (std::size_t m = 0; m < 2; ++m) {
+            const Index& box = masks_[i].box[m];
+            if (!box) continue;
+            const auto element = [&](std::size_t k) {
+                return layout_->elementAsDouble(frame, *box, k);
+            };
+            const bool enabled =
+                !masks_[i].enabled[m] || scalar(frame, masks_[i].enabled[m]) != 0.0;
+            attitude_->setSensorMask(i, m, element(0), element(1), element(2), element(3), enabled);
+        }
+    }
+
+    if (sunDirectionField_) orbit_->setSunDirection(vector3(frame, *sunDirectionField_));
+    if (epoch_ != 0 || positionField_) {
+        const double jd = julianDateUtc(epoch_ + frame.simulationTime);
+        orbit_->setGmst(models::greenwichMeanSiderealTime(jd));
+    }
+    if (positionField_) {
+        const QVector3D position = vector3(frame, *positionField_);
+        if (frame.simulationTime < lastTime_) trail_.clear();  // restored or branched back
+        if (frame.simulationTime != lastTime_) {
+            trail_.append(position);
+            if (trail_.size() > kMaxTrailPoints) trail_.remove(0, trail_.size() - kMaxTrailPoints);
+            // The line is rebuilt every few points, not at every frame.
+            if (trail_.size() < 16 || trail_.size() % 8 == 0) orbit_->setOrbit(trail_);
+        }
+        lastTime_ = frame.simulationTime;
+        orbit_->setSpacecraftPosition(position);
+    }
+}
+
+}  // namespace leme::gui::views3d

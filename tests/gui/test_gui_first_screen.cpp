@@ -1,0 +1,171 @@
+// The baseline's first screen (issue 14; scenarios/baseline/workbench.ini, docs/views.md): the
+// window fills the screen, the attitude view large with the orbit view beside it, both rendered
+// by Qt 3D (Mesa under Xvfb), a Vector3D forcing the Sun, a Knob forcing the arrays' command and
+// a TorquePad on the perturbation torque, plots of the CSS currents and of the Sun-determination
+// error, the event log docked. Runs on xcb under its own xvfb-run (1920 x 1080): the offscreen
+// platform has no OpenGL.
+// With LEME_STALL_3D=1 it is also the stall benchmark with all of it open and fed: a 10 ms GUI
+// timer's worst lateness over an AFAP run, printed and checked against 50 ms. Not in CI: on
+// this GPU-less machine it is 170-290 ms today, because Qt 6's Qt3DWindow renders on the GUI
+// thread and Mesa draws each frame in software (docs/views.md, issue 14).
+
+#include <QDir>
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QEventLoop>
+#include <QScreen>
+#include <QSignalSpy>
+#include <QTimer>
+#include <cstdio>
+#include <set>
+
+#include "app/gui/binding/binding_manager.h"
+#include "app/gui/plots/plot_docks.h"
+#include "app/gui/plots/plot_panel.h"
+#include "app/gui/plots/plots_feature.h"
+#include "app/gui/views3d/view_3d_holder.h"
+#include "gui_test_support.h"
+
+using namespace leme;
+using namespace leme::gui;
+
+namespace {
+
+// A rendered scene has shading and lines; a view that never drew is one flat colour.
+int distinctColours(const QImage& image) {
+    std::set<QRgb> colours;
+    for (int y = 0; y < image.height(); y += 4) {
+        for (int x = 0; x < image.width(); x += 4) colours.insert(image.pixel(x, y));
+    }
+    return int(colours.size());
+}
+
+}  // namespace
+
+class FirstScreenTest : public QObject {
+    Q_OBJECT
+  private Q_SLOTS:
+    void initTestCase() {
+        QVERIFY(settingsDir_.isValid());
+        testing::useTemporarySettings(settingsDir_);
+        window_ = std::make_unique<MainWindow>();
+        window_->show();
+        QVERIFY(testing::openAndWait(*window_, testing::scenarioPath("baseline")));
+        QTest::qWait(500);
+    }
+
+    void cleanupTestCase() { window_.reset(); }
+
+    void theWindowFillsTheScreen() {
+        const QRect screen = window_->screen()->availableGeometry();
+        QVERIFY2(window_->width() >= screen.width() * 95 / 100,
+                 qPrintable(QStringLiteral("%1 of %2").arg(window_->width()).arg(screen.width())));
+        QVERIFY(window_->height() >= screen.height() * 90 / 100);
+    }
+
+    void theDocksAreOpen() {
+        for (const char* name : {"AttitudeDock", "OrbitDock", "BindingDock1", "BindingDock2",
+                                 "BindingDock3", "PlotsDock", "PlotsDock2", "EventLogDock"}) {
+            auto* dock = window_->findChild<QDockWidget*>(QLatin1String(name));
+            QVERIFY2(dock, name);
+            QVERIFY2(dock->isVisible() && !dock->isFloating(), name);
+            QVERIFY2(dock->width() > 100 && dock->height() > 100, name);
+        }
+        // The attitude view is the large one, the orbit view beside it (not below).
+        auto* attitude = window_->findChild<QDockWidget*>(QStringLiteral("AttitudeDock"));
+        auto* orbit = window_->findChild<QDockWidget*>(QStringLiteral("OrbitDock"));
+        QVERIFY(attitude->width() > orbit->width());
+        QVERIFY(orbit->x() >= attitude->x() + attitude->width() - 10);
+        QVERIFY(attitude->width() > window_->width() / 4);
+    }
+
+    void theWidgetsAreBoundToSteer() {
+        const auto& bindings = window_->bindings()->bindings();
+        QCOMPARE(int(bindings.size()), 3);
+        QCOMPARE(bindings[0]->spec().widgetType, QStringLiteral("Vector3D"));
+        QCOMPARE(bindings[0]->spec().fieldPath, QStringLiteral("Sun.Sun_Y_Direction_J"));
+        QVERIFY(bindings[0]->spec().force);
+        QCOMPARE(bindings[1]->spec().widgetType, QStringLiteral("Knob"));
+        QCOMPARE(bindings[1]->spec().fieldPath,
+                 QStringLiteral("BaptaController.Bapta_Y_CommandedAngle"));
+        QVERIFY(bindings[1]->spec().force);
+        QCOMPARE(bindings[2]->spec().widgetType, QStringLiteral("TorquePad"));
+        QCOMPARE(bindings[2]->spec().fieldPath,
+                 QStringLiteral("SCDynamics.SCDyn_U_PerturbationTorque_B"));
+    }
+
+    void thePlotsShowTheSensorsAndTheError() {
+        const auto& plots = window_->feature<plots::PlotsFeature>()->docks()->plots();
+        QCOMPARE(int(plots.size()), 2);
+        QCOMPARE(plots[0]->fieldPaths().size(), 1);
+        QCOMPARE(plots[0]->fieldPaths().front(), QStringLiteral("CSSAsbShadow.CSS_Y_Currents"));
+        QCOMPARE(plots[1]->fieldPaths().front(), QStringLiteral("Monitor.Mon_Y_SunDetError"));
+    }
+
+    void bothViewsRender() {
+        const auto holders = window_->findChildren<views3d::View3DHolder*>();
+        QCOMPARE(int(holders.size()), 2);
+        for (views3d::View3DHolder* holder : holders) {
+            QVERIFY(holder->isVisible());
+            QSignalSpy captured(holder, &views3d::View3DHolder::frameCaptured);
+            // A few frames: the first may come before the meshes and textures.
+            for (int i = 0; i < 3; ++i) {
+                holder->captureNow();
+                QVERIFY(captured.wait(30000));
+            }
+            QVERIFY(!holder->lastFrame().isNull());
+            QVERIFY2(
+                distinctColours(holder->lastFrame()) > 50,
+                qPrintable(QStringLiteral("%1 colours").arg(distinctColours(holder->lastFrame()))));
+        }
+        const QString folder = qEnvironmentVariable("LEME_VIEW_SCREENSHOTS", QDir::tempPath());
+        window_->grab().save(QDir(folder).filePath(QStringLiteral("first-screen.png")));
+    }
+
+    // The stall benchmark with the first screen open: both views fed ten times a second while
+    // the baseline runs as fast as it can (LEME_STALL_3D=1).
+    void anAfapRunKeepsTheEventLoopResponsive() {
+        if (!qEnvironmentVariableIsSet("LEME_STALL_3D"))
+            QSKIP("the 3D stall benchmark: LEME_STALL_3D=1");
+        window_->worker()->setSpeed(Speed{});
+        window_->worker()->run();
+        constexpr qint64 kIntervalMs = 10;
+        const qint64 durationMs = qEnvironmentVariableIntValue("LEME_STALL_SECONDS") > 0
+                                      ? qEnvironmentVariableIntValue("LEME_STALL_SECONDS") * 1000
+                                      : 15000;
+        QElapsedTimer clock;
+        clock.start();
+        qint64 expected = kIntervalMs;
+        qint64 worst = 0;
+        QTimer probe;
+        probe.setTimerType(Qt::PreciseTimer);
+        probe.setInterval(int(kIntervalMs));
+        connect(&probe, &QTimer::timeout, this, [&] {
+            const qint64 now = clock.elapsed();
+            worst = std::max(worst, now - expected);
+            expected = now + kIntervalMs;
+        });
+        probe.start();
+        QEventLoop loop;  // not QTest::qWait, which adds its own sleeps
+        QTimer::singleShot(int(durationMs), &loop, &QEventLoop::quit);
+        loop.exec();
+        probe.stop();
+        const Nanoseconds simulated = window_->worker()->frame().simulationTime;
+        window_->worker()->hold();
+        std::printf(
+            "GUI stall with the first screen (3D views open): worst timer lateness %lld ms "
+            "over %.1f s wall (AFAP), %s s simulated\n",
+            static_cast<long long>(worst), double(clock.elapsed()) / 1000.0,
+            formatSeconds(simulated).c_str());
+        std::fflush(stdout);
+        QVERIFY(simulated > 0);
+        QVERIFY2(worst < 50, qPrintable(QStringLiteral("worst lateness %1 ms").arg(worst)));
+    }
+
+  private:
+    QTemporaryDir settingsDir_;
+    std::unique_ptr<MainWindow> window_;
+};
+
+QTEST_MAIN(FirstScreenTest)
+#include "test_gui_first_screen.moc"
