@@ -219,9 +219,10 @@ void MainWindow::createFeatures() {
     features_.push_back(new thermal::ThermalFeature(context));
     features_.push_back(new scripts::ScriptsFeature(context));
     features_.push_back(new breakpoints::BreakpointsFeature(context));
-    features_.push_back(new binding::BindingsFeature(context));
+    // The sessions before the bindings: both follow a load, the session's node first.
     history_ = new HistoryFeature(context);
     features_.push_back(history_);
+    features_.push_back(new binding::BindingsFeature(context));
     for (WorkbenchFeature* feature : features_) {
         connect(feature, &WorkbenchFeature::dockAdded, this, [this](QDockWidget* dock) {
             // After the dock it follows (another plot after the plots), else at the end.

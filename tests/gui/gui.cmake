@@ -13,8 +13,10 @@ endfunction()
 
 leme_gui_test(test_gui_workbench gui/test_gui_workbench.cpp gui/gui_test_support.h)
 leme_gui_test(test_gui_stall gui/test_gui_stall.cpp gui/gui_test_support.h)
-# The stall measurement means something only on an otherwise idle machine.
-set_tests_properties(test_gui_stall PROPERTIES RUN_SERIAL TRUE)
+# The stall measurement means something only on an otherwise idle machine. No display: the
+# offscreen platform would find GLX under Xvfb and open the first screen's 3D views.
+set_tests_properties(test_gui_stall PROPERTIES RUN_SERIAL TRUE
+                     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;DISPLAY=")
 # The baseline's first screen with its 3D views: on xcb under its own Xvfb of 1920 x 1080 (the
 # offscreen platform has no OpenGL), and its stall measurement with the views open.
 find_program(LEME_XVFB_RUN_GUI xvfb-run REQUIRED)

@@ -1,5 +1,8 @@
-// The GUI never stalls on the kernel: the baseline runs AFAP for 30 s of wall time while a 10 ms
-// timer on the GUI thread measures how late it fires; the worst lateness must stay under 50 ms.
+// The GUI never stalls on the kernel: the baseline runs AFAP for 30 s of wall time, its first
+// screen open (plots and bound widgets), while a 10 ms timer on the GUI thread measures how late
+// it fires; the worst lateness must stay under 50 ms. Without a display (tests/gui/gui.cmake), so
+// without the 3D views: Qt 6's Qt3DWindow renders on the GUI thread, in software on a machine
+// without a GPU; test_gui_first_screen measures that case (LEME_STALL_3D=1).
 
 #include <QElapsedTimer>
 #include <QEventLoop>

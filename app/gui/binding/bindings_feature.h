@@ -22,6 +22,7 @@ class BindingsFeature : public WorkbenchFeature {
     QList<QAction*> viewActions() const override;
     void opened() override;
     void closing() override;
+    void saveLayout(const LayoutStore& store) const override;
     void restoreLayout(const LayoutStore& store) override;
     void layoutRestored() override;
     // The bound widgets on screen stay the user's when the rest of the layout is reset.

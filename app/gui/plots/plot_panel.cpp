@@ -175,14 +175,17 @@ void PlotPanel::flush() {
     flushed_.restart();
     for (Series& s : series_) {
         if (s.pending.isEmpty()) continue;
-        if (s.line->count() + s.pending.size() > kMaxPoints) {
-            QList<QPointF> all = s.line->points() + s.pending;
-            all = all.mid(all.size() - kMaxPoints);
-            s.line->replace(all);
-            firstTime_ = all.front().x();
-        } else {
-            s.line->append(s.pending);
+        // One replace, not an append: Qt 6.4 redraws the whole series once per appended point.
+        QList<QPointF> all = s.line->points() + s.pending;
+        // Full: every second point goes (the newest stays), so the plot keeps the whole run at a
+        // resolution that halves as it grows, and a redraw stays cheap.
+        while (all.size() > kMaxPoints) {
+            QList<QPointF> half;
+            half.reserve(all.size() / 2 + 1);
+            for (qsizetype i = (all.size() - 1) % 2; i < all.size(); i += 2) half.append(all[i]);
+            all = std::move(half);
         }
+        s.line->replace(all);
         s.pending.clear();
     }
     fitAxes();

@@ -33,8 +33,9 @@ class PlotChartView;
 class PlotPanel : public QWidget {
     Q_OBJECT
   public:
-    static constexpr int kMaxPoints = 20000;  // per series; older points are dropped
-    static constexpr int kFlushMs = 200;      // the chart takes the new points this often
+    // Per series; beyond it every second point goes, so a plot shows the whole run.
+    static constexpr int kMaxPoints = 4000;
+    static constexpr int kFlushMs = 200;  // the chart takes the new points this often
 
     explicit PlotPanel(const FieldHistory* history = nullptr, QWidget* parent = nullptr);
 

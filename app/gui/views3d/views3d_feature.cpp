@@ -60,6 +60,12 @@ Views3DFeature::Views3DFeature(const WorkbenchContext& context) : WorkbenchFeatu
     // draws them in software on this machine's few cores, which an AFAP run needs.
     attitude->hide();
     orbit->hide();
+    // A closed view is not fed (views_3d_feeder.cpp): opened again, it gets the newest frame.
+    for (QDockWidget* dock : {attitude, orbit}) {
+        connect(dock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+            if (visible) feeder_->refresh();
+        });
+    }
 
     // Which fields feed the 3D views, and why one is not fed.
     viewInputs_ = new ViewInputsPanel(window());

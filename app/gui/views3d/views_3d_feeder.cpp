@@ -23,6 +23,7 @@ void Views3DFeeder::setLayout(const views::FrameLayout* layout, TaiNanoseconds e
     layout_ = layout;
     epoch_ = epoch;
     trail_.clear();
+    trailSinceFed_ = 0;
     lastTime_ = -1;
     attitudeField_ = sunField_ = determinedSunField_ = positionField_ = sunDirectionField_ =
         std::nullopt;
@@ -78,10 +79,24 @@ void Views3DFeeder::showFrame(const views::SimulationFrame& frame) {
 
 void Views3DFeeder::feedLatest() { feed(latest_); }
 
+void Views3DFeeder::refresh() {
+    if (layout_ && layout_->holds(latest_)) feed(latest_);
+}
+
 void Views3DFeeder::feed(const views::SimulationFrame& frame) {
     trailing_.stop();
     fed_.restart();
+    if (&frame != &latest_) latest_ = frame;  // what a view opened later is given
     if (!attitude_ || !orbit_ || !layout_ || !layout_->holds(frame)) return;
+    // A closed view is not fed: any change makes Qt 3D prepare a frame on the GUI thread. The
+    // orbit's trail grows all the same, and is given whole when the view opens again.
+    const bool attitudeShown = attitude_->isVisible();
+    const bool orbitShown = orbit_->isVisible();
+    if (attitudeShown) feedAttitude(frame);
+    feedOrbit(frame, orbitShown);
+}
+
+void Views3DFeeder::feedAttitude(const views::SimulationFrame& frame) {
     if (attitudeField_) {
         const std::size_t q = *attitudeField_;
         attitude_->setAttitude(
@@ -110,23 +125,35 @@ void Views3DFeeder::feed(const views::SimulationFrame& frame) {
             attitude_->setSensorMask(i, m, element(0), element(1), element(2), element(3), enabled);
         }
     }
+}
 
-    if (sunDirectionField_) orbit_->setSunDirection(vector3(frame, *sunDirectionField_));
-    if (epoch_ != 0 || positionField_) {
-        const double jd = julianDateUtc(epoch_ + frame.simulationTime);
-        orbit_->setGmst(models::greenwichMeanSiderealTime(jd));
-    }
+void Views3DFeeder::feedOrbit(const views::SimulationFrame& frame, bool shown) {
     if (positionField_) {
         const QVector3D position = vector3(frame, *positionField_);
         if (frame.simulationTime < lastTime_) trail_.clear();  // restored or branched back
         if (frame.simulationTime != lastTime_) {
             trail_.append(position);
+            ++trailSinceFed_;
             if (trail_.size() > kMaxTrailPoints) trail_.remove(0, trail_.size() - kMaxTrailPoints);
-            // The line is rebuilt every few points, not at every frame.
-            if (trail_.size() < 16 || trail_.size() % 8 == 0) orbit_->setOrbit(trail_);
         }
         lastTime_ = frame.simulationTime;
-        orbit_->setSpacecraftPosition(position);
+    }
+    if (!shown) {
+        trailSinceFed_ = kMaxTrailPoints;  // the whole trail when it is shown again
+        return;
+    }
+    if (sunDirectionField_) orbit_->setSunDirection(vector3(frame, *sunDirectionField_));
+    if (epoch_ != 0 || positionField_) {
+        const double jd = julianDateUtc(epoch_ + frame.simulationTime);
+        orbit_->setGmst(models::greenwichMeanSiderealTime(jd));
+    }
+    if (positionField_ && !trail_.isEmpty()) {
+        // The line is rebuilt every few points, not at every frame (and at once when reopened).
+        if (trailSinceFed_ > 0 && (trail_.size() < 16 || trailSinceFed_ >= 8)) {
+            orbit_->setOrbit(trail_);
+            trailSinceFed_ = 0;
+        }
+        orbit_->setSpacecraftPosition(trail_.back());
     }
 }
 

@@ -45,6 +45,9 @@ class Views3DFeeder : public QObject {
 
     int trailSize() const { return static_cast<int>(trail_.size()); }
 
+    // Feeds the newest frame again (a view was opened while the run is held).
+    void refresh();
+
   private:
     using Index = std::optional<std::size_t>;
     QVector3D vector3(const views::SimulationFrame& frame, std::size_t field) const;
@@ -67,7 +70,11 @@ class Views3DFeeder : public QObject {
     std::array<Masks, 8> masks_{};
     QList<QVector3D> trail_;
     Nanoseconds lastTime_ = -1;
+    qsizetype trailSinceFed_ = 0;  // trail points the orbit view has not been given
     void feed(const views::SimulationFrame& frame);
+    void feedAttitude(const views::SimulationFrame& frame);
+    // The trail grows whether or not the view is shown; the view is fed only when `shown`.
+    void feedOrbit(const views::SimulationFrame& frame, bool shown);
     void feedLatest();
     QElapsedTimer fed_;
     QTimer trailing_;
