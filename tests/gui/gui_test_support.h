@@ -2,15 +2,19 @@
 // Helpers for the GUI tests: private settings, opening a scenario, reading the kernel's own view
 // of a field on the simulation thread.
 
-#include <QCoreApplication>
 #include <QApplication>
+#include <QCoreApplication>
 #include <QDir>
+#include <QElapsedTimer>
+#include <QEventLoop>
 #include <QMouseEvent>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
+#include <algorithm>
 #include <memory>
 #include <string>
 
@@ -20,6 +24,35 @@
 #include "kernel/simulator.h"
 
 namespace leme::gui::testing {
+
+// The stall measurement: the worst lateness of a 10 ms GUI timer over LEME_STALL_SECONDS (else
+// `defaultMs`) of wall time, on a plain event loop (QTest::qWait sleeps between its rounds and
+// would add its own stalls). `elapsedMs` gets the wall time it took.
+inline qint64 worstTimerLateness(qint64 defaultMs, qint64* elapsedMs = nullptr) {
+    constexpr qint64 kIntervalMs = 10;
+    const qint64 durationMs = qEnvironmentVariableIntValue("LEME_STALL_SECONDS") > 0
+                                  ? qEnvironmentVariableIntValue("LEME_STALL_SECONDS") * 1000
+                                  : defaultMs;
+    QElapsedTimer clock;
+    clock.start();
+    qint64 expected = kIntervalMs;
+    qint64 worst = 0;
+    QTimer probe;
+    probe.setTimerType(Qt::PreciseTimer);
+    probe.setInterval(int(kIntervalMs));
+    QObject::connect(&probe, &QTimer::timeout, [&] {
+        const qint64 now = clock.elapsed();
+        worst = std::max(worst, now - expected);
+        expected = now + kIntervalMs;
+    });
+    probe.start();
+    QEventLoop loop;
+    QTimer::singleShot(int(durationMs), &loop, &QEventLoop::quit);
+    loop.exec();
+    probe.stop();
+    if (elapsedMs) *elapsedMs = clock.elapsed();
+    return worst;
+}
 
 // A mouse event as a user's hand makes it (press, move with the button held, release).
 inline void mouse(QWidget* w, QEvent::Type type, QPointF at, Qt::MouseButtons buttons) {

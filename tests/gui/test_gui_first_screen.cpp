@@ -129,33 +129,14 @@ class FirstScreenTest : public QObject {
             QSKIP("the 3D stall benchmark: LEME_STALL_3D=1");
         window_->worker()->setSpeed(Speed{});
         window_->worker()->run();
-        constexpr qint64 kIntervalMs = 10;
-        const qint64 durationMs = qEnvironmentVariableIntValue("LEME_STALL_SECONDS") > 0
-                                      ? qEnvironmentVariableIntValue("LEME_STALL_SECONDS") * 1000
-                                      : 15000;
-        QElapsedTimer clock;
-        clock.start();
-        qint64 expected = kIntervalMs;
-        qint64 worst = 0;
-        QTimer probe;
-        probe.setTimerType(Qt::PreciseTimer);
-        probe.setInterval(int(kIntervalMs));
-        connect(&probe, &QTimer::timeout, this, [&] {
-            const qint64 now = clock.elapsed();
-            worst = std::max(worst, now - expected);
-            expected = now + kIntervalMs;
-        });
-        probe.start();
-        QEventLoop loop;  // not QTest::qWait, which adds its own sleeps
-        QTimer::singleShot(int(durationMs), &loop, &QEventLoop::quit);
-        loop.exec();
-        probe.stop();
+        qint64 elapsedMs = 0;
+        const qint64 worst = testing::worstTimerLateness(15000, &elapsedMs);
         const Nanoseconds simulated = window_->worker()->frame().simulationTime;
         window_->worker()->hold();
         std::printf(
             "GUI stall with the first screen (3D views open): worst timer lateness %lld ms "
             "over %.1f s wall (AFAP), %s s simulated\n",
-            static_cast<long long>(worst), double(clock.elapsed()) / 1000.0,
+            static_cast<long long>(worst), double(elapsedMs) / 1000.0,
             formatSeconds(simulated).c_str());
         std::fflush(stdout);
         QVERIFY(simulated > 0);

@@ -37,28 +37,8 @@ class StallTest : public QObject {
         window.worker()->setSpeed(Speed{});
         window.worker()->run();
 
-        constexpr qint64 kIntervalMs = 10;
-        const qint64 durationMs = qEnvironmentVariableIntValue("LEME_STALL_SECONDS") > 0
-                                      ? qEnvironmentVariableIntValue("LEME_STALL_SECONDS") * 1000
-                                      : 30000;
-        QElapsedTimer clock;
-        clock.start();
-        qint64 expected = kIntervalMs;
-        qint64 worst = 0;
-        QTimer probe;
-        probe.setTimerType(Qt::PreciseTimer);
-        probe.setInterval(static_cast<int>(kIntervalMs));
-        connect(&probe, &QTimer::timeout, this, [&] {
-            const qint64 now = clock.elapsed();
-            worst = std::max(worst, now - expected);
-            expected = now + kIntervalMs;
-        });
-        probe.start();
-        // A plain event loop: QTest::qWait sleeps between its rounds and would add its own stalls.
-        QEventLoop loop;
-        QTimer::singleShot(static_cast<int>(durationMs), &loop, &QEventLoop::quit);
-        loop.exec();
-        probe.stop();
+        qint64 elapsedMs = 0;
+        const qint64 worst = testing::worstTimerLateness(30000, &elapsedMs);
         const Nanoseconds simulated = window.worker()->frame().simulationTime;
         const auto instants = window.worker()->frame().instants;
         window.worker()->hold();
@@ -66,7 +46,7 @@ class StallTest : public QObject {
         std::printf(
             "GUI stall: worst timer lateness %lld ms over %.1f s wall (AFAP, %s), "
             "%d frames, %s s simulated in %llu instants\n",
-            static_cast<long long>(worst), static_cast<double>(clock.elapsed()) / 1000.0,
+            static_cast<long long>(worst), static_cast<double>(elapsedMs) / 1000.0,
             qPrintable(scenario), frames, formatSeconds(simulated).c_str(),
             static_cast<unsigned long long>(instants));
         std::fflush(stdout);
