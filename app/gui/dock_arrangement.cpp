@@ -46,11 +46,6 @@ DockArrangement DockArrangement::read(const LayoutStore& store) {
     return a;
 }
 
-bool DockArrangement::isEmpty() const {
-    return !maximized && left.isEmpty() && right.isEmpty() && top.isEmpty() && bottom.isEmpty() &&
-           tabbed.isEmpty();
-}
-
 QStringList DockArrangement::apply(QMainWindow& window) const {
     QStringList problems;
     if (maximized) {

@@ -33,9 +33,8 @@ struct DockArrangement {
     QStringList tabbed;  // "Dock>Beside": Dock becomes a tab of Beside, once the areas are placed
     double leftShare = 0, rightShare = 0, topShare = 0, bottomShare = 0;
 
-    // Empty (nothing to arrange) when the store has no [arrangement].
+    // Nothing to arrange when the store has no [arrangement].
     static DockArrangement read(const LayoutStore& store);
-    bool isEmpty() const;
     // Places the docks; returns what could not be done (an unknown dock), one line each.
     QStringList apply(QMainWindow& window) const;
 };
