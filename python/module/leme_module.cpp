@@ -125,8 +125,23 @@ class PySimulator {
         });
     }
 
-    void run(double until) { check(sim_->run(toNanoseconds(until))); }
-    void step() { check(sim_->step()); }
+    // Without the GIL while instants run: a script model on a worker thread takes it itself.
+    void run(double until) {
+        Result r;
+        {
+            py::gil_scoped_release released;
+            r = sim_->run(toNanoseconds(until));
+        }
+        check(r);
+    }
+    void step() {
+        Result r;
+        {
+            py::gil_scoped_release released;
+            r = sim_->step();
+        }
+        check(r);
+    }
     double time() const { return nanosecondsToSeconds(sim_->simulationTime()); }
 
     py::object get(const std::string& path) const {
