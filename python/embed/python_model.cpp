@@ -377,7 +377,10 @@ Result PythonModel::reloadCode(const std::string& expectedHash, std::string& loa
                 ": the new code declares other fields or entry points; they are fixed while the "
                 "scenario runs (build it again to change them)";
     } else if (loaded) {
-        // The script's private state carries over through its persist hook.
+        // The script's private state carries over through its persist hook. The hooks may write
+        // the fields: a refused reload puts them back, so nothing of it is half-applied.
+        StateWriter before;
+        for (const auto& field : fields()) field->storeState(before);
         try {
             if (py::hasattr(module_->module, "persist") && py::hasattr(fresh->module, "restore")) {
                 fresh->module.attr("restore")(fieldsObject_,
@@ -385,6 +388,8 @@ Result PythonModel::reloadCode(const std::string& expectedHash, std::string& loa
             }
         } catch (py::error_already_set& e) {
             error = describeError(e, scriptPath_);
+            StateReader reader(before.bytes().data(), before.bytes().size());
+            for (const auto& field : fields()) field->restoreState(reader);
         }
     }
     if (!error.empty()) {

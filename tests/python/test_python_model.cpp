@@ -213,6 +213,26 @@ TEST_F(PythonModelTest, ARaisingReloadHoldsWithTheTracebackAndGoesBackToThePrevi
     EXPECT_NEAR(value(*sim, "Spring.PyOsc_Y_Position"), std::cos(10.0), 1e-9);
 }
 
+// A restore hook that writes a field and then raises: the reload is refused and the field is as
+// it was, so nothing of the refused reload is left in the state (a replay would not explain it).
+TEST_F(PythonModelTest, ARefusedReloadLeavesTheFieldsAsTheyWere) {
+    auto sim = load();
+    ASSERT_TRUE(sim->run(at(1.0)));
+    const double before = value(*sim, "Spring.PyOsc_Y_Position");
+    std::string failing = kOscillator;
+    const std::string hook = "    steps, last = state[\"steps\"], state[\"last\"]";
+    failing.replace(failing.find(hook), hook.size(),
+                    "    f.PyOsc_Y_Position = 123.0\n    raise RuntimeError(\"restore failed\")");
+    folder.write("oscillator.py", failing);
+    std::string loadedHash;
+    auto* model = sim->findModel("Spring");
+    ASSERT_NE(model, nullptr);
+    const Result r = model->reloadCode("", loadedHash);
+    ASSERT_FALSE(r);
+    EXPECT_NE(r.message.find("restore failed"), std::string::npos) << r.message;
+    EXPECT_EQ(value(*sim, "Spring.PyOsc_Y_Position"), before);  // the same bits
+}
+
 // A replayed reload names the code it ran: other code in the file is refused, naming both.
 TEST_F(PythonModelTest, AReplayedReloadRefusesOtherCode) {
     auto sim = load();
