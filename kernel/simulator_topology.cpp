@@ -254,7 +254,7 @@ Result Simulator::findTaskNamed(const std::string& name, const Task*& task) cons
             }
             if (!task) {
                 return Result::failure("model " + name +
-                                       " has no task of its own; name the task to reschedule");
+                                       " has no task of its own; name the task that runs it");
             }
         } else {
             return Result::failure("unknown task " + name);
