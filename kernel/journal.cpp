@@ -182,8 +182,8 @@ bool parseSteeringArguments(SteeringAction action, std::string_view text, Steeri
             if (!offsetText.empty()) {
                 auto offset = parseSeconds(offsetText);
                 if (!offset || *offset < 0) {
-                    return fail(offsetColumn, "expected an offset in seconds >= 0, got \"" +
-                                                  offsetText + "\"");
+                    return fail(offsetColumn,
+                                "expected an offset in seconds >= 0, got \"" + offsetText + "\"");
                 }
                 command.offset = *offset;
             }

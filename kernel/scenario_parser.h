@@ -80,7 +80,7 @@ struct ScenarioStatement {
     // rule line (its text; `where` of each token points at the rule).
     std::vector<Token> tokens;
     std::vector<DescriptionLine> description;  // Model: indented lines that are not FIELD = VALUE
-    Literal value;  // Set/Force
+    Literal value;                             // Set/Force
     SourceLocation valueWhere;
     // Schedule
     Nanoseconds period = 0;

@@ -12,13 +12,13 @@
 #include <condition_variable>
 #include <deque>
 #include <functional>
-#include <variant>
 #include <future>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "kernel/breakpoint.h"
@@ -92,7 +92,7 @@ class Simulator {
     std::vector<const Field*> directSources(const Field& field) const;
     // Everything `field` affects, directly or through links, in breadth-first order.
     std::vector<const Field*> affectedBy(const Field& field) const;
-    void connect();     // models' Connect
+    void connect();  // models' Connect
     // The Scheduler service's fields (kernel/scheduler_service.h), one set per task named: while
     // building, like a model. Throws if a model already has its name.
     void addSchedulerService(std::vector<std::string> taskNames);
@@ -230,7 +230,7 @@ class Simulator {
 
     std::vector<std::unique_ptr<Model>> models_;
     std::map<std::string, Model*> modelIndex_;
-    std::vector<Model*> allModels_;  // parents before children, in declaration order
+    std::vector<Model*> allModels_;   // parents before children, in declaration order
     std::vector<Model*> reloadable_;  // models with code that can change while running
     class SchedulerService* schedulerService_ = nullptr;
     std::vector<Field*> fields_;
@@ -238,7 +238,7 @@ class Simulator {
     std::map<std::string, EntryPoint*> entryIndex_;
     std::vector<FieldLink> links_;
     std::vector<std::string> scenarioLinks_;  // the links as the scenario made them (identity)
-    bool linksFrozen_ = false;   // set at Initialise: later links are steering
+    bool linksFrozen_ = false;                // set at Initialise: later links are steering
     std::uint64_t linksRevision_ = 0;
     std::vector<std::pair<const Field*, const Field*>> declaredEdges_;  // source -> output
 

@@ -85,7 +85,8 @@ bool parseAdapterSpec(const std::vector<std::string>& words, AdapterSpec& spec,
         }
         if (key == "noise") {
             // noise MEAN STD [seed N]
-            if (i + 2 >= words.size()) return fail(i, "noise needs a mean and a standard deviation");
+            if (i + 2 >= words.size())
+                return fail(i, "noise needs a mean and a standard deviation");
             if (!toDouble(words[i + 1], spec.noiseMean)) {
                 return fail(i + 1, "noise mean: expected a number, got \"" + words[i + 1] + "\"");
             }
@@ -162,14 +163,14 @@ SteeringAdapter::Transfer SteeringAdapter::transfer(const Literal& input) const 
             break;
         }
         x = x * spec_.scale + spec_.bias;
-        if (spec_.noise) x += spec_.noiseMean + spec_.noiseStd * normalDraw(spec_.noiseSeed,
-                                                                            noiseDraws_ + k);
+        if (spec_.noise)
+            x += spec_.noiseMean + spec_.noiseStd * normalDraw(spec_.noiseSeed, noiseDraws_ + k);
         const double unclamped = x;
         if (spec_.min) x = std::max(x, *spec_.min);
         if (spec_.max) x = std::min(x, *spec_.max);
         if (x != unclamped) {
-            clamped += (clamped.empty() ? "" : ", ") + formatDouble(unclamped) + " -> " +
-                       formatDouble(x);
+            clamped +=
+                (clamped.empty() ? "" : ", ") + formatDouble(unclamped) + " -> " + formatDouble(x);
         }
         numbers.push_back(x);
         item = formatDouble(x);

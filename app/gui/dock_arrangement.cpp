@@ -13,14 +13,7 @@ namespace leme::gui {
 namespace {
 
 QStringList names(const LayoutStore& store, const QString& key) {
-    // QSettings reads "a, b, c" as a list already; a single name comes as a string.
-    const QVariant value = store.value(QStringLiteral("arrangement/") + key);
-    QStringList list = value.typeId() == QMetaType::QStringList
-                           ? value.toStringList()
-                           : value.toString().split(QLatin1Char(','), Qt::SkipEmptyParts);
-    for (QString& name : list) name = name.trimmed();
-    list.removeAll(QString());
-    return list;
+    return LayoutStore::textList(store.value(QStringLiteral("arrangement/") + key));
 }
 
 double share(const LayoutStore& store, const QString& key) {

@@ -98,4 +98,13 @@ void LayoutStore::forgetUserLayout() const {
     if (isOpen()) QSettings().remove(userGroup().chopped(1));
 }
 
+QStringList LayoutStore::textList(const QVariant& value) {
+    QStringList list = value.typeId() == QMetaType::QStringList
+                           ? value.toStringList()
+                           : value.toString().split(QLatin1Char(','), Qt::SkipEmptyParts);
+    for (QString& item : list) item = item.trimmed();
+    list.removeAll(QString());
+    return list;
+}
+
 }  // namespace leme::gui

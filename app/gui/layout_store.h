@@ -9,6 +9,7 @@
 
 #include <QList>
 #include <QString>
+#include <QStringList>
 #include <QVariant>
 #include <QVariantMap>
 
@@ -27,6 +28,8 @@ class LayoutStore {
     // values read as text in workbench.ini. Values come back as text (QVariant converts).
     QList<QVariantMap> records(const QString& key) const;
     void setRecords(const QString& key, const QList<QVariantMap>& records) const;
+    // A list written by hand as "a, b, c": QSettings reads it as a list, one item as a string.
+    static QStringList textList(const QVariant& value);
     // The scenario's default file (it may not exist).
     QString defaultFile() const;
     // Writes every key of the user's layout into the scenario's default file.

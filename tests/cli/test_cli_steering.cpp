@@ -91,8 +91,8 @@ TEST(CliSteering, AnEclipseForcedFalseGivesFullSunlightInTheUmbra) {
     ASSERT_EQ(finals(dark.out)["SunIrradiance.SunIrr_Y_Irradiance"], std::vector<double>{0.0});
 
     const fs::path j = journalFile("eclipse.jnl", "0 force Eclipse.Eclipse_Y_Status false\n");
-    for (const std::string& how : {std::string(" --force Eclipse.Eclipse_Y_Status=false"),
-                                   " --journal " + j.string()}) {
+    for (const std::string& how :
+         {std::string(" --force Eclipse.Eclipse_Y_Status=false"), " --journal " + j.string()}) {
         const CliResult lit = cli("run " + kScenario + " --until 3000" + how + fields);
         ASSERT_EQ(lit.exitCode, 0) << lit.err;
         auto v = finals(lit.out);
@@ -125,7 +125,8 @@ TEST(CliSteering, AForcedSensorCurrentChangesTheSunDetermination) {
         auto v = finals(forced.out);
         EXPECT_EQ(v["CSSAsbShadow.CSS_Y_Currents"][0], 0.9) << how;
         EXPECT_EQ(v["SunDet.SunDet_U_Currents"][0], 0.9) << how;
-        EXPECT_NE(v["SunDet.SunDet_Y_SunVector_B"], finals(nominal.out)["SunDet.SunDet_Y_SunVector_B"]);
+        EXPECT_NE(v["SunDet.SunDet_Y_SunVector_B"],
+                  finals(nominal.out)["SunDet.SunDet_Y_SunVector_B"]);
     }
 }
 
@@ -136,7 +137,7 @@ TEST(CliSteering, DepsListsWhatAFieldAffectsThroughLinks) {
     auto has = [&](const std::string& path) {
         return std::find(affected.begin(), affected.end(), path) != affected.end();
     };
-    EXPECT_TRUE(has("Sun.Sun_Y_Direction_J"));           // same model
+    EXPECT_TRUE(has("Sun.Sun_Y_Direction_J"));            // same model
     EXPECT_TRUE(has("Eclipse.Eclipse_U_SunPosition_J"));  // a link
     EXPECT_TRUE(has("CSSAsbShadow.CSS_Y_Currents"));      // downstream
     EXPECT_TRUE(has("SunDet.SunDet_Y_SunVector_B"));
@@ -157,15 +158,16 @@ TEST(CliSteering, DescribeTellsEverythingAboutOneField) {
     EXPECT_EQ(alone.exitCode, 0) << alone.err;
     EXPECT_EQ(alone.out, r.out);
     const CliResult linked = cli("describe " + kScenario + " SunDet.SunDet_U_Currents");
-    EXPECT_NE(linked.out.find("link in      CSSAsbShadow.CSS_Y_Currents -> SunDet.SunDet_U_Currents"),
-              std::string::npos)
+    EXPECT_NE(
+        linked.out.find("link in      CSSAsbShadow.CSS_Y_Currents -> SunDet.SunDet_U_Currents"),
+        std::string::npos)
         << linked.out;
 }
 
 TEST(CliSteering, SteeringOptionsApplyInTheOrderGiven) {
     // A set on a forced field is refused (design.md), so the order decides.
-    const CliResult refused = cli("run " + kScenario +
-                                  " --until 0 --force Sun.Sun_Y_Distance=3 --set Sun.Sun_Y_Distance=1");
+    const CliResult refused = cli(
+        "run " + kScenario + " --until 0 --force Sun.Sun_Y_Distance=3 --set Sun.Sun_Y_Distance=1");
     EXPECT_EQ(refused.exitCode, 2);
     EXPECT_NE(refused.err.find("is forced"), std::string::npos) << refused.err;
     const CliResult ok = cli("run " + kScenario +
@@ -180,7 +182,8 @@ TEST(CliSteering, LinkUnlinkAndRescheduleFromTheCommandLineAreJournaled) {
     const CliResult r = cli("run " + kScenario +
                             " --until 1 --unlink SunDet.SunDet_U_Currents"
                             " --link 'CSSAsbShadow.CSS_Y_Currents -> SunDet.SunDet_U_Currents'"
-                            " --reschedule 'Dynamics 0.5' --write-journal " + written.string());
+                            " --reschedule 'Dynamics 0.5' --write-journal " +
+                            written.string());
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const auto journal = lines(readFile(written));
     ASSERT_EQ(journal.size(), 4u) << readFile(written);
@@ -203,7 +206,9 @@ TEST(CliSteering, AJournalIsCheckedWholeAndEveryErrorHasItsColumn) {
     EXPECT_NE(r.err.find("bad.jnl:2:9: error: Sun.Sun_Y_Distance is forced"), std::string::npos)
         << r.err;
     EXPECT_NE(r.err.find("bad.jnl:3:9: error: unknown field Nope.X"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("bad.jnl:4:35: error: SCDynamics.SCDyn_P_Solver: \"Foo\" is not one"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("bad.jnl:4:35: error: SCDynamics.SCDyn_P_Solver: \"Foo\" is not one"),
+              std::string::npos)
+        << r.err;
     EXPECT_NE(r.err.find("3 errors; nothing was run"), std::string::npos) << r.err;
 }
 

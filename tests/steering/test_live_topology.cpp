@@ -64,7 +64,8 @@ TEST(LiveTopology, JournalReadsAndWritesTheNewCommands) {
 TEST(LiveTopology, WideWordsInAJournalLineStillReadBack) {
     JournalEntry entry;
     entry.time = 12345'678901'000;  // 12345.678901 s: ten characters or more
-    entry.command = SteeringCommand{SteeringAction::Link, "Bb.Some_Long_Input_Field_Name_Here[2]", {}};
+    entry.command =
+        SteeringCommand{SteeringAction::Link, "Bb.Some_Long_Input_Field_Name_Here[2]", {}};
     entry.command.source = "Aa.Some_Long_Output_Field_Name_Here[1]";
     std::vector<JournalEntry> back;
     std::string error;

@@ -106,7 +106,8 @@ void BindingManager::restore() {
 
 void BindingManager::restoreDockState() {
     // Layouts saved before the window's state held the binding docks kept them apart.
-    const QByteArray state = LayoutStore(scenario_).value(QStringLiteral("bindings/state")).toByteArray();
+    const QByteArray state =
+        LayoutStore(scenario_).value(QStringLiteral("bindings/state")).toByteArray();
     if (!docks_.empty() && !state.isEmpty()) window_.restoreState(state);
     for (QDockWidget* dock : docks_) dock->show();
 }

@@ -55,13 +55,7 @@ void PlotsFeature::restoreLayout(const LayoutStore& store) {
     }
     QVariantList lists;
     for (const QVariantMap& record : records) {
-        // One field reads back as a string, several as a list.
-        const QVariant fields = record.value(kFieldsKey);
-        QStringList paths = fields.typeId() == QMetaType::QStringList
-                                ? fields.toStringList()
-                                : fields.toString().split(QLatin1Char(','), Qt::SkipEmptyParts);
-        for (QString& path : paths) path = path.trimmed();
-        lists << paths;
+        lists << LayoutStore::textList(record.value(kFieldsKey));
     }
     docks_->restoreFieldLists(lists);
 }

@@ -1,5 +1,6 @@
-// Sun pointing (thesis 6.6, 6.7) on scenarios/case-studies/04-sun-pointing: determination accuracy, convergence
-// from random attitudes, the torque limit, and the loss and recovery of two sensors (6.7.3).
+// Sun pointing (thesis 6.6, 6.7) on scenarios/case-studies/04-sun-pointing: determination accuracy,
+// convergence from random attitudes, the torque limit, and the loss and recovery of two sensors
+// (6.7.3).
 
 #include <gtest/gtest.h>
 
