@@ -3,6 +3,11 @@
 #include <QThread>
 #include <chrono>
 
+#ifdef __linux__
+#include <sys/resource.h>
+#include <unistd.h>
+#endif
+
 #include "kernel/scenario_loader.h"
 #include "models/register_models.h"
 
@@ -10,6 +15,17 @@ namespace leme::gui {
 
 namespace {
 constexpr int kFrameIntervalMs = 16;  // at most ~60 frames a second reach the GUI
+
+// The simulation gives way to the GUI thread: at AFAP it wants a whole core, and on a busy
+// machine the scheduler would otherwise share the cores evenly and let the GUI wait (100 ms
+// with one other busy process on two cores, test_gui_stall). Linux keeps a nice value per
+// thread, and the threads this one creates (the task threads) inherit it.
+void yieldToTheGui() {
+#ifdef __linux__
+    constexpr int kSimulationNice = 10;
+    setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), kSimulationNice);
+#endif
+}
 }
 
 SimulationWorker::SimulationWorker(QObject* parent) : QObject(parent) {
@@ -34,6 +50,7 @@ void SimulationWorker::open(const QString& scenario) {
 }
 
 void SimulationWorker::threadBody(const QString& scenario, int generation) {
+    yieldToTheGui();
     LoadedScenario loaded = loadScenario(scenario.toStdString(), registry_);
     QStringList errors;
     for (const auto& e : loaded.errors) errors << QString::fromStdString(e);

@@ -74,6 +74,7 @@ void PlotPanel::setFrameLayout(const views::FrameLayout* layout) {
     paths_.clear();
     layout_ = layout;
     empty_ = true;
+    axesFitted_ = false;
     lastSerial_ = 0;
     lastTime_ = 0.0;
 }
@@ -128,6 +129,7 @@ bool PlotPanel::addField(const QString& path) {
     }
     paths_ << path;
     chart_->setTitle(QString());
+    axesFitted_ = false;
     fitAxes();
     return true;
 }
@@ -145,9 +147,18 @@ void PlotPanel::widenRange(double t, double v) {
 
 void PlotPanel::fitAxes() {
     if (!following_ || empty_) return;
-    timeAxis_->setRange(firstTime_, std::max(lastTime_, firstTime_ + 1e-6));
-    const double margin = std::max(1e-9, (maxValue_ - minValue_) * 0.05);
-    valueAxis_->setRange(minValue_ - margin, maxValue_ + margin);
+    // The axes move only when the data leaves them, and then with room to grow: every range
+    // change makes the chart recompute every series, which at AFAP was most of the GUI
+    // thread's time (test_gui_stall).
+    if (!axesFitted_ || firstTime_ < timeAxis_->min() || lastTime_ > timeAxis_->max()) {
+        const double span = std::max(lastTime_ - firstTime_, 1e-6);
+        timeAxis_->setRange(firstTime_, firstTime_ + span * kTimeHeadroom);
+    }
+    if (!axesFitted_ || minValue_ < valueAxis_->min() || maxValue_ > valueAxis_->max()) {
+        const double margin = std::max(1e-9, (maxValue_ - minValue_) * 0.05);
+        valueAxis_->setRange(minValue_ - margin, maxValue_ + margin);
+    }
+    axesFitted_ = true;
 }
 
 void PlotPanel::showFrame(const views::SimulationFrame& frame) {
@@ -197,11 +208,13 @@ void PlotPanel::clearSeries() {
         s.pending.clear();
     }
     empty_ = true;
+    axesFitted_ = false;
     lastTime_ = 0.0;
 }
 
 void PlotPanel::setFollowing(bool following) {
     following_ = following;
+    axesFitted_ = false;
     if (follow_->isChecked() != following) follow_->setChecked(following);
     fitAxes();
 }

@@ -33,9 +33,11 @@ class PlotChartView;
 class PlotPanel : public QWidget {
     Q_OBJECT
   public:
-    // Per series; beyond it every second point goes, so a plot shows the whole run.
-    static constexpr int kMaxPoints = 4000;
-    static constexpr int kFlushMs = 200;  // the chart takes the new points this often
+    // Per series; beyond it every second point goes, so a plot shows the whole run (a plot is a
+    // few hundred pixels wide: more points cost redraw time and show nothing more).
+    static constexpr int kMaxPoints = 1000;
+    static constexpr int kFlushMs = 200;           // the chart takes the new points this often
+    static constexpr double kTimeHeadroom = 1.25;  // a followed time axis ends this far ahead
 
     explicit PlotPanel(const FieldHistory* history = nullptr, QWidget* parent = nullptr);
 
@@ -104,6 +106,7 @@ class PlotPanel : public QWidget {
     QElapsedTimer flushed_;
     QTimer trailing_;  // the last points of a burst are flushed too
     bool following_ = true;
+    bool axesFitted_ = false;  // false: the next fit sets both axes to the data
 };
 
 }  // namespace leme::gui::plots
