@@ -14,6 +14,9 @@ LEME_PACKAGES=(
   xvfb xauth
   python3 python3-matplotlib
   python3-dev pybind11-dev python3-numpy python3-pytest
+  qt6-websockets-dev libqrencode-dev chromium chromium-driver python3-selenium
+  libopenmpi-dev openmpi-bin libhdf5-dev python3-h5py
+  clang
 )
 
 missing=()

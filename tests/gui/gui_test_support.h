@@ -15,6 +15,8 @@
 #include <QTest>
 #include <QTimer>
 #include <algorithm>
+#include <cstdio>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -106,4 +108,55 @@ inline QString kernelValue(SimulationWorker& worker, const std::string& path,
     return QString::fromStdString(*text);
 }
 
+// An application that times every event the GUI thread dispatches, so a stall measurement that
+// fails says what was slow (LEME_TIMED_TEST_MAIN instead of QTEST_MAIN).
+class TimedApplication : public QApplication {
+  public:
+    using QApplication::QApplication;
+    bool notify(QObject* receiver, QEvent* event) override {
+        // Taken before: the receiver may be gone after (a deferred delete).
+        const QMetaObject* meta = receiver->metaObject();
+        const QMetaObject* parentMeta =
+            receiver->parent() ? receiver->parent()->metaObject() : nullptr;
+        const int type = event->type();
+        QElapsedTimer clock;
+        clock.start();
+        const bool result = QApplication::notify(receiver, event);
+        const qint64 ms = clock.elapsed();
+        if (ms >= kSlowMs) {
+            std::string key = std::string(meta->className());
+            if (parentMeta) key += std::string(" in ") + parentMeta->className();
+            key += " event " + std::to_string(type);
+            Slow& slow = slowest_[key];
+            slow.worstMs = std::max(slow.worstMs, ms);
+            ++slow.count;
+        }
+        return result;
+    }
+
+    void printSlowest() const {
+        for (const auto& [key, slow] : slowest_)
+            std::printf("slow GUI event: %s, worst %lld ms, %d times >= %lld ms\n", key.c_str(),
+                        static_cast<long long>(slow.worstMs), slow.count,
+                        static_cast<long long>(kSlowMs));
+    }
+
+  private:
+    static constexpr qint64 kSlowMs = 8;
+    struct Slow {
+        qint64 worstMs = 0;
+        int count = 0;
+    };
+    std::map<std::string, Slow> slowest_;
+};
+
 }  // namespace leme::gui::testing
+
+#define LEME_TIMED_TEST_MAIN(TestObject)                      \
+    int main(int argc, char** argv) {                         \
+        leme::gui::testing::TimedApplication app(argc, argv); \
+        TestObject test;                                      \
+        const int failures = QTest::qExec(&test, argc, argv); \
+        app.printSlowest();                                   \
+        return failures;                                      \
+    }

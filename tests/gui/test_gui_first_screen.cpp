@@ -5,9 +5,10 @@
 // error, the event log docked. Runs on xcb under its own xvfb-run (1920 x 1080): the offscreen
 // platform has no OpenGL.
 // With LEME_STALL_3D=1 it is also the stall benchmark with all of it open and fed: a 10 ms GUI
-// timer's worst lateness over an AFAP run, printed and checked against 50 ms. Not in CI: on
-// this GPU-less machine it is 170-290 ms today, because Qt 6's Qt3DWindow renders on the GUI
-// thread and Mesa draws each frame in software (docs/views.md, issue 14).
+// timer's worst lateness over an AFAP run, printed and checked against 50 ms, with the slowest
+// GUI events listed. Not in CI: on this GPU-less machine it is 120-290 ms today, because Qt 6's
+// Qt3DWindow renders on the GUI thread and Mesa draws each frame in software, even without
+// multisampling (docs/views.md, issue 14).
 
 #include <QDir>
 #include <QDockWidget>
@@ -148,5 +149,5 @@ class FirstScreenTest : public QObject {
     std::unique_ptr<MainWindow> window_;
 };
 
-QTEST_MAIN(FirstScreenTest)
+LEME_TIMED_TEST_MAIN(FirstScreenTest)
 #include "test_gui_first_screen.moc"

@@ -8,8 +8,6 @@
 #include <QEventLoop>
 #include <QTimer>
 #include <cstdio>
-#include <map>
-#include <string>
 
 #include "gui_test_support.h"
 #include "views/simulation_frame.h"
@@ -61,47 +59,5 @@ class StallTest : public QObject {
     QTemporaryDir settingsDir_;
 };
 
-// Times every event the GUI thread dispatches, so a failing run says what was slow.
-class TimedApplication : public QApplication {
-  public:
-    using QApplication::QApplication;
-    bool notify(QObject* receiver, QEvent* event) override {
-        // Taken before: the receiver may be gone after (a deferred delete).
-        const QMetaObject* meta = receiver->metaObject();
-        const QMetaObject* parentMeta =
-            receiver->parent() ? receiver->parent()->metaObject() : nullptr;
-        const int type = event->type();
-        QElapsedTimer clock;
-        clock.start();
-        const bool result = QApplication::notify(receiver, event);
-        const qint64 ms = clock.elapsed();
-        if (ms >= kSlowMs) {
-            std::string key = std::string(meta->className());
-            if (parentMeta) key += std::string(" in ") + parentMeta->className();
-            key += " event " + std::to_string(type);
-            Slow& slow = slowest[key];
-            slow.worstMs = std::max(slow.worstMs, ms);
-            ++slow.count;
-        }
-        return result;
-    }
-
-    static constexpr qint64 kSlowMs = 8;
-    struct Slow {
-        qint64 worstMs = 0;
-        int count = 0;
-    };
-    std::map<std::string, Slow> slowest;
-};
-
-int main(int argc, char** argv) {
-    TimedApplication app(argc, argv);
-    StallTest test;
-    const int failures = QTest::qExec(&test, argc, argv);
-    for (const auto& [key, slow] : app.slowest)
-        std::printf("slow GUI event: %s, worst %lld ms, %d times >= %lld ms\n", key.c_str(),
-                    static_cast<long long>(slow.worstMs), slow.count,
-                    static_cast<long long>(TimedApplication::kSlowMs));
-    return failures;
-}
+LEME_TIMED_TEST_MAIN(StallTest)
 #include "test_gui_stall.moc"

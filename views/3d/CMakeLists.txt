@@ -10,6 +10,7 @@ add_library(leme_views3d STATIC
   attitude_view.cpp
   earth_sphere_geometry.cpp
   mesh_loader.cpp
+  opengl_renderer.cpp
   orbit_tube_geometry.cpp
   orbit_view.cpp
   panel_editor.cpp

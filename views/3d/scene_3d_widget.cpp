@@ -5,6 +5,7 @@
 #include <QFileDialog>
 #include <QLabel>
 #include <QMatrix4x4>
+#include <QSurfaceFormat>
 #include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
@@ -26,6 +27,7 @@
 #include <algorithm>
 #include <memory>
 
+#include "views/3d/opengl_renderer.h"
 #include "views/3d/unlit_material.h"
 
 namespace leme::views {
@@ -37,7 +39,16 @@ namespace {
 // the user chose one. Qt3DWindow reads this when it is constructed.
 Qt3DExtras::Qt3DWindow* makeWindow() {
     if (!qEnvironmentVariableIsSet("QT3D_RENDERER")) qputenv("QT3D_RENDERER", "opengl");
-    return new Qt3DExtras::Qt3DWindow;
+    auto* window = new Qt3DExtras::Qt3DWindow;
+    // Qt3DWindow asks for 4x multisampling. Mesa's software rasterizer (no GPU) pays for it on
+    // every pixel of every frame, and Qt 6.4 renders on the GUI thread: there the edges stay
+    // aliased so the GUI stays responsive. A GPU keeps the multisampling.
+    if (openGLIsSoftware()) {
+        QSurfaceFormat format = window->format();
+        format.setSamples(0);
+        window->setFormat(format);
+    }
+    return window;
 }
 
 }  // namespace

@@ -1,0 +1,34 @@
+#include "views/3d/opengl_renderer.h"
+
+#include <QByteArray>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
+
+namespace leme::views {
+
+namespace {
+
+bool askTheDriver() {
+    QOpenGLContext context;
+    if (!context.create()) return false;
+    QOffscreenSurface surface;
+    surface.setFormat(context.format());
+    surface.create();
+    if (!surface.isValid() || !context.makeCurrent(&surface)) return false;
+    const auto* name = context.functions()->glGetString(GL_RENDERER);
+    const QByteArray renderer =
+        name ? QByteArray(reinterpret_cast<const char*>(name)).toLower() : QByteArray();
+    context.doneCurrent();
+    return renderer.contains("llvmpipe") || renderer.contains("softpipe") ||
+           renderer.contains("software");
+}
+
+}  // namespace
+
+bool openGLIsSoftware() {
+    static const bool software = askTheDriver();
+    return software;
+}
+
+}  // namespace leme::views
