@@ -89,6 +89,10 @@ class Model : public ForcingListener {
     virtual Result reloadCode(const std::string& /*expectedHash*/, std::string& /*loadedHash*/) {
         return Result::failure(path() + " has no code to reload (a script model has)");
     }
+    // The content hash of the code the scenario loaded (a script's; empty for a compiled
+    // model). Part of the scenario's identity: a session or snapshot recorded with other code
+    // is refused rather than replayed with code that never ran in it.
+    virtual std::string scenarioCodeHash() const { return {}; }
 
     // Kernel side: runs before each of this model's entry points. Copies the incoming links and
     // re-applies forced inputs and parameters (thesis Fig 5.9).

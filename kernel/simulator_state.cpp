@@ -49,6 +49,11 @@ std::vector<JournalEntry> readJournalEntries(StateReader& reader) {
 std::uint64_t Simulator::identity() const {
     Fingerprint f;
     for (const Model* m : allModels_) f.add(m->path() + ":" + m->typeName());
+    for (const Model* m : allModels_) {
+        if (const std::string code = m->scenarioCodeHash(); !code.empty()) {
+            f.add("code " + m->path() + " " + code);
+        }
+    }
     for (const Field* field : fields_) {
         f.add(field->path() + ":" + fieldTypeName(field->type(), field->count()));
     }

@@ -225,7 +225,7 @@ std::vector<DescriptionError> PythonModel::preview(
         slots_.push_back(std::move(s));
     }
     fieldsObject_ = py::cast(FieldsAccess{this});
-    loadedHash_ = loaded->hash;
+    loadedHash_ = scenarioHash_ = loaded->hash;
     codeHashField_.assign(loadedHash_);
     module_ = std::move(loaded);
     noteFileState(loadedHash_);

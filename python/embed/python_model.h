@@ -60,6 +60,7 @@ class PythonModel : public Model, public ScenarioDescribed {
     bool canReloadCode() const override { return module_ != nullptr; }
     Result reloadCode(const std::string& expectedHash, std::string& loadedHash) override;
     bool codeChanged() override;
+    std::string scenarioCodeHash() const override { return scenarioHash_; }
 
     const std::string& scriptPath() const { return scriptPath_; }
     const std::string& codeHash() const { return loadedHash_; }
@@ -84,6 +85,7 @@ class PythonModel : public Model, public ScenarioDescribed {
     bool running_ = false;         // after Initialise: the script is fixed
     std::string scriptPath_;       // resolved against the scenario file's folder
     std::string loadedHash_;
+    std::string scenarioHash_;  // the code loaded with the scenario, before any reload
     ScriptDeclaration declaration_;
     std::vector<std::unique_ptr<ScriptSlot>> slots_;
     std::unordered_map<std::string, ScriptSlot*> slotIndex_;

@@ -8,6 +8,7 @@
 #include "kernel/journal.h"
 #include "kernel/literal.h"
 #include "kernel/persist.h"
+#include "kernel/snapshot_file.h"
 #include "tests/python/script_rig.h"
 
 namespace leme::testing {
@@ -250,6 +251,28 @@ TEST_F(PythonModelTest, AReplayedReloadRefusesOtherCode) {
     EXPECT_NE(r.message.find(hash), std::string::npos) << r.message;
     EXPECT_NE(r.message.find("0123456789abcdef"), std::string::npos) << r.message;
     EXPECT_FALSE(sim->execute({SteeringAction::Reload, "Sensor", {}}));  // a C++ model
+}
+
+// The code the scenario loaded is part of its identity: a snapshot (or a session) recorded with
+// other code is refused, not restored into code that never ran in it. A reload while running is
+// steering, journaled with its hash: the identity stays the scenario's.
+TEST_F(PythonModelTest, TheScenarioCodeIsPartOfTheIdentity) {
+    auto original = load();
+    const std::uint64_t identity = original->identity();
+    ASSERT_TRUE(original->run(at(1.0)));
+    const std::vector<std::byte> snapshot = encodeSnapshot(*original);
+
+    folder.write("oscillator.py", std::string(kOscillator) + "# an edit: other code\n");
+    auto edited = load();
+    EXPECT_NE(edited->identity(), identity);
+    const Result refused = restoreSnapshot(*edited, snapshot, "before.lsnap");
+    ASSERT_FALSE(refused);
+    EXPECT_NE(refused.message.find("snapshot of another scenario"), std::string::npos)
+        << refused.message;
+
+    ASSERT_TRUE(original->execute({SteeringAction::Reload, "Spring", {}}));
+    ASSERT_TRUE(original->run(at(2.0)));
+    EXPECT_EQ(original->identity(), identity);
 }
 
 // Declaration errors name the scenario line and the script's file and line.
