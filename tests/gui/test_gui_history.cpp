@@ -71,9 +71,15 @@ class HistoryTest : public QObject {
         QTRY_COMPARE(sessions->mode(), Mode::Recording);
         QVERIFY(runTo(worker, 5.0));
 
-        // Playback of the root: the recorded values, where the closed form puts them.
+        // Playback of the root: the recorded values, where the closed form puts them. Opening
+        // the node is work the user waits for: it is announced (a progress dialog after 1 s)
+        // and its end too.
+        QSignalSpy working(sessions, &SessionController::working);
+        QSignalSpy done(sessions, &SessionController::workDone);
         sessions->select(QStringLiteral("0"));
+        QCOMPARE(working.count(), 1);
         QTRY_COMPARE(sessions->mode(), Mode::Playback);
+        QCOMPARE(done.count(), 1);
         QCOMPARE(sessions->firstTime(), 0);
         QCOMPARE(sessions->lastTime(), seconds(5.0));
         QVERIFY(!window.runHoldAction()->isEnabled());  // recorded values are not run from

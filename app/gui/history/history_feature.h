@@ -2,7 +2,11 @@
 // The history tree as a workbench feature (issue 5): the session controller (record, open, play
 // back, branch) and its dock tabbed with the plots. The window drives it from the File menu.
 
+#include <QPointer>
+
 #include "app/gui/workbench_feature.h"
+
+class QProgressDialog;
 
 namespace leme::gui {
 
@@ -22,6 +26,8 @@ class HistoryFeature : public WorkbenchFeature {
     SessionController* sessions_;
     HistoryPanel* panel_;
     QDockWidget* dock_;
+    QPointer<QProgressDialog> progress_;
+    static constexpr int kProgressAfterMs = 1000;
 };
 
 }  // namespace leme::gui

@@ -227,6 +227,8 @@ void SessionController::select(const QString& node) {
     const std::string id = node.toStdString();
     const double factor = factor_;
     QPointer<SessionController> self(this);
+    // A long node reads many frame chunks before its first frame shows.
+    Q_EMIT working(tr("Opening node %1 of the session…").arg(node));
     worker_.runTask(
         [shared, out, id, factor](Simulator& sim) {
             if (Result r = shared->stopRecording(); !r) return r;
@@ -247,6 +249,7 @@ void SessionController::select(const QString& node) {
         },
         [self, out, node](const Result& result) {
             if (!self) return;
+            Q_EMIT self->workDone();
             if (!result.ok) {
                 // The recording (if any) was ended before the history failed to open.
                 self->setMode(self->mode_ == Mode::Recording ? Mode::Live : self->mode_);

@@ -81,6 +81,9 @@ class SessionController : public QObject {
     // before the first played-back frame can arrive.
     void showingRecording(bool recording);
     void failed(const QString& message);
+    // Work on the simulation thread the user waits for (opening a node), and its end.
+    void working(const QString& what);
+    void workDone();
 
   private:
     struct Shared;  // what the simulation thread owns
