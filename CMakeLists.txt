@@ -45,8 +45,11 @@ if(LEME_BUILD_GUI)
                3DCore 3DRender 3DExtras 3DInput)
   add_subdirectory(widgets)
   add_subdirectory(views)
+  add_subdirectory(remote)  # remote steering over WebSocket (issue 19, docs/remote.md)
 endif()
+add_subdirectory(hdf5io)  # HDF5 tables (leme-cli --record FILE.h5, leme-batch); optional
 add_subdirectory(app)
+add_subdirectory(batch)   # leme-batch over MPI (docs/batch.md); built when MPI and HDF5 are found
 add_subdirectory(tests)
 if(LEME_BUILD_BENCH)
   add_subdirectory(bench)

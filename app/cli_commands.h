@@ -29,6 +29,8 @@ bool scheduleJournalFile(Simulator& sim, const std::string& path, std::optional<
 bool checkRunOptions(const Simulator& sim, const Options& options);
 // Runs to --until with CSV recording, snapshots, breakpoints, final values and the summary.
 int driveRun(Simulator& sim, const Options& options, SessionRecorder* recorder);
+// FILE.h5 or FILE.hdf5: --record and export write HDF5 (hdf5io/h5_recorder.h).
+bool isHdf5File(const std::string& path);
 
 int commandValidate(const Options& options, const ModelRegistry& registry);
 int commandFields(const Options& options, const ModelRegistry& registry);

@@ -6,6 +6,7 @@
 
 #include "app/cli_commands.h"
 #include "kernel/model_registry.h"
+#include "kernel/scheduler_service.h"
 #include "kernel/simulator.h"
 
 namespace leme::cli {
@@ -51,6 +52,23 @@ void entryPoints(const Model& model, const std::string& prefix) {
     for (const auto& child : model.children()) entryPoints(*child, prefix + child->name() + "/");
 }
 
+// What the kernel adds to every scenario, which no scenario declares: the Scheduler service.
+void services() {
+    Simulator sim;
+    sim.addSchedulerService({"TASK"});
+    const Model& scheduler = *sim.findModel(SchedulerService::kName);
+    std::cout << "\n## " << SchedulerService::kName
+              << " (service)\n\n"
+                 "Not a model type: the kernel adds this instance to every scenario (thesis 6.13). "
+                 "It publishes the scheduler's threads and wall-clock processing times, measured "
+                 "while `Sched_P_Measure` is true, to plot, record and break on; the simulation "
+                 "never reads them. `TASK` stands for each task the scenario declares "
+                 "(`Sched_Y_AlbedoSC_Time`, ...).\n\n";
+    std::cout << "| field | type | unit | kind | range | description |\n"
+                 "|---|---|---|---|---|---|\n";
+    describe(scheduler, "");
+}
+
 }  // namespace
 
 int commandModels(const ModelRegistry& registry) {
@@ -71,6 +89,7 @@ int commandModels(const ModelRegistry& registry) {
         std::cout << "\nEntry points:\n\n";
         entryPoints(model, "");
     }
+    services();
     return 0;
 }
 

@@ -22,8 +22,8 @@ std::string usage() {
            "[--link 'FROM -> TO']...\n"
            "                    [--unlink TO]... [--reschedule 'TASK PERIOD [OFFSET]']...\n"
            "                    [--threads N] [--assign 'TASK THREAD']...\n"
-           "                    [--journal FILE] [--record FILE.csv --fields GLOB[,GLOB...] "
-           "[--every SECONDS]]\n"
+           "                    [--journal FILE] [--record FILE.csv|FILE.h5 "
+           "--fields GLOB[,GLOB...] [--every SECONDS]]\n"
            "                    [--print-final GLOB[,GLOB...]] [--write-journal FILE]\n"
            "                    [--snapshot-at T=FILE]... [--restore FILE] "
            "[--break 'PATH OP VALUE']...\n"
@@ -35,8 +35,11 @@ std::string usage() {
            "  leme-cli branch   SESSION --from NODE --at T [--journal FILE] [--until T2] "
            "[--title TEXT]\n"
            "                    [--note TEXT] [--print-final GLOB[,GLOB...]]\n"
-           "  leme-cli export   SESSION --node NODE --fields GLOB[,GLOB...] --csv FILE\n"
+           "  leme-cli export   SESSION --node NODE --fields GLOB[,GLOB...] "
+           "--csv FILE | --h5 FILE\n"
            "  leme-cli models                     # the model reference (docs/models.md)\n"
+           "  leme-cli serve    SCENARIO [--listen ADDR:PORT] [--token-file FILE] [--read-only]\n"
+           "                    [--cert FILE --key FILE] ...  # remote steering (docs/remote.md)\n"
            "SCENARIO is a scenario folder (its scenario.leme) or a .leme file; SESSION a folder\n"
            "made by run --session. Steering options apply at time 0, in the order given.\n"
            "A session records every state field; --session-fields adds others (outputs such as\n"
@@ -122,8 +125,8 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
             o.command == "branch" &&
             (flag == "--from" || flag == "--at" || flag == "--journal" || flag == "--until" ||
              flag == "--title" || flag == "--note" || flag == "--print-final");
-        const bool forExport =
-            o.command == "export" && (flag == "--node" || flag == "--fields" || flag == "--csv");
+        const bool forExport = o.command == "export" && (flag == "--node" || flag == "--fields" ||
+                                                         flag == "--csv" || flag == "--h5");
         const bool runFlag = std::find(runOnly.begin(), runOnly.end(), flag) != runOnly.end() ||
                              flag == "--until" || flag == "--journal" || flag == "--print-final" ||
                              flag == "--title" || flag == "--note";
@@ -270,6 +273,8 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
             }
         } else if (flag == "--csv") {
             o.csv = value;
+        } else if (flag == "--h5") {
+            o.h5 = value;
         } else {
             error = "unknown option " + flag;
             return false;
@@ -279,8 +284,8 @@ bool parseOptions(const std::vector<std::string>& args, Options& o, std::string&
         error = "branch needs --from NODE and --at T";
         return false;
     }
-    if (o.command == "export" && (o.node.empty() || o.recordFields.empty() || !o.csv)) {
-        error = "export needs --node NODE, --fields GLOB[,GLOB...] and --csv FILE";
+    if (o.command == "export" && (o.node.empty() || o.recordFields.empty() || (!o.csv && !o.h5))) {
+        error = "export needs --node NODE, --fields GLOB[,GLOB...] and --csv FILE or --h5 FILE";
         return false;
     }
     if (o.command == "export") return true;

@@ -9,7 +9,7 @@
 //                     [--epoch UTC] [--set PATH=VALUE]... [--force PATH=VALUE]...
 //                     [--unforce PATH]... [--trigger ENTRYPOINT]... [--link 'FROM -> TO']...
 //                     [--unlink TO]... [--reschedule 'TASK PERIOD [OFFSET]']...
-//                     [--journal FILE] [--record FILE.csv --fields GLOB[,GLOB...] [--every
+//                     [--journal FILE] [--record FILE.csv|.h5 --fields GLOB[,GLOB...] [--every
 //                     SECONDS]]
 //                     [--print-final GLOB[,GLOB...]] [--write-journal FILE]
 //                     [--snapshot-at T=FILE]... [--restore FILE] [--break 'PATH OP VALUE']...
@@ -19,7 +19,7 @@
 //   leme-cli branch   SESSION --from NODE --at T [--journal FILE] [--until T2] [--title TEXT]
 //                     [--note TEXT]
 //                     [--print-final GLOB[,GLOB...]]
-//   leme-cli export   SESSION --node NODE --fields GLOB[,GLOB...] --csv FILE
+//   leme-cli export   SESSION --node NODE --fields GLOB[,GLOB...] --csv FILE | --h5 FILE
 
 #include <optional>
 #include <string>
@@ -74,6 +74,7 @@ struct Options {
     std::string node;
     std::optional<Nanoseconds> at;
     std::optional<std::string> csv;
+    std::optional<std::string> h5;  // export --h5 FILE (hdf5io/)
 };
 
 // Returns false with a message on a bad command line.

@@ -20,6 +20,9 @@
 #include "kernel/scenario_loader.h"
 #include "kernel/session_recorder.h"
 #include "kernel/snapshot_file.h"
+#ifdef LEME_WITH_HDF5
+#include "hdf5io/h5_recorder.h"
+#endif
 
 namespace leme::cli {
 
@@ -160,9 +163,31 @@ bool checkRunOptions(const Simulator& sim, const Options& options) {
     return addBreaks(probe, sim, options.breaks);
 }
 
+bool isHdf5File(const std::string& path) {
+    return path.ends_with(".h5") || path.ends_with(".hdf5");
+}
+
 int driveRun(Simulator& sim, const Options& options, SessionRecorder* recorder) {
     std::unique_ptr<CsvRecorder> csv;
-    if (options.record) {
+#ifdef LEME_WITH_HDF5
+    std::unique_ptr<h5::Recorder> hdf5;  // --record FILE.h5: the CSV's columns, in HDF5
+#endif
+    if (options.record && isHdf5File(*options.record)) {
+#ifdef LEME_WITH_HDF5
+        std::vector<const Field*> fields;
+        std::string error;
+        if (!resolveGlobs(sim, options.recordFields, fields, error))
+            return fail("--fields: " + error);
+        hdf5 = std::make_unique<h5::Recorder>(fields, options.every);
+        if (Result r = hdf5->open(*options.record, "leme-cli run", options.scenario); !r)
+            return fail("--record " + r.message);
+        sim.addInstantObserver([&](Nanoseconds t) { hdf5->record(t); });
+#else
+        return fail("--record " + *options.record +
+                    ": this leme-cli was built without HDF5 (install libhdf5-dev and build "
+                    "again), or record a .csv");
+#endif
+    } else if (options.record) {
         std::vector<const Field*> fields;
         std::string error;
         if (!resolveGlobs(sim, options.recordFields, fields, error))
@@ -240,6 +265,11 @@ int driveRun(Simulator& sim, const Options& options, SessionRecorder* recorder) 
     int exitCode = 0;
     if (!snapshotError.empty()) exitCode = fail("--snapshot-every: " + snapshotError);
     if (csv && !csv->good()) exitCode = fail("--record " + *options.record + ": write failed");
+#ifdef LEME_WITH_HDF5
+    if (hdf5) {
+        if (Result r = hdf5->close(); !r) exitCode = fail("--record " + r.message);
+    }
+#endif
     if (recorder) {
         if (Result r = recorder->finish(); !r) exitCode = fail("--session: " + r.message);
         if (!options.note.empty()) recorder->setNote(options.note);

@@ -14,6 +14,9 @@
 #include "kernel/session_recorder.h"
 #include "kernel/simulator.h"
 #include "kernel/snapshot_file.h"
+#ifdef LEME_WITH_HDF5
+#include "hdf5io/h5_recorder.h"
+#endif
 
 namespace leme::cli {
 
@@ -159,19 +162,48 @@ int commandExport(const Options& options, const ModelRegistry& registry) {
         if (!any) return fail("--fields: " + what);
         std::cerr << "leme-cli: warning: --fields: " << what << "; exporting the recorded ones\n";
     }
-    std::ofstream out(*options.csv, std::ios::trunc);
-    if (!out) return fail("--csv " + *options.csv + ": cannot write");
-    out << CsvRecorder::header(chosen) << '\n';
+    std::ofstream out;
+    if (options.csv) {
+        out.open(*options.csv, std::ios::trunc);
+        if (!out) return fail("--csv " + *options.csv + ": cannot write");
+        out << CsvRecorder::header(chosen) << '\n';
+    }
+#ifdef LEME_WITH_HDF5
+    std::unique_ptr<h5::Recorder> hdf5;  // --h5 FILE: the CSV's columns, in HDF5
+    if (options.h5) {
+        hdf5 = std::make_unique<h5::Recorder>(chosen, 0);
+        if (Result r = hdf5->open(*options.h5,
+                                  "leme-cli export " + options.scenario + " --node " + options.node,
+                                  session.scenario());
+            !r) {
+            return fail("--h5 " + r.message);
+        }
+    }
+#else
+    if (options.h5) {
+        return fail("--h5 " + *options.h5 +
+                    ": this leme-cli was built without HDF5 (install libhdf5-dev and build "
+                    "again), or export --csv");
+    }
+#endif
     std::vector<const std::byte*> values(chosen.size());
     std::uint64_t rows = 0;
     history.forEach([&](const std::byte* frame) {
         Nanoseconds t;
         std::memcpy(&t, frame, sizeof t);
         for (std::size_t k = 0; k < chosen.size(); ++k) values[k] = frame + chosenOffsets[k];
-        out << CsvRecorder::row(t, chosen, values) << '\n';
+        if (options.csv) out << CsvRecorder::row(t, chosen, values) << '\n';
+#ifdef LEME_WITH_HDF5
+        if (hdf5) hdf5->record(t, values);
+#endif
         ++rows;
     });
-    if (!out) return fail("--csv " + *options.csv + ": write failed");
+    if (options.csv && !out) return fail("--csv " + *options.csv + ": write failed");
+#ifdef LEME_WITH_HDF5
+    if (hdf5) {
+        if (Result r = hdf5->close(); !r) return fail("--h5 " + r.message);
+    }
+#endif
     if (history.droppedBytes() > 0) {
         std::cerr << "leme-cli: " << history.droppedBytes()
                   << " bytes of an incomplete last chunk were skipped\n";

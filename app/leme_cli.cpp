@@ -6,10 +6,20 @@
 #include "app/cli_commands.h"
 #include "kernel/model_registry.h"
 #include "models/register_models.h"
+#ifdef LEME_WITH_REMOTE
+#include "remote/serve_command.h"
+#endif
 
 int main(int argc, char** argv) {
     using namespace leme;
     std::vector<std::string> args(argv + 1, argv + argc);
+    if (!args.empty() && args[0] == "serve") {  // its own options (remote/serve_command.h)
+#ifdef LEME_WITH_REMOTE
+        return remote::commandServe(args);
+#else
+        return cli::fail("serve: this leme-cli was built without Qt (LEME_BUILD_GUI=OFF)");
+#endif
+    }
     cli::Options options;
     std::string error;
     if (!cli::parseOptions(args, options, error)) {

@@ -34,3 +34,11 @@ if(TARGET leme_python)
                         leme_warnings)
   target_compile_definitions(bench_python PRIVATE LEME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# Remote steering (issue 19): command-to-frame latency over loopback, frames a second to 10
+# clients.
+if(TARGET leme_remote_serve)
+  add_executable(bench_remote bench_remote.cpp)
+  target_link_libraries(bench_remote PRIVATE leme_remote_serve leme_warnings)
+  target_compile_definitions(bench_remote PRIVATE LEME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

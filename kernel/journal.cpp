@@ -83,6 +83,7 @@ std::string formatJournalEntry(const JournalEntry& entry) {
         line += std::to_string(c.thread);
     }
     while (!line.empty() && line.back() == ' ') line.pop_back();
+    if (!c.origin.empty()) line += "  # by " + c.origin;
     return line;
 }
 
@@ -267,6 +268,17 @@ bool parseJournalLine(std::string_view line, Nanoseconds previous, JournalEntry&
     return true;
 }
 
+// The sender a line's "# by ORIGIN" comment names (formatJournalEntry writes it), or "".
+std::string journalOrigin(std::string_view comment) {
+    constexpr std::string_view kMarker = "# by ";
+    if (comment.substr(0, kMarker.size()) != kMarker) return {};
+    std::string_view origin = comment.substr(kMarker.size());
+    while (!origin.empty() && (origin.back() == ' ' || origin.back() == '\t')) {
+        origin.remove_suffix(1);
+    }
+    return std::string(origin);
+}
+
 }  // namespace
 
 bool parseJournal(std::string_view text, const std::string& fileName,
@@ -284,7 +296,11 @@ bool parseJournal(std::string_view text, const std::string& fileName,
         ++lineNumber;
         start = end + 1;
         const std::size_t hash = commentStart(line);
-        if (hash != std::string_view::npos) line = line.substr(0, hash);
+        std::string_view comment;
+        if (hash != std::string_view::npos) {
+            comment = line.substr(hash);
+            line = line.substr(0, hash);
+        }
         if (line.find_first_not_of(" \t") != std::string_view::npos) {
             JournalEntry entry;
             entry.line = lineNumber;
@@ -292,6 +308,7 @@ bool parseJournal(std::string_view text, const std::string& fileName,
             std::string message;
             if (parseJournalLine(line, previous, entry, column, message)) {
                 previous = entry.time;
+                entry.command.origin = journalOrigin(comment);
                 entries.push_back(std::move(entry));
             } else {
                 errors.push_back(fileName + ":" + std::to_string(lineNumber) + ":" +

@@ -40,6 +40,9 @@ struct SteeringCommand {
     Nanoseconds offset = 0;   // Reschedule only: the new times are offset + k * period
     std::string contentHash;  // Reload only: the code's hash (journaled; a replay checks it)
     std::size_t thread = 0;   // Assign only: 0 is the simulation thread
+    // Who sent it ("remote:alice"), or empty. Journaled as a trailing "# by ORIGIN" comment, so
+    // it changes nothing the command does and a journal without it reads as before.
+    std::string origin;
 
     bool needsValue() const {
         return action == SteeringAction::Set || action == SteeringAction::Force;

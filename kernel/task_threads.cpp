@@ -35,6 +35,7 @@ void TaskThreads::stopWorkers() {
     stopping_.store(true, std::memory_order_release);
     generation_.fetch_add(1, std::memory_order_release);
     generation_.notify_all();
+    signal();  // a worker still helping with the last instant sees the new generation
     for (std::thread& t : workers_) t.join();
     workers_.clear();
     stopping_.store(false, std::memory_order_release);
@@ -46,6 +47,7 @@ void TaskThreads::resize(std::size_t threads) {
     stopWorkers();
     lists_.assign(threads, {});
     dispatched_.assign(threads, 0);
+    work_ = std::make_unique<std::atomic<std::uint64_t>[]>(threads);  // zero: no instant yet
     for (std::size_t k = 1; k < threads; ++k) {
         // The generation it was made at: an instant started before it runs is still its.
         workers_.emplace_back([this, k, made = generation_.load()] { workerLoop(k, made); });
@@ -80,8 +82,7 @@ void TaskThreads::workerLoop(std::size_t thread, std::uint64_t seen) {
         generation_.wait(seen, std::memory_order_acquire);
         seen = generation_.load(std::memory_order_acquire);
         if (stopping_.load(std::memory_order_acquire)) return;
-        runThread(thread);
-        if (workersLeft_.fetch_sub(1, std::memory_order_acq_rel) == 1) workersLeft_.notify_all();
+        runThread(thread, seen);
     }
 }
 
@@ -120,18 +121,17 @@ std::size_t TaskThreads::run(const std::vector<Task*>& tasks,
     waits_ = &waits;
     busy_ = &busyNs;
     tasksLeft_.store(n, std::memory_order_release);
-    workersLeft_.store(threads - 1, std::memory_order_release);
-    generation_.fetch_add(1, std::memory_order_acq_rel);  // publishes the above to the workers
+    // Only this thread moves the generation between instants.
+    const std::uint64_t generation = generation_.load(std::memory_order_relaxed) + 1;
+    for (std::size_t k = 1; k < threads; ++k) {
+        if (!lists_[k].empty()) work_[k].store(generation, std::memory_order_relaxed);
+    }
+    generation_.store(generation, std::memory_order_release);  // publishes the above
     generation_.notify_all();
-    runThread(0);
-    for (int spin = 0; spin < kIdleSpins && workersLeft_.load(std::memory_order_acquire) != 0;
-         ++spin) {
-        relax();
-    }
-    for (std::size_t left = workersLeft_.load(std::memory_order_acquire); left != 0;
-         left = workersLeft_.load(std::memory_order_acquire)) {
-        workersLeft_.wait(left, std::memory_order_acquire);
-    }
+    signal();  // and wakes a worker still helping with the last instant
+    runThread(0, generation);
+    // Every task done: their parts are finished (runParts waits for them) and what the workers
+    // wrote for this instant (dispatched_, busy_, errors_) was written before their tasks' ends.
     std::size_t count = 0;
     for (std::size_t d : dispatched_) count += d;
     for (std::size_t i = 0; i < n; ++i) {
@@ -144,13 +144,21 @@ std::size_t TaskThreads::run(const std::vector<Task*>& tasks,
     return count;
 }
 
-void TaskThreads::runThread(std::size_t thread) {
-    for (std::uint32_t index : lists_[thread]) {
-        waitFor([&] { return ready(index); }, true);
-        runTask(index, thread);
+void TaskThreads::runThread(std::size_t thread, std::uint64_t generation) {
+    if (thread == 0 || work_[thread].load(std::memory_order_relaxed) == generation) {
+        for (std::uint32_t index : lists_[thread]) {
+            waitFor([&] { return ready(index); }, true);
+            runTask(index, thread);
+        }
     }
-    // Done with its own: help the others' parts until the instant is over.
-    waitFor([&] { return tasksLeft_.load(std::memory_order_acquire) == 0; }, true);
+    // Done with its own: help the others' parts until the instant is over (or, for a worker
+    // that woke late, until the next one has begun).
+    waitFor(
+        [&] {
+            return tasksLeft_.load(std::memory_order_acquire) == 0 ||
+                   generation_.load(std::memory_order_acquire) != generation;
+        },
+        true);
 }
 
 void TaskThreads::runTask(std::size_t index, std::size_t thread) {

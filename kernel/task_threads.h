@@ -4,6 +4,9 @@
 // the tasks assigned to it in schedule order; a task first waits for the earlier tasks it
 // conflicts with (TaskConflicts). A thread with nothing to run helps with the parts of an entry
 // point in parts (EntryPoint::parts). Which thread runs what never changes a bit of the result.
+// An instant is over when its last task is: the caller never waits for a worker that had no task
+// in it (waking one costs a scheduler round trip, on a busy machine more than a cheap instant);
+// such a worker helps with parts while it is awake and touches nothing else of the instant.
 
 #include <atomic>
 #include <cstdint>
@@ -50,7 +53,8 @@ class TaskThreads {
         std::string error;
     };
     void workerLoop(std::size_t thread, std::uint64_t seen);
-    void runThread(std::size_t thread);
+    // The tasks of `thread` in instant `generation` (if it has any), then help until it is over.
+    void runThread(std::size_t thread, std::uint64_t generation);
     void runTask(std::size_t index, std::size_t thread);
     void runParts(EntryPoint& entryPoint);
     bool helpOnce();
@@ -67,7 +71,9 @@ class TaskThreads {
     std::atomic<std::uint64_t> generation_{0};
     std::atomic<bool> stopping_{false};
     std::atomic<std::uint32_t> changes_{0};  // bumped at every task done, part done, offer
-    std::atomic<std::size_t> workersLeft_{0};
+    // Per thread, the generation of the last instant that gave it tasks: a worker reads its list
+    // only for that instant, which cannot end without it (so the list stays as it reads it).
+    std::unique_ptr<std::atomic<std::uint64_t>[]> work_;
     std::atomic<std::size_t> tasksLeft_{0};
 
     // This instant's work.

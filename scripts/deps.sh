@@ -16,7 +16,7 @@ LEME_PACKAGES=(
   python3-dev pybind11-dev python3-numpy python3-pytest
   qt6-websockets-dev libqrencode-dev chromium chromium-driver python3-selenium
   libopenmpi-dev openmpi-bin libhdf5-dev python3-h5py
-  clang
+  clang libclang-rt-14-dev
 )
 
 missing=()

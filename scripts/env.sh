@@ -13,5 +13,9 @@ else
   export PYTHONPATH="$_leme_build/python${PYTHONPATH:+:$PYTHONPATH}"
   export LEME_CLI="$_leme_build/app/leme-cli"
   export LEME_SOURCE_DIR="$_leme_root"
+  # leme-batch under mpirun (docs/batch.md): Open MPI refuses root (CI and containers run as
+  # root) and a run with more ranks than detected slots unless told.
+  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+  export OMPI_MCA_rmaps_base_oversubscribe=1
 fi
 unset _leme_root _leme_build

@@ -40,6 +40,7 @@ if(LEME_BUILD_GUI)
   include(widgets/widgets.cmake)
   include(gui/gui.cmake)
   include(views3d/views3d.cmake)
+  include(remote.cmake)  # remote steering over WebSocket (issue 19)
 endif()
 
 leme_test(test_steering unit steering/test_adapters.cpp steering/test_breakpoints.cpp
@@ -47,5 +48,9 @@ leme_test(test_steering unit steering/test_adapters.cpp steering/test_breakpoint
 target_link_libraries(test_steering PRIVATE ZLIB::ZLIB)
 leme_test(test_sessions scenario steering/test_sessions.cpp steering/test_session_fields.cpp)
 leme_test(test_baseline_steering scenario steering/test_baseline_steering.cpp)
+include(fuzz/fuzz.cmake)  # the parsers of outside input, fuzzed (issue 21)
 leme_test(test_performance_scenario scenario scenario/test_performance_scenario.cpp)
+if(TARGET leme_hdf5)
+  include(batch.cmake)  # leme-batch over MPI and HDF5 output (docs/batch.md)
+endif()
 include(docs/docs.cmake)  # the examples of README.md and docs/*.md, run as written

@@ -585,6 +585,10 @@
         <source>The branch failed: %1</source>
         <translation>The branch failed: %1</translation>
     </message>
+    <message>
+        <source>Opening node %1 of the session…</source>
+        <translation>Opening node %1 of the session…</translation>
+    </message>
 </context>
 <context>
     <name>leme::gui::SimulationStatus</name>
@@ -1129,16 +1133,102 @@
         <translation>for ever</translation>
     </message>
     <message>
-        <source>Reschedule…</source>
-        <translation>Reschedule…</translation>
+        <source>Thread</source>
+        <translation>Thread</translation>
     </message>
     <message>
-        <source>Reschedule %1</source>
-        <translation>Reschedule %1</translation>
+        <source>Threads</source>
+        <translation>Threads</translation>
     </message>
     <message>
-        <source>New period in seconds, and an optional offset (the task runs at offset + k × period):</source>
-        <translation>New period in seconds, and an optional offset (the task runs at offset + k × period):</translation>
+        <source>Tasks</source>
+        <translation>Tasks</translation>
+    </message>
+    <message>
+        <source>assign %1: no thread %2</source>
+        <translation>assign %1: no thread %2</translation>
+    </message>
+    <message>
+        <source>reschedule %1: %2</source>
+        <translation>reschedule %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::scheduler::SchedulerPlot</name>
+    <message>
+        <source>Cycle time per thread (ms)</source>
+        <translation>Cycle time per thread (ms)</translation>
+    </message>
+    <message>
+        <source>Processing time per task (ms)</source>
+        <translation>Processing time per task (ms)</translation>
+    </message>
+    <message>
+        <source>Simulation time (s)</source>
+        <translation>Simulation time (s)</translation>
+    </message>
+    <message>
+        <source>Whole instant</source>
+        <translation>Whole instant</translation>
+    </message>
+    <message>
+        <source>Thread %1</source>
+        <translation>Thread %1</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::scheduler::ThreadLane</name>
+    <message>
+        <source>New thread</source>
+        <translation>New thread</translation>
+    </message>
+    <message>
+        <source>Drop a task here to run it on a thread of its own</source>
+        <translation>Drop a task here to run it on a thread of its own</translation>
+    </message>
+    <message>
+        <source>Thread 0 (simulation)</source>
+        <translation>Thread 0 (simulation)</translation>
+    </message>
+    <message>
+        <source>Thread %1</source>
+        <translation>Thread %1</translation>
+    </message>
+    <message>
+        <source>Task</source>
+        <translation>Task</translation>
+    </message>
+    <message>
+        <source>Period (s)</source>
+        <translation>Period (s)</translation>
+    </message>
+    <message>
+        <source>Last / mean (ms)</source>
+        <translation>Last / mean (ms)</translation>
+    </message>
+    <message>
+        <source>Double-click to reschedule: a period, and optionally an offset (the task then runs at offset + k × period)</source>
+        <translation>Double-click to reschedule: a period, and optionally an offset (the task then runs at offset + k × period)</translation>
+    </message>
+    <message>
+        <source>Drag a task to another lane to run it on that thread</source>
+        <translation>Drag a task to another lane to run it on that thread</translation>
+    </message>
+    <message>
+        <source>Thread 0 (simulation): %1 ms an instant</source>
+        <translation>Thread 0 (simulation): %1 ms an instant</translation>
+    </message>
+    <message>
+        <source>Thread %1: %2 ms an instant</source>
+        <translation>Thread %1: %2 ms an instant</translation>
+    </message>
+    <message>
+        <source>not scheduled</source>
+        <translation>not scheduled</translation>
+    </message>
+    <message>
+        <source>once</source>
+        <translation>once</translation>
     </message>
 </context>
 <context>
@@ -1281,6 +1371,124 @@ Torque %9 N·m</translation>
 received  %2</source>
         <translation>sent      %1
 received  %2</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::share::ShareFeature</name>
+    <message>
+        <source>Share</source>
+        <translation>Share</translation>
+    </message>
+    <message>
+        <source>&amp;Share the simulation...</source>
+        <translation>&amp;Share the simulation...</translation>
+    </message>
+    <message>
+        <source>Not shared.</source>
+        <translation>Not shared.</translation>
+    </message>
+    <message>
+        <source>Open a scenario first.</source>
+        <translation>Open a scenario first.</translation>
+    </message>
+    <message>
+        <source>The scenario closed; the next one is shared too.</source>
+        <translation>The scenario closed; the next one is shared too.</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::share::SharePanel</name>
+    <message>
+        <source>This computer only (127.0.0.1)</source>
+        <translation>This computer only (127.0.0.1)</translation>
+    </message>
+    <message>
+        <source>The network (all interfaces)</source>
+        <translation>The network (all interfaces)</translation>
+    </message>
+    <message>
+        <source>any free port</source>
+        <translation>any free port</translation>
+    </message>
+    <message>
+        <source>Clients watch only</source>
+        <translation>Clients watch only</translation>
+    </message>
+    <message>
+        <source>Start sharing</source>
+        <translation>Start sharing</translation>
+    </message>
+    <message>
+        <source>Not shared.</source>
+        <translation>Not shared.</translation>
+    </message>
+    <message>
+        <source>Client</source>
+        <translation>Client</translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation>From</translation>
+    </message>
+    <message>
+        <source>Steers</source>
+        <translation>Steers</translation>
+    </message>
+    <message>
+        <source>Commands</source>
+        <translation>Commands</translation>
+    </message>
+    <message>
+        <source>Malformed</source>
+        <translation>Malformed</translation>
+    </message>
+    <message>
+        <source>Listen on</source>
+        <translation>Listen on</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>Port</translation>
+    </message>
+    <message>
+        <source>Address</source>
+        <translation>Address</translation>
+    </message>
+    <message>
+        <source>Watch only</source>
+        <translation>Watch only</translation>
+    </message>
+    <message>
+        <source>Token</source>
+        <translation>Token</translation>
+    </message>
+    <message>
+        <source>Stop sharing</source>
+        <translation>Stop sharing</translation>
+    </message>
+    <message>
+        <source>Shared on the network: anyone with the token can %1.</source>
+        <translation>Shared on the network: anyone with the token can %1.</translation>
+    </message>
+    <message>
+        <source>watch</source>
+        <translation>watch</translation>
+    </message>
+    <message>
+        <source>steer</source>
+        <translation>steer</translation>
+    </message>
+    <message>
+        <source>Shared with this computer only.</source>
+        <translation>Shared with this computer only.</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>no</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>yes</translation>
     </message>
 </context>
 <context>

@@ -585,6 +585,10 @@
         <source>The branch failed: %1</source>
         <translation>A ramificação falhou: %1</translation>
     </message>
+    <message>
+        <source>Opening node %1 of the session…</source>
+        <translation>Abrindo o nó %1 da sessão…</translation>
+    </message>
 </context>
 <context>
     <name>leme::gui::SimulationStatus</name>
@@ -1129,16 +1133,102 @@
         <translation>sempre</translation>
     </message>
     <message>
-        <source>Reschedule…</source>
-        <translation>Reprogramar…</translation>
+        <source>Thread</source>
+        <translation>Thread</translation>
     </message>
     <message>
-        <source>Reschedule %1</source>
-        <translation>Reprogramar %1</translation>
+        <source>Threads</source>
+        <translation>Threads</translation>
     </message>
     <message>
-        <source>New period in seconds, and an optional offset (the task runs at offset + k × period):</source>
-        <translation>Novo período em segundos e um deslocamento opcional (a tarefa executa em deslocamento + k × período):</translation>
+        <source>Tasks</source>
+        <translation>Tarefas</translation>
+    </message>
+    <message>
+        <source>assign %1: no thread %2</source>
+        <translation>assign %1: não há thread %2</translation>
+    </message>
+    <message>
+        <source>reschedule %1: %2</source>
+        <translation>reschedule %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::scheduler::SchedulerPlot</name>
+    <message>
+        <source>Cycle time per thread (ms)</source>
+        <translation>Tempo de ciclo por thread (ms)</translation>
+    </message>
+    <message>
+        <source>Processing time per task (ms)</source>
+        <translation>Tempo de processamento por tarefa (ms)</translation>
+    </message>
+    <message>
+        <source>Simulation time (s)</source>
+        <translation>Tempo de simulação (s)</translation>
+    </message>
+    <message>
+        <source>Whole instant</source>
+        <translation>Instante inteiro</translation>
+    </message>
+    <message>
+        <source>Thread %1</source>
+        <translation>Thread %1</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::scheduler::ThreadLane</name>
+    <message>
+        <source>New thread</source>
+        <translation>Nova thread</translation>
+    </message>
+    <message>
+        <source>Drop a task here to run it on a thread of its own</source>
+        <translation>Solte uma tarefa aqui para executá-la em uma thread própria</translation>
+    </message>
+    <message>
+        <source>Thread 0 (simulation)</source>
+        <translation>Thread 0 (simulação)</translation>
+    </message>
+    <message>
+        <source>Thread %1</source>
+        <translation>Thread %1</translation>
+    </message>
+    <message>
+        <source>Task</source>
+        <translation>Tarefa</translation>
+    </message>
+    <message>
+        <source>Period (s)</source>
+        <translation>Período (s)</translation>
+    </message>
+    <message>
+        <source>Last / mean (ms)</source>
+        <translation>Última / média (ms)</translation>
+    </message>
+    <message>
+        <source>Double-click to reschedule: a period, and optionally an offset (the task then runs at offset + k × period)</source>
+        <translation>Clique duas vezes para reprogramar: um período e, opcionalmente, um deslocamento (a tarefa então roda em deslocamento + k × período)</translation>
+    </message>
+    <message>
+        <source>Drag a task to another lane to run it on that thread</source>
+        <translation>Arraste uma tarefa para outra faixa para executá-la nessa thread</translation>
+    </message>
+    <message>
+        <source>Thread 0 (simulation): %1 ms an instant</source>
+        <translation>Thread 0 (simulação): %1 ms por instante</translation>
+    </message>
+    <message>
+        <source>Thread %1: %2 ms an instant</source>
+        <translation>Thread %1: %2 ms por instante</translation>
+    </message>
+    <message>
+        <source>not scheduled</source>
+        <translation>não agendada</translation>
+    </message>
+    <message>
+        <source>once</source>
+        <translation>uma vez</translation>
     </message>
 </context>
 <context>
@@ -1281,6 +1371,124 @@ Torque %9 N·m</translation>
 received  %2</source>
         <translation>enviado   %1
 recebido  %2</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::share::ShareFeature</name>
+    <message>
+        <source>Share</source>
+        <translation>Compartilhar</translation>
+    </message>
+    <message>
+        <source>&amp;Share the simulation...</source>
+        <translation>&amp;Compartilhar a simulação...</translation>
+    </message>
+    <message>
+        <source>Not shared.</source>
+        <translation>Não compartilhado.</translation>
+    </message>
+    <message>
+        <source>Open a scenario first.</source>
+        <translation>Abra um cenário primeiro.</translation>
+    </message>
+    <message>
+        <source>The scenario closed; the next one is shared too.</source>
+        <translation>O cenário foi fechado; o próximo também será compartilhado.</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::share::SharePanel</name>
+    <message>
+        <source>This computer only (127.0.0.1)</source>
+        <translation>Somente este computador (127.0.0.1)</translation>
+    </message>
+    <message>
+        <source>The network (all interfaces)</source>
+        <translation>A rede (todas as interfaces)</translation>
+    </message>
+    <message>
+        <source>any free port</source>
+        <translation>qualquer porta livre</translation>
+    </message>
+    <message>
+        <source>Clients watch only</source>
+        <translation>Os clientes só observam</translation>
+    </message>
+    <message>
+        <source>Start sharing</source>
+        <translation>Compartilhar</translation>
+    </message>
+    <message>
+        <source>Not shared.</source>
+        <translation>Não compartilhado.</translation>
+    </message>
+    <message>
+        <source>Client</source>
+        <translation>Cliente</translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation>De</translation>
+    </message>
+    <message>
+        <source>Steers</source>
+        <translation>Comanda</translation>
+    </message>
+    <message>
+        <source>Commands</source>
+        <translation>Comandos</translation>
+    </message>
+    <message>
+        <source>Malformed</source>
+        <translation>Malformadas</translation>
+    </message>
+    <message>
+        <source>Listen on</source>
+        <translation>Escutar em</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>Porta</translation>
+    </message>
+    <message>
+        <source>Address</source>
+        <translation>Endereço</translation>
+    </message>
+    <message>
+        <source>Watch only</source>
+        <translation>Somente observar</translation>
+    </message>
+    <message>
+        <source>Token</source>
+        <translation>Token</translation>
+    </message>
+    <message>
+        <source>Stop sharing</source>
+        <translation>Parar de compartilhar</translation>
+    </message>
+    <message>
+        <source>Shared on the network: anyone with the token can %1.</source>
+        <translation>Compartilhado na rede: qualquer pessoa com o token pode %1.</translation>
+    </message>
+    <message>
+        <source>watch</source>
+        <translation>observar</translation>
+    </message>
+    <message>
+        <source>steer</source>
+        <translation>comandar</translation>
+    </message>
+    <message>
+        <source>Shared with this computer only.</source>
+        <translation>Compartilhado somente com este computador.</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>não</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>sim</translation>
     </message>
 </context>
 <context>

@@ -34,15 +34,22 @@ leme_gui_feature(history history_feature.cpp history_panel.cpp session_controlle
                  span_bar_delegate.cpp)
 leme_gui_feature(breakpoints breakpoints_dialog.cpp breakpoints_feature.cpp)
 leme_gui_feature(serial_obc serial_obc_feature.cpp serial_obc_panel.cpp)
-leme_gui_feature(scheduler scheduler_feature.cpp scheduler_panel.cpp)
+leme_gui_feature(scheduler scheduler_feature.cpp scheduler_panel.cpp scheduler_plot.cpp
+                 scheduler_reading.cpp thread_lane.cpp thread_lanes.cpp)
+target_link_libraries(leme_gui_scheduler PUBLIC Qt6::Charts)
 leme_gui_feature(thermal thermal_feature.cpp thermal_panel.cpp)
 leme_gui_feature(scripts python_highlighter.cpp script_editor.cpp scripts_feature.cpp
                  scripts_panel.cpp)
+# Share (issue 19): the remote steering server on the running simulation, with a QR code.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LEME_QRENCODE REQUIRED IMPORTED_TARGET libqrencode)
+leme_gui_feature(share qr_code.cpp share_feature.cpp share_panel.cpp)
+target_link_libraries(leme_gui_share PUBLIC leme_remote PRIVATE PkgConfig::LEME_QRENCODE)
 
 add_library(leme_gui STATIC dock_arrangement.cpp main_window.cpp screenshot_run.cpp)
 target_link_libraries(leme_gui PUBLIC leme_gui_core leme_gui_plots leme_gui_views3d leme_gui_binding
                       leme_gui_history leme_gui_breakpoints leme_gui_serial_obc leme_gui_scheduler
-                      leme_gui_thermal leme_gui_scripts PRIVATE leme_warnings)
+                      leme_gui_thermal leme_gui_scripts leme_gui_share PRIVATE leme_warnings)
 
 add_executable(leme main.cpp)
 target_compile_definitions(leme PRIVATE LEME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -38,6 +38,7 @@
 #include "app/gui/scheduler/scheduler_feature.h"
 #include "app/gui/scripts/scripts_feature.h"
 #include "app/gui/serial_obc/serial_obc_feature.h"
+#include "app/gui/share/share_feature.h"
 #include "app/gui/simulation_status.h"
 #include "app/gui/simulation_worker.h"
 #include "app/gui/steering/steering_controller.h"
@@ -223,6 +224,7 @@ void MainWindow::createFeatures() {
     history_ = new HistoryFeature(context);
     features_.push_back(history_);
     features_.push_back(new binding::BindingsFeature(context));
+    features_.push_back(new share::ShareFeature(context));
     for (WorkbenchFeature* feature : features_) {
         connect(feature, &WorkbenchFeature::dockAdded, this, [this](QDockWidget* dock) {
             // After the dock it follows (another plot after the plots), else at the end.

@@ -46,6 +46,9 @@ class SimulationWorker : public QObject, public views::CommandSender {
     // Metadata only (fields(), models(), their names and units): values belong to the
     // simulation thread. Null until loaded.
     const Simulator* simulator() const { return ready_ ? simulator_.get() : nullptr; }
+    // For another front end that steers through the kernel's own queue (Simulator::post, from
+    // any thread), as the Share server does: never to read values from this thread.
+    Simulator* postTarget() const { return ready_ ? simulator_.get() : nullptr; }
     const views::FrameLayout& layout() const { return layout_; }
     const views::SimulationFrame& frame() const { return front_; }
     // The recent past of the plottable fields, recorded on the simulation thread.

@@ -135,4 +135,33 @@ TEST(Journal, AnEntryRefusedAtItsTimeNamesTheFileAndLine) {
     EXPECT_EQ(replay.sim->simulationTime(), 2 * kStep);  // held before the 0.3 s instant ran
 }
 
+// Who sent a command (a remote client) is a trailing "# by ORIGIN" comment: written by
+// formatJournalEntry, read back by parseJournal, and nothing else on the line changes, so a
+// journal without it reads as before and an ordinary comment names nobody.
+TEST(Journal, TheSenderIsATrailingCommentThatReadsBack) {
+    JournalEntry entry;
+    entry.time = 2'500'000'000;
+    entry.command.action = SteeringAction::Force;
+    entry.command.target = "STR.STR_Y_Valid";
+    entry.command.value = lit("false");
+    const std::string plain = formatJournalEntry(entry);
+    entry.command.origin = "remote:alice";
+    const std::string signed_ = formatJournalEntry(entry);
+    EXPECT_EQ(signed_, plain + "  # by remote:alice");
+
+    std::vector<JournalEntry> entries;
+    std::string error;
+    ASSERT_TRUE(parseJournal(signed_ + "\n3 unforce STR.STR_Y_Valid  # back at 3 s\n", "r.journal",
+                             entries, error))
+        << error;
+    ASSERT_EQ(entries.size(), 2u);
+    EXPECT_EQ(entries[0].command.origin, "remote:alice");
+    EXPECT_EQ(entries[0].command.target, "STR.STR_Y_Valid");
+    EXPECT_EQ(entries[0].command.value.toText(), "false");
+    EXPECT_EQ(entries[1].command.origin, "");
+    EXPECT_EQ(formatJournal(entries),
+              "# time_s  command  path                              value\n" + signed_ + "\n" +
+                  formatJournalEntry(entries[1]) + "\n");
+}
+
 }  // namespace leme

@@ -7,7 +7,7 @@
 namespace leme::gui::scheduler {
 
 SchedulerFeature::SchedulerFeature(const WorkbenchContext& context) : WorkbenchFeature(context) {
-    panel_ = new SchedulerPanel(poster(), context.sender, window());
+    panel_ = new SchedulerPanel(poster(), context.steering, window());
     addDock(panel_, tr("Scheduler"), QStringLiteral("SchedulerDock"), Qt::BottomDockWidgetArea,
             QStringLiteral("PlotsDock"));
 }

@@ -1,6 +1,7 @@
 #pragma once
-// The scheduler as a workbench feature: the tasks with their periods, offsets and processing
-// times in a dock tabbed with the plots, and Reschedule… through the one steering path.
+// The scheduler as a workbench feature: the scheduler panel (threads as lanes, tasks moved and
+// rescheduled through the one steering path, the live plot of their times) in a dock tabbed
+// with the plots; it reads the scheduler only while a scenario is open.
 
 #include "app/gui/workbench_feature.h"
 

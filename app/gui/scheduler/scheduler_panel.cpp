@@ -1,49 +1,67 @@
 #include "app/gui/scheduler/scheduler_panel.h"
 
+#include <QHBoxLayout>
 #include <QHeaderView>
-#include <QInputDialog>
-#include <QLineEdit>
-#include <QMenu>
-#include <QMessageBox>
+#include <QLabel>
 #include <QPointer>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QSplitter>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QTimer>
 #include <QVBoxLayout>
-#include <map>
 #include <memory>
-#include <vector>
 
-#include "kernel/entry_point.h"
+#include "app/gui/scheduler/scheduler_plot.h"
+#include "app/gui/scheduler/thread_lanes.h"
+#include "app/gui/steering/steering_controller.h"
 #include "kernel/journal.h"
-#include "kernel/scheduler.h"
 #include "kernel/simulator.h"
 
 namespace leme::gui::scheduler {
 
 namespace {
-enum Column { kTask, kEntryPoints, kPeriod, kNext, kRepeat, kLast, kMean, kMax, kLoad, kColumns };
-
-struct TaskRow {
-    QString name;
-    QString entryPoints;
-    Nanoseconds period = -1;  // -1: not scheduled
-    Nanoseconds next = 0;
-    std::int64_t repeat = 0;
-    TaskTiming timing;
+enum Column {
+    kTask,
+    kEntryPoints,
+    kPeriod,
+    kNext,
+    kRepeat,
+    kLast,
+    kMean,
+    kMax,
+    kLoad,
+    kThread,
+    kColumns
 };
 
-QString seconds(Nanoseconds ns) { return QString::number(nanosecondsToSeconds(ns), 'g', 9); }
 QString microseconds(double ns) { return QString::number(ns * 1e-3, 'f', 1); }
 }  // namespace
 
-SchedulerPanel::SchedulerPanel(Poster poster, views::CommandSender* sender, QWidget* parent)
-    : QWidget(parent), poster_(std::move(poster)), sender_(sender) {
+SchedulerPanel::SchedulerPanel(Poster poster, SteeringController* steering, QWidget* parent)
+    : QWidget(parent), poster_(std::move(poster)), steering_(steering) {
     setObjectName(QStringLiteral("SchedulerPanel"));
-    table_ = new QTableWidget(0, kColumns, this);
+    lanes_ = new ThreadLanes;
+    connect(lanes_, &ThreadLanes::assignRequested, this, &SchedulerPanel::assign);
+    connect(lanes_, &ThreadLanes::rescheduleRequested, this, &SchedulerPanel::reschedule);
+    auto* laneArea = new QScrollArea;
+    laneArea->setWidget(lanes_);
+    laneArea->setWidgetResizable(true);
+    laneArea->setFrameShape(QFrame::NoFrame);
+    laneArea->setMinimumWidth(260);  // a lane at least: the splitter never squeezes it away
+    plot_ = new SchedulerPlot;
+    auto* split = new QSplitter(Qt::Horizontal);
+    split->addWidget(laneArea);
+    split->addWidget(plot_);
+    split->setStretchFactor(0, 3);
+    split->setStretchFactor(1, 2);
+    split->setSizes({640, 360});  // two lanes and "new thread" side by side, then the plot
+
+    table_ = new QTableWidget(0, kColumns);
     table_->setHorizontalHeaderLabels({tr("Task"), tr("Entry points"), tr("Period"), tr("Next run"),
                                        tr("Runs left"), tr("Last (µs)"), tr("Mean (µs)"),
-                                       tr("Max (µs)"), tr("Load (%)")});
+                                       tr("Max (µs)"), tr("Load (%)"), tr("Thread")});
     table_->setToolTip(
         tr("Processing time: wall-clock time of each task's run, and the share of its period "
            "it takes at real time"));
@@ -51,25 +69,48 @@ SchedulerPanel::SchedulerPanel(Poster poster, views::CommandSender* sender, QWid
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->verticalHeader()->hide();
     table_->setWordWrap(false);  // one line a task; the entry points' tooltip has them all
-    table_->setContextMenuPolicy(Qt::CustomContextMenu);
-    connect(table_, &QWidget::customContextMenuRequested, this, &SchedulerPanel::showContextMenu);
-    auto* refreshButton = new QPushButton(tr("Refresh"), this);
+
+    tabs_ = new QTabWidget;
+    tabs_->addTab(split, tr("Threads"));
+    tabs_->addTab(table_, tr("Tasks"));
+    message_ = new QLabel;
+    message_->setObjectName(QStringLiteral("SchedulerMessage"));
+    message_->setWordWrap(true);
+    auto* refreshButton = new QPushButton(tr("Refresh"));
     connect(refreshButton, &QPushButton::clicked, this, &SchedulerPanel::refresh);
+    auto* bottom = new QHBoxLayout;
+    bottom->addWidget(message_, 1);
+    bottom->addWidget(refreshButton);
     auto* box = new QVBoxLayout(this);
     box->setContentsMargins(0, 0, 0, 0);
-    box->addWidget(table_);
-    box->addWidget(refreshButton, 0, Qt::AlignRight);
+    box->addWidget(tabs_, 1);
+    box->addLayout(bottom);
+
     timer_ = new QTimer(this);
-    timer_->setInterval(1000);
+    timer_->setInterval(kReadMs);
     connect(timer_, &QTimer::timeout, this, [this] {
         if (isVisible()) refresh();
     });
 }
 
+QString SchedulerPanel::message() const { return message_->text(); }
+
+void SchedulerPanel::showMessage(const QString& text) {
+    message_->setText(text);
+    message_->setStyleSheet(text.isEmpty() ? QString() : QStringLiteral("color: #b00020"));
+}
+
 void SchedulerPanel::setActive(bool active) {
     active_ = active;
+    readPending_ = false;
+    rereadWanted_ = false;
+    plotted_.invalidate();
+    reading_ = {};
+    lanes_->clear();
+    plot_->clear();
+    table_->setRowCount(0);
+    showMessage({});
     if (!active) {
-        table_->setRowCount(0);
         timer_->stop();
         return;
     }
@@ -79,89 +120,101 @@ void SchedulerPanel::setActive(bool active) {
 
 void SchedulerPanel::refresh() {
     if (!active_ || !poster_) return;
-    auto rows = std::make_shared<std::vector<TaskRow>>();
+    // One read in flight; another is wanted once it is shown (it may predate a command just
+    // answered). A read the worker dropped (no scenario ready) is given up after a while.
+    if (readPending_ && readStarted_.elapsed() < kGiveUpMs) {
+        rereadWanted_ = true;
+        return;
+    }
+    readPending_ = true;
+    readStarted_.start();
+    rereadWanted_ = false;
+    auto reading = std::make_shared<SchedulerReading>();
     QPointer<SchedulerPanel> self(this);
     poster_(
-        [rows](Simulator& sim) {
-            Scheduler& scheduler = sim.scheduler();
-            std::map<const leme::Task*, ScheduledEvent> events;
-            for (const ScheduledEvent& e : scheduler.pending()) events.emplace(e.task, e);
-            for (const auto& task : scheduler.tasks()) {
-                TaskRow row;
-                row.name = QString::fromStdString(task->name);
-                QStringList names;
-                for (const EntryPoint* e : task->entryPoints) {
-                    if (e) names << QString::fromStdString(e->path);
-                }
-                row.entryPoints = names.join(QStringLiteral(", "));
-                row.timing = task->timing;
-                if (auto it = events.find(task.get()); it != events.end()) {
-                    row.period = it->second.period;
-                    row.next = it->second.nextTime;
-                    row.repeat = it->second.repeat;
-                }
-                rows->push_back(row);
-            }
+        [reading](Simulator& sim) {
+            *reading = readScheduler(sim);
             return Result::success();
         },
-        [self, rows](const Result& result) {
-            if (!self || !result.ok) return;
-            QTableWidget* table = self->table_;
-            table->setRowCount(int(rows->size()));
-            for (int i = 0; i < int(rows->size()); ++i) {
-                const TaskRow& row = (*rows)[std::size_t(i)];
-                const bool scheduled = row.period >= 0;
-                table->setItem(i, kTask, new QTableWidgetItem(row.name));
-                auto* entries = new QTableWidgetItem(row.entryPoints);
-                entries->setToolTip(row.entryPoints);
-                table->setItem(i, kEntryPoints, entries);
-                table->setItem(
-                    i, kPeriod,
-                    new QTableWidgetItem(!scheduled       ? tr("not scheduled")
-                                         : row.period > 0 ? tr("%1 s").arg(seconds(row.period))
-                                                          : tr("once")));
-                table->setItem(i, kNext,
-                               new QTableWidgetItem(scheduled ? tr("%1 s").arg(seconds(row.next))
-                                                              : QString()));
-                table->setItem(
-                    i, kRepeat,
-                    new QTableWidgetItem(!scheduled       ? QString()
-                                         : row.repeat < 0 ? tr("for ever")
-                                                          : QString::number(row.repeat)));
-                const bool measured = row.timing.runs > 0;
-                auto number = [&](int column, const QString& text) {
-                    auto* item = new QTableWidgetItem(measured ? text : QString());
-                    item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-                    table->setItem(i, column, item);
-                };
-                number(kLast, microseconds(double(row.timing.lastNs)));
-                number(kMean, microseconds(row.timing.meanNs()));
-                number(kMax, microseconds(double(row.timing.maxNs)));
-                // The share of wall time the task needs at real time: mean / period.
-                number(kLoad, scheduled && row.period > 0
-                                  ? QString::number(
-                                        100.0 * row.timing.meanNs() / double(row.period), 'f', 3)
-                                  : QString());
-            }
-            Q_EMIT self->refreshed();
+        [self, reading](const Result& result) {
+            if (!self) return;
+            self->readPending_ = false;
+            if (!result.ok || !self->active_) return;
+            self->showReading(*reading);
+            if (self->rereadWanted_) self->refresh();
         });
 }
 
-void SchedulerPanel::showContextMenu(const QPoint& position) {
-    const QTableWidgetItem* item = table_->itemAt(position);
-    if (!item || !sender_) return;
-    const QString task = table_->item(item->row(), kTask)->text();
-    QMenu menu(this);
-    menu.addAction(tr("Reschedule…"), this, [this, task] {
-        bool ok = false;
-        const QString text = QInputDialog::getText(
-            this, tr("Reschedule %1").arg(task),
-            tr("New period in seconds, and an optional offset (the task runs at offset + k × "
-               "period):"),
-            QLineEdit::Normal, {}, &ok);
-        if (ok) reschedule(task, text);
-    });
-    menu.exec(table_->viewport()->mapToGlobal(position));
+void SchedulerPanel::showReading(const SchedulerReading& reading) {
+    reading_ = reading;
+    lanes_->setReading(reading_);
+    // Each plotted point redraws every series: fewer of them than readings.
+    if (!plotted_.isValid() || plotted_.elapsed() >= kPlotMs) {
+        plotted_.start();
+        plot_->add(reading_);
+    }
+    fillTable();
+    Q_EMIT refreshed();
+}
+
+void SchedulerPanel::fillTable() {
+    const int rows = int(reading_.tasks.size());
+    if (table_->rowCount() != rows) {
+        table_->setRowCount(rows);
+        for (int i = 0; i < rows; ++i) {
+            for (int c = 0; c < kColumns; ++c) {
+                auto* item = new QTableWidgetItem;
+                if (c >= kLast || c == kThread || c == kRepeat) {
+                    item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+                }
+                table_->setItem(i, c, item);
+            }
+        }
+    }
+    auto set = [this](int row, int column, const QString& text) {
+        QTableWidgetItem* item = table_->item(row, column);
+        if (item->text() != text) item->setText(text);
+    };
+    for (int i = 0; i < rows; ++i) {
+        const TaskReading& t = reading_.tasks[std::size_t(i)];
+        const bool scheduled = t.scheduled();
+        set(i, kTask, t.name);
+        set(i, kThread, QString::number(t.thread));
+        const QString entries = t.entryPoints.join(QStringLiteral(", "));
+        set(i, kEntryPoints, entries);
+        table_->item(i, kEntryPoints)->setToolTip(entries);
+        set(i, kPeriod,
+            !scheduled     ? tr("not scheduled")
+            : t.period > 0 ? tr("%1 s").arg(secondsText(t.period))
+                           : tr("once"));
+        set(i, kNext, scheduled ? tr("%1 s").arg(secondsText(t.next)) : QString());
+        set(i, kRepeat,
+            !scheduled     ? QString()
+            : t.repeat < 0 ? tr("for ever")
+                           : QString::number(t.repeat));
+        const bool measured = t.timing.runs > 0;
+        set(i, kLast, measured ? microseconds(double(t.timing.lastNs)) : QString());
+        set(i, kMean, measured ? microseconds(t.timing.meanNs()) : QString());
+        set(i, kMax, measured ? microseconds(double(t.timing.maxNs)) : QString());
+        // The share of wall time the task needs at real time: mean / period.
+        set(i, kLoad,
+            measured && scheduled && t.period > 0
+                ? QString::number(100.0 * t.timing.meanNs() / double(t.period), 'f', 3)
+                : QString());
+    }
+}
+
+void SchedulerPanel::assign(const QString& task, int thread) {
+    const TaskReading* now = reading_.task(task);
+    if (thread < 0) {
+        showMessage(tr("assign %1: no thread %2").arg(task).arg(thread));
+        return;
+    }
+    SteeringCommand command;
+    command.action = SteeringAction::Assign;
+    command.target = task.toStdString();
+    command.thread = std::size_t(thread);
+    send(command, now ? QString::number(now->thread) : QString());
 }
 
 void SchedulerPanel::reschedule(const QString& task, const QString& periodAndOffset) {
@@ -171,18 +224,30 @@ void SchedulerPanel::reschedule(const QString& task, const QString& periodAndOff
     if (!parseSteeringArguments(SteeringAction::Reschedule,
                                 (task + QLatin1Char(' ') + periodAndOffset).toStdString(), command,
                                 bad, why)) {
-        QMessageBox::warning(this, tr("Reschedule %1").arg(task), QString::fromStdString(why));
+        showMessage(tr("reschedule %1: %2").arg(task, QString::fromStdString(why)));
+        // The edited cell shows the kernel's period again, once its editor has closed.
+        QTimer::singleShot(0, this, [this] { lanes_->setReading(reading_); });
         return;
     }
+    const TaskReading* now = reading_.task(task);
+    // What undo sends back: the period and phase the task had (none when it had no period).
+    send(command, now && now->period > 0 ? now->scheduleText() : QString());
+}
+
+void SchedulerPanel::send(const SteeringCommand& command, const QString& previous) {
+    if (!steering_) return;
     QPointer<SchedulerPanel> self(this);
-    sender_->send(command, [self, task](const Result& result) {
-        if (!self) return;
-        if (!result.ok) {
-            QMessageBox::warning(self, SchedulerPanel::tr("Reschedule %1").arg(task),
-                                 QString::fromStdString(result.message));
-        }
-        self->refresh();
-    });
+    steering_->send(
+        command, 0, SteeringController::Previous{previous, false},
+        [self, command](const Result& result) {
+            if (!self) return;
+            self->showMessage(
+                result.ok ? QString()
+                          : QString::fromLatin1(steeringActionName(command.action)) +
+                                QLatin1Char(' ') + QString::fromStdString(command.target) +
+                                QStringLiteral(": ") + QString::fromStdString(result.message));
+            self->refresh();
+        });
 }
 
 }  // namespace leme::gui::scheduler

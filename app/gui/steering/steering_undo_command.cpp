@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "kernel/journal.h"
 #include "kernel/literal.h"
 
 namespace leme::gui {
@@ -50,11 +51,23 @@ std::optional<SteeringCommand> SteeringUndoCommand::inverse(const SteeringComman
             return SteeringCommand{SteeringAction::Force, command.target, *previous};
         case SteeringAction::Link:
             return SteeringCommand{SteeringAction::Unlink, command.target, {}};
+        case SteeringAction::Reschedule:  // previousValue: "PERIOD OFFSET" it replaced
+        case SteeringAction::Assign: {    // previousValue: the thread it left
+            // Frames do not hold them: the scheduler panel passes what it read.
+            SteeringCommand back;
+            std::size_t bad = 0;
+            std::string why;
+            if (previousValue.isEmpty() ||
+                !parseSteeringArguments(command.action,
+                                        command.target + ' ' + previousValue.toStdString(), back,
+                                        bad, why)) {
+                return std::nullopt;
+            }
+            return back;
+        }
         case SteeringAction::Trigger:
-        case SteeringAction::Unlink:      // the undo would need the link it removed
-        case SteeringAction::Reschedule:  // and this the period it replaced
-        case SteeringAction::Reload:      // and this the code it replaced
-        case SteeringAction::Assign:      // and this the thread it left
+        case SteeringAction::Unlink:  // the undo would need the link it removed
+        case SteeringAction::Reload:  // and this the code it replaced
             return std::nullopt;
     }
     return std::nullopt;

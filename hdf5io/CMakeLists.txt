@@ -1,0 +1,11 @@
+# leme_hdf5: HDF5 tables of field values, shared by leme-cli (run --record FILE.h5, export --h5)
+# and leme-batch. Qt-free. Without libhdf5 the rest of Leme builds and these options say so.
+find_package(HDF5 COMPONENTS C)
+if(NOT HDF5_FOUND)
+  message(STATUS "HDF5 not found: no .h5 output and no leme-batch (apt-get install libhdf5-dev)")
+  return()
+endif()
+add_library(leme_hdf5 STATIC field_columns.cpp h5_file.cpp h5_recorder.cpp h5_table.cpp)
+target_include_directories(leme_hdf5 SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(leme_hdf5 PRIVATE ${HDF5_DEFINITIONS})
+target_link_libraries(leme_hdf5 PUBLIC leme_kernel PRIVATE ${HDF5_C_LIBRARIES} leme_warnings)
