@@ -83,6 +83,10 @@ std::optional<Literal> parseLiteral(std::string_view text, LiteralError* error) 
         const std::size_t open = i++;
         std::string item;
         while (i < text.size() && text[i] != '"') {
+            // A journal is a line a command: a line break in a value would split it.
+            if (static_cast<unsigned char>(text[i]) < 0x20 && text[i] != '\t') {
+                return fail(i, "a string cannot hold a line break or other control character");
+            }
             if (text[i] == '\\') {
                 if (i + 1 >= text.size() || (text[i + 1] != '"' && text[i + 1] != '\\')) {
                     return fail(i, "unknown escape in the string (only \\\" and \\\\)");

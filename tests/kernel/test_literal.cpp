@@ -28,6 +28,18 @@ TEST(Literal, ErrorsSayWhere) {
     EXPECT_FALSE(parseLiteral("", &error));
 }
 
+// A journal holds one command a line: a string with a line break would split its line and the
+// replay would read something else (found in the remote server's review).
+TEST(Literal, StringsCannotHoldLineBreaks) {
+    LiteralError error;
+    EXPECT_FALSE(parseLiteral("\"one\ntwo\"", &error));
+    EXPECT_EQ(error.offset, 4u);
+    EXPECT_FALSE(parseLiteral("\"one\rtwo\"", &error));
+    const auto tab = parseLiteral("\"one\ttwo\"");
+    ASSERT_TRUE(tab);
+    EXPECT_EQ(tab->items.front(), "one\ttwo");
+}
+
 TEST(Literal, DoublesRoundTripExactly) {
     for (double v : {0.1, 1.0 / 3.0, 1e300, -2.5e-308, 6378137.0}) {
         EXPECT_EQ(std::stod(formatDouble(v)), v);
