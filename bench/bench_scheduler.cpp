@@ -42,9 +42,12 @@ void BM_Cycle(benchmark::State& state, const std::string& scenario) {
     state.counters["x_real_time"] = benchmark::Counter(
         static_cast<double>(state.iterations()) * 0.1, benchmark::Counter::kIsRate);
 }
+// The same cycles for every thread count (the first 600 s of the orbit): the albedo's work
+// follows the spacecraft over the lit Earth, so runs of other lengths would compare other work.
 BENCHMARK_CAPTURE(BM_Cycle, performance, std::string("performance"))
     ->Arg(1)
     ->Arg(2)
+    ->Iterations(6000)
     ->UseRealTime()
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Cycle, baseline, std::string("baseline"))
