@@ -26,7 +26,7 @@ void yieldToTheGui() {
     setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), kSimulationNice);
 #endif
 }
-}
+}  // namespace
 
 SimulationWorker::SimulationWorker(QObject* parent) : QObject(parent) {
     models::registerAllModels(registry_);
