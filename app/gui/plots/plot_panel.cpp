@@ -13,6 +13,7 @@
 #include <QVBoxLayout>
 #include <QValueAxis>
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "app/gui/field_history.h"
@@ -151,11 +152,16 @@ void PlotPanel::fitAxes() {
     // change makes the chart recompute every series, which at AFAP was most of the GUI
     // thread's time (test_gui_stall).
     if (!axesFitted_ || firstTime_ < timeAxis_->min() || lastTime_ > timeAxis_->max()) {
-        const double span = std::max(lastTime_ - firstTime_, 1e-6);
+        // At least a second: a run's first point alone would give an axis of microseconds.
+        const double span = std::max(lastTime_ - firstTime_, 1.0);
         timeAxis_->setRange(firstTime_, firstTime_ + span * kTimeHeadroom);
     }
     if (!axesFitted_ || minValue_ < valueAxis_->min() || maxValue_ > valueAxis_->max()) {
-        const double margin = std::max(1e-9, (maxValue_ - minValue_) * 0.05);
+        // A flat series gets 5 % of its size either side (or +-1 at zero), not +-1e-9.
+        const double size = std::max(std::abs(minValue_), std::abs(maxValue_));
+        const double margin = maxValue_ > minValue_ ? (maxValue_ - minValue_) * 0.05
+                              : size > 0.0          ? size * 0.05
+                                                    : 1.0;
         valueAxis_->setRange(minValue_ - margin, maxValue_ + margin);
     }
     axesFitted_ = true;
