@@ -9,7 +9,9 @@
 
 #include "kernel/literal.h"
 #include "kernel/model.h"
+#include "kernel/model_registry.h"
 #include "kernel/simulator.h"
+#include "models/register_models.h"
 
 namespace leme::testing {
 
@@ -55,6 +57,16 @@ public:
 };
 
 inline Literal lit(const std::string& text) { return *parseLiteral(text); }
+
+// Every model type Leme has, registered once (what the applications load scenarios with).
+inline const ModelRegistry& allModels() {
+    static const ModelRegistry registry = [] {
+        ModelRegistry r;
+        models::registerAllModels(r);
+        return r;
+    }();
+    return registry;
+}
 
 // A simulator with producer A and consumer B (both Probes), A.Y_Output -> B.U_Input and
 // A.Y_Vector -> B.U_Vector, task A then B every 0.1 s. Returned in Standby.

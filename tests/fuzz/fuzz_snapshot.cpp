@@ -2,22 +2,16 @@
 // snapshot is refused with the reason, and the simulator still runs.
 #include <cstdlib>
 
-#include "kernel/model_registry.h"
 #include "kernel/scenario_loader.h"
 #include "kernel/snapshot_file.h"
-#include "models/register_models.h"
 #include "tests/fuzz/fuzz_input.h"
+#include "tests/test_support.h"
 
 using namespace leme;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    static const ModelRegistry registry = [] {
-        ModelRegistry r;
-        models::registerAllModels(r);
-        return r;
-    }();
     static LoadedScenario loaded =
-        loadScenario(std::string(LEME_SOURCE_DIR) + "/scenarios/testing", registry);
+        loadScenario(std::string(LEME_SOURCE_DIR) + "/scenarios/testing", testing::allModels());
     if (!loaded.simulator) std::abort();
     const auto* bytes = reinterpret_cast<const std::byte*>(data);
     const std::vector<std::byte> snapshot(bytes, bytes + size);

@@ -13,18 +13,9 @@
 
 #include "kernel/model_registry.h"
 #include "kernel/scenario_loader.h"
-#include "models/register_models.h"
+#include "tests/test_support.h"
 
 namespace leme::testing {
-
-inline const ModelRegistry& allModels() {
-    static const ModelRegistry registry = [] {
-        ModelRegistry r;
-        models::registerAllModels(r);
-        return r;
-    }();
-    return registry;
-}
 
 class ScriptFolder {
   public:

@@ -11,22 +11,12 @@
 #include <sstream>
 
 #include "kernel/journal.h"
-#include "kernel/model_registry.h"
 #include "kernel/scenario_loader.h"
 #include "kernel/simulator.h"
-#include "models/register_models.h"
+#include "tests/test_support.h"
 
 namespace leme {
 namespace {
-
-const ModelRegistry& registry() {
-    static const ModelRegistry instance = [] {
-        ModelRegistry r;
-        models::registerAllModels(r);
-        return r;
-    }();
-    return instance;
-}
 
 std::vector<JournalEntry> thesisJournal(bool withAssignments) {
     const std::string file = LEME_SOURCE_DIR "/scenarios/performance/thesis.journal";
@@ -48,7 +38,7 @@ std::unique_ptr<Simulator> load(std::size_t threads) {
     ScenarioOptions options;
     options.threads = threads;
     LoadedScenario loaded =
-        loadScenario(LEME_SOURCE_DIR "/scenarios/performance", registry(), options);
+        loadScenario(LEME_SOURCE_DIR "/scenarios/performance", testing::allModels(), options);
     EXPECT_TRUE(loaded.errors.empty()) << (loaded.errors.empty() ? "" : loaded.errors.front());
     return std::move(loaded.simulator);
 }
