@@ -54,3 +54,7 @@ add_subdirectory(tests)
 if(LEME_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+# The soak (bench/soak, issue 21) needs the GUI only, so the asan-ubsan build (no benchmarks) has it.
+if(LEME_BUILD_GUI)
+  add_subdirectory(bench/soak)
+endif()

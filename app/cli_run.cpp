@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <set>
@@ -264,7 +263,7 @@ int driveRun(Simulator& sim, const Options& options, SessionRecorder* recorder) 
 
     int exitCode = 0;
     if (!snapshotError.empty()) exitCode = fail("--snapshot-every: " + snapshotError);
-    if (csv && !csv->good()) exitCode = fail("--record " + *options.record + ": write failed");
+    if (csv && !csv->finish()) exitCode = fail("--record " + *options.record + ": write failed");
 #ifdef LEME_WITH_HDF5
     if (hdf5) {
         if (Result r = hdf5->close(); !r) exitCode = fail("--record " + r.message);
@@ -286,9 +285,9 @@ int driveRun(Simulator& sim, const Options& options, SessionRecorder* recorder) 
     }
     for (const Field* f : finalFields) std::cout << f->path() << " = " << f->valueText() << '\n';
     if (options.writeJournal) {
-        std::ofstream out(*options.writeJournal, std::ios::trunc);
-        out << formatJournal(sim.journal());
-        if (!out) exitCode = fail("--write-journal " + *options.writeJournal + ": cannot write");
+        if (Result r = writeJournalFile(*options.writeJournal, sim.journal()); !r) {
+            exitCode = fail("--write-journal " + r.message);
+        }
     }
     const double simulated = nanosecondsToSeconds(sim.simulationTime());
     std::fprintf(stderr,

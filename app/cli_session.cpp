@@ -1,12 +1,14 @@
 // leme-cli tree, branch and export: working with a session's history tree.
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 
 #include "app/cli_commands.h"
+#include "kernel/atomic_file.h"
 #include "kernel/csv_recorder.h"
 #include "kernel/path_glob.h"
 #include "kernel/session_branch.h"
@@ -162,9 +164,12 @@ int commandExport(const Options& options, const ModelRegistry& registry) {
         if (!any) return fail("--fields: " + what);
         std::cerr << "leme-cli: warning: --fields: " << what << "; exporting the recorded ones\n";
     }
+    // Written beside the target and renamed at the end, as the HDF5 file is: an export killed
+    // half way leaves the previous file, not half of a new one.
     std::ofstream out;
+    const std::string csvTemporary = options.csv ? temporaryPathFor(*options.csv) : "";
     if (options.csv) {
-        out.open(*options.csv, std::ios::trunc);
+        out.open(csvTemporary, std::ios::trunc);
         if (!out) return fail("--csv " + *options.csv + ": cannot write");
         out << CsvRecorder::header(chosen) << '\n';
     }
@@ -198,7 +203,16 @@ int commandExport(const Options& options, const ModelRegistry& registry) {
 #endif
         ++rows;
     });
-    if (options.csv && !out) return fail("--csv " + *options.csv + ": write failed");
+    if (options.csv) {
+        out.close();
+        if (!out) {
+            std::remove(csvTemporary.c_str());
+            return fail("--csv " + *options.csv + ": write failed");
+        }
+        if (Result r = commitTemporary(csvTemporary, *options.csv); !r) {
+            return fail("--csv " + r.message);
+        }
+    }
 #ifdef LEME_WITH_HDF5
     if (hdf5) {
         if (Result r = hdf5->close(); !r) return fail("--h5 " + r.message);

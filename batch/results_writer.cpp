@@ -10,6 +10,7 @@
 
 #include "hdf5io/h5_file.h"
 #include "hdf5io/h5_table.h"
+#include "kernel/atomic_file.h"
 #include "kernel/literal.h"
 
 namespace leme::batch {
@@ -169,19 +170,16 @@ Result writeCsv(const std::string& path, const SweepLayout& layout,
     return Result::success();
 }
 
-// Writes `write(temporary)` then renames it to `path`.
+// Writes `write(temporary)` then syncs and renames it to `path` (h5::File does so itself).
 template <typename Write>
 Result atomically(const std::string& path, Write write) {
-    const std::string temporary = path + ".tmp";
+    const std::string temporary = temporaryPathFor(path);
     if (Result r = write(temporary); !r) {
         std::error_code ec;
         fs::remove(temporary, ec);
         return r;
     }
-    std::error_code ec;
-    fs::rename(temporary, path, ec);
-    if (ec) return Result::failure(path + ": " + ec.message());
-    return Result::success();
+    return commitTemporary(temporary, path);
 }
 
 }  // namespace
@@ -206,13 +204,7 @@ Result writeResults(const std::string& directory, const Sweep& sweep, const Swee
     const RunsTable table = runsTable(layout, records);
     const std::string h5 = (fs::path(directory) / "results.h5").string();
     const std::string csv = (fs::path(directory) / "summary.csv").string();
-    if (Result r = atomically(h5,
-                              [&](const std::string& p) {
-                                  return writeHdf5(p, sweep, layout, records, table, series);
-                              });
-        !r) {
-        return r;
-    }
+    if (Result r = writeHdf5(h5, sweep, layout, records, table, series); !r) return r;
     return atomically(csv,
                       [&](const std::string& p) { return writeCsv(p, layout, records, table); });
 }

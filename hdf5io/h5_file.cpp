@@ -2,7 +2,10 @@
 
 #include <hdf5.h>
 
+#include <cstdio>
 #include <type_traits>
+
+#include "kernel/atomic_file.h"
 
 namespace leme::h5 {
 
@@ -46,7 +49,9 @@ Result writeAttribute(hid_t file, const std::string& objectPath, const std::stri
 }  // namespace
 
 File::~File() {
-    if (id_ >= 0) H5Fclose(id_);
+    if (id_ < 0) return;
+    H5Fclose(id_);
+    std::remove(temporaryPathFor(path_).c_str());
 }
 
 Result File::create(const std::string& path) {
@@ -56,7 +61,7 @@ Result File::create(const std::string& path) {
     // Locking as usual, but not an error on a file system without it (NFS, Lustre on clusters).
     const hid_t access = H5Pcreate(H5P_FILE_ACCESS);
     H5Pset_file_locking(access, true, true);
-    id_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access);
+    id_ = H5Fcreate(temporaryPathFor(path).c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access);
     H5Pclose(access);
     if (id_ < 0) return Result::failure(path + ": cannot create an HDF5 file");
     return Result::success();
@@ -66,8 +71,12 @@ Result File::close() {
     if (id_ < 0) return Result::success();
     const herr_t status = H5Fclose(id_);
     id_ = -1;
-    if (status < 0) return Result::failure(path_ + ": write failed");
-    return Result::success();
+    const std::string temporary = temporaryPathFor(path_);
+    if (status < 0) {
+        std::remove(temporary.c_str());
+        return Result::failure(path_ + ": write failed");
+    }
+    return commitTemporary(temporary, path_);
 }
 
 Result File::createGroup(const std::string& groupPath) {

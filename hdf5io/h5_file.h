@@ -2,6 +2,10 @@
 // An HDF5 file as Leme writes it (docs/batch.md, "HDF5 layout"): created whole, groups and
 // string or number attributes by path, closed explicitly so a write error is seen. The C
 // library's handles stay inside the .cpp files: users include no <hdf5.h>.
+//
+// Written to PATH.tmp and renamed over PATH at close() (kernel/atomic_file.h): an HDF5 file cut
+// short is unreadable as a whole, so a writer killed at any point leaves the previous PATH intact
+// and a reader never opens half a file (docs/design.md, "Files that survive a kill").
 
 #include <cstdint>
 #include <string>
@@ -18,9 +22,11 @@ class File {
     File(const File&) = delete;
     File& operator=(const File&) = delete;
 
-    // Truncates an existing file.
+    // Starts PATH.tmp; PATH itself is untouched until close().
     Result create(const std::string& path);
-    // Flushes and closes; the first write error of the file's life, if there was one.
+    // Flushes, closes and puts the file in place; the first write error of the file's life, if
+    // there was one (PATH is then left as it was). Destroyed without close(), nothing replaces
+    // PATH.
     Result close();
     bool isOpen() const { return id_ >= 0; }
     const std::string& path() const { return path_; }

@@ -39,9 +39,9 @@ void Recorder::record(Nanoseconds time, const std::vector<const std::byte*>& val
 }
 
 Result Recorder::close() {
-    Result r = table_.finish();
-    Result c = file_.close();
-    return r ? c : r;
+    // A table that failed to write is not put in place: ~File drops the temporary.
+    if (Result r = table_.finish(); !r) return r;
+    return file_.close();
 }
 
 }  // namespace leme::h5

@@ -1,5 +1,6 @@
 # The simulator kernel: Qt-free C++20 (+ Eigen for the vector and quaternion field types).
 add_library(leme_kernel STATIC
+  atomic_file.cpp
   breakpoint.cpp
   calendar.cpp
   csv_recorder.cpp

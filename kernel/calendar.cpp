@@ -3,6 +3,7 @@
 #include <array>
 #include <charconv>
 #include <cstdio>
+#include <limits>
 
 namespace leme {
 
@@ -121,6 +122,11 @@ std::optional<TaiNanoseconds> parseUtc(std::string_view text) {
         kDays1970To2000;
     const std::int64_t utcSeconds = days * kSecondsPerDay + hour * 3600 + minute * 60 + second;
     const std::int64_t taiSeconds = utcSeconds + leapForUtcSeconds(utcSeconds) - 32;
+    // Nanoseconds in an int64 reach 292 years either side of 2000: a year 1007 epoch overflowed
+    // (found by tests/fuzz/fuzz_scenario).
+    constexpr std::int64_t kMaxSeconds =
+        (std::numeric_limits<std::int64_t>::max() - kNanosecondsPerSecond) / kNanosecondsPerSecond;
+    if (taiSeconds > kMaxSeconds || taiSeconds < -kMaxSeconds) return std::nullopt;
     // 32 s = TAI - UTC at 2000-01-01, so that the count is zero at 2000-01-01T00:00:00 UTC.
     return taiSeconds * kNanosecondsPerSecond + fraction;
 }

@@ -15,6 +15,7 @@ namespace leme {
 using TaiNanoseconds = std::int64_t;
 
 // Parses "2014-03-20T12:00:00Z" (fraction of a second allowed, "Z" required: epochs are UTC).
+// Nullopt too outside what TaiNanoseconds hold, 1708 to 2291.
 std::optional<TaiNanoseconds> parseUtc(std::string_view text);
 // "2014-03-20T12:00:00Z", with a fraction of a second only when there is one ("...:00.25Z").
 std::string formatUtc(TaiNanoseconds tai);

@@ -1,5 +1,8 @@
 #include "kernel/csv_recorder.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cstring>
 
 #include "kernel/field_string.h"
@@ -7,6 +10,10 @@
 namespace leme {
 
 namespace {
+// Rows are written when this much is kept, or a second after the last write.
+constexpr std::size_t kWriteBytes = 64 * 1024;
+constexpr auto kWriteInterval = std::chrono::seconds(1);
+
 // RFC 4180 quoting, so a string with a comma stays one column.
 std::string csvText(std::string_view text) {
     std::string out = "\"";
@@ -18,11 +25,33 @@ std::string csvText(std::string_view text) {
 CsvRecorder::CsvRecorder(std::vector<const Field*> fields, Nanoseconds every)
     : fields_(std::move(fields)), every_(every) {}
 
+CsvRecorder::~CsvRecorder() { finish(); }
+
 bool CsvRecorder::open(const std::string& path) {
-    out_.open(path, std::ios::trunc);
-    if (!out_) return false;
-    out_ << header(fields_) << '\n';
-    return out_.good();
+    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd_ < 0) return false;
+    pending_ = header(fields_) + '\n';
+    write();
+    return !failed_;
+}
+
+void CsvRecorder::write() {
+    std::size_t written = 0;
+    while (written < pending_.size() && !failed_) {
+        const ssize_t n = ::write(fd_, pending_.data() + written, pending_.size() - written);
+        if (n <= 0) failed_ = true;
+        written += n > 0 ? static_cast<std::size_t>(n) : 0;
+    }
+    pending_.clear();
+    lastWrite_ = std::chrono::steady_clock::now();
+}
+
+bool CsvRecorder::finish() {
+    if (fd_ < 0) return !failed_;
+    write();
+    if (::fsync(fd_) != 0 || ::close(fd_) != 0) failed_ = true;
+    fd_ = -1;
+    return !failed_;
 }
 
 std::string CsvRecorder::header(const std::vector<const Field*>& fields) {
@@ -116,7 +145,12 @@ void CsvRecorder::record(Nanoseconds time) {
         nextDue_ = (time / every_ + 1) * every_;
     }
     first_ = false;
-    out_ << row(time, fields_) << '\n';
+    pending_ += row(time, fields_);
+    pending_ += '\n';
+    if (pending_.size() >= kWriteBytes ||
+        std::chrono::steady_clock::now() - lastWrite_ >= kWriteInterval) {
+        write();
+    }
 }
 
 }  // namespace leme

@@ -4,6 +4,8 @@
 #include <charconv>
 #include <cstdio>
 
+#include "kernel/atomic_file.h"
+
 namespace leme {
 
 const char* steeringActionName(SteeringAction action) {
@@ -91,6 +93,12 @@ std::string formatJournal(const std::vector<JournalEntry>& entries) {
     std::string text = "# time_s  command  path                              value\n";
     for (const auto& e : entries) text += formatJournalEntry(e) + "\n";
     return text;
+}
+
+Result writeJournalFile(const std::string& path, const std::vector<JournalEntry>& entries) {
+    const std::string text = formatJournal(entries);
+    const auto* p = reinterpret_cast<const std::byte*>(text.data());
+    return writeFileAtomically(path, {p, p + text.size()});
 }
 
 namespace {

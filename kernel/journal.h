@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "kernel/result.h"
 #include "kernel/sim_time.h"
 #include "kernel/steering_command.h"
 
@@ -33,6 +34,9 @@ bool parseSteeringArguments(SteeringAction action, std::string_view text, Steeri
 
 std::string formatJournalEntry(const JournalEntry& entry);
 std::string formatJournal(const std::vector<JournalEntry>& entries);
+// formatJournal's text as a whole file, replaced atomically (kernel/atomic_file.h): killed at any
+// point it leaves the previous journal or this one (--write-journal, Python's write_journal).
+Result writeJournalFile(const std::string& path, const std::vector<JournalEntry>& entries);
 
 // Reads a journal. On error returns false and sets `error` to "file:line:column: error: ...".
 // Entries must be in time order (a journal is a history).

@@ -60,6 +60,17 @@ class Builder {
             (st.kind == Kind::Epoch ? epoch : missionStart.emplace()) = *value;
         }
         if (options_.epoch) epoch = *options_.epoch;
+        // The mission time, epoch time minus mission start, is int64 nanoseconds too.
+        Nanoseconds missionTime = 0;
+        if (missionStart && __builtin_sub_overflow(epoch, *missionStart, &missionTime)) {
+            for (const auto& st : parsed_.statements) {
+                if (st.kind == Kind::MissionStart) {
+                    error(st.tokens[0].where,
+                          "mission_start is more than 292 years from the epoch");
+                }
+            }
+            return false;
+        }
         sim_->timeKeeper().setEpoch(epoch);
         sim_->timeKeeper().setMissionStart(missionStart.value_or(epoch));
         return errors_.size() == before;

@@ -33,6 +33,13 @@ std::string readText(const fs::path& path) {
     return s.str();
 }
 
+// A node's journal is appended line by line while it records: a last line without its newline
+// was cut by a kill (or a power cut) and is not an entry yet, so it is left out, never misread.
+std::string_view completeLines(std::string_view text) {
+    const std::size_t end = text.rfind('\n');
+    return end == std::string_view::npos ? std::string_view() : text.substr(0, end + 1);
+}
+
 }  // namespace
 
 Result Session::create(const std::string& directory, const std::string& scenario,
@@ -225,7 +232,10 @@ Result Session::composedJournal(const std::string& id, Nanoseconds upTo,
         const fs::path path = fs::path(nodeDirectory(segment.node)) / "journal.txt";
         std::vector<JournalEntry> own;
         std::string error;
-        if (!parseJournal(readText(path), path.string(), own, error)) return Result::failure(error);
+        const std::string text = readText(path);
+        if (!parseJournal(completeLines(text), path.string(), own, error)) {
+            return Result::failure(error);
+        }
         for (auto& e : own) {
             if (e.time > segment.from && e.time <= segment.to) entries.push_back(e);
         }

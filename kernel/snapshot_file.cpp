@@ -1,10 +1,7 @@
 #include "kernel/snapshot_file.h"
 
-#include <fcntl.h>
-#include <unistd.h>
 #include <zlib.h>
 
-#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -100,31 +97,6 @@ Result restoreSnapshot(Simulator& simulator, const std::vector<std::byte>& snaps
     if (!r) return Result::failure(source + ": " + r.message);
     simulator.logger().event(
         "Snapshot", "restored " + source + " at t=" + formatSeconds(info.simulationTime) + " s");
-    return Result::success();
-}
-
-Result writeFileAtomically(const std::string& path, const std::vector<std::byte>& bytes,
-                           bool durable) {
-    const std::string temporary = path + ".tmp";
-    const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd < 0) return Result::failure(path + ": cannot write (" + std::strerror(errno) + ")");
-    std::size_t written = 0;
-    while (written < bytes.size()) {
-        const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
-        if (n <= 0) {
-            ::close(fd);
-            ::unlink(temporary.c_str());
-            return Result::failure(path + ": write failed (" + std::strerror(errno) + ")");
-        }
-        written += static_cast<std::size_t>(n);
-    }
-    const bool synced = !durable || ::fsync(fd) == 0;
-    ::close(fd);
-    if (!synced || std::rename(temporary.c_str(), path.c_str()) != 0) {
-        ::unlink(temporary.c_str());
-        return Result::failure(path + ": cannot put the file in place (" + std::strerror(errno) +
-                               ")");
-    }
     return Result::success();
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "kernel/atomic_file.h"  // writeFileAtomically, which snapshots and sessions use
 #include "kernel/result.h"
 #include "kernel/sim_time.h"
 
@@ -31,9 +32,6 @@ Result restoreSnapshot(Simulator& simulator, const std::vector<std::byte>& snaps
 Result readSnapshotInfo(const std::vector<std::byte>& snapshot, const std::string& source,
                         SnapshotInfo& info);
 
-// Whole files written atomically (temporary file, fsync unless not durable, rename).
-Result writeFileAtomically(const std::string& path, const std::vector<std::byte>& bytes,
-                           bool durable = true);
 Result readWholeFile(const std::string& path, std::vector<std::byte>& bytes);
 
 Result storeSnapshotFile(Simulator& simulator, const std::string& path);

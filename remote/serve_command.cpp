@@ -6,7 +6,6 @@
 #include <QTimer>
 #include <atomic>
 #include <csignal>
-#include <fstream>
 #include <iostream>
 #include <optional>
 
@@ -224,9 +223,9 @@ int commandServe(const std::vector<std::string>& args) {
     simulation.stop();  // the journal is read on this thread only once the loop has exited
     int exitCode = 0;
     if (o.writeJournal) {
-        std::ofstream out(*o.writeJournal, std::ios::trunc);
-        out << formatJournal(sim.journal());
-        if (!out) exitCode = fail("--write-journal " + *o.writeJournal + ": cannot write");
+        if (Result r = writeJournalFile(*o.writeJournal, sim.journal()); !r) {
+            exitCode = fail("--write-journal " + r.message);
+        }
     }
     std::cerr << "leme-cli serve: stopped at t=" << formatSeconds(sim.simulationTime())
               << " s; commands applied: " << sim.journal().size()

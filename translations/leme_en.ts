@@ -558,6 +558,14 @@
         <source>The journal %1 was not scheduled; nothing of it was applied.</source>
         <translation>The journal %1 was not scheduled; nothing of it was applied.</translation>
     </message>
+    <message>
+        <source>%1 is not a scenario: a scenario is a folder holding scenario.leme, or a .leme file</source>
+        <translation>%1 is not a scenario: a scenario is a folder holding scenario.leme, or a .leme file</translation>
+    </message>
+    <message>
+        <source>The journal %1 was not scheduled: %2</source>
+        <translation>The journal %1 was not scheduled: %2</translation>
+    </message>
 </context>
 <context>
     <name>leme::gui::SessionController</name>
@@ -588,6 +596,10 @@
     <message>
         <source>Opening node %1 of the session…</source>
         <translation>Opening node %1 of the session…</translation>
+    </message>
+    <message>
+        <source>A title is one line of text, without control characters.</source>
+        <translation>A title is one line of text, without control characters.</translation>
     </message>
 </context>
 <context>
@@ -713,6 +725,10 @@
         <source> (force)</source>
         <translation> (force)</translation>
     </message>
+    <message>
+        <source>[bindings]: %1 on %2 not restored: %3</source>
+        <translation>[bindings]: %1 on %2 not restored: %3</translation>
+    </message>
 </context>
 <context>
     <name>leme::gui::binding::BindingsFeature</name>
@@ -798,6 +814,22 @@
     <message>
         <source>the widget %1 cannot be bound: its dragging property is not a readable bool</source>
         <translation>the widget %1 cannot be bound: its dragging property is not a readable bool</translation>
+    </message>
+    <message>
+        <source>the adapter's scale, bias, limits and threshold must be numbers</source>
+        <translation>the adapter's scale, bias, limits and threshold must be numbers</translation>
+    </message>
+    <message>
+        <source>the adapter's scale cannot be 0</source>
+        <translation>the adapter's scale cannot be 0</translation>
+    </message>
+    <message>
+        <source>the adapter's minimum is above its maximum</source>
+        <translation>the adapter's minimum is above its maximum</translation>
+    </message>
+    <message>
+        <source>the adapter's threshold cannot be negative</source>
+        <translation>the adapter's threshold cannot be negative</translation>
     </message>
 </context>
 <context>
@@ -1061,6 +1093,13 @@
     <message>
         <source>CSV files (*.csv)</source>
         <translation>CSV files (*.csv)</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::plots::PlotsFeature</name>
+    <message>
+        <source>[plots]: %1 is not a field this scenario can plot</source>
+        <translation>[plots]: %1 is not a field this scenario can plot</translation>
     </message>
 </context>
 <context>
@@ -1371,6 +1410,10 @@ Torque %9 N·m</translation>
 received  %2</source>
         <translation>sent      %1
 received  %2</translation>
+    </message>
+    <message>
+        <source>refused: %1%2: %3</source>
+        <translation>refused: %1%2: %3</translation>
     </message>
 </context>
 <context>

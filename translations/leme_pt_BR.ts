@@ -558,6 +558,14 @@
         <source>The journal %1 was not scheduled; nothing of it was applied.</source>
         <translation>O diário %1 não foi agendado; nada dele foi aplicado.</translation>
     </message>
+    <message>
+        <source>%1 is not a scenario: a scenario is a folder holding scenario.leme, or a .leme file</source>
+        <translation>%1 não é um cenário: um cenário é uma pasta que contém scenario.leme, ou um arquivo .leme</translation>
+    </message>
+    <message>
+        <source>The journal %1 was not scheduled: %2</source>
+        <translation>O diário %1 não foi agendado: %2</translation>
+    </message>
 </context>
 <context>
     <name>leme::gui::SessionController</name>
@@ -588,6 +596,10 @@
     <message>
         <source>Opening node %1 of the session…</source>
         <translation>Abrindo o nó %1 da sessão…</translation>
+    </message>
+    <message>
+        <source>A title is one line of text, without control characters.</source>
+        <translation>Um título é uma linha de texto, sem caracteres de controle.</translation>
     </message>
 </context>
 <context>
@@ -713,6 +725,10 @@
         <source> (force)</source>
         <translation> (forçado)</translation>
     </message>
+    <message>
+        <source>[bindings]: %1 on %2 not restored: %3</source>
+        <translation>[bindings]: %1 em %2 não restaurado: %3</translation>
+    </message>
 </context>
 <context>
     <name>leme::gui::binding::BindingsFeature</name>
@@ -798,6 +814,22 @@
     <message>
         <source>the widget %1 cannot be bound: its dragging property is not a readable bool</source>
         <translation>o widget %1 não pode ser vinculado: sua propriedade dragging não é um bool legível</translation>
+    </message>
+    <message>
+        <source>the adapter's scale, bias, limits and threshold must be numbers</source>
+        <translation>a escala, o viés, os limites e o limiar do adaptador devem ser números</translation>
+    </message>
+    <message>
+        <source>the adapter's scale cannot be 0</source>
+        <translation>a escala do adaptador não pode ser 0</translation>
+    </message>
+    <message>
+        <source>the adapter's minimum is above its maximum</source>
+        <translation>o mínimo do adaptador está acima do seu máximo</translation>
+    </message>
+    <message>
+        <source>the adapter's threshold cannot be negative</source>
+        <translation>o limiar do adaptador não pode ser negativo</translation>
     </message>
 </context>
 <context>
@@ -1061,6 +1093,13 @@
     <message>
         <source>CSV files (*.csv)</source>
         <translation>Arquivos CSV (*.csv)</translation>
+    </message>
+</context>
+<context>
+    <name>leme::gui::plots::PlotsFeature</name>
+    <message>
+        <source>[plots]: %1 is not a field this scenario can plot</source>
+        <translation>[plots]: %1 não é um campo que este cenário possa plotar</translation>
     </message>
 </context>
 <context>
@@ -1371,6 +1410,10 @@ Torque %9 N·m</translation>
 received  %2</source>
         <translation>enviado   %1
 recebido  %2</translation>
+    </message>
+    <message>
+        <source>refused: %1%2: %3</source>
+        <translation>recusado: %1%2: %3</translation>
     </message>
 </context>
 <context>

@@ -3,6 +3,7 @@
 #include <QCheckBox>
 #include <QFile>
 #include <QFileDialog>
+#include <QSaveFile>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLineEdit>
@@ -73,8 +74,8 @@ void EventLogPanel::append(const std::vector<LogEntry>& entries) {
 void EventLogPanel::clear() { model_->clear(); }
 
 bool EventLogPanel::exportTo(const QString& fileName, QString& error) const {
-    QFile file(fileName);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text)) {
+    QSaveFile file(fileName);  // the previous file stays whole until the new one is complete
+    if (!file.open(QIODevice::WriteOnly | QIODevice::Text)) {
         error = file.errorString();
         return false;
     }
@@ -84,7 +85,7 @@ bool EventLogPanel::exportTo(const QString& fileName, QString& error) const {
         out << QString::fromStdString(formatLogEntry(model_->entry(sourceRow))) << '\n';
     }
     out.flush();
-    if (file.error() != QFileDevice::NoError) {
+    if (file.error() != QFileDevice::NoError || !file.commit()) {
         error = file.errorString();
         return false;
     }

@@ -101,8 +101,13 @@ void QuaternionWidget::onEulerEdited() {
 void QuaternionWidget::onComponentEdited() {
     const Quat typed{componentFields_[0]->value(), componentFields_[1]->value(),
                      componentFields_[2]->value(), componentFields_[3]->value()};
+    // Four zeros are no attitude: refused, the fields show the value again.
+    if (typed == Quat{0.0, 0.0, 0.0, 0.0}) {
+        showValueInFields();
+        return;
+    }
     applyUserEdit(typed);
-    showValueInFields();  // a zero quaternion falls back to the identity: show it
+    showValueInFields();
     Q_EMIT editingFinished();
 }
 

@@ -5,6 +5,7 @@
 #include <QMainWindow>
 #include <QScreen>
 #include <algorithm>
+#include <cmath>
 
 #include "app/gui/layout_store.h"
 
@@ -16,10 +17,15 @@ QStringList names(const LayoutStore& store, const QString& key) {
     return LayoutStore::textList(store.value(QStringLiteral("arrangement/") + key));
 }
 
-double share(const LayoutStore& store, const QString& key) {
+// A share of the window, 0 (none) when absent; a value that is not a number is a problem.
+double share(const LayoutStore& store, const QString& key, QStringList& problems) {
+    const QVariant text = store.value(QStringLiteral("arrangement/") + key);
+    if (!text.isValid()) return 0.0;
     bool ok = false;
-    const double value = store.value(QStringLiteral("arrangement/") + key).toDouble(&ok);
-    return ok ? std::clamp(value, 0.0, 0.9) : 0.0;
+    const double value = text.toDouble(&ok);
+    if (ok && std::isfinite(value)) return std::clamp(value, 0.0, 0.9);
+    problems << QStringLiteral("[arrangement]: %1=%2 is not a number").arg(key, text.toString());
+    return 0.0;
 }
 
 }  // namespace
@@ -32,15 +38,15 @@ DockArrangement DockArrangement::read(const LayoutStore& store) {
     a.top = names(store, QStringLiteral("top"));
     a.bottom = names(store, QStringLiteral("bottom"));
     a.tabbed = names(store, QStringLiteral("tabbed"));
-    a.leftShare = share(store, QStringLiteral("leftShare"));
-    a.rightShare = share(store, QStringLiteral("rightShare"));
-    a.topShare = share(store, QStringLiteral("topShare"));
-    a.bottomShare = share(store, QStringLiteral("bottomShare"));
+    a.leftShare = share(store, QStringLiteral("leftShare"), a.readProblems);
+    a.rightShare = share(store, QStringLiteral("rightShare"), a.readProblems);
+    a.topShare = share(store, QStringLiteral("topShare"), a.readProblems);
+    a.bottomShare = share(store, QStringLiteral("bottomShare"), a.readProblems);
     return a;
 }
 
 QStringList DockArrangement::apply(QMainWindow& window) const {
-    QStringList problems;
+    QStringList problems = readProblems;
     if (maximized) {
         // Also without a window manager (Xvfb), where showMaximized alone does nothing.
         if (QScreen* screen = window.screen() ? window.screen() : QGuiApplication::primaryScreen())

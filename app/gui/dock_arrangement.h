@@ -32,6 +32,7 @@ struct DockArrangement {
     QStringList left, right, top, bottom;
     QStringList tabbed;  // "Dock>Beside": Dock becomes a tab of Beside, once the areas are placed
     double leftShare = 0, rightShare = 0, topShare = 0, bottomShare = 0;
+    QStringList readProblems;  // what read() could not take (a share that is not a number)
 
     // Nothing to arrange when the store has no [arrangement].
     static DockArrangement read(const LayoutStore& store);

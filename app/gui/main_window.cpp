@@ -47,6 +47,8 @@
 #include "kernel/field.h"
 #include "kernel/journal_check.h"
 #include "kernel/model.h"
+#include "kernel/scenario_loader.h"
+#include "kernel/scenario_parser.h"
 #include "kernel/snapshot_file.h"
 #include "views/console_panel.h"
 #include "views/event_log_panel.h"
@@ -76,6 +78,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
                 showSteeringAnswer(command, ok, message);
             });
     connect(steering_, &SteeringController::refusedInPlayback, this, &MainWindow::offerBranchHere);
+    // A value the tree refuses before sending it (it does not read as one) has no kernel answer:
+    // the status bar says so too (a kernel refusal comes here with the same text).
+    connect(treeModel_, &views::ModelTreeModel::steeringAnswered, this,
+            [this](const SteeringCommand&, bool ok, const QString& message) {
+                if (!ok) statusBar()->showMessage(tr("Refused: %1").arg(message), kStatusMessageMs);
+            });
 
     bus_ = new WorkbenchBus(this);
     createActions();
@@ -133,7 +141,7 @@ void MainWindow::createActions() {
     restoreSnapshot_ = new QAction(QIcon::fromTheme(QStringLiteral("document-revert")),
                                    tr("&Restore snapshot…"), this);
     restoreSnapshot_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_R));
-    connect(restoreSnapshot_, &QAction::triggered, this, &MainWindow::restoreSnapshot);
+    connect(restoreSnapshot_, &QAction::triggered, this, &MainWindow::chooseSnapshot);
 
     runHold_ =
         new QAction(QIcon::fromTheme(QStringLiteral("media-playback-start")), tr("&Run"), this);
@@ -212,7 +220,8 @@ void MainWindow::createFeatures() {
     context.tree = treePanel_;
     context.undo = undo_;
     context.bus = bus_;
-    context.openScenario = [this](const QString& scenario) { openScenario(scenario); };
+    // Unchecked: a session follows the outcome of its scenario's load (SimulationWorker::loaded).
+    context.openScenario = [this](const QString& scenario) { load(scenario); };
     features_.push_back(new plots::PlotsFeature(context));
     features_.push_back(new views3d::Views3DFeature(context));
     features_.push_back(new scheduler::SchedulerFeature(context));
@@ -271,6 +280,10 @@ void MainWindow::connectSessions() {
         statusBar()->showMessage(tr("Session: %1").arg(message), kStatusMessageMs);
     });
     connect(sessions, &SessionController::changed, this, &MainWindow::refreshState);
+    connect(bus_, &WorkbenchBus::layoutProblem, this, [this](const QString& problem) {
+        logWarning("Workbench",
+                   LayoutStore(worker_->scenario()).defaultFile() + QStringLiteral(": ") + problem);
+    });
     connect(bus_, &WorkbenchBus::playbackChanged, steering_,
             [this](bool recording) { steering_->setPlayback(recording); });
 }
@@ -451,7 +464,49 @@ void MainWindow::recordSession() {
     history_->sessions()->record(folder, title);
 }
 
+bool MainWindow::readsAsScenario(const QString& path, QStringList& errors) {
+    const std::string file = scenarioMainFile(QFileInfo(path).absoluteFilePath().toStdString());
+    if (!QFileInfo(QString::fromStdString(file)).isFile()) {
+        errors << tr("%1 is not a scenario: a scenario is a folder holding scenario.leme, or a "
+                     ".leme file")
+                      .arg(path);
+        return false;
+    }
+    ParsedScenario parsed;
+    std::vector<std::string> parseErrors;
+    if (parseScenarioFile(file, parsed, parseErrors)) return true;
+    for (const std::string& e : parseErrors) errors << QString::fromStdString(e);
+    return false;
+}
+
+void MainWindow::showLoadErrors(const QString& path, const QStringList& errors) {
+    statusBar()->showMessage(tr("Could not load %1").arg(path));
+    const QString text = errors.mid(0, 30).join(QLatin1Char('\n'));
+    if (errorsToStderr_) {
+        std::cerr << "leme: cannot load " << path.toStdString() << "\n"
+                  << text.toStdString() << '\n';
+        return;
+    }
+    QMessageBox box(QMessageBox::Critical, tr("Open scenario"),
+                    tr("The scenario %1 could not be loaded.").arg(path), QMessageBox::Ok, this);
+    box.setDetailedText(errors.join(QLatin1Char('\n')));
+    box.setInformativeText(text);
+    box.exec();
+}
+
 void MainWindow::openScenario(const QString& path) {
+    // What does not even parse (a picture, a folder without a scenario) is refused before the
+    // open scenario closes: the run stays as it was.
+    QStringList errors;
+    if (!readsAsScenario(path, errors)) {
+        showLoadErrors(path, errors);
+        QTimer::singleShot(0, this, [this] { Q_EMIT scenarioLoaded(false); });
+        return;
+    }
+    load(path);
+}
+
+void MainWindow::load(const QString& path) {
     if (worker_->isReady()) saveLayout();
     treeModel_->setSimulator(nullptr, nullptr, nullptr);
     steering_->setFrames(nullptr, nullptr);
@@ -480,19 +535,7 @@ void MainWindow::onLoaded(bool ok, const QStringList& errors) {
     const QString path = worker_->scenario();
     if (!ok) {
         setWindowTitle(tr("Leme"));
-        statusBar()->showMessage(tr("Could not load %1").arg(path));
-        const QString text = errors.mid(0, 30).join(QLatin1Char('\n'));
-        if (errorsToStderr_) {
-            std::cerr << "leme: cannot load " << path.toStdString() << "\n"
-                      << text.toStdString() << '\n';
-        } else {
-            QMessageBox box(QMessageBox::Critical, tr("Open scenario"),
-                            tr("The scenario %1 could not be loaded.").arg(path), QMessageBox::Ok,
-                            this);
-            box.setDetailedText(errors.join(QLatin1Char('\n')));
-            box.setInformativeText(text);
-            box.exec();
-        }
+        showLoadErrors(path, errors);
         refreshState();
         Q_EMIT scenarioLoaded(false);
         return;
@@ -587,10 +630,13 @@ void MainWindow::storeSnapshot() {
         tr("Snapshot stored in %1").arg(file));
 }
 
-void MainWindow::restoreSnapshot() {
+void MainWindow::chooseSnapshot() {
     const QString file = QFileDialog::getOpenFileName(
         this, tr("Restore snapshot"), QString(), tr("Leme snapshots (*.lsnap);;All files (*)"));
-    if (file.isEmpty()) return;
+    if (!file.isEmpty()) restoreSnapshot(file);
+}
+
+void MainWindow::restoreSnapshot(const QString& file) {
     const std::string path = file.toStdString();
     runWithProgress(
         tr("Restoring snapshot…"),
@@ -627,6 +673,9 @@ void MainWindow::replayJournal(const QString& path) {
             QStringList lines;
             for (const std::string& e : *errors) lines << QString::fromStdString(e);
             if (lines.isEmpty()) lines << QString::fromStdString(result.message);
+            statusBar()->showMessage(
+                tr("The journal %1 was not scheduled: %2").arg(path, lines.front()),
+                kStatusMessageMs);
             if (errorsToStderr_) {
                 std::cerr << lines.join(QLatin1Char('\n')).toStdString() << '\n';
                 return;
@@ -652,8 +701,14 @@ void MainWindow::runWithProgress(const QString& label, std::function<Result(Simu
         delete guard.data();
         if (result.ok) {
             statusBar()->showMessage(doneMessage, kStatusMessageMs);
+            return;
+        }
+        const QString message = QString::fromStdString(result.message);
+        statusBar()->showMessage(message, kStatusMessageMs);
+        if (errorsToStderr_) {
+            std::cerr << "leme: " << message.toStdString() << '\n';
         } else {
-            QMessageBox::warning(this, tr("Leme"), QString::fromStdString(result.message));
+            QMessageBox::warning(this, tr("Leme"), message);
         }
     });
 }
@@ -666,13 +721,18 @@ void MainWindow::showSteeringAnswer(const SteeringCommand& command, bool ok,
         return;
     }
     statusBar()->showMessage(tr("Refused: %1").arg(message), kStatusMessageMs);
+    logWarning("Steering", QStringLiteral("refused: %1 %2: %3")
+                               .arg(QLatin1String(steeringActionName(command.action)),
+                                    QString::fromStdString(command.argumentsText()), message));
+}
+
+void MainWindow::logWarning(const char* source, const QString& message) {
     LogEntry entry;
     entry.simulationTime = worker_->frame().simulationTime;
     entry.wallTime = std::chrono::system_clock::now();
     entry.level = LogLevel::Warning;
-    entry.source = "Steering";
-    entry.message = "refused: " + std::string(steeringActionName(command.action)) + " " +
-                    command.argumentsText() + ": " + message.toStdString();
+    entry.source = source;
+    entry.message = message.toStdString();
     logPanel_->append({entry});
 }
 
@@ -724,15 +784,8 @@ void MainWindow::restoreLayout() {
     restoreState(state.isEmpty() ? defaultLayout_ : state);
     // No saved state: the scenario's first screen as its workbench.ini writes it.
     if (state.isEmpty()) {
-        for (const QString& problem : DockArrangement::read(store).apply(*this)) {
-            LogEntry entry;
-            entry.simulationTime = worker_->frame().simulationTime;
-            entry.wallTime = std::chrono::system_clock::now();
-            entry.level = LogLevel::Warning;
-            entry.source = "Workbench";
-            entry.message = (store.defaultFile() + QStringLiteral(": ") + problem).toStdString();
-            logPanel_->append({entry});
-        }
+        for (const QString& problem : DockArrangement::read(store).apply(*this))
+            logWarning("Workbench", store.defaultFile() + QStringLiteral(": ") + problem);
     }
     const QByteArray header = store.value(QStringLiteral("window/treeHeader")).toByteArray();
     if (!header.isEmpty()) treePanel_->view()->header()->restoreState(header);

@@ -57,7 +57,8 @@ class MainWindow : public QMainWindow {
     explicit MainWindow(QWidget* parent = nullptr);
     ~MainWindow() override;
 
-    // Opens a scenario folder or .leme file; the outcome arrives as scenarioLoaded.
+    // Opens a scenario folder or .leme file; the outcome arrives as scenarioLoaded. A path that
+    // does not parse as a scenario is refused before the open one closes, which stays open.
     void openScenario(const QString& path);
     // A session folder (it holds session.txt) opens as a session, anything else as a scenario.
     void openPath(const QString& path);
@@ -65,6 +66,9 @@ class MainWindow : public QMainWindow {
     // Checks a journal file whole against the open scenario and schedules it (File > Replay
     // journal, `leme --journal`); every error of the file is shown and nothing of it is applied.
     void replayJournal(const QString& path);
+    // Restores a snapshot file (File > Restore snapshot); a file that is not one is refused with
+    // the reason and changes nothing.
+    void restoreSnapshot(const QString& file);
     // Load errors go to stderr instead of a message box (the --screenshot mode).
     void setReportErrorsToStderr(bool toStderr) { errorsToStderr_ = toStderr; }
 
@@ -116,13 +120,18 @@ class MainWindow : public QMainWindow {
     void recordSession();
     void connectSessions();
     void onLoaded(bool ok, const QStringList& errors);
+    // Whether `path` is a scenario that parses (a folder holding scenario.leme, or a .leme file).
+    static bool readsAsScenario(const QString& path, QStringList& errors);
+    // Closes what is open and loads `path` (openScenario without the check).
+    void load(const QString& path);
+    void showLoadErrors(const QString& path, const QStringList& errors);
     void onFrame(const views::SimulationFrame& frame);
     void onBreakpoint(const QString& message);
     void refreshState();
     void toggleRun();
     void applySpeed();
     void storeSnapshot();
-    void restoreSnapshot();
+    void chooseSnapshot();
     void chooseJournal();
     void runWithProgress(const QString& label, std::function<Result(Simulator&)> task,
                          const QString& doneMessage);
@@ -131,6 +140,8 @@ class MainWindow : public QMainWindow {
     void showSteeringAnswer(const SteeringCommand& command, bool ok, const QString& message);
     // A command refused during playback: say why and offer "Branch here".
     void offerBranchHere(const QString& reason);
+    // A warning in the event log, at the newest frame's time.
+    void logWarning(const char* source, const QString& message);
 
     void addRecent(const QString& path);
     void rebuildRecentMenu();

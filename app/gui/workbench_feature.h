@@ -51,6 +51,9 @@ class WorkbenchBus : public QObject {
     void playbackChanged(bool playback);
     // Which file opened (scenario, or session), for the features that say where they are.
     void opened(const QString& path);
+    // Part of the scenario's layout could not be restored (a bound widget, a plot); the window
+    // reports it in the event log.
+    void layoutProblem(const QString& message);
 };
 
 // What a feature may use; all of it outlives the features.

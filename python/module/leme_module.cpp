@@ -10,7 +10,6 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <fstream>
 #include <memory>
 #include <sstream>
 
@@ -189,9 +188,9 @@ class PySimulator {
 
     std::string journal() const { return formatJournal(sim_->journal()); }
     void writeJournal(const std::string& path) const {
-        std::ofstream out(path, std::ios::trunc);
-        out << journal();
-        if (!out) throw py::value_error(path + ": cannot write");
+        if (Result r = writeJournalFile(path, sim_->journal()); !r) {
+            throw py::value_error(r.message);
+        }
     }
     void replay(const std::string& path) {
         std::vector<JournalEntry> entries;

@@ -43,3 +43,7 @@ leme_gui_test(test_gui_scheduler gui/test_gui_scheduler.cpp gui/gui_test_support
 if(TARGET leme_python)
   leme_gui_test(test_gui_scripts gui/test_gui_scripts.cpp gui/gui_test_support.h)
 endif()
+# Bad input by hand (issue 21); the body mesh case needs the 3D view: a display, as for panels.
+leme_gui_test(test_gui_bad_input gui/test_gui_bad_input.cpp gui/gui_test_support.h)
+set_tests_properties(test_gui_bad_input PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")

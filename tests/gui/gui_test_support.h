@@ -16,9 +16,11 @@
 #include <QTimer>
 #include <algorithm>
 #include <cstdio>
+#include <deque>
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "app/gui/main_window.h"
 #include "app/gui/simulation_worker.h"
@@ -26,6 +28,24 @@
 #include "kernel/simulator.h"
 
 namespace leme::gui::testing {
+
+// What the GUI thread did just before the worst lateness: TimedApplication keeps its recent
+// events, the stall measurement copies those that ended inside its worst late window.
+struct TracedEvent {
+    qint64 endMs;
+    qint64 durationMs;
+    std::string what;
+};
+inline QElapsedTimer& traceClock() {
+    static QElapsedTimer clock = [] {
+        QElapsedTimer started;
+        started.start();
+        return started;
+    }();
+    return clock;
+}
+inline std::deque<TracedEvent> recentEvents;
+inline std::vector<TracedEvent> worstWindow;
 
 // The stall measurement: the worst lateness of a 10 ms GUI timer over LEME_STALL_SECONDS (else
 // `defaultMs`) of wall time, on a plain event loop (QTest::qWait sleeps between its rounds and
@@ -44,7 +64,13 @@ inline qint64 worstTimerLateness(qint64 defaultMs, qint64* elapsedMs = nullptr) 
     probe.setInterval(int(kIntervalMs));
     QObject::connect(&probe, &QTimer::timeout, [&] {
         const qint64 now = clock.elapsed();
-        worst = std::max(worst, now - expected);
+        if (now - expected > worst) {
+            worst = now - expected;
+            const qint64 windowStart = traceClock().elapsed() - worst - kIntervalMs;
+            worstWindow.clear();
+            for (const TracedEvent& event : recentEvents)
+                if (event.endMs >= windowStart) worstWindow.push_back(event);
+        }
         expected = now + kIntervalMs;
     });
     probe.start();
@@ -123,22 +149,42 @@ class TimedApplication : public QApplication {
         clock.start();
         const bool result = QApplication::notify(receiver, event);
         const qint64 ms = clock.elapsed();
-        if (ms >= kSlowMs) {
+        if (ms >= 1) {
             std::string key = std::string(meta->className());
             if (parentMeta) key += std::string(" in ") + parentMeta->className();
             key += " event " + std::to_string(type);
+            recentEvents.push_back({traceClock().elapsed(), ms, key});
+            if (recentEvents.size() > 64) recentEvents.pop_front();
             Slow& slow = slowest_[key];
             slow.worstMs = std::max(slow.worstMs, ms);
-            ++slow.count;
+            slow.all.push_back(ms);
+            if (ms >= kSlowMs) ++slow.count;
         }
         return result;
     }
 
+    // Forgets what came before a measurement (loading, the first frames' shader compiles).
+    void forgetSlowest() { slowest_.clear(); }
+
     void printSlowest() const {
-        for (const auto& [key, slow] : slowest_)
-            std::printf("slow GUI event: %s, worst %lld ms, %d times >= %lld ms\n", key.c_str(),
-                        static_cast<long long>(slow.worstMs), slow.count,
-                        static_cast<long long>(kSlowMs));
+        for (const TracedEvent& event : worstWindow)
+            std::printf("in the worst late window: %s, %lld ms, ended at %lld ms\n",
+                        event.what.c_str(), static_cast<long long>(event.durationMs),
+                        static_cast<long long>(event.endMs));
+        for (auto [key, slow] : slowest_) {
+            if (slow.count == 0) continue;
+            // The median and the 90th percentile of the events that took a millisecond or more.
+            std::sort(slow.all.begin(), slow.all.end());
+            const auto at = [&](double q) {
+                return static_cast<long long>(
+                    slow.all[std::size_t(q * double(slow.all.size() - 1))]);
+            };
+            std::printf(
+                "slow GUI event: %s, worst %lld ms, %d times >= %lld ms (of %zu >= 1 ms: "
+                "median %lld, p90 %lld)\n",
+                key.c_str(), static_cast<long long>(slow.worstMs), slow.count,
+                static_cast<long long>(kSlowMs), slow.all.size(), at(0.5), at(0.9));
+        }
     }
 
   private:
@@ -146,6 +192,7 @@ class TimedApplication : public QApplication {
     struct Slow {
         qint64 worstMs = 0;
         int count = 0;
+        std::vector<qint64> all;
     };
     std::map<std::string, Slow> slowest_;
 };

@@ -26,6 +26,7 @@
 #include "app/gui/plots/plots_feature.h"
 #include "app/gui/views3d/view_3d_holder.h"
 #include "gui_test_support.h"
+#include "views/3d/opengl_renderer.h"
 
 using namespace leme;
 using namespace leme::gui;
@@ -123,7 +124,7 @@ class FirstScreenTest : public QObject {
         window_->grab().save(QDir(folder).filePath(QStringLiteral("first-screen.png")));
     }
 
-    // The stall benchmark with the first screen open: both views fed ten times a second while
+    // The stall benchmark with the first screen open: both views fed, in turn, while
     // the baseline runs as fast as it can (LEME_STALL_3D=1).
     void anAfapRunKeepsTheEventLoopResponsive() {
         if (!qEnvironmentVariableIsSet("LEME_STALL_3D"))
@@ -131,13 +132,14 @@ class FirstScreenTest : public QObject {
         window_->worker()->setSpeed(Speed{});
         window_->worker()->run();
         qint64 elapsedMs = 0;
+        static_cast<testing::TimedApplication*>(QCoreApplication::instance())->forgetSlowest();
         const qint64 worst = testing::worstTimerLateness(15000, &elapsedMs);
         const Nanoseconds simulated = window_->worker()->frame().simulationTime;
         window_->worker()->hold();
         std::printf(
-            "GUI stall with the first screen (3D views open): worst timer lateness %lld ms "
-            "over %.1f s wall (AFAP), %s s simulated\n",
-            static_cast<long long>(worst), double(elapsedMs) / 1000.0,
+            "GUI stall with the first screen (3D views open, drawn at %.2f of their size): worst "
+            "timer lateness %lld ms over %.1f s wall (AFAP), %s s simulated\n",
+            views::renderScale(), static_cast<long long>(worst), double(elapsedMs) / 1000.0,
             formatSeconds(simulated).c_str());
         std::fflush(stdout);
         QVERIFY(simulated > 0);

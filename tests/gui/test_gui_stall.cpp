@@ -38,6 +38,7 @@ class StallTest : public QObject {
         window.worker()->run();
 
         qint64 elapsedMs = 0;
+        static_cast<testing::TimedApplication*>(QCoreApplication::instance())->forgetSlowest();
         const qint64 worst = testing::worstTimerLateness(30000, &elapsedMs);
         const Nanoseconds simulated = window.worker()->frame().simulationTime;
         const auto instants = window.worker()->frame().instants;

@@ -22,6 +22,16 @@ TEST(Calendar, RefusesMalformedDates) {
     EXPECT_FALSE(parseUtc("2014-13-01T12:00:00Z"));
 }
 
+TEST(Calendar, RefusesYearsOutsideInt64Nanoseconds) {
+    // 2^63 ns is 292 years: a year 1007 epoch overflowed (found by tests/fuzz/fuzz_scenario).
+    EXPECT_FALSE(parseUtc("1007-03-20T12:00:00Z"));
+    EXPECT_FALSE(parseUtc("1707-01-01T00:00:00Z"));
+    EXPECT_FALSE(parseUtc("2292-12-31T23:59:59.999999999Z"));
+    EXPECT_FALSE(parseUtc("9999-12-31T23:59:59Z"));
+    EXPECT_TRUE(parseUtc("1708-01-01T00:00:00Z"));
+    EXPECT_TRUE(parseUtc("2291-12-31T23:59:59.999999999Z"));
+}
+
 // IERS Bulletin C: TAI - UTC = 35 s from 2012-07-01, 36 s from 2015-07-01, 37 s from 2017-01-01.
 TEST(Calendar, LeapSecondsFollowTheIersTable) {
     EXPECT_EQ(leapSecondsAt(*parseUtc("2014-03-20T12:00:00Z")), 35);

@@ -144,6 +144,13 @@ TEST_F(ScenarioErrors, BadScheduleAndEpoch) {
     EXPECT_EQ(loadError(write("u.leme", "epoch 2014-02-30T12:00:00Z\n")),
               "u.leme:1:7: error: bad UTC time \"2014-02-30T12:00:00Z\" (expected like "
               "2014-03-20T12:00:00Z)");
+    // Found by tests/fuzz/fuzz_scenario: nanoseconds overflowed past 292 years from 2000.
+    EXPECT_EQ(loadError(write("v.leme", "epoch 1007-03-20T12:00:00Z\n")),
+              "v.leme:1:7: error: bad UTC time \"1007-03-20T12:00:00Z\" (expected like "
+              "2014-03-20T12:00:00Z)");
+    EXPECT_EQ(loadError(write("w.leme", "epoch 2290-01-01T00:00:00Z\n"
+                                        "mission_start 1710-01-01T00:00:00Z\n")),
+              "w.leme:2:15: error: mission_start is more than 292 years from the epoch");
 }
 
 TEST_F(ScenarioErrors, MissingFile) {

@@ -16,6 +16,7 @@ add_library(leme_views3d STATIC
   panel_editor.cpp
   scene_3d_widget.cpp
   solar_panel_entity.cpp
+  stretched_frame.cpp
   sun_sensor_entity.cpp
   triangle_mesh.cpp
   unlit_material.cpp

@@ -4,6 +4,7 @@
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
+#include <algorithm>
 
 namespace leme::views {
 
@@ -29,6 +30,16 @@ bool askTheDriver() {
 bool openGLIsSoftware() {
     static const bool software = askTheDriver();
     return software;
+}
+
+double renderScale() {
+    static const double scale = [] {
+        bool given = false;
+        const double chosen = qEnvironmentVariable("LEME_3D_RENDER_SCALE").toDouble(&given);
+        if (given) return std::clamp(chosen, 0.1, 1.0);
+        return openGLIsSoftware() ? 0.5 : 1.0;
+    }();
+    return scale;
 }
 
 }  // namespace leme::views

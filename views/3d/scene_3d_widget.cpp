@@ -18,16 +18,23 @@
 #include <Qt3DRender/QFilterKey>
 #include <Qt3DRender/QLayer>
 #include <Qt3DRender/QLayerFilter>
+#include <Qt3DRender/QNoDraw>
 #include <Qt3DRender/QRenderCapture>
 #include <Qt3DRender/QRenderSettings>
 #include <Qt3DRender/QRenderSurfaceSelector>
+#include <Qt3DRender/QRenderTarget>
+#include <Qt3DRender/QRenderTargetOutput>
+#include <Qt3DRender/QRenderTargetSelector>
 #include <Qt3DRender/QSortPolicy>
 #include <Qt3DRender/QTechniqueFilter>
+#include <Qt3DRender/QTexture>
 #include <Qt3DRender/QViewport>
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "views/3d/opengl_renderer.h"
+#include "views/3d/stretched_frame.h"
 #include "views/3d/unlit_material.h"
 
 namespace leme::views {
@@ -51,6 +58,27 @@ Qt3DExtras::Qt3DWindow* makeWindow() {
     return window;
 }
 
+Qt3DRender::QTechniqueFilter* makeForwardFilter(Qt3DRender::QFrameGraphNode* parent) {
+    auto* techniques = new Qt3DRender::QTechniqueFilter(parent);
+    auto* forward = new Qt3DRender::QFilterKey;
+    forward->setName(QStringLiteral("renderingStyle"));
+    forward->setValue(QStringLiteral("forward"));
+    techniques->addMatch(forward);
+    return techniques;
+}
+
+Qt3DRender::QTexture2D* makeTargetTexture(Qt3DRender::QAbstractTexture::TextureFormat format) {
+    auto* texture = new Qt3DRender::QTexture2D;
+    texture->setFormat(format);
+    texture->setGenerateMipMaps(false);
+    // Nearest: each drawn pixel becomes a block of whole pixels, so a line keeps its exact
+    // colour (UnlitMaterial draws it the window's width times the scale).
+    texture->setMinificationFilter(Qt3DRender::QAbstractTexture::Nearest);
+    texture->setMagnificationFilter(Qt3DRender::QAbstractTexture::Nearest);
+    texture->setSize(64, 64);
+    return texture;
+}
+
 }  // namespace
 
 Scene3DWidget::Scene3DWidget(QWidget* parent)
@@ -62,25 +90,33 @@ Scene3DWidget::Scene3DWidget(QWidget* parent)
       clearBuffers_(nullptr),
       capture_(nullptr),
       translucentLayer_(new Qt3DRender::QLayer(root_)),
+      stretchedLayer_(new Qt3DRender::QLayer(root_)),
       toolBar_(new QToolBar(this)),
       status_(new QLabel(this)) {
     // Our own frame graph instead of QForwardRenderer's: the forward pass for the opaque scene,
-    // then the translucent layer sorted back to front, then the capture of the finished frame.
+    // then the translucent layer sorted back to front (into the smaller target when drawn
+    // scaled, then stretched over the window), then the capture of the finished window.
     auto* surface = new Qt3DRender::QRenderSurfaceSelector;
     surface->setSurface(window_);
-    auto* viewport = new Qt3DRender::QViewport(surface);
+    Qt3DRender::QFrameGraphNode* sceneParent = surface;
+    renderScale_ = renderScale();
+    scaled_ = renderScale_ < 1.0;
+    if (scaled_) {
+        auto* selector = new Qt3DRender::QRenderTargetSelector(surface);
+        buildScaledTarget(selector);
+        selector->setTarget(scaledTarget_);
+        sceneParent = selector;
+    }
+    auto* viewport = new Qt3DRender::QViewport(sceneParent);
     auto* cameraSelector = new Qt3DRender::QCameraSelector(viewport);
     cameraSelector->setCamera(camera_);
-    auto* techniques = new Qt3DRender::QTechniqueFilter(cameraSelector);
-    auto* forward = new Qt3DRender::QFilterKey;
-    forward->setName(QStringLiteral("renderingStyle"));
-    forward->setValue(QStringLiteral("forward"));
-    techniques->addMatch(forward);
+    auto* techniques = makeForwardFilter(cameraSelector);
     clearBuffers_ = new Qt3DRender::QClearBuffers(techniques);
     clearBuffers_->setBuffers(Qt3DRender::QClearBuffers::ColorDepthBuffer);
     clearBuffers_->setClearColor(clearColour_);
     auto* opaque = new Qt3DRender::QLayerFilter(clearBuffers_);
     opaque->addLayer(translucentLayer_);
+    opaque->addLayer(stretchedLayer_);
     opaque->setFilterMode(Qt3DRender::QLayerFilter::DiscardAnyMatchingLayers);
     auto* translucent = new Qt3DRender::QLayerFilter(techniques);
     translucent->addLayer(translucentLayer_);
@@ -88,7 +124,20 @@ Scene3DWidget::Scene3DWidget(QWidget* parent)
     auto* sort = new Qt3DRender::QSortPolicy(translucent);
     sort->setSortTypes(
         QList<Qt3DRender::QSortPolicy::SortType>{Qt3DRender::QSortPolicy::BackToFront});
-    capture_ = new Qt3DRender::QRenderCapture(sort);
+    if (scaled_) {
+        auto* windowViewport = new Qt3DRender::QViewport(surface);
+        auto* windowCamera = new Qt3DRender::QCameraSelector(windowViewport);
+        windowCamera->setCamera(camera_);
+        auto* stretched = new Qt3DRender::QLayerFilter(makeForwardFilter(windowCamera));
+        stretched->addLayer(stretchedLayer_);
+        new StretchedFrame(scaledColour_, stretchedLayer_, root_);
+        connect(window_, &QWindow::widthChanged, this, &Scene3DWidget::fitScaledTarget);
+        connect(window_, &QWindow::heightChanged, this, &Scene3DWidget::fitScaledTarget);
+        fitScaledTarget();
+    }
+    // Its own last branch, so it reads the finished window.
+    capture_ = new Qt3DRender::QRenderCapture(surface);
+    new Qt3DRender::QNoDraw(capture_);
     window_->setActiveFrameGraph(surface);
     // Render when something changed, not continuously: without a GPU, Mesa renders in software
     // and a continuous 60 Hz redraw takes the CPU the simulation and the GUI thread need.
@@ -118,6 +167,30 @@ Scene3DWidget::Scene3DWidget(QWidget* parent)
 }
 
 Scene3DWidget::~Scene3DWidget() = default;
+
+void Scene3DWidget::buildScaledTarget(Qt3DRender::QFrameGraphNode* owner) {
+    scaledTarget_ = new Qt3DRender::QRenderTarget(owner);
+    scaledColour_ = makeTargetTexture(Qt3DRender::QAbstractTexture::RGBA8_UNorm);
+    scaledDepth_ = makeTargetTexture(Qt3DRender::QAbstractTexture::D24);
+    auto* colour = new Qt3DRender::QRenderTargetOutput;
+    colour->setAttachmentPoint(Qt3DRender::QRenderTargetOutput::Color0);
+    colour->setTexture(scaledColour_);
+    auto* depth = new Qt3DRender::QRenderTargetOutput;
+    depth->setAttachmentPoint(Qt3DRender::QRenderTargetOutput::Depth);
+    depth->setTexture(scaledDepth_);
+    scaledTarget_->addOutput(colour);
+    scaledTarget_->addOutput(depth);
+}
+
+void Scene3DWidget::fitScaledTarget() {
+    const qreal ratio = window_->devicePixelRatio();
+    const QSize pixels(std::max(1, int(std::lround(window_->width() * ratio))),
+                       std::max(1, int(std::lround(window_->height() * ratio))));
+    const QSize drawn(std::max(1, int(std::lround(pixels.width() * renderScale_))),
+                      std::max(1, int(std::lround(pixels.height() * renderScale_))));
+    scaledColour_->setSize(drawn.width(), drawn.height());
+    scaledDepth_->setSize(drawn.width(), drawn.height());
+}
 
 void Scene3DWidget::resetView() {
     setFieldOfView(kDefaultFieldOfView);

@@ -3,6 +3,8 @@
 // a camera with orbit/zoom/pan controls and a home position, and frame capture for screenshots
 // and tests. The frame graph draws the opaque scene first, then the translucent shapes (shadow
 // cone, masks, layers) back to front, so they blend over whatever lies behind them.
+// Without a GPU the scene is drawn into a smaller offscreen target and stretched over the window
+// (renderScale() in opengl_renderer.h).
 
 #include <QColor>
 #include <QImage>
@@ -19,9 +21,12 @@ class QEntity;
 namespace Qt3DRender {
 class QCamera;
 class QClearBuffers;
+class QFrameGraphNode;
 class QLayer;
 class QRenderCapture;
 class QRenderCaptureReply;
+class QRenderTarget;
+class QTexture2D;
 }  // namespace Qt3DRender
 namespace Qt3DExtras {
 class Qt3DWindow;
@@ -58,6 +63,8 @@ class Scene3DWidget : public QWidget {
     QToolBar* toolBar() const { return toolBar_; }
     // The widget that holds the native 3D window, where the rendered frame appears.
     QWidget* surfaceWidget() const { return container_; }
+    // The fraction of the window's width and height the scene is drawn at (1: every pixel).
+    double renderScale() const { return renderScale_; }
     // The line under the scene: exact values while dragging, the screenshot's file.
     QLabel* statusLabel() const { return status_; }
     // Asks for a PNG file name and saves the next frame there.
@@ -76,6 +83,10 @@ class Scene3DWidget : public QWidget {
     void sortTranslucentEntities();
 
   private:
+    // The smaller target, sized to follow the window.
+    void buildScaledTarget(Qt3DRender::QFrameGraphNode* surface);
+    void fitScaledTarget();
+
     Qt3DExtras::Qt3DWindow* window_;
     Qt3DCore::QEntity* root_;
     Qt3DRender::QCamera* camera_;
@@ -83,6 +94,12 @@ class Scene3DWidget : public QWidget {
     Qt3DRender::QClearBuffers* clearBuffers_;
     Qt3DRender::QRenderCapture* capture_;
     Qt3DRender::QLayer* translucentLayer_;
+    Qt3DRender::QLayer* stretchedLayer_;  // the quad that shows the smaller target
+    Qt3DRender::QRenderTarget* scaledTarget_ = nullptr;
+    Qt3DRender::QTexture2D* scaledColour_ = nullptr;
+    Qt3DRender::QTexture2D* scaledDepth_ = nullptr;
+    double renderScale_ = 1.0;
+    bool scaled_ = false;
     QToolBar* toolBar_;
     QLabel* status_;
     QWidget* container_ = nullptr;

@@ -13,6 +13,9 @@
 #include <Qt3DRender/QRenderPass>
 #include <Qt3DRender/QShaderProgram>
 #include <Qt3DRender/QTechnique>
+#include <algorithm>
+
+#include "views/3d/opengl_renderer.h"
 
 namespace leme::views {
 
@@ -103,6 +106,9 @@ void UnlitMaterial::setColour(const QColor& colour) {
     colourParameter_->setValue(toVector(colour));
 }
 
-void UnlitMaterial::setLineWidth(float width) { lineWidth_->setValue(width); }
+void UnlitMaterial::setLineWidth(float width) {
+    // Drawn smaller then stretched (renderScale()): the same width on the screen.
+    lineWidth_->setValue(std::max(1.0f, width * static_cast<float>(renderScale())));
+}
 
 }  // namespace leme::views

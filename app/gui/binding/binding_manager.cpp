@@ -94,8 +94,10 @@ void BindingManager::restore() {
     nextDock_ = 1;
     for (const QVariantMap& item : saved) {
         QString reason;
-        if (!bind(BindingSpec::fromVariant(item), &reason)) {
-            qWarning("leme: a saved binding was dropped: %s", qPrintable(reason));
+        const BindingSpec spec = BindingSpec::fromVariant(item);
+        if (!bind(spec, &reason)) {
+            Q_EMIT restoreRefused(tr("[bindings]: %1 on %2 not restored: %3")
+                                      .arg(spec.widgetType, spec.fieldPath, reason));
         }
     }
     saveBindings();  // drops what no longer binds

@@ -48,6 +48,10 @@ class BindingManager : public QObject {
         saveState();
     }
 
+  Q_SIGNALS:
+    // A saved binding that could not be made again (its field is gone, a number is not one).
+    void restoreRefused(const QString& message);
+
   protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
 

@@ -17,6 +17,7 @@ BindingsFeature::BindingsFeature(const WorkbenchContext& context) : WorkbenchFea
             [this](const QString&) { manager_->showDialog(); });
     menu_ = new QMenu(tr("&Bound widgets"), window());
     manager_->setMenu(menu_);
+    connect(manager_, &BindingManager::restoreRefused, bus(), &WorkbenchBus::layoutProblem);
 }
 
 QList<QAction*> BindingsFeature::viewActions() const { return {menu_->menuAction()}; }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "app/gui/simulation_worker.h"
@@ -148,17 +149,29 @@ QVariantMap BindingSpec::toVariant() const {
     return map;
 }
 
+namespace {
+
+// A number of a saved binding; text that is not one reads as NaN, which create() refuses.
+double savedNumber(const QVariantMap& map, const QString& key, double absent) {
+    if (!map.contains(key)) return absent;
+    bool ok = false;
+    const double value = map.value(key).toDouble(&ok);
+    return ok ? value : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
 BindingSpec BindingSpec::fromVariant(const QVariantMap& map) {
     BindingSpec s;
     s.fieldPath = map.value(QStringLiteral("field")).toString();
     s.widgetType = map.value(QStringLiteral("widget")).toString();
     s.force = map.value(QStringLiteral("force")).toBool();
     s.useAdapter = map.value(QStringLiteral("adapter")).toBool();
-    s.scale = map.value(QStringLiteral("scale"), 1.0).toDouble();
-    s.bias = map.value(QStringLiteral("bias"), 0.0).toDouble();
-    if (map.contains(QStringLiteral("min"))) s.min = map.value(QStringLiteral("min")).toDouble();
-    if (map.contains(QStringLiteral("max"))) s.max = map.value(QStringLiteral("max")).toDouble();
-    s.threshold = map.value(QStringLiteral("threshold"), 0.0).toDouble();
+    s.scale = savedNumber(map, QStringLiteral("scale"), 1.0);
+    s.bias = savedNumber(map, QStringLiteral("bias"), 0.0);
+    if (map.contains(QStringLiteral("min"))) s.min = savedNumber(map, QStringLiteral("min"), 0.0);
+    if (map.contains(QStringLiteral("max"))) s.max = savedNumber(map, QStringLiteral("max"), 0.0);
+    s.threshold = savedNumber(map, QStringLiteral("threshold"), 0.0);
     s.trigger = map.value(QStringLiteral("trigger")).toString();
     return s;
 }
@@ -294,6 +307,18 @@ FieldBinding* FieldBinding::create(SimulationWorker& worker, SteeringController&
     };
     const Simulator* sim = worker.simulator();
     if (!sim) return refuse(tr("no scenario is loaded"));
+    if (spec.useAdapter) {
+        const bool finite = std::isfinite(spec.scale) && std::isfinite(spec.bias) &&
+                            std::isfinite(spec.threshold) &&
+                            (!spec.min || std::isfinite(*spec.min)) &&
+                            (!spec.max || std::isfinite(*spec.max));
+        if (!finite)
+            return refuse(tr("the adapter's scale, bias, limits and threshold must be numbers"));
+        if (spec.scale == 0.0) return refuse(tr("the adapter's scale cannot be 0"));
+        if (spec.min && spec.max && *spec.min > *spec.max)
+            return refuse(tr("the adapter's minimum is above its maximum"));
+        if (spec.threshold < 0.0) return refuse(tr("the adapter's threshold cannot be negative"));
+    }
 
     // One field, or the element fields of a model.
     BindingSpec effective = spec;

@@ -66,6 +66,7 @@ BreakpointsDialog::BreakpointsDialog(Poster poster, QWidget* parent)
             removeBreakpoint(table_->item(row, kName)->text());
     });
     message_ = new QLabel(this);
+    message_->setObjectName(QStringLiteral("BreakpointsMessage"));
     message_->setWordWrap(true);
 
     auto* form = new QFormLayout;

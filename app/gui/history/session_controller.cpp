@@ -3,6 +3,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QPointer>
+#include <algorithm>
 
 #include "app/gui/simulation_worker.h"
 #include "kernel/scenario_loader.h"
@@ -15,7 +16,13 @@ namespace leme::gui {
 
 namespace {
 constexpr int kPlaybackTickMs = 33;  // ~30 seeks a second; frames reach the GUI at up to 60 Hz
+
+// A node's title is one line of the session's tree.txt: no line break or other control character.
+bool isOneLine(const QString& title) {
+    return std::none_of(title.begin(), title.end(),
+                        [](QChar c) { return c.category() == QChar::Other_Control; });
 }
+}  // namespace
 
 struct SessionController::Shared {
     Session session;
@@ -94,6 +101,8 @@ void SessionController::onWorkerClosing() {
 void SessionController::record(const QString& directory, const QString& title) {
     if (!worker_.isReady()) return fail(tr("Open a scenario first."));
     if (mode_ == Mode::Playback) return fail(tr("Branch from the playback to record live."));
+    if (!isOneLine(title))
+        return fail(tr("A title is one line of text, without control characters."));
     Q_EMIT aboutToSwitch();
     auto next = std::make_shared<Shared>();
     auto out = std::make_shared<SessionSnapshot>();
@@ -365,6 +374,8 @@ void SessionController::stepFrame(int direction) {
 
 void SessionController::branchHere(const QString& title) {
     if (mode_ != Mode::Playback || !shared_) return fail(tr("Choose a node and a time first."));
+    if (!isOneLine(title))
+        return fail(tr("A title is one line of text, without control characters."));
     setPlaying(false);
     branchParent_ = current_;
     branchAt_ = playbackTime_;
@@ -413,6 +424,11 @@ void SessionController::startBranch() {
 
 void SessionController::setTitle(const QString& node, const QString& title) {
     if (!shared_) return;
+    if (!isOneLine(title)) {
+        fail(tr("A title is one line of text, without control characters."));
+        Q_EMIT changed();  // the panel shows the node's title again
+        return;
+    }
     auto shared = shared_;
     auto out = std::make_shared<SessionSnapshot>();
     const std::string id = node.toStdString();

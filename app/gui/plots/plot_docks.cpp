@@ -74,7 +74,7 @@ QVariantList PlotDocks::fieldLists() const {
     return lists;
 }
 
-void PlotDocks::restoreFieldLists(const QVariantList& lists) {
+QStringList PlotDocks::restoreFieldLists(const QVariantList& lists) {
     const std::size_t wanted = std::max<std::size_t>(1, std::size_t(lists.size()));
     while (plots_.size() > wanted) {
         delete docks_.back();  // the plot and the dock's menu action go with it
@@ -84,10 +84,14 @@ void PlotDocks::restoreFieldLists(const QVariantList& lists) {
     current_ = plots_.front();
     for (PlotPanel* plot : plots_) plot->setFrameLayout(layout_);  // no fields left over
     while (plots_.size() < wanted) addPlot();
+    QStringList unknown;
     for (std::size_t i = 0; i < plots_.size(); ++i) {
         if (i >= std::size_t(lists.size())) break;
-        for (const QString& path : lists[qsizetype(i)].toStringList()) plots_[i]->addField(path);
+        for (const QString& path : lists[qsizetype(i)].toStringList()) {
+            if (!plots_[i]->addField(path)) unknown << path;
+        }
     }
+    return unknown;
 }
 
 }  // namespace leme::gui::plots

@@ -46,7 +46,8 @@ class PlotDocks : public QObject {
     // The fields of every plot (a list of string lists), and back: restoring makes exactly the
     // plots the layout names (at least one), so QMainWindow::restoreState finds their docks.
     QVariantList fieldLists() const;
-    void restoreFieldLists(const QVariantList& lists);
+    // Returns the paths that could not be plotted (no such field or element, too many elements).
+    QStringList restoreFieldLists(const QVariantList& lists);
 
   Q_SIGNALS:
     void dockAdded(QDockWidget* dock);  // for the View menu

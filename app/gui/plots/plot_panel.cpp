@@ -6,6 +6,7 @@
 #include <QDropEvent>
 #include <QFile>
 #include <QFileDialog>
+#include <QSaveFile>
 #include <QLineSeries>
 #include <QMimeData>
 #include <QTextStream>
@@ -269,8 +270,8 @@ QList<QPointF> PlotPanel::points(int series) const {
 bool PlotPanel::exportPng(const QString& file) { return view_->grab().save(file, "PNG"); }
 
 bool PlotPanel::exportCsv(const QString& file) const {
-    QFile out(file);
-    if (!out.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text)) return false;
+    QSaveFile out(file);  // the previous file stays whole until the new one is complete
+    if (!out.open(QIODevice::WriteOnly | QIODevice::Text)) return false;
     QTextStream text(&out);
     // One row per time, one column per series (every series gets a point per frame).
     text << "time_s";
@@ -291,7 +292,8 @@ bool PlotPanel::exportCsv(const QString& file) const {
         }
         text << '\n';
     }
-    return text.status() == QTextStream::Ok;
+    text.flush();
+    return text.status() == QTextStream::Ok && out.commit();
 }
 
 void PlotPanel::exportPngWithDialog() {

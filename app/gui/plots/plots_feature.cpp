@@ -49,15 +49,16 @@ void PlotsFeature::saveLayout(const LayoutStore& store) const {
 
 void PlotsFeature::restoreLayout(const LayoutStore& store) {
     const QList<QVariantMap> records = store.records(kPlotsKey);
-    if (records.isEmpty()) {
-        docks_->restoreFieldLists(store.value(kOlderKey).toList());
-        return;
-    }
     QVariantList lists;
     for (const QVariantMap& record : records) {
         lists << LayoutStore::textList(record.value(kFieldsKey));
     }
-    docks_->restoreFieldLists(lists);
+    const QStringList unknown =
+        docks_->restoreFieldLists(records.isEmpty() ? store.value(kOlderKey).toList() : lists);
+    for (const QString& path : unknown) {
+        Q_EMIT bus()->layoutProblem(
+            tr("[plots]: %1 is not a field this scenario can plot").arg(path));
+    }
 }
 
 }  // namespace leme::gui::plots

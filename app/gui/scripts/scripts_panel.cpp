@@ -2,6 +2,7 @@
 
 #include <QComboBox>
 #include <QFile>
+#include <QSaveFile>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -84,9 +85,10 @@ void ScriptsPanel::openChosen() {
 }
 
 bool ScriptsPanel::save() {
-    QFile out(file());
-    if (!out.open(QIODevice::WriteOnly | QIODevice::Truncate) ||
-        out.write(editor_->toPlainText().toUtf8()) < 0) {
+    // Written beside and renamed over: a crash while saving keeps the previous script whole.
+    QSaveFile out(file());
+    if (!out.open(QIODevice::WriteOnly) || out.write(editor_->toPlainText().toUtf8()) < 0 ||
+        !out.commit()) {
         status_->setText(tr("Cannot write %1").arg(file()));
         return false;
     }

@@ -6,6 +6,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPlainTextEdit>
+#include <QPointer>
 #include <QPushButton>
 #include <QVBoxLayout>
 
@@ -113,14 +114,38 @@ void SerialObcPanel::setFrameLayout(const views::FrameLayout* layout) {
     frames_->clear();
 }
 
-void SerialObcPanel::setField(const QString& name, const QString& value) {
-    SteeringCommand command;
-    command.action = SteeringAction::Set;
-    command.target = (prefix_ + name).toStdString();
-    command.value = *parseLiteral(value.toStdString());
-    const QString target = prefix_ + name;
-    sender_->send(command, [this, target](const Result& r) {
-        if (!r) answer_->setText(tr("refused: %1").arg(QString::fromStdString(r.message)));
+void SerialObcPanel::setFields(const QList<std::pair<QString, QString>>& fields) {
+    // Every value is read first: one that is not a value sends nothing.
+    std::vector<SteeringCommand> commands;
+    for (const auto& [name, value] : fields) {
+        LiteralError error;
+        const auto literal = parseLiteral(value.toStdString(), &error);
+        if (!literal) {
+            answer_->setText(
+                tr("refused: %1%2: %3").arg(prefix_, name, QString::fromStdString(error.message)));
+            return;
+        }
+        SteeringCommand command;
+        command.action = SteeringAction::Set;
+        command.target = (prefix_ + name).toStdString();
+        command.value = *literal;
+        commands.push_back(std::move(command));
+    }
+    sendInOrder(std::move(commands), 0);
+}
+
+void SerialObcPanel::sendInOrder(std::vector<SteeringCommand> commands, std::size_t next) {
+    if (next >= commands.size()) return;
+    const SteeringCommand command = commands[next];
+    QPointer<SerialObcPanel> self(this);
+    // The next one only once this one is applied: a refused device does not connect the old one.
+    sender_->send(command, [self, commands = std::move(commands), next](const Result& r) mutable {
+        if (!self) return;
+        if (!r) {
+            self->answer_->setText(tr("refused: %1").arg(QString::fromStdString(r.message)));
+            return;
+        }
+        self->sendInOrder(std::move(commands), next + 1);
     });
 }
 
@@ -128,18 +153,18 @@ void SerialObcPanel::connectLink() {
     if (!hasLink()) return;
     answer_->clear();
     // Settings first (refused while a port is open), then the switch.
-    setField(QStringLiteral("ObcIF_P_Device"),
-             QString::fromStdString(quoteString(port_->currentText().trimmed().toStdString())));
-    setField(QStringLiteral("ObcIF_P_Baud"), baud_->currentText());
-    setField(QStringLiteral("ObcIF_P_Parity"), parity_->currentData().toString());
-    setField(QStringLiteral("ObcIF_P_FlowControl"), flow_->currentData().toString());
-    setField(QStringLiteral("ObcIF_P_Connect"), QStringLiteral("true"));
+    setFields({{QStringLiteral("ObcIF_P_Device"),
+                QString::fromStdString(quoteString(port_->currentText().trimmed().toStdString()))},
+               {QStringLiteral("ObcIF_P_Baud"), baud_->currentText()},
+               {QStringLiteral("ObcIF_P_Parity"), parity_->currentData().toString()},
+               {QStringLiteral("ObcIF_P_FlowControl"), flow_->currentData().toString()},
+               {QStringLiteral("ObcIF_P_Connect"), QStringLiteral("true")}});
 }
 
 void SerialObcPanel::disconnectLink() {
     if (!hasLink()) return;
     answer_->clear();
-    setField(QStringLiteral("ObcIF_P_Connect"), QStringLiteral("false"));
+    setFields({{QStringLiteral("ObcIF_P_Connect"), QStringLiteral("false")}});
 }
 
 QString SerialObcPanel::text(const views::SimulationFrame& frame, const QString& name) const {

@@ -5,8 +5,11 @@
 // workbench receives. The link's log lines reach the event log through the logger.
 
 #include <QHash>
+#include <QList>
 #include <QString>
 #include <QWidget>
+#include <utility>
+#include <vector>
 
 #include "views/command_sender.h"
 #include "views/simulation_frame.h"
@@ -32,7 +35,10 @@ class SerialObcPanel : public QWidget {
   private:
     void connectLink();
     void disconnectLink();
-    void setField(const QString& name, const QString& value);
+    // Sets ObcIF's fields (name, value text) in this order, each once the one before is applied;
+    // nothing is sent when a value does not read, and the first refusal stops the rest.
+    void setFields(const QList<std::pair<QString, QString>>& fields);
+    void sendInOrder(std::vector<SteeringCommand> commands, std::size_t next);
     QString text(const views::SimulationFrame& frame, const QString& name) const;
     double number(const views::SimulationFrame& frame, const QString& name) const;
     static QString spacedHex(const QString& hex);

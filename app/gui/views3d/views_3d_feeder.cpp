@@ -80,7 +80,9 @@ void Views3DFeeder::showFrame(const views::SimulationFrame& frame) {
 void Views3DFeeder::feedLatest() { feed(latest_); }
 
 void Views3DFeeder::refresh() {
-    if (layout_ && layout_->holds(latest_)) feed(latest_);
+    if (!layout_ || !layout_->holds(latest_)) return;
+    feed(latest_);
+    if (trailing_.isActive()) feed(latest_);  // held: both views at once
 }
 
 void Views3DFeeder::feed(const views::SimulationFrame& frame) {
@@ -88,12 +90,25 @@ void Views3DFeeder::feed(const views::SimulationFrame& frame) {
     fed_.restart();
     if (&frame != &latest_) latest_ = frame;  // what a view opened later is given
     if (!attitude_ || !orbit_ || !layout_ || !layout_->holds(frame)) return;
-    // A closed view is not fed: any change makes Qt 3D prepare a frame on the GUI thread. The
-    // orbit's trail grows all the same, and is given whole when the view opens again.
+    growTrail(frame);
+    // A closed view is not fed: any change makes Qt 3D prepare a frame on the GUI thread.
     const bool attitudeShown = attitude_->isVisible();
     const bool orbitShown = orbit_->isVisible();
-    if (attitudeShown) feedAttitude(frame);
-    feedOrbit(frame, orbitShown);
+    if (!orbitShown) trailSinceFed_ = kMaxTrailPoints;  // the whole trail when it is shown again
+    // Qt 3D renders every changed view in the same GUI event: with both open they are fed in
+    // turn, so one event draws one view and the frames never add up.
+    bool attitudeNow = attitudeShown;
+    bool orbitNow = orbitShown;
+    if (attitudeShown && orbitShown) {
+        attitudeNow = !orbitTurn_;
+        orbitNow = orbitTurn_;
+        orbitTurn_ = !orbitTurn_;
+    }
+    if (attitudeNow) feedAttitude(frame);
+    if (orbitNow) feedOrbit(frame);
+    // The other view is given this frame at the next turn, so both end on the last one.
+    if (attitudeShown != attitudeNow || orbitShown != orbitNow)
+        trailing_.start(static_cast<int>(kFeedIntervalMs));
 }
 
 void Views3DFeeder::feedAttitude(const views::SimulationFrame& frame) {
@@ -127,21 +142,19 @@ void Views3DFeeder::feedAttitude(const views::SimulationFrame& frame) {
     }
 }
 
-void Views3DFeeder::feedOrbit(const views::SimulationFrame& frame, bool shown) {
-    if (positionField_) {
-        const QVector3D position = vector3(frame, *positionField_);
-        if (frame.simulationTime < lastTime_) trail_.clear();  // restored or branched back
-        if (frame.simulationTime != lastTime_) {
-            trail_.append(position);
-            ++trailSinceFed_;
-            if (trail_.size() > kMaxTrailPoints) trail_.remove(0, trail_.size() - kMaxTrailPoints);
-        }
-        lastTime_ = frame.simulationTime;
+void Views3DFeeder::growTrail(const views::SimulationFrame& frame) {
+    if (!positionField_) return;
+    const QVector3D position = vector3(frame, *positionField_);
+    if (frame.simulationTime < lastTime_) trail_.clear();  // restored or branched back
+    if (frame.simulationTime != lastTime_) {
+        trail_.append(position);
+        ++trailSinceFed_;
+        if (trail_.size() > kMaxTrailPoints) trail_.remove(0, trail_.size() - kMaxTrailPoints);
     }
-    if (!shown) {
-        trailSinceFed_ = kMaxTrailPoints;  // the whole trail when it is shown again
-        return;
-    }
+    lastTime_ = frame.simulationTime;
+}
+
+void Views3DFeeder::feedOrbit(const views::SimulationFrame& frame) {
     if (sunDirectionField_) orbit_->setSunDirection(vector3(frame, *sunDirectionField_));
     if (epoch_ != 0 || positionField_) {
         const double jd = julianDateUtc(epoch_ + frame.simulationTime);

@@ -73,13 +73,15 @@ class Views3DFeeder : public QObject {
     qsizetype trailSinceFed_ = 0;  // trail points the orbit view has not been given
     void feed(const views::SimulationFrame& frame);
     void feedAttitude(const views::SimulationFrame& frame);
-    // The trail grows whether or not the view is shown; the view is fed only when `shown`.
-    void feedOrbit(const views::SimulationFrame& frame, bool shown);
+    // The trail grows at every feed, whether or not the orbit view is shown or fed.
+    void growTrail(const views::SimulationFrame& frame);
+    void feedOrbit(const views::SimulationFrame& frame);
     void feedLatest();
+    bool orbitTurn_ = false;
     QElapsedTimer fed_;
     QTimer trailing_;
     views::SimulationFrame latest_;
-    static constexpr qint64 kFeedIntervalMs = 100;
+    static constexpr qint64 kFeedIntervalMs = 100;  // both open: each view every other feed
 };
 
 }  // namespace leme::gui::views3d

@@ -1,0 +1,142 @@
+// Power-cut safety of the workbench's settings (issue 21): a scenario's layout and bindings in the
+// user's QSettings file, and the scenario's workbench.ini, written through LayoutStore as the
+// workbench writes them (bindings go in as "bindings/state", plots as a record list). Qt writes a
+// settings file to a temporary and renames it (QSaveFile); these tests hold it to that. Each
+// survivor is read in a fresh process, as the next start of the workbench would read it.
+
+#include <gtest/gtest.h>
+
+#include <QCoreApplication>
+#include <QFileInfo>
+#include <QSettings>
+#include <iostream>
+
+#include "app/gui/layout_store.h"
+#include "tests/reliability/kill_at_random.h"
+#include "tests/reliability/power_cut_support.h"
+
+namespace leme::testing {
+
+namespace {
+
+namespace fs = std::filesystem;
+using gui::LayoutStore;
+
+// Version k of what the workbench stores: a window state of a few kilobytes, and k % 5 + 1 plots.
+QByteArray bindingState(int k) {
+    return "state " + QByteArray::number(k) + ' ' + QByteArray(3000, char('a' + k % 26));
+}
+
+QList<QVariantMap> plots(int k) {
+    QList<QVariantMap> list;
+    for (int i = 0; i <= k % 5; ++i) {
+        list << QVariantMap{
+            {QStringLiteral("version"), k},
+            {QStringLiteral("series"), QStringLiteral("SCDynamics.SCDyn_Y_Rate_B[%1]").arg(i)}};
+    }
+    return list;
+}
+
+void useSettingsIn(const fs::path& folder) {
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope,
+                       QString::fromStdString(folder.string()));
+}
+
+void writeVersion(const LayoutStore& store, int k) {
+    store.setValue(QStringLiteral("bindings/state"), bindingState(k));
+    store.setRecords(QStringLiteral("plots"), plots(k));
+}
+
+// The version a store reads, checked whole: "" and `version` set, or what is wrong.
+std::string readVersion(const LayoutStore& store, int& version) {
+    const QByteArray state = store.value(QStringLiteral("bindings/state")).toByteArray();
+    version = state.split(' ').value(1).toInt();
+    if (state != bindingState(version)) {
+        return "bindings/state is not a whole version (" + std::to_string(state.size()) + " bytes)";
+    }
+    const QList<QVariantMap> read = store.records(QStringLiteral("plots"));
+    const int plotVersion = read.isEmpty() ? -1 : read[0].value(QStringLiteral("version")).toInt();
+    // Written after the state, so they may be older, but whole.
+    if (plotVersion < 0 || plotVersion > version) {
+        return "plots of version " + std::to_string(plotVersion) + " with state " +
+               std::to_string(version);
+    }
+    const QList<QVariantMap> expected = plots(plotVersion);
+    if (read.size() != expected.size()) return "plots cut short";
+    for (qsizetype i = 0; i < read.size(); ++i) {
+        for (auto it = expected[i].begin(); it != expected[i].end(); ++it) {
+            if (read[i].value(it.key()).toString() != it.value().toString()) {
+                return "plot " + std::to_string(i) + " differs";
+            }
+        }
+    }
+    return "";
+}
+
+// readVersion in a child whose user settings are in `userFolder` (empty: workbench.ini is read).
+std::string readInFreshProcess(const fs::path& userFolder, const QString& scenario, int& version) {
+    const std::string answer = checkInChild([&] {
+        useSettingsIn(userFolder);
+        int v = 0;
+        const std::string error = readVersion(LayoutStore(scenario), v);
+        return error.empty() ? "version " + std::to_string(v) : error;
+    });
+    if (answer.rfind("version ", 0) != 0) return answer;
+    version = std::stoi(answer.substr(8));
+    return "";
+}
+
+}  // namespace
+
+TEST(PowerCut, LayoutAndBindingsAreThePreviousOrANewVersion) {
+    const ScratchFolder dir("settings");
+    const fs::path user = dir / "user", emptyUser = dir / "no-user";
+    const QString scenario = QString::fromStdString((dir / "scenario").string());
+    fs::create_directories(dir / "scenario");
+    QCoreApplication::setOrganizationName(QStringLiteral("leme-power-cut"));
+    QCoreApplication::setApplicationName(QStringLiteral("leme"));
+    // This process never opens a QSettings: each child starts with Qt's cache empty.
+    ASSERT_EQ(checkInChild([&] {
+                  useSettingsIn(user);
+                  const LayoutStore store(scenario);
+                  writeVersion(store, 0);
+                  QString error;
+                  return store.saveAsScenarioDefault(&error) ? "" : error.toStdString();
+              }),
+              "");
+
+    KillAtRandom killer(2109);
+    int lastUser = 0, lastDefault = 0;
+    for (int kill = 0; kill < kKills; ++kill) {
+        std::string error;
+        ASSERT_TRUE(killer.killForked(
+            std::chrono::milliseconds(150),  // a version is three synced writes: about 45 ms
+            [&](const std::function<void()>& ready) {
+                useSettingsIn(user);
+                const LayoutStore store(scenario);
+                ready();
+                for (int k = lastUser + 1;; ++k) {
+                    writeVersion(store, k);
+                    store.saveAsScenarioDefault(nullptr);  // View > Save layout as default
+                }
+            },
+            error))
+            << error;
+        // The user's own settings, and the scenario's default as a user without any reads it.
+        int got = 0;
+        ASSERT_EQ(readInFreshProcess(user, scenario, got), "") << "kill " << kill << ": user";
+        EXPECT_GE(got, lastUser);
+        lastUser = got;
+        ASSERT_EQ(readInFreshProcess(emptyUser, scenario, got), "")
+            << "kill " << kill << ": " << (dir / "scenario" / "workbench.ini").string();
+        EXPECT_GE(got, lastDefault);
+        lastDefault = got;
+    }
+    std::cout << "settings: " << killer.killed() << " kills, the user's at version " << lastUser
+              << ", workbench.ini at " << lastDefault << "\n";
+    EXPECT_GE(killer.killed(), kKills / 2);
+    EXPECT_GT(lastUser, 0);
+    EXPECT_GT(lastDefault, 0);
+}
+
+}  // namespace leme::testing
