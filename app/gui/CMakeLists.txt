@@ -6,6 +6,7 @@ add_library(leme_gui_core STATIC
   field_history.cpp
   frame_fields.cpp
   layout_store.cpp
+  series_pen.cpp
   simulation_status.cpp
   simulation_worker.cpp
   steering/steering_controller.cpp

@@ -20,6 +20,7 @@
 #include "app/gui/field_history.h"
 #include "app/gui/frame_fields.h"
 #include "app/gui/plots/plot_chart_view.h"
+#include "app/gui/series_pen.h"
 #include "kernel/field.h"
 #include "views/model_tree_model.h"
 
@@ -125,6 +126,7 @@ bool PlotPanel::addField(const QString& path) {
             s.line->replace(past);
         }
         chart_->addSeries(s.line);
+        s.line->setPen(seriesPen(series_.size()));
         s.line->attachAxis(timeAxis_);
         s.line->attachAxis(valueAxis_);
         series_.push_back(s);

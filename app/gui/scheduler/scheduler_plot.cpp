@@ -10,6 +10,7 @@
 #include <algorithm>
 
 #include "app/gui/scheduler/scheduler_reading.h"
+#include "app/gui/series_pen.h"
 
 namespace leme::gui::scheduler {
 
@@ -63,6 +64,7 @@ SchedulerPlot::Line& SchedulerPlot::lineOf(Chart& chart, const QString& name) {
     line.series = new QLineSeries;
     line.series->setName(name);
     chart.chart->addSeries(line.series);
+    line.series->setPen(seriesPen(chart.lines.size()));
     line.series->attachAxis(chart.time);
     line.series->attachAxis(chart.value);
     chart.lines.push_back(line);

@@ -1,0 +1,20 @@
+#include "app/gui/series_pen.h"
+
+#include <array>
+
+namespace leme::gui {
+
+QPen seriesPen(std::size_t index) {
+    static const std::array<QColor, 10> kColours{
+        QColor(0x4e, 0x79, 0xa7), QColor(0xf2, 0x8e, 0x2b), QColor(0xe1, 0x57, 0x59),
+        QColor(0x76, 0xb7, 0xb2), QColor(0x59, 0xa1, 0x4f), QColor(0xed, 0xc9, 0x48),
+        QColor(0xb0, 0x7a, 0xa1), QColor(0xff, 0x9d, 0xa7), QColor(0x9c, 0x75, 0x5f),
+        QColor(0x79, 0x70, 0x6e)};
+    static const std::array<Qt::PenStyle, 3> kStyles{Qt::SolidLine, Qt::DashLine, Qt::DotLine};
+    QPen pen(kColours[index % kColours.size()]);
+    pen.setWidthF(2.0);
+    pen.setStyle(kStyles[(index / kColours.size()) % kStyles.size()]);
+    return pen;
+}
+
+}  // namespace leme::gui
