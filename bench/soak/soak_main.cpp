@@ -76,8 +76,8 @@ using namespace leme::gui;
 
 namespace {
 
-constexpr qint64 kProbeMs = 10;       // the GUI timer whose lateness is the stall measurement
-constexpr qint64 kStallGoalMs = 50;   // test_gui_stall's goal
+constexpr qint64 kProbeMs = 10;      // the GUI timer whose lateness is the stall measurement
+constexpr qint64 kStallGoalMs = 50;  // test_gui_stall's goal
 constexpr int kMaxBindings = 6;
 constexpr int kMaxPlots = 4;
 constexpr int kMaxSeriesPerPlot = 9;
@@ -99,7 +99,8 @@ long readStatusKb(const char* key) {
     if (!status.open(QIODevice::ReadOnly | QIODevice::Text)) return -1;
     const QByteArray wanted = QByteArray(key) + ':';
     for (const QByteArray& line : status.readAll().split('\n')) {
-        if (line.startsWith(wanted)) return line.mid(wanted.size()).trimmed().split(' ')[0].toLong();
+        if (line.startsWith(wanted))
+            return line.mid(wanted.size()).trimmed().split(' ')[0].toLong();
     }
     return -1;
 }
@@ -119,8 +120,9 @@ class SoakApplication : public QApplication {
         try {
             result = QApplication::notify(receiver, event);
         } catch (const std::exception& e) {
-            std::fprintf(stderr, "soak: FAILURE: exception from an event handler (%s, event %d): %s\n",
-                         cls, type, e.what());
+            std::fprintf(stderr,
+                         "soak: FAILURE: exception from an event handler (%s, event %d): %s\n", cls,
+                         type, e.what());
             failed = true;
         } catch (...) {
             std::fprintf(stderr, "soak: FAILURE: unknown exception from an event handler (%s)\n",
@@ -138,13 +140,13 @@ class SoakApplication : public QApplication {
         if (ms >= 1000)
             std::fprintf(stderr, "soak: a GUI event took %lld ms: %s%s event %d\n",
                          static_cast<long long>(ms), cls,
-                         name.isEmpty() ? "" : qPrintable(QStringLiteral(" \"%1\"").arg(name)), type);
+                         name.isEmpty() ? "" : qPrintable(QStringLiteral(" \"%1\"").arg(name)),
+                         type);
         return result;
     }
     qint64 slowestMs = 0;  // this minute's slowest event (an event holding a dialog's loop too)
     QString slowest;
     bool failed = false;
-
 };
 
 int qtWarnings = 0;
@@ -164,7 +166,8 @@ void messageHandler(QtMsgType type, const QMessageLogContext&, const QString& me
 
 class Soak : public QObject {
   public:
-    Soak(MainWindow& window, const Options& options, const QString& workDir, const QString& scenario)
+    Soak(MainWindow& window, const Options& options, const QString& workDir,
+         const QString& scenario)
         : window_(window),
           options_(options),
           work_(workDir),
@@ -184,15 +187,21 @@ class Soak : public QObject {
     };
 
     // Random helpers.
-    double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng_); }
+    double uniform(double a, double b) {
+        return std::uniform_real_distribution<double>(a, b)(rng_);
+    }
     int pick(int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng_); }
     bool chance(double p) { return uniform(0.0, 1.0) < p; }
     template <class T>
-    const T& any(const std::vector<T>& v) { return v[std::size_t(pick(int(v.size())))]; }
+    const T& any(const std::vector<T>& v) {
+        return v[std::size_t(pick(int(v.size())))];
+    }
 
     void count(const char* kind, const char* outcome = "done") {
-        ++minuteActions_[std::string(kind) + (std::string(outcome) == "done" ? "" : ":" + std::string(outcome))];
-        ++totalActions_[std::string(kind) + (std::string(outcome) == "done" ? "" : ":" + std::string(outcome))];
+        ++minuteActions_[std::string(kind) +
+                         (std::string(outcome) == "done" ? "" : ":" + std::string(outcome))];
+        ++totalActions_[std::string(kind) +
+                        (std::string(outcome) == "done" ? "" : ":" + std::string(outcome))];
     }
 
     void scheduleNext();
@@ -278,7 +287,7 @@ class Soak : public QObject {
     int unexpectedDialogs_ = 0;
     std::map<std::string, int> minuteActions_;
     std::map<std::string, int> totalActions_;
-    qint64 resumeAtMs_ = -1;     // held or slowed by the script: back to AFAP then
+    qint64 resumeAtMs_ = -1;  // held or slowed by the script: back to AFAP then
     qint64 playbackSinceMs_ = -1;
     bool paceChanged_ = false;
     bool finished_ = false;
@@ -417,7 +426,8 @@ void Soak::keepRunning() {
     if (resumeAtMs_ >= 0 && now >= resumeAtMs_) {
         resumeAtMs_ = -1;
         if (paceChanged_) {
-            if (QAction* afap = actionByText(QStringLiteral("As fast as possible"))) afap->trigger();
+            if (QAction* afap = actionByText(QStringLiteral("As fast as possible")))
+                afap->trigger();
             paceChanged_ = false;
             count("pace", "afap");
         }
@@ -440,20 +450,13 @@ void Soak::act() {
         return;
     }
     static const Kind kinds[] = {
-        {"steer", 30, &Soak::steerTree},
-        {"console", 8, &Soak::steerConsole},
-        {"undo", 8, &Soak::undoRedo},
-        {"dock", 10, &Soak::toggleDock},
-        {"bind", 4, &Soak::bindWidget},
-        {"widget", 6, &Soak::nudgeWidget},
-        {"plot", 5, &Soak::plotField},
-        {"store", 4, &Soak::storeSnapshot},
-        {"restore", 3, &Soak::restoreSnapshot},
-        {"record", 2, &Soak::recordSession},
-        {"playback", 3, &Soak::playBack},
-        {"branch", 3, &Soak::branch},
-        {"run/hold", 3, &Soak::runHold},
-        {"pace", 2, &Soak::pace},
+        {"steer", 30, &Soak::steerTree},        {"console", 8, &Soak::steerConsole},
+        {"undo", 8, &Soak::undoRedo},           {"dock", 10, &Soak::toggleDock},
+        {"bind", 4, &Soak::bindWidget},         {"widget", 6, &Soak::nudgeWidget},
+        {"plot", 5, &Soak::plotField},          {"store", 4, &Soak::storeSnapshot},
+        {"restore", 3, &Soak::restoreSnapshot}, {"record", 2, &Soak::recordSession},
+        {"playback", 3, &Soak::playBack},       {"branch", 3, &Soak::branch},
+        {"run/hold", 3, &Soak::runHold},        {"pace", 2, &Soak::pace},
     };
     int total = 0;
     for (const Kind& k : kinds) total += k.weight;
@@ -462,9 +465,12 @@ void Soak::act() {
         if (r < k.weight) {
             lastAction_ = QLatin1String(k.name);
             if (trace_)
-                std::fprintf(stderr, "soak: %.1f s: %s\n", double(wall_.elapsed()) / 1000.0, k.name);
+                std::fprintf(stderr, "soak: %.1f s: %s\n", double(wall_.elapsed()) / 1000.0,
+                             k.name);
             (this->*k.act)();
-            if (trace_) std::fprintf(stderr, "soak: %.1f s: %s returned\n", double(wall_.elapsed()) / 1000.0, k.name);
+            if (trace_)
+                std::fprintf(stderr, "soak: %.1f s: %s returned\n",
+                             double(wall_.elapsed()) / 1000.0, k.name);
             break;
         }
         r -= k.weight;
@@ -512,7 +518,7 @@ QString Soak::randomValue(const Field& field, const QString& current, std::optio
             const double lo = std::isfinite(meta.min) ? meta.min : nowAt(0) - 5;
             const double hi = std::isfinite(meta.max) ? meta.max : nowAt(0) + 5;
             double v = (hi - lo) < 1e6 ? std::round(uniform(lo, hi))
-                                        : std::round(nowAt(0) + uniform(-5, 5));
+                                       : std::round(nowAt(0) + uniform(-5, 5));
             v = std::clamp(v, std::max(lo, -2e9), std::min(hi, 2e9));
             return QString::number(qint64(v));
         }
@@ -532,7 +538,8 @@ QString Soak::randomValue(const Field& field, const QString& current, std::optio
         }
         case FieldType::Vector3:
         case FieldType::DoubleArray: {
-            if (element) return QString::fromStdString(formatDouble(number(nowAt(std::size_t(*element)))));
+            if (element)
+                return QString::fromStdString(formatDouble(number(nowAt(std::size_t(*element)))));
             QStringList items;
             for (std::size_t i = 0; i < field.count(); ++i)
                 items << QString::fromStdString(formatDouble(number(nowAt(i))));
@@ -627,8 +634,8 @@ void Soak::toggleDock() {
     for (QDockWidget* dock : window_.findChildren<QDockWidget*>()) {
         const QString name = dock->objectName();
         if (name.startsWith(QLatin1String("BindingDock"))) continue;  // unbinding is bindWidget's
-        if (!options_.with3d && (name == QLatin1String("AttitudeDock") ||
-                                 name == QLatin1String("OrbitDock")))
+        if (!options_.with3d &&
+            (name == QLatin1String("AttitudeDock") || name == QLatin1String("OrbitDock")))
             continue;  // Qt 3D renders in software on the GUI thread: --with-3d
         docks.push_back(dock);
     }
@@ -803,8 +810,8 @@ void Soak::answerDialogs() {
 void Soak::storeSnapshot() {
     QAction* store = actionByText(QStringLiteral("&Store snapshot…"));
     if (!store || !store->isEnabled()) return count("store", "disabled");
-    const QString file =
-        QDir(work_).filePath(QStringLiteral("soak-%1.lsnap").arg(++snapshotSerial_, 5, 10, QLatin1Char('0')));
+    const QString file = QDir(work_).filePath(
+        QStringLiteral("soak-%1.lsnap").arg(++snapshotSerial_, 5, 10, QLatin1Char('0')));
     dialogPath_ = file;
     store->trigger();  // the dialog's loop runs here; answerDialogs() answers it
     dialogPath_.clear();
@@ -901,14 +908,16 @@ void Soak::runHold() {
         return count("run/hold", "step");
     }
     runHold->trigger();
-    if (running) resumeAtMs_ = wall_.elapsed() + std::uniform_int_distribution<int>(1000, 5000)(rng_);
+    if (running)
+        resumeAtMs_ = wall_.elapsed() + std::uniform_int_distribution<int>(1000, 5000)(rng_);
     count("run/hold", running ? "hold" : "run");
 }
 
 // The toolbar's pace: real time or accelerated (its factor spin box) for a few seconds.
 void Soak::pace() {
     const bool realTime = chance(0.4);
-    QAction* mode = actionByText(realTime ? QStringLiteral("Real time") : QStringLiteral("Accelerated"));
+    QAction* mode =
+        actionByText(realTime ? QStringLiteral("Real time") : QStringLiteral("Accelerated"));
     if (!mode) return count("pace", "none");
     mode->trigger();
     if (!realTime) {
@@ -939,12 +948,16 @@ QString actionsText(const std::map<std::string, int>& actions) {
         QStringList detail;
         for (const auto& [outcome, n] : outcomes) {
             total += n;
-            if (!outcome.empty()) detail << QStringLiteral("%1 %2").arg(QString::fromStdString(outcome)).arg(n);
+            if (!outcome.empty())
+                detail << QStringLiteral("%1 %2").arg(QString::fromStdString(outcome)).arg(n);
         }
         parts << QStringLiteral("%1 %2%3")
                      .arg(QString::fromStdString(kind))
                      .arg(total)
-                     .arg(detail.isEmpty() ? QString() : QStringLiteral(" (") + detail.join(QStringLiteral(", ")) + QLatin1Char(')'));
+                     .arg(detail.isEmpty()
+                              ? QString()
+                              : QStringLiteral(" (") + detail.join(QStringLiteral(", ")) +
+                                    QLatin1Char(')'));
     }
     return parts.join(QStringLiteral("; "));
 }
@@ -970,8 +983,9 @@ void Soak::minuteLine() {
               .arg(QString::fromStdString(formatSeconds(frame.simulationTime)))
               .arg(frames_)
               .arg(inPlayback() ? QStringLiteral("playback")
-                   : window_.worker()->state() == SimulatorState::Executing ? QStringLiteral("running")
-                                                                            : QStringLiteral("held"))
+                   : window_.worker()->state() == SimulatorState::Executing
+                       ? QStringLiteral("running")
+                       : QStringLiteral("held"))
               .arg(actionsText(minuteActions_))
               .arg(appliedSteers_)
               .arg(refusedSteers_)
@@ -1030,16 +1044,18 @@ void Soak::finish() {
               .arg(double(lastRss_) / 1024.0, 0, 'f', 1)
               .arg(growth == -1 ? QStringLiteral("- (under 2 minutes)")
                                 : QStringLiteral("%1 MB").arg(double(growth) / 1024.0, 0, 'f', 1)));
-    print(QStringLiteral("summary: worst GUI timer lateness %1 ms (minute %2, after %3); stall goal "
-                         "%4 ms: %5; minutes over the goal %6")
-              .arg(worst_)
-              .arg(worstAtMinute_)
-              .arg(worstAfter_)
-              .arg(kStallGoalMs)
-              .arg(worst_ < kStallGoalMs ? QStringLiteral("within") : QStringLiteral("OVER"))
-              .arg(minutesOverGoal_));
-    print(QStringLiteral("summary: %1").arg(failed ? QStringLiteral("FAILED (exception)")
-                                                   : QStringLiteral("no crash, no exception")));
+    print(
+        QStringLiteral("summary: worst GUI timer lateness %1 ms (minute %2, after %3); stall goal "
+                       "%4 ms: %5; minutes over the goal %6")
+            .arg(worst_)
+            .arg(worstAtMinute_)
+            .arg(worstAfter_)
+            .arg(kStallGoalMs)
+            .arg(worst_ < kStallGoalMs ? QStringLiteral("within") : QStringLiteral("OVER"))
+            .arg(minutesOverGoal_));
+    print(QStringLiteral("summary: %1")
+              .arg(failed ? QStringLiteral("FAILED (exception)")
+                          : QStringLiteral("no crash, no exception")));
     if (window_.worker()->state() == SimulatorState::Executing) window_.worker()->hold();
     QTimer::singleShot(0, &window_, [this] {
         window_.close();
@@ -1048,13 +1064,14 @@ void Soak::finish() {
 }
 
 int usage() {
-    std::fprintf(stderr,
-                 "usage: leme-soak [--minutes M] [--seed N] [--report FILE] [--with-3d] [--keep DIR]\n"
-                 "  --minutes M   wall minutes to run (default 30; fractions allowed)\n"
-                 "  --seed N      the scripted user's std::mt19937 seed (default 1)\n"
-                 "  --report FILE the minute lines and the summary, also written to FILE\n"
-                 "  --with-3d     also show and hide the 3D docks (software GL is slow)\n"
-                 "  --keep DIR    work (snapshots, sessions, settings) in DIR and keep it\n");
+    std::fprintf(
+        stderr,
+        "usage: leme-soak [--minutes M] [--seed N] [--report FILE] [--with-3d] [--keep DIR]\n"
+        "  --minutes M   wall minutes to run (default 30; fractions allowed)\n"
+        "  --seed N      the scripted user's std::mt19937 seed (default 1)\n"
+        "  --report FILE the minute lines and the summary, also written to FILE\n"
+        "  --with-3d     also show and hide the 3D docks (software GL is slow)\n"
+        "  --keep DIR    work (snapshots, sessions, settings) in DIR and keep it\n");
     return 2;
 }
 
@@ -1111,7 +1128,8 @@ int main(int argc, char** argv) {
     QCoreApplication::setOrganizationName(QStringLiteral("LemeSoak"));
     QCoreApplication::setApplicationName(QStringLiteral("leme-soak"));
     QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, QDir(work).filePath(QStringLiteral("settings")));
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope,
+                       QDir(work).filePath(QStringLiteral("settings")));
 
     const QString scenario =
         QDir(QStringLiteral(LEME_SOURCE_DIR)).filePath(QStringLiteral("scenarios/baseline"));
@@ -1138,6 +1156,7 @@ int main(int argc, char** argv) {
     Soak soak(window, options, work, scenario);
     soak.start();
     const int code = app.exec();
-    if (!options.keep.isEmpty()) std::printf("soak: the work folder %s is kept\n", qPrintable(work));
+    if (!options.keep.isEmpty())
+        std::printf("soak: the work folder %s is kept\n", qPrintable(work));
     return soak.finished() ? code : 1;
 }
