@@ -22,6 +22,10 @@
         <source>Cannot read the mesh %1: it holds no triangles</source>
         <translation>Cannot read the mesh %1: it holds no triangles</translation>
     </message>
+    <message>
+        <source>its glb header asks for more bytes than the %1 it holds</source>
+        <translation>its glb header asks for more bytes than the %1 it holds</translation>
+    </message>
 </context>
 <context>
     <name>ViewInputs</name>
@@ -565,6 +569,10 @@
     <message>
         <source>The journal %1 was not scheduled: %2</source>
         <translation>The journal %1 was not scheduled: %2</translation>
+    </message>
+    <message>
+        <source>a snapshot is not restored while a recorded session plays back: use Branch here first</source>
+        <translation>a snapshot is not restored while a recorded session plays back: use Branch here first</translation>
     </message>
 </context>
 <context>

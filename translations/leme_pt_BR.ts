@@ -22,6 +22,10 @@
         <source>Cannot read the mesh %1: it holds no triangles</source>
         <translation>Não foi possível ler a malha %1: ela não contém triângulos</translation>
     </message>
+    <message>
+        <source>its glb header asks for more bytes than the %1 it holds</source>
+        <translation>seu cabeçalho glb pede mais bytes do que os %1 que contém</translation>
+    </message>
 </context>
 <context>
     <name>ViewInputs</name>
@@ -565,6 +569,10 @@
     <message>
         <source>The journal %1 was not scheduled: %2</source>
         <translation>O diário %1 não foi agendado: %2</translation>
+    </message>
+    <message>
+        <source>a snapshot is not restored while a recorded session plays back: use Branch here first</source>
+        <translation>um instantâneo não é restaurado enquanto uma sessão gravada é reproduzida: use antes Ramificar aqui</translation>
     </message>
 </context>
 <context>

@@ -467,4 +467,6 @@ pt = {
     "the adapter's threshold cannot be negative": 'o limiar do adaptador não pode ser negativo',
     '[plots]: %1 is not a field this scenario can plot': '[plots]: %1 não é um campo que este cenário possa plotar',
     'refused: %1%2: %3': 'recusado: %1%2: %3',
+    'its glb header asks for more bytes than the %1 it holds': 'seu cabeçalho glb pede mais bytes do que os %1 que contém',
+    'a snapshot is not restored while a recorded session plays back: use Branch here first': 'um instantâneo não é restaurado enquanto uma sessão gravada é reproduzida: use antes Ramificar aqui',
 }

@@ -584,9 +584,8 @@ void MainWindow::refreshState() {
     // A played-back node shows recorded values: running from them would not be the recorded
     // run; "Branch here" is the way back to live.
     const bool playback = history_->sessions()->mode() == SessionController::Mode::Playback;
-    runHold_->setEnabled(ready && !playback);
-    step_->setEnabled(ready && !playback);
-    recordSession_->setEnabled(ready && !playback);
+    for (QAction* action : {runHold_, step_, recordSession_, restoreSnapshot_, replayJournal_})
+        action->setEnabled(ready && !playback);
     const SimulatorState state = worker_->state();
     const bool running = state == SimulatorState::Executing;
     runHold_->setText(running ? tr("&Hold") : tr("&Run"));
@@ -637,6 +636,14 @@ void MainWindow::chooseSnapshot() {
 }
 
 void MainWindow::restoreSnapshot(const QString& file) {
+    if (history_->sessions()->mode() == SessionController::Mode::Playback) {
+        // Like steering: a played-back node shows its recording; "Branch here" goes live first.
+        statusBar()->showMessage(
+            tr("Refused: %1")
+                .arg(tr("a snapshot is not restored while a recorded session plays back: use "
+                        "Branch here first")));
+        return;
+    }
     const std::string path = file.toStdString();
     runWithProgress(
         tr("Restoring snapshot…"),

@@ -13,6 +13,7 @@
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QSlider>
+#include <QStatusBar>
 #include <QTimer>
 #include <QTreeWidget>
 #include <cmath>
@@ -186,6 +187,20 @@ class HistoryTest : public QObject {
         QTRY_COMPARE(sessions->playbackTime(), seconds(3.0));
         QVERIFY(std::abs(kernelNumber(*window.worker(), "Spring.Osc_Y_Position") -
                          std::cos(kSpringOmega * 3.0)) < 1e-12);
+
+        // Restoring a snapshot or replaying a journal would change a recorded node: both are
+        // off during playback, like the run controls, and a direct call is refused with a word.
+        const auto actionNamed = [&](const QString& text) {
+            for (QAction* action : window.findChildren<QAction*>())
+                if (action->text() == text) return action;
+            return static_cast<QAction*>(nullptr);
+        };
+        QVERIFY(actionNamed(QStringLiteral("&Restore snapshot…")));
+        QVERIFY(!actionNamed(QStringLiteral("&Restore snapshot…"))->isEnabled());
+        QVERIFY(!actionNamed(QStringLiteral("Replay &journal…"))->isEnabled());
+        window.restoreSnapshot(QStringLiteral("/nonexistent.lsnap"));
+        QVERIFY(window.statusBar()->currentMessage().contains(QStringLiteral("plays back")));
+        QCOMPARE(sessions->mode(), Mode::Playback);
     }
 
     // Node ids repeat across sessions ("0" is every root): an unsaved note goes to its own
