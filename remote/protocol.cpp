@@ -3,8 +3,10 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonParseError>
+#include <algorithm>
 
 #include "kernel/journal.h"
+#include "kernel/literal.h"
 #include "remote/json_values.h"
 
 namespace leme::remote {
@@ -35,11 +37,22 @@ bool parseStructuredSteer(const QJsonObject& o, SteeringCommand& command, QStrin
     }
     command = SteeringCommand{};
     command.action = *parsed;
-    command.target = o.value(QLatin1String("path")).toString().toStdString();
-    if (command.target.empty()) {
+    const QString path = o.value(QLatin1String("path")).toString();
+    if (path.isEmpty()) {
         error = QStringLiteral("steer: \"path\" is missing");
         return false;
     }
+    // The path is journaled as one word: a space, a '#' or a control character in it would
+    // make the journal line read as another command, or none.
+    if (std::any_of(path.begin(), path.end(), [](QChar c) {
+            return c.unicode() <= 0x20 || c.unicode() == 0x7f || c == QLatin1Char('#');
+        })) {
+        error = QStringLiteral("steer: \"path\" is one word, without spaces, '#' or control "
+                               "characters, got \"%1\"")
+                    .arg(path);
+        return false;
+    }
+    command.target = path.toStdString();
     if (command.needsValue()) {
         if (!o.contains(QLatin1String("value"))) {
             error = QStringLiteral("steer: %1 needs a \"value\"").arg(action);
@@ -64,7 +77,11 @@ bool parseSteeringText(const QString& text, SteeringCommand& command, QString& e
         error = QStringLiteral("steer: a command is one line, without control characters");
         return false;
     }
-    const std::string line = text.trimmed().toStdString();
+    // Read as a journal line is: a '#' outside a string starts a comment. Journaled whole, the
+    // rest would otherwise come back as a comment on replay and the command as another one.
+    std::string line = text.toStdString();
+    if (const std::size_t hash = commentStart(line); hash != std::string::npos) line.erase(hash);
+    line = QString::fromStdString(line).trimmed().toStdString();
     const std::size_t space = line.find_first_of(" \t");
     const std::string word = line.substr(0, space);
     const auto action = parseSteeringAction(word);

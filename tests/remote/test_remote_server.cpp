@@ -374,7 +374,10 @@ void TestRemoteServer::wrongTypesAreAnsweredOneByOne() {
         c.sendJson({{"type", v}, {"id", ++sent}});
         c.sendJson(steer(++sent, "set", kSolarConstant, QJsonArray{v, v}));
     }
-    QList<QJsonObject> refused = {steer(++sent, "set", kSolarConstant, "a\nb"),
+    // A path that would not journal as one word (found by tests/fuzz/fuzz_remote).
+    QList<QJsonObject> refused = {steer(++sent, "set", QString(kSolarConstant) + " 5", 1000),
+                                  steer(++sent, "set", QString(kSolarConstant) + "#x", 1000),
+                                  steer(++sent, "set", kSolarConstant, "a\nb"),
                                   {{"type", "steer"},
                                    {"id", ++sent},
                                    {"command", "set " + QString(kSolarConstant) + " \"a\nb\""}},
@@ -396,7 +399,7 @@ void TestRemoteServer::wrongTypesAreAnsweredOneByOne() {
         },
         20000));
     QVERIFY(!c.closed);
-    for (int id = sent - 2; id <= sent; ++id) {
+    for (int id = sent - static_cast<int>(refused.size()) + 1; id <= sent; ++id) {
         QCOMPARE(replies.value(id).value("type").toString(), QStringLiteral("error"));
     }
     QCOMPARE(f.valueText(kSolarConstant), std::string("1361"));

@@ -1,6 +1,6 @@
 // The body mesh loader (issue 8): Assimp reads the small glTF and OBJ shipped in resources/meshes
-// and an STL, with their node transforms, scale and offset, and refuses a broken or missing file
-// with a message that names it.
+// and an STL, with their node transforms, scale and offset, from a file or from memory, and
+// refuses a broken or missing file with a message that names it.
 
 #include <QFile>
 #include <QTemporaryDir>
@@ -97,6 +97,44 @@ class MeshLoaderTest : public QObject {
         const MeshData missing = MeshLoader::load(dir.filePath(QStringLiteral("none.obj")));
         QVERIFY(!missing.ok());
         QVERIFY2(missing.error.contains(QStringLiteral("none.obj")), qPrintable(missing.error));
+    }
+
+    void leavesAnObjsMaterialsUnread() {
+        // Assimp 5.2's MTL reader crashed on a map before the first newmtl (found by fuzz_mesh):
+        // the body needs no materials, so the .mtl beside the OBJ is not read at all.
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        QFile obj(dir.filePath(QStringLiteral("panel.obj")));
+        QVERIFY(obj.open(QIODevice::WriteOnly));
+        obj.write("mtllib panel.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl cells\nf 1 2 3\n");
+        obj.close();
+        QFile mtl(dir.filePath(QStringLiteral("panel.mtl")));
+        QVERIFY(mtl.open(QIODevice::WriteOnly));
+        mtl.write("# a map before any newmtl\nmap_Kd cells.png\n");
+        mtl.close();
+        const MeshData mesh = MeshLoader::load(obj.fileName());
+        QVERIFY2(mesh.ok(), qPrintable(mesh.error));
+        QCOMPARE(mesh.positions.size(), 3);
+    }
+
+    void readsFromMemory() {
+        QFile file(resource("spacecraft_bus.obj"));
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const MeshData mesh = MeshLoader::loadFromMemory(file.readAll(), QStringLiteral("obj"),
+                                                         QStringLiteral("bus"));
+        QVERIFY2(mesh.ok(), qPrintable(mesh.error));
+        QCOMPARE(mesh.positions.size(), (12 + 4) * 3);
+        const MeshData broken =
+            MeshLoader::loadFromMemory(R"({"asset": {"version": "2.0"}, "meshes": [)",
+                                       QStringLiteral("gltf"), QStringLiteral("broken-body"));
+        QVERIFY(!broken.ok());
+        QVERIFY2(broken.error.contains(QStringLiteral("broken-body")), qPrintable(broken.error));
+        // A .glb whose JSON chunk claims 3.5 GB is refused before Assimp allocates it.
+        const QByteArray glb("glTF\x02\0\0\0\x40\0\0\0\x44\x02\0\xd1JSON{}      ", 32);
+        const MeshData huge =
+            MeshLoader::loadFromMemory(glb, QStringLiteral("glb"), QStringLiteral("huge"));
+        QVERIFY(!huge.ok());
+        QVERIFY2(huge.error.contains(QStringLiteral("glb header")), qPrintable(huge.error));
     }
 };
 

@@ -1,35 +1,96 @@
 #include "views/3d/mesh_loader.h"
 
+#include <assimp/DefaultIOSystem.h>
+#include <assimp/MemoryIOWrapper.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
 #include <QCoreApplication>
+#include <QFile>
 #include <QFileInfo>
+#include <assimp/IOStream.hpp>
+#include <assimp/IOSystem.hpp>
 #include <assimp/Importer.hpp>
+#include <cstdint>
+#include <optional>
+#include <string>
 
 namespace leme::views {
 
-MeshData MeshLoader::load(const QString& path, float scale, const QVector3D& offset) {
-    MeshData data;
-    const QString name = QFileInfo(path).fileName();
-    if (!QFileInfo(path).isReadable()) {
-        data.error =
-            QCoreApplication::translate("MeshLoader", "Cannot read the mesh %1: no such file")
-                .arg(name);
-        return data;
+namespace {
+
+// Pre-transforming flattens the node hierarchy into the meshes, so one list suffices; faces
+// without normals get flat ones, as hard-edged spacecraft parts want. Validation first checks
+// every face's indices against its mesh's vertices, which the copy below relies on.
+constexpr unsigned kPostProcessing = aiProcess_Triangulate | aiProcess_GenNormals |
+                                     aiProcess_PreTransformVertices | aiProcess_SortByPType |
+                                     aiProcess_ValidateDataStructure;
+
+// What Assimp may open: from disk, every file but an OBJ's materials; from memory, the one file.
+// A body mesh needs no materials (the view paints it its own colour), and Assimp 5.2's MTL reader
+// dereferences a null material when a map (map_Kd, bump, norm) comes before the first newmtl:
+// a bad .mtl beside an OBJ crashed the workbench (test_mesh_loader, tests/fuzz/regressions/mesh).
+class MeshFiles : public Assimp::IOSystem {
+  public:
+    MeshFiles() = default;
+    MeshFiles(std::string name, const QByteArray& bytes) : name_(std::move(name)), bytes_(bytes) {}
+
+    bool Exists(const char* file) const override {
+        if (name_) return file == *name_;
+        return !isMaterials(file) && disk_.Exists(file);
     }
-    Assimp::Importer importer;
-    // Pre-transforming flattens the node hierarchy into the meshes, so one list suffices; faces
-    // without normals get flat ones, as hard-edged spacecraft parts want.
-    const aiScene* scene = importer.ReadFile(
-        QFileInfo(path).absoluteFilePath().toStdString(),
-        aiProcess_Triangulate | aiProcess_GenNormals | aiProcess_PreTransformVertices |
-            aiProcess_SortByPType | aiProcess_ValidateDataStructure);
+    char getOsSeparator() const override { return disk_.getOsSeparator(); }
+    Assimp::IOStream* Open(const char* file, const char* mode) override {
+        if (name_) {
+            if (file != *name_) return nullptr;
+            return new Assimp::MemoryIOStream(
+                reinterpret_cast<const std::uint8_t*>(bytes_.constData()),
+                static_cast<std::size_t>(bytes_.size()));
+        }
+        return isMaterials(file) ? nullptr : disk_.Open(file, mode);
+    }
+    void Close(Assimp::IOStream* stream) override { delete stream; }
+
+  private:
+    static bool isMaterials(const char* file) {
+        return QString::fromLocal8Bit(file).endsWith(QLatin1String(".mtl"), Qt::CaseInsensitive);
+    }
+
+    Assimp::DefaultIOSystem disk_;
+    std::optional<std::string> name_;  // set when reading from memory
+    QByteArray bytes_;
+};
+
+MeshData refused(const QString& name, const QString& why) {
+    MeshData data;
+    data.error =
+        QCoreApplication::translate("MeshLoader", "Cannot read the mesh %1: %2").arg(name, why);
+    return data;
+}
+
+// A binary glTF (.glb) says how long it and its first (JSON) chunk are, and Assimp 5.2 allocates
+// that chunk before it compares it with the file: a 1 KB .glb claiming a 3.5 GB chunk took 4 GB
+// and 20 s (found by tests/fuzz/fuzz_mesh). Checked here first; an error, or empty when it fits.
+QString glbTooLong(const QByteArray& head, qint64 fileSize) {
+    if (head.size() < 20 || !head.startsWith("glTF")) return {};
+    const auto word = [&](int at) {
+        quint32 v = 0;
+        for (int i = 3; i >= 0; --i) v = (v << 8) | static_cast<quint8>(head[at + i]);
+        return static_cast<qint64>(v);
+    };
+    // magic, version, total length; then the first chunk's length and type.
+    if (word(8) <= fileSize && word(12) <= fileSize - 20) return {};
+    return QCoreApplication::translate("MeshLoader",
+                                       "its glb header asks for more bytes than the %1 it holds")
+        .arg(fileSize);
+}
+
+MeshData triangles(const Assimp::Importer& importer, const aiScene* scene, const QString& name,
+                   float scale, const QVector3D& offset) {
+    MeshData data;
     if (scene == nullptr || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 ||
         scene->mRootNode == nullptr) {
-        data.error = QCoreApplication::translate("MeshLoader", "Cannot read the mesh %1: %2")
-                         .arg(name, QString::fromLocal8Bit(importer.GetErrorString()));
-        return data;
+        return refused(name, QString::fromLocal8Bit(importer.GetErrorString()));
     }
     for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
         const aiMesh* mesh = scene->mMeshes[m];
@@ -55,6 +116,42 @@ MeshData MeshLoader::load(const QString& path, float scale, const QVector3D& off
                                                  "Cannot read the mesh %1: it holds no triangles")
                          .arg(name);
     return data;
+}
+
+}  // namespace
+
+MeshData MeshLoader::load(const QString& path, float scale, const QVector3D& offset) {
+    const QString name = QFileInfo(path).fileName();
+    if (!QFileInfo(path).isReadable()) {
+        MeshData data;
+        data.error =
+            QCoreApplication::translate("MeshLoader", "Cannot read the mesh %1: no such file")
+                .arg(name);
+        return data;
+    }
+    QFile file(path);
+    QString tooLong;
+    if (file.open(QIODevice::ReadOnly)) tooLong = glbTooLong(file.read(20), file.size());
+    file.close();
+    if (!tooLong.isEmpty()) return refused(name, tooLong);
+    Assimp::Importer importer;
+    importer.SetIOHandler(new MeshFiles);  // the importer owns it
+    const aiScene* scene =
+        importer.ReadFile(QFileInfo(path).absoluteFilePath().toStdString(), kPostProcessing);
+    return triangles(importer, scene, name, scale, offset);
+}
+
+MeshData MeshLoader::loadFromMemory(const QByteArray& bytes, const QString& format,
+                                    const QString& name, float scale, const QVector3D& offset) {
+    // Not Assimp's ReadFileFromMemory: its memory file system serves the bytes under any name
+    // with its magic prefix, so an OBJ's fallback materials file was the OBJ again.
+    if (const QString tooLong = glbTooLong(bytes.left(20), bytes.size()); !tooLong.isEmpty())
+        return refused(name, tooLong);
+    const std::string file = "mesh." + format.toStdString();
+    Assimp::Importer importer;
+    importer.SetIOHandler(new MeshFiles(file, bytes));
+    const aiScene* scene = importer.ReadFile(file, kPostProcessing);
+    return triangles(importer, scene, name, scale, offset);
 }
 
 }  // namespace leme::views

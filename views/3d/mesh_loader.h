@@ -4,6 +4,7 @@
 // (so a CAD model in millimetres or with its origin elsewhere sits on the body centre). Pure
 // CPU work without Qt 3D, so it can run off the GUI thread.
 
+#include <QByteArray>
 #include <QList>
 #include <QString>
 #include <QVector3D>
@@ -21,6 +22,13 @@ class MeshLoader {
   public:
     static MeshData load(const QString& path, float scale = 1.0f,
                          const QVector3D& offset = QVector3D());
+    // The same from a file's bytes in memory (what tests/fuzz/fuzz_mesh reads): `format` is the
+    // extension that picks Assimp's reader ("gltf", "glb", "obj", "stl"), `name` names the mesh
+    // in the error. Only these bytes are read: a file they refer to (an OBJ's materials, a
+    // glTF's external buffer) is not opened, so a glTF must hold its buffers (data: URIs or .glb).
+    static MeshData loadFromMemory(const QByteArray& bytes, const QString& format,
+                                   const QString& name, float scale = 1.0f,
+                                   const QVector3D& offset = QVector3D());
 };
 
 }  // namespace leme::views
