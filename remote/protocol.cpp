@@ -47,8 +47,9 @@ bool parseStructuredSteer(const QJsonObject& o, SteeringCommand& command, QStrin
     if (std::any_of(path.begin(), path.end(), [](QChar c) {
             return c.unicode() <= 0x20 || c.unicode() == 0x7f || c == QLatin1Char('#');
         })) {
-        error = QStringLiteral("steer: \"path\" is one word, without spaces, '#' or control "
-                               "characters, got \"%1\"")
+        error = QStringLiteral(
+                    "steer: \"path\" is one word, without spaces, '#' or control "
+                    "characters, got \"%1\"")
                     .arg(path);
         return false;
     }
