@@ -586,6 +586,10 @@ void MainWindow::refreshState() {
     const bool playback = history_->sessions()->mode() == SessionController::Mode::Playback;
     for (QAction* action : {runHold_, step_, recordSession_, restoreSnapshot_, replayJournal_})
         action->setEnabled(ready && !playback);
+    // A restore while recording would append frames and journal lines from an earlier time to
+    // the node, which its reader then refuses: branch, or stop recording, first.
+    const bool recording = history_->sessions()->mode() == SessionController::Mode::Recording;
+    if (recording) restoreSnapshot_->setEnabled(false);
     const SimulatorState state = worker_->state();
     const bool running = state == SimulatorState::Executing;
     runHold_->setText(running ? tr("&Hold") : tr("&Run"));
@@ -636,12 +640,20 @@ void MainWindow::chooseSnapshot() {
 }
 
 void MainWindow::restoreSnapshot(const QString& file) {
-    if (history_->sessions()->mode() == SessionController::Mode::Playback) {
+    const SessionController::Mode mode = history_->sessions()->mode();
+    if (mode == SessionController::Mode::Playback) {
         // Like steering: a played-back node shows its recording; "Branch here" goes live first.
         statusBar()->showMessage(
             tr("Refused: %1")
                 .arg(tr("a snapshot is not restored while a recorded session plays back: use "
                         "Branch here first")));
+        return;
+    }
+    if (mode == SessionController::Mode::Recording) {
+        statusBar()->showMessage(
+            tr("Refused: %1")
+                .arg(tr("a snapshot is not restored while a session records: its node would "
+                        "go back in time")));
         return;
     }
     const std::string path = file.toStdString();

@@ -71,6 +71,13 @@ class HistoryTest : public QObject {
         sessions->record(sessionDir_, QStringLiteral("first run"));
         QTRY_COMPARE(sessions->mode(), Mode::Recording);
         QVERIFY(runTo(worker, 5.0));
+        // A snapshot restored while recording would take the node back in time (its frames and
+        // journal would no longer read back, as the soak found): refused, the action off.
+        window.restoreSnapshot(QStringLiteral("/nonexistent.lsnap"));
+        QVERIFY(window.statusBar()->currentMessage().contains(QStringLiteral("records")));
+        for (QAction* action : window.findChildren<QAction*>())
+            if (action->text() == QStringLiteral("&Restore snapshot…"))
+                QVERIFY(!action->isEnabled());
 
         // Playback of the root: the recorded values, where the closed form puts them. Opening
         // the node is work the user waits for: it is announced (a progress dialog after 1 s)
