@@ -114,6 +114,9 @@ class PanelsTest : public QObject {
                             ->spacecraftScenePosition()
                             .length();
         QVERIFY2(r > 1.0f && r < 10.0f, qPrintable(QString::number(r)));
+        // Both views have the held frame, so the feeding stops: a held run draws nothing.
+        QTRY_VERIFY_WITH_TIMEOUT(!window_->feature<views3d::Views3DFeature>()->feeder()->feeding(),
+                                 1000);
     }
 
     void docksRenderTheScenes() {

@@ -69,6 +69,7 @@ void Views3DFeeder::showFrame(const views::SimulationFrame& frame) {
     // kept and fed when the interval ends, so the views always end on the last frame.
     if (fed_.isValid() && fed_.elapsed() < kFeedIntervalMs) {
         latest_ = frame;
+        ++serial_;
         if (!trailing_.isActive()) {
             trailing_.start(static_cast<int>(kFeedIntervalMs - fed_.elapsed()) + 1);
         }
@@ -81,33 +82,46 @@ void Views3DFeeder::feedLatest() { feed(latest_); }
 
 void Views3DFeeder::refresh() {
     if (!layout_ || !layout_->holds(latest_)) return;
+    attitudeSerial_ = orbitSerial_ = serial_ - 1;  // both are given the newest frame again
     feed(latest_);
-    if (trailing_.isActive()) feed(latest_);  // held: both views at once
+    feed(latest_);  // held: the other view at once too
 }
 
 void Views3DFeeder::feed(const views::SimulationFrame& frame) {
     trailing_.stop();
     fed_.restart();
-    if (&frame != &latest_) latest_ = frame;  // what a view opened later is given
+    if (&frame != &latest_) {  // what a view opened later is given
+        latest_ = frame;
+        ++serial_;
+    }
     if (!attitude_ || !orbit_ || !layout_ || !layout_->holds(frame)) return;
     growTrail(frame);
     // A closed view is not fed: any change makes Qt 3D prepare a frame on the GUI thread.
     const bool attitudeShown = attitude_->isVisible();
     const bool orbitShown = orbit_->isVisible();
     if (!orbitShown) trailSinceFed_ = kMaxTrailPoints;  // the whole trail when it is shown again
-    // Qt 3D renders every changed view in the same GUI event: with both open they are fed in
-    // turn, so one event draws one view and the frames never add up.
-    bool attitudeNow = attitudeShown;
-    bool orbitNow = orbitShown;
-    if (attitudeShown && orbitShown) {
+    // Qt 3D renders every changed view in the same GUI event: a view that lacks the newest frame
+    // is fed, and with both behind they take turns, so one event draws one view.
+    const bool attitudeBehind = attitudeShown && attitudeSerial_ != serial_;
+    const bool orbitBehind = orbitShown && orbitSerial_ != serial_;
+    bool attitudeNow = attitudeBehind;
+    bool orbitNow = orbitBehind;
+    if (attitudeBehind && orbitBehind) {
         attitudeNow = !orbitTurn_;
         orbitNow = orbitTurn_;
         orbitTurn_ = !orbitTurn_;
     }
-    if (attitudeNow) feedAttitude(frame);
-    if (orbitNow) feedOrbit(frame);
-    // The other view is given this frame at the next turn, so both end on the last one.
-    if (attitudeShown != attitudeNow || orbitShown != orbitNow)
+    if (attitudeNow) {
+        feedAttitude(frame);
+        attitudeSerial_ = serial_;
+    }
+    if (orbitNow) {
+        feedOrbit(frame);
+        orbitSerial_ = serial_;
+    }
+    // The other view gets this frame at the next turn, so both end on the last one; then the
+    // feeding stops until a new frame comes.
+    if (attitudeBehind != attitudeNow || orbitBehind != orbitNow)
         trailing_.start(static_cast<int>(kFeedIntervalMs));
 }
 

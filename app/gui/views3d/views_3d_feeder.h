@@ -11,6 +11,7 @@
 #include <QObject>
 #include <QVector3D>
 #include <array>
+#include <cstdint>
 #include <optional>
 
 #include "app/gui/views3d/view_inputs.h"
@@ -44,6 +45,8 @@ class Views3DFeeder : public QObject {
     void showFrame(const views::SimulationFrame& frame);
 
     int trailSize() const { return static_cast<int>(trail_.size()); }
+    // A view still lacks the newest frame (it is given it at the next turn).
+    bool feeding() const { return trailing_.isActive(); }
 
     // Feeds the newest frame again (a view was opened while the run is held).
     void refresh();
@@ -78,6 +81,8 @@ class Views3DFeeder : public QObject {
     void feedOrbit(const views::SimulationFrame& frame);
     void feedLatest();
     bool orbitTurn_ = false;
+    // Which frame each view was last given: frames are counted as they come.
+    std::uint64_t serial_ = 0, attitudeSerial_ = 0, orbitSerial_ = 0;
     QElapsedTimer fed_;
     QTimer trailing_;
     views::SimulationFrame latest_;
