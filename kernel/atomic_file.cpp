@@ -48,9 +48,12 @@ Result writeFileAtomically(const std::string& path, const std::vector<std::byte>
         written += static_cast<std::size_t>(n);
     }
     const bool synced = !durable || ::fsync(fd) == 0;
+    // The reason is read from errno before close() can change it.
+    const std::string syncFailure = synced ? std::string() : failure(path, "cannot sync it");
     ::close(fd);
     if (!synced || std::rename(temporary.c_str(), path.c_str()) != 0) {
-        const std::string message = failure(path, "cannot put the file in place");
+        const std::string message =
+            synced ? failure(path, "cannot put the file in place") : syncFailure;
         ::unlink(temporary.c_str());
         return Result::failure(message);
     }

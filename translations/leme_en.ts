@@ -578,6 +578,10 @@
         <source>a snapshot is not restored while a session records: its node would go back in time</source>
         <translation>a snapshot is not restored while a session records: its node would go back in time</translation>
     </message>
+    <message>
+        <source>a journal is not replayed while a recorded session plays back: use Branch here first</source>
+        <translation>a journal is not replayed while a recorded session plays back: use Branch here first</translation>
+    </message>
 </context>
 <context>
     <name>leme::gui::SessionController</name>

@@ -578,6 +578,10 @@
         <source>a snapshot is not restored while a session records: its node would go back in time</source>
         <translation>um instantâneo não é restaurado enquanto uma sessão grava: seu nó voltaria no tempo</translation>
     </message>
+    <message>
+        <source>a journal is not replayed while a recorded session plays back: use Branch here first</source>
+        <translation>um diário não é reproduzido enquanto uma sessão gravada é reproduzida: use antes Ramificar aqui</translation>
+    </message>
 </context>
 <context>
     <name>leme::gui::SessionController</name>

@@ -470,4 +470,5 @@ pt = {
     'its glb header asks for more bytes than the %1 it holds': 'seu cabeçalho glb pede mais bytes do que os %1 que contém',
     'a snapshot is not restored while a recorded session plays back: use Branch here first': 'um instantâneo não é restaurado enquanto uma sessão gravada é reproduzida: use antes Ramificar aqui',
     'a snapshot is not restored while a session records: its node would go back in time': 'um instantâneo não é restaurado enquanto uma sessão grava: seu nó voltaria no tempo',
+    'a journal is not replayed while a recorded session plays back: use Branch here first': 'um diário não é reproduzido enquanto uma sessão gravada é reproduzida: use antes Ramificar aqui',
 }

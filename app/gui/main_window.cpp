@@ -646,14 +646,16 @@ void MainWindow::restoreSnapshot(const QString& file) {
         statusBar()->showMessage(
             tr("Refused: %1")
                 .arg(tr("a snapshot is not restored while a recorded session plays back: use "
-                        "Branch here first")));
+                        "Branch here first")),
+            kStatusMessageMs);
         return;
     }
     if (mode == SessionController::Mode::Recording) {
         statusBar()->showMessage(
             tr("Refused: %1")
                 .arg(tr("a snapshot is not restored while a session records: its node would "
-                        "go back in time")));
+                        "go back in time")),
+            kStatusMessageMs);
         return;
     }
     const std::string path = file.toStdString();
@@ -671,6 +673,13 @@ void MainWindow::chooseJournal() {
 }
 
 void MainWindow::replayJournal(const QString& path) {
+    if (history_->sessions()->mode() == SessionController::Mode::Playback) {
+        statusBar()->showMessage(tr("Refused: %1")
+                                     .arg(tr("a journal is not replayed while a recorded session "
+                                             "plays back: use Branch here first")),
+                                 kStatusMessageMs);
+        return;
+    }
     const std::string file = path.toStdString();
     auto errors = std::make_shared<std::vector<std::string>>();
     worker_->runTask(

@@ -75,9 +75,13 @@ class HistoryTest : public QObject {
         // journal would no longer read back, as the soak found): refused, the action off.
         window.restoreSnapshot(QStringLiteral("/nonexistent.lsnap"));
         QVERIFY(window.statusBar()->currentMessage().contains(QStringLiteral("records")));
-        for (QAction* action : window.findChildren<QAction*>())
-            if (action->text() == QStringLiteral("&Restore snapshot…"))
-                QVERIFY(!action->isEnabled());
+        int restoreActions = 0;
+        for (QAction* action : window.findChildren<QAction*>()) {
+            if (action->text() != QStringLiteral("&Restore snapshot…")) continue;
+            ++restoreActions;
+            QVERIFY(!action->isEnabled());
+        }
+        QVERIFY(restoreActions > 0);
 
         // Playback of the root: the recorded values, where the closed form puts them. Opening
         // the node is work the user waits for: it is announced (a progress dialog after 1 s)

@@ -129,8 +129,9 @@ class MeshLoaderTest : public QObject {
                                        QStringLiteral("gltf"), QStringLiteral("broken-body"));
         QVERIFY(!broken.ok());
         QVERIFY2(broken.error.contains(QStringLiteral("broken-body")), qPrintable(broken.error));
-        // A .glb whose JSON chunk claims 3.5 GB is refused before Assimp allocates it.
-        const QByteArray glb("glTF\x02\0\0\0\x40\0\0\0\x44\x02\0\xd1JSON{}      ", 32);
+        // A .glb whose JSON chunk claims 3.5 GB (its total length, 32, is true) is refused
+        // before Assimp allocates it.
+        const QByteArray glb("glTF\x02\0\0\0\x20\0\0\0\x44\x02\0\xd1JSON{}      ", 32);
         const MeshData huge =
             MeshLoader::loadFromMemory(glb, QStringLiteral("glb"), QStringLiteral("huge"));
         QVERIFY(!huge.ok());
