@@ -20,7 +20,7 @@ namespace leme {
 struct JournalEntry {
     Nanoseconds time = 0;
     SteeringCommand command;
-    int line = 0;  // where it was read from, for messages (0 when made live)
+    int line = 0;          // where it was read from, for messages (0 when made live)
     int targetColumn = 0;  // 1-based columns of the path and of the value (or TO, or PERIOD)
     int valueColumn = 0;
 };

@@ -17,7 +17,7 @@ namespace leme::testing {
 
 // One field of every type, with ranges, and a Step that copies Input to Output.
 class Probe : public Model {
-public:
+  public:
     using Model::Model;
     void publish(Publisher& p) override {
         p.field("P_Flag", flag, {.kind = FieldKind::Parameter});
@@ -30,9 +30,10 @@ public:
         p.field("Y_Vector", vectorOut, {.unit = "m", .kind = FieldKind::Output});
         p.field("Y_Quaternion", quaternion, {.kind = FieldKind::Output, .state = true});
         p.array("P_Table", table, {.kind = FieldKind::Parameter, .min = -1, .max = 1});
-        p.enumeration("P_Mode", mode, {.kind = FieldKind::Parameter,
-                                       .enumNames = {"Off", "On", "Auto"}});
-        p.entryPoint("Step", [this] { step(); }, "copy inputs to outputs");
+        p.enumeration("P_Mode", mode,
+                      {.kind = FieldKind::Parameter, .enumNames = {"Off", "On", "Auto"}});
+        p.entryPoint(
+            "Step", [this] { step(); }, "copy inputs to outputs");
     }
     void step() {
         ++steps;

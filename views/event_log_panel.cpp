@@ -3,12 +3,12 @@
 #include <QCheckBox>
 #include <QFile>
 #include <QFileDialog>
-#include <QSaveFile>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QSaveFile>
 #include <QTableView>
 #include <QTextStream>
 #include <QVBoxLayout>

@@ -16,7 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 
 class ScenarioErrors : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         dir_ = fs::temp_directory_path() /
                ("leme-scenario-" + std::to_string(::getpid()) + "-" +
@@ -112,9 +112,9 @@ TEST_F(ScenarioErrors, BadValue) {
 TEST_F(ScenarioErrors, CycleInIncludes) {
     write("a.leme", "model A : Gain\ninclude b.leme\n");
     write("b.leme", "# b includes a again\ninclude a.leme\n");
-    EXPECT_EQ(loadError(dir_.string() + "/a.leme"),
-              "b.leme:2:9: error: include cycle: " + dir_.string() +
-                  "/a.leme is already being read");
+    EXPECT_EQ(
+        loadError(dir_.string() + "/a.leme"),
+        "b.leme:2:9: error: include cycle: " + dir_.string() + "/a.leme is already being read");
 }
 
 TEST_F(ScenarioErrors, MissingInclude) {
@@ -130,8 +130,9 @@ TEST_F(ScenarioErrors, UnknownStatementAndStrayIndent) {
 }
 
 TEST_F(ScenarioErrors, UnknownEntryPointAndTask) {
-    EXPECT_EQ(loadError(write("s.leme", "model X : Gain\ntask T\n  X.Stepp\nschedule T period 1\n")),
-              "s.leme:3:3: error: unknown entry point X.Stepp");
+    EXPECT_EQ(
+        loadError(write("s.leme", "model X : Gain\ntask T\n  X.Stepp\nschedule T period 1\n")),
+        "s.leme:3:3: error: unknown entry point X.Stepp");
     EXPECT_EQ(loadError(write("t.leme", "model X : Gain\nschedule Nope period 1\n")),
               "t.leme:2:10: error: unknown task Nope");
 }
@@ -148,8 +149,9 @@ TEST_F(ScenarioErrors, BadScheduleAndEpoch) {
     EXPECT_EQ(loadError(write("v.leme", "epoch 1007-03-20T12:00:00Z\n")),
               "v.leme:1:7: error: bad UTC time \"1007-03-20T12:00:00Z\" (expected like "
               "2014-03-20T12:00:00Z)");
-    EXPECT_EQ(loadError(write("w.leme", "epoch 2290-01-01T00:00:00Z\n"
-                                        "mission_start 1710-01-01T00:00:00Z\n")),
+    EXPECT_EQ(loadError(write("w.leme",
+                              "epoch 2290-01-01T00:00:00Z\n"
+                              "mission_start 1710-01-01T00:00:00Z\n")),
               "w.leme:2:15: error: mission_start is more than 292 years from the epoch");
 }
 

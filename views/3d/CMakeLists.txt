@@ -9,6 +9,7 @@ add_library(leme_views3d STATIC
   arrow_entity.cpp
   attitude_view.cpp
   earth_sphere_geometry.cpp
+  forward_effect.cpp
   mesh_loader.cpp
   opengl_renderer.cpp
   orbit_tube_geometry.cpp

@@ -15,7 +15,6 @@
 #include <Qt3DRender/QCamera>
 #include <Qt3DRender/QCameraSelector>
 #include <Qt3DRender/QClearBuffers>
-#include <Qt3DRender/QFilterKey>
 #include <Qt3DRender/QLayer>
 #include <Qt3DRender/QLayerFilter>
 #include <Qt3DRender/QNoDraw>
@@ -33,6 +32,7 @@
 #include <cmath>
 #include <memory>
 
+#include "views/3d/forward_effect.h"
 #include "views/3d/opengl_renderer.h"
 #include "views/3d/stretched_frame.h"
 #include "views/3d/unlit_material.h"
@@ -60,10 +60,7 @@ Qt3DExtras::Qt3DWindow* makeWindow() {
 
 Qt3DRender::QTechniqueFilter* makeForwardFilter(Qt3DRender::QFrameGraphNode* parent) {
     auto* techniques = new Qt3DRender::QTechniqueFilter(parent);
-    auto* forward = new Qt3DRender::QFilterKey;
-    forward->setName(QStringLiteral("renderingStyle"));
-    forward->setValue(QStringLiteral("forward"));
-    techniques->addMatch(forward);
+    techniques->addMatch(forwardFilterKey());
     return techniques;
 }
 

@@ -3,17 +3,14 @@
 #include <Qt3DRender/QAbstractTexture>
 #include <Qt3DRender/QCullFace>
 #include <Qt3DRender/QDepthTest>
-#include <Qt3DRender/QEffect>
-#include <Qt3DRender/QFilterKey>
-#include <Qt3DRender/QGraphicsApiFilter>
 #include <Qt3DRender/QLayer>
 #include <Qt3DRender/QMaterial>
 #include <Qt3DRender/QNoDepthMask>
 #include <Qt3DRender/QParameter>
 #include <Qt3DRender/QRenderPass>
 #include <Qt3DRender/QShaderProgram>
-#include <Qt3DRender/QTechnique>
 
+#include "views/3d/forward_effect.h"
 #include "views/3d/vertex_mesh.h"
 
 namespace leme::views {
@@ -50,21 +47,8 @@ Qt3DRender::QMaterial* makeMaterial(Qt3DRender::QAbstractTexture* frame) {
     pass->addRenderState(always);
     pass->addRenderState(new Qt3DRender::QNoDepthMask);
 
-    auto* technique = new Qt3DRender::QTechnique;
-    technique->graphicsApiFilter()->setApi(Qt3DRender::QGraphicsApiFilter::OpenGL);
-    technique->graphicsApiFilter()->setProfile(Qt3DRender::QGraphicsApiFilter::CoreProfile);
-    technique->graphicsApiFilter()->setMajorVersion(3);
-    technique->graphicsApiFilter()->setMinorVersion(2);
-    auto* forward = new Qt3DRender::QFilterKey;
-    forward->setName(QStringLiteral("renderingStyle"));
-    forward->setValue(QStringLiteral("forward"));
-    technique->addFilterKey(forward);
-    technique->addRenderPass(pass);
-    auto* effect = new Qt3DRender::QEffect;
-    effect->addTechnique(technique);
-
     auto* material = new Qt3DRender::QMaterial;
-    material->setEffect(effect);
+    material->setEffect(forwardEffect(pass));
     material->addParameter(
         new Qt3DRender::QParameter(QStringLiteral("frame"), QVariant::fromValue(frame)));
     return material;

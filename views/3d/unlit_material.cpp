@@ -4,17 +4,14 @@
 #include <Qt3DRender/QBlendEquation>
 #include <Qt3DRender/QBlendEquationArguments>
 #include <Qt3DRender/QCullFace>
-#include <Qt3DRender/QEffect>
-#include <Qt3DRender/QFilterKey>
-#include <Qt3DRender/QGraphicsApiFilter>
 #include <Qt3DRender/QLineWidth>
 #include <Qt3DRender/QNoDepthMask>
 #include <Qt3DRender/QParameter>
 #include <Qt3DRender/QRenderPass>
 #include <Qt3DRender/QShaderProgram>
-#include <Qt3DRender/QTechnique>
 #include <algorithm>
 
+#include "views/3d/forward_effect.h"
 #include "views/3d/opengl_renderer.h"
 
 namespace leme::views {
@@ -84,20 +81,7 @@ UnlitMaterial::UnlitMaterial(const QColor& colour, Qt3DCore::QNode* parent, Colo
         pass->addRenderState(new Qt3DRender::QNoDepthMask);
     }
 
-    auto* technique = new Qt3DRender::QTechnique;
-    technique->graphicsApiFilter()->setApi(Qt3DRender::QGraphicsApiFilter::OpenGL);
-    technique->graphicsApiFilter()->setProfile(Qt3DRender::QGraphicsApiFilter::CoreProfile);
-    technique->graphicsApiFilter()->setMajorVersion(3);
-    technique->graphicsApiFilter()->setMinorVersion(2);
-    auto* forward = new Qt3DRender::QFilterKey;
-    forward->setName(QStringLiteral("renderingStyle"));
-    forward->setValue(QStringLiteral("forward"));
-    technique->addFilterKey(forward);
-    technique->addRenderPass(pass);
-
-    auto* effect = new Qt3DRender::QEffect;
-    effect->addTechnique(technique);
-    setEffect(effect);
+    setEffect(forwardEffect(pass));
     addParameter(colourParameter_);
 }
 

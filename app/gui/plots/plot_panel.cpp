@@ -6,9 +6,9 @@
 #include <QDropEvent>
 #include <QFile>
 #include <QFileDialog>
-#include <QSaveFile>
 #include <QLineSeries>
 #include <QMimeData>
+#include <QSaveFile>
 #include <QTextStream>
 #include <QToolBar>
 #include <QVBoxLayout>

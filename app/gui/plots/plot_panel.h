@@ -36,7 +36,7 @@ class PlotPanel : public QWidget {
     // Per series; beyond it every second point goes, so a plot shows the whole run (a plot is a
     // few hundred pixels wide: more points cost redraw time and show nothing more).
     static constexpr int kMaxPoints = 600;
-    static constexpr int kFlushMs = 200;           // the chart takes the new points this often
+    static constexpr int kFlushMs = 200;          // the chart takes the new points this often
     static constexpr double kTimeHeadroom = 1.5;  // a followed time axis ends this far ahead
 
     explicit PlotPanel(const FieldHistory* history = nullptr, QWidget* parent = nullptr);

@@ -2,11 +2,11 @@
 
 #include <QComboBox>
 #include <QFile>
-#include <QSaveFile>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QSaveFile>
 #include <QShortcut>
 #include <QVBoxLayout>
 
