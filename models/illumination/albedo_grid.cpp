@@ -192,11 +192,29 @@ void AlbedoGrid::beginReflect(const Eigen::Vector3d& spacecraft, double sunIrrad
         endRow = static_cast<std::size_t>(std::clamp(hi, 0.0, static_cast<double>(latitudeCount_)));
         if (endRow < firstRow) endRow = firstRow;
     }
-    const std::size_t rows = endRow - firstRow;
+    // Each row's columns above the horizon, found once here; the bands get as many cells each as
+    // the rows allow (equal rows would give the cap's middle bands three times its edges' work,
+    // and the thread with the last of them would keep the others waiting).
+    const Test seen(spacecraft, kEarthRadius);
+    capFirstRow_ = firstRow;
+    capRanges_.clear();
+    capCells_.assign(1, 0);  // cells in the cap's rows before each row
+    for (std::size_t row = firstRow; row < endRow; ++row) {
+        const Ranges& columns = capRanges_.emplace_back(ranges(arc(row, seen)));
+        std::size_t cells = 0;
+        for (int k = 0; k < columns.count; ++k) cells += columns.end[k] - columns.first[k];
+        capCells_.push_back(capCells_.back() + cells);
+    }
+    const std::size_t total = capCells_.back();
+    std::size_t row = firstRow;
     for (std::size_t b = 0; b < bands; ++b) {
         Band& band = bands_[b];
-        band.firstRow = firstRow + rows * b / bands;
-        band.endRow = firstRow + rows * (b + 1) / bands;
+        band.firstRow = row;
+        // The first row whose cells before it reach this band's share of the cap.
+        const std::size_t share = total * (b + 1) / bands;
+        while (row < endRow && capCells_[row - firstRow] < share) ++row;
+        if (b + 1 == bands) row = endRow;
+        band.endRow = row;
         band.sum = {};
         band.direction.clear();
         band.irradiance.clear();
@@ -205,41 +223,50 @@ void AlbedoGrid::beginReflect(const Eigen::Vector3d& spacecraft, double sunIrrad
 
 void AlbedoGrid::reflectBand(std::size_t index) {
     Band& band = bands_[index];
-    Reflection& result = band.sum;
+    // The sums in locals, stored once at the end: bands side by side in memory are written by
+    // different threads, and a store per cell would bounce their cache lines between cores.
+    double irradiance = 0.0;
+    Eigen::Vector3d vector(0.0, 0.0, 0.0);
+    std::vector<Eigen::Vector3d>& directions = band.direction;
+    std::vector<double>& irradiances = band.irradiance;
     // A cell is above the spacecraft's horizon when n . r > R.
     const double radius = kEarthRadius;
-    const Eigen::Vector3d& spacecraft = spacecraft_;
-    const Test seen(spacecraft, radius);
+    const Eigen::Vector3d spacecraft = spacecraft_;
+    const Eigen::Vector3d sun = sun_;
+    const double scale = scale_;
     for (std::size_t row = band.firstRow; row < band.endRow; ++row) {
-        const Ranges columns = ranges(arc(row, seen));
+        const Ranges& columns = capRanges_[row - capFirstRow_];
         const std::size_t base = row * longitudeCount_;
         for (int k = 0; k < columns.count; ++k) {
             for (std::size_t cell = base + columns.first[k]; cell < base + columns.end[k]; ++cell) {
                 const Eigen::Vector3d& n = normals_[cell];
                 const double height = n.dot(spacecraft) - radius;
                 if (height <= 0.0) continue;
-                const double sunCosine = n.dot(sun_);
+                const double sunCosine = n.dot(sun);
                 if (!(sunCosine > 0.0)) continue;
                 const Eigen::Vector3d toCell = radius * n - spacecraft;
                 const double d2 = toCell.squaredNorm();
                 const double d = std::sqrt(d2);
                 const double satelliteCosine = height / d;
                 const double e =
-                    scale_ * reflectivity_[cell] * areas_[cell] * sunCosine * satelliteCosine / d2;
-                band.direction.push_back(toCell / d);
-                band.irradiance.push_back(e);
-                result.irradiance += e;
-                result.vector += (e / d) * toCell;
+                    scale * reflectivity_[cell] * areas_[cell] * sunCosine * satelliteCosine / d2;
+                directions.push_back(toCell / d);
+                irradiances.push_back(e);
+                irradiance += e;
+                vector += (e / d) * toCell;
             }
         }
     }
-    result.seenCount = band.irradiance.size();
+    Reflection& result = band.sum;
+    result.irradiance = irradiance;
+    result.vector = vector;
+    result.seenCount = irradiances.size();
     for (std::size_t i = 0; i < kSensors; ++i) {
         const Eigen::Vector3d& normal = sensors_[i];
         double total = 0.0;
-        for (std::size_t k = 0; k < band.direction.size(); ++k) {
-            const double c = normal.dot(band.direction[k]);
-            if (c > 0.0) total += band.irradiance[k] * c;
+        for (std::size_t k = 0; k < directions.size(); ++k) {
+            const double c = normal.dot(directions[k]);
+            if (c > 0.0) total += irradiances[k] * c;
         }
         result.sensors[i] = total;
     }

@@ -80,7 +80,8 @@ class AlbedoGrid {
                        const SensorNormals& sensors = {});
 
   private:
-    struct Band {
+    // A cache line each: threads fill neighbouring bands at once.
+    struct alignas(64) Band {
         std::size_t firstRow = 0, endRow = 0;
         Reflection sum;
         std::vector<Eigen::Vector3d> direction;  // unit vector to each lit cell seen
@@ -124,7 +125,10 @@ class AlbedoGrid {
     double scale_ = 0.0;  // E_sun / pi
     SensorNormals sensors_{};
     std::vector<Band> bands_;
-    std::vector<Band> spareBands_;  // kept for their buffers when the count changes
+    std::size_t capFirstRow_ = 0;        // the rows the spacecraft may see, from beginReflect:
+    std::vector<Ranges> capRanges_;      // each one's columns above the horizon
+    std::vector<std::size_t> capCells_;  // and the cells of the rows before it
+    std::vector<Band> spareBands_;       // kept for their buffers when the count changes
 };
 
 }  // namespace leme::models
