@@ -10,6 +10,7 @@
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QUndoStack>
+#include <QValueAxis>
 #include <Qt3DExtras/Qt3DWindow>
 #include <algorithm>
 #include <map>
@@ -339,6 +340,35 @@ class PanelsTest : public QObject {
         QVERIFY(plots->exportPng(png));
         QVERIFY(QFile(png).size() > 0);
         plots->setPaused(false);
+    }
+
+    void aPlotOfMillisecondsFillsItsAxis() {
+        // The cycle time starts at 0 (no instant yet: the axis gets +-1) and then runs at about
+        // a millisecond: the axis must shrink to it, not leave a flat line on the zero.
+        SimulationWorker* worker = window_->worker();
+        bool answered = false;
+        worker->runTask(
+            [](Simulator& sim) {
+                Field* measure = sim.findField("Scheduler.Sched_P_Measure");
+                return measure ? measure->set(*parseLiteral("true"))
+                               : Result::failure("no Scheduler.Sched_P_Measure");
+            },
+            [&answered](const Result& r) {
+                QVERIFY2(r.ok, r.message.c_str());
+                answered = true;
+            });
+        QTRY_VERIFY(answered);
+        PlotPanel* plots = window_->feature<plots::PlotsFeature>()->docks()->addPlot();
+        QVERIFY(plots->addField(QStringLiteral("Scheduler.Sched_Y_CycleTime")));
+        worker->setSpeed(Speed{});
+        worker->run();
+        QTRY_VERIFY_WITH_TIMEOUT(plots->pointCount() > 20, 20000);
+        worker->hold();
+        QTRY_VERIFY(worker->state() != SimulatorState::Executing);
+        QTest::qWait(2 * PlotPanel::kFlushMs);
+        const QValueAxis* axis = plots->valueAxis();
+        QVERIFY2(axis->max() < 0.1, qPrintable(QString::number(axis->max())));  // seconds
+        QVERIFY(axis->min() > -0.1);
     }
 
     void schedulerListsTheTasks() {

@@ -11,6 +11,7 @@
 
 #include <QDockWidget>
 #include <QLineEdit>
+#include <QScrollArea>
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QUndoStack>
@@ -71,10 +72,18 @@ KernelTask kernelTask(SimulationWorker& worker, const std::string& name) {
 // Drags `task` from its lane onto `to` as a hand does: press on its row, move with the button
 // held over the other lane, release there (the events go where Qt's mouse grab sends them: to
 // the widget pressed on).
-void drag(ThreadLane* from, const QString& task, ThreadLane* to) {
+// `onto`, when given, is the task whose row it is released over (else the lane's middle).
+void drag(ThreadLane* from, const QString& task, ThreadLane* to, const QString& onto = {}) {
+    // As a hand would, with the lane scrolled into view first: a lane out of view takes no drop.
+    for (QWidget* w = to->parentWidget(); w; w = w->parentWidget()) {
+        if (auto* scroll = qobject_cast<QScrollArea*>(w)) scroll->ensureWidgetVisible(to, 0, 0);
+    }
     QWidget* surface = from->dragSurface();
     const QPoint start = from->taskRect(task).center();
-    const QPoint target = surface->mapFromGlobal(to->mapToGlobal(to->rect().center()));
+    const QPoint target =
+        onto.isEmpty() ? surface->mapFromGlobal(to->mapToGlobal(to->rect().center()))
+                       : surface->mapFromGlobal(
+                             to->table()->viewport()->mapToGlobal(to->taskRect(onto).center()));
     mouse(surface, QEvent::MouseButtonPress, start, Qt::LeftButton);
     mouse(surface, QEvent::MouseMove, start + QPoint(12, 0), Qt::LeftButton);
     mouse(surface, QEvent::MouseMove, target, Qt::LeftButton);
@@ -154,6 +163,14 @@ class SchedulerPanelTest : public QObject {
         drag(lanes->lane(1), QStringLiteral("AlbedoSC"), lanes->lane(1));
         QTest::qWait(300);
         QCOMPARE(undo->count(), 2);
+        // Nor onto another task of its lane: the order within a thread is the schedule's, and
+        // the panel says why instead of reordering.
+        drag(lanes->lane(1), QStringLiteral("AlbedoSC"), lanes->lane(1),
+             QStringLiteral("AlbedoMain"));
+        QTRY_VERIFY(panel_->message().contains(QStringLiteral("schedule order")));
+        QCOMPARE(undo->count(), 2);
+        QCOMPARE(lanes->lane(1)->taskNames(),
+                 (QStringList{QStringLiteral("AlbedoMain"), QStringLiteral("AlbedoSC")}));
 
         // Running with two threads: the plot's points (means between two readings) keep the
         // scheduler's definitions, an instant's wall time at least each thread's busy time in it.

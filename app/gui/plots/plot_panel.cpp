@@ -159,7 +159,12 @@ void PlotPanel::fitAxes() {
         const double span = std::max(lastTime_ - firstTime_, 1.0);
         timeAxis_->setRange(firstTime_, firstTime_ + span * kTimeHeadroom);
     }
-    if (!axesFitted_ || minValue_ < valueAxis_->min() || maxValue_ > valueAxis_->max()) {
+    // Or when the data fills under a tenth of it: a run that starts at zero got +-1, and a
+    // cycle time of a millisecond would stay a flat line at the bottom of that. The data's
+    // extent only grows, so this refits once, not per point.
+    const double extent = maxValue_ - minValue_;
+    const bool loose = extent > 0.0 && extent < 0.1 * (valueAxis_->max() - valueAxis_->min());
+    if (!axesFitted_ || loose || minValue_ < valueAxis_->min() || maxValue_ > valueAxis_->max()) {
         // A flat series gets 5 % of its size either side (or +-1 at zero), not +-1e-9.
         const double size = std::max(std::abs(minValue_), std::abs(maxValue_));
         const double margin = maxValue_ > minValue_ ? (maxValue_ - minValue_) * 0.05

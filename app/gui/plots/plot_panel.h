@@ -55,6 +55,7 @@ class PlotPanel : public QWidget {
     QStringList fieldPaths() const { return paths_; }
     PlotChartView* chartView() const { return view_; }
     QValueAxis* timeAxis() const { return timeAxis_; }
+    QValueAxis* valueAxis() const { return valueAxis_; }
 
     bool exportPng(const QString& file);
     bool exportCsv(const QString& file) const;

@@ -14,6 +14,7 @@
 #include <memory>
 
 #include "app/gui/scheduler/scheduler_plot.h"
+#include "app/gui/scheduler/thread_lane.h"
 #include "app/gui/scheduler/thread_lanes.h"
 #include "app/gui/steering/steering_controller.h"
 #include "kernel/journal.h"
@@ -45,11 +46,18 @@ SchedulerPanel::SchedulerPanel(Poster poster, SteeringController* steering, QWid
     lanes_ = new ThreadLanes;
     connect(lanes_, &ThreadLanes::assignRequested, this, &SchedulerPanel::assign);
     connect(lanes_, &ThreadLanes::rescheduleRequested, this, &SchedulerPanel::reschedule);
-    auto* laneArea = new QScrollArea;
-    laneArea->setWidget(lanes_);
-    laneArea->setWidgetResizable(true);
-    laneArea->setFrameShape(QFrame::NoFrame);
-    laneArea->setMinimumWidth(260);  // a lane at least: the splitter never squeezes it away
+    connect(lanes_, &ThreadLanes::orderRefused, this, &SchedulerPanel::showMessage);
+    auto* laneScroll = new QScrollArea;
+    laneScroll->setWidget(lanes_);
+    laneScroll->setWidgetResizable(true);
+    laneScroll->setFrameShape(QFrame::NoFrame);
+    laneScroll->setMinimumWidth(260);  // a lane at least: the splitter never squeezes it away
+    // The new-thread lane stays in view at the right of the lanes, however many they are.
+    auto* laneArea = new QWidget;
+    auto* laneRow = new QHBoxLayout(laneArea);
+    laneRow->setContentsMargins(0, 0, 0, 0);
+    laneRow->addWidget(laneScroll, 1);
+    laneRow->addWidget(lanes_->newThreadLane());
     plot_ = new SchedulerPlot;
     auto* split = new QSplitter(Qt::Horizontal);
     split->addWidget(laneArea);
@@ -57,6 +65,7 @@ SchedulerPanel::SchedulerPanel(Poster poster, SteeringController* steering, QWid
     split->setStretchFactor(0, 3);
     split->setStretchFactor(1, 2);
     split->setSizes({640, 360});  // two lanes and "new thread" side by side, then the plot
+    split->setChildrenCollapsible(false);
 
     table_ = new QTableWidget(0, kColumns);
     table_->setHorizontalHeaderLabels({tr("Task"), tr("Entry points"), tr("Period"), tr("Next run"),

@@ -4,6 +4,7 @@
 #include <QGuiApplication>
 #include <QHBoxLayout>
 #include <QMouseEvent>
+#include <QTableWidget>
 
 #include "app/gui/scheduler/scheduler_reading.h"
 #include "app/gui/scheduler/thread_lane.h"
@@ -14,9 +15,8 @@ ThreadLanes::ThreadLanes(QWidget* parent) : QWidget(parent) {
     setObjectName(QStringLiteral("ThreadLanes"));
     row_ = new QHBoxLayout(this);
     row_->setContentsMargins(0, 0, 0, 0);
-    newThread_ = new ThreadLane(ThreadLane::kNewThread, this);
+    newThread_ = new ThreadLane(ThreadLane::kNewThread, this);  // the panel places it
     newThread_->dragSurface()->installEventFilter(this);
-    row_->addWidget(newThread_);
     row_->addStretch(1);  // lanes as wide as their tasks, side by side from the left
 }
 
@@ -37,7 +37,7 @@ void ThreadLanes::setReading(const SchedulerReading& reading) {
         auto* lane = new ThreadLane(int(lanes_.size()), this);
         lane->dragSurface()->installEventFilter(this);
         connect(lane, &ThreadLane::periodEdited, this, &ThreadLanes::rescheduleRequested);
-        row_->insertWidget(int(lanes_.size()), lane);
+        row_->insertWidget(int(lanes_.size()), lane, 0);
         lanes_.push_back(lane);
     }
     while (lanes_.size() > reading.threadCount) {  // another scenario, with fewer threads
@@ -64,7 +64,14 @@ ThreadLane* ThreadLanes::laneOf(const QObject* dragSurface) const {
 
 ThreadLane* ThreadLanes::laneAt(const QPoint& globalPoint) const {
     auto contains = [&](const ThreadLane* lane) {
-        return lane->isVisible() && lane->rect().contains(lane->mapFromGlobal(globalPoint));
+        if (!lane->isVisible() || !lane->rect().contains(lane->mapFromGlobal(globalPoint))) {
+            return false;
+        }
+        // And inside every parent: a lane scrolled out of view is not under the pointer.
+        for (const QWidget* w = lane->parentWidget(); w; w = w->parentWidget()) {
+            if (!w->rect().contains(w->mapFromGlobal(globalPoint))) return false;
+        }
+        return true;
     };
     if (contains(newThread_)) return newThread_;
     for (ThreadLane* lane : lanes_) {
@@ -129,6 +136,11 @@ bool ThreadLanes::eventFilter(QObject* watched, QEvent* event) {
         Q_EMIT assignRequested(task, int(lanes_.size()));
     } else if (lane && lane->thread() != pressedThread_) {
         Q_EMIT assignRequested(task, lane->thread());
+    } else if (lane && lane->taskAt(lane->table()->viewport()->mapFromGlobal(global)) != task) {
+        Q_EMIT orderRefused(
+            tr("%1 stays where it is: within a thread, tasks run in schedule order, so that the "
+               "results are the same whatever the threads. Move it to another thread instead.")
+                .arg(task));
     }
     return true;
 }

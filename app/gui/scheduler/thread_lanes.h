@@ -1,7 +1,11 @@
 #pragma once
-// The scheduler's threads side by side as lanes (thesis Fig 6.61), with a "new thread" lane at
-// the end. Dragging a task onto another lane asks for `assign TASK THREAD` (the new-thread lane
-// gives the next thread number, which the kernel makes); editing a period asks for `reschedule`.
+// The scheduler's threads side by side as lanes (thesis Fig 6.61), and a "new thread" lane that
+// the panel keeps in view beside them however many there are (newThreadLane(): this widget does
+// not lay it out). Dragging a task onto another lane asks for `assign TASK THREAD` (the new-thread
+// lane gives the next thread number, which the kernel makes); editing a period asks for
+// `reschedule`. A task dropped back on its own lane stays where it is, with the reason
+// (orderRefused): within a thread tasks run in schedule order, which is what keeps every result
+// the same bits whatever the threads (docs/design.md, "Threads").
 // The lanes only ask (assignRequested, rescheduleRequested): the panel steers, and what they show
 // next comes from the kernel's next reading, so a refused command leaves them as the kernel is.
 // The drag is the lanes' own (press, move, release over a lane) rather than QDrag's, so it
@@ -33,6 +37,7 @@ class ThreadLanes : public QWidget {
   Q_SIGNALS:
     void assignRequested(const QString& task, int thread);
     void rescheduleRequested(const QString& task, const QString& periodAndOffset);
+    void orderRefused(const QString& why);
 
   protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
