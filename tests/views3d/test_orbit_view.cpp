@@ -120,6 +120,22 @@ class OrbitViewTest : public QObject {
         const QColor equator = layered.pixelColor(
             view.projectToFrame(QVector3D(0.98f, -0.2f, 0.0f), layered.size()).toPoint());
         QVERIFY2(equator.blue() > equator.red() + 40, qPrintable(equator.name()));
+
+        // Row 0 is the South: low in the South, high in the North, the North is drawn red.
+        QList<float> northwards;
+        for (int row = 0; row < rows; ++row)
+            for (int column = 0; column < columns; ++column)
+                northwards << static_cast<float>(row) / (rows - 1);
+        view.albedoLayer()->setGrid(rows, columns, northwards);
+        const QImage tilted = nextFrame(view);
+        const auto colourAt = [&](float latitudeDegrees) {
+            const float b = latitudeDegrees * static_cast<float>(std::numbers::pi) / 180.0f;
+            const QVector3D point(std::cos(b) * 0.98f, -0.2f * std::cos(b), std::sin(b));
+            return tilted.pixelColor(view.projectToFrame(point, tilted.size()).toPoint());
+        };
+        const QColor north = colourAt(50.0f), south = colourAt(-50.0f);
+        QVERIFY2(north.red() > north.blue() + 40, qPrintable(north.name()));
+        QVERIFY2(south.blue() > south.red() + 40, qPrintable(south.name()));
     }
 
     void seenCellLayersShowOnlyTheirCells() {

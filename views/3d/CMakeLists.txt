@@ -6,6 +6,7 @@ find_package(Qt6 REQUIRED COMPONENTS Concurrent)
 
 add_library(leme_views3d STATIC
   albedo_layer_entity.cpp
+  image_texture.cpp
   arrow_entity.cpp
   attitude_view.cpp
   earth_sphere_geometry.cpp

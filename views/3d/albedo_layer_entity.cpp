@@ -1,40 +1,74 @@
 #include "views/3d/albedo_layer_entity.h"
 
-#include <QColor>
+#include <QImage>
+#include <Qt3DCore/QTransform>
+#include <Qt3DRender/QGeometryRenderer>
+#include <Qt3DRender/QTexture>
+#include <Qt3DRender/QTextureWrapMode>
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
+#include "views/3d/earth_sphere_geometry.h"
+#include "views/3d/image_texture.h"
 #include "views/3d/unlit_material.h"
-#include "views/3d/vertex_mesh.h"
 
 namespace leme::views {
 
 namespace {
 
-constexpr float kLayerRadius = 1.004f;  // Earth radii: just above the textured surface
-constexpr int kVerticesPerQuad = 6;     // two triangles; each cell has one flat colour
-// Flat quads sag inside the sphere by 1 - cos(half their diagonal); pieces of at most 2 deg keep
-// that below the layer's height, so the Earth never pokes through a coarse cell.
-constexpr double kMaxPieceDegrees = 2.0;
+// Earth radii: just above the textured surface. The layer's facets sag inside their sphere by
+// at most 1 - cos(3.6 deg) = 0.002 (half a 5 deg facet's diagonal), and the Earth's own facets
+// lie inside it: the Earth never pokes through.
+constexpr float kLayerRadius = 1.004f;
+
+quint8 byte(float unit) {
+    return static_cast<quint8>(std::lround(std::clamp(unit, 0.0f, 1.0f) * 255.0f));
+}
 
 }  // namespace
 
 const QVector4D AlbedoLayerEntity::kDarkSeenColour(0.55f, 0.55f, 0.6f, 0.35f);
 
 AlbedoLayerEntity::AlbedoLayerEntity(Qt3DCore::QNode* parent)
-    : Qt3DCore::QEntity(parent), mesh_(new VertexMesh(Qt3DRender::QGeometryRenderer::Triangles)) {
-    addComponent(mesh_);
-    addComponent(
-        new UnlitMaterial(QColor(255, 255, 255), nullptr, UnlitMaterial::Colouring::PerVertex));
+    : Qt3DCore::QEntity(parent), cells_(new ImageTexture) {
+    auto* sphere = new Qt3DRender::QGeometryRenderer;
+    auto* geometry = new EarthSphereGeometry(36, 72, sphere);
+    sphere->setGeometry(geometry);
+    sphere->setPrimitiveType(Qt3DRender::QGeometryRenderer::Triangles);
+    sphere->setVertexCount(geometry->indexCount());
+    addComponent(sphere);
+    auto* transform = new Qt3DCore::QTransform;
+    transform->setScale(kLayerRadius);
+    addComponent(transform);
+    auto* texture = new Qt3DRender::QTexture2D;
+    texture->setGenerateMipMaps(false);
+    texture->setMinificationFilter(Qt3DRender::QAbstractTexture::Nearest);
+    texture->setMagnificationFilter(Qt3DRender::QAbstractTexture::Nearest);
+    texture->wrapMode()->setX(Qt3DRender::QTextureWrapMode::Repeat);       // round in longitude
+    texture->wrapMode()->setY(Qt3DRender::QTextureWrapMode::ClampToEdge);  // stops at the poles
+    texture->addTextureImage(cells_);
+    auto* material =
+        new UnlitMaterial(QColor(255, 255, 255), nullptr, UnlitMaterial::Colouring::Texture);
+    material->setTexture(texture);
+    addComponent(material);
 }
 
 QVector4D AlbedoLayerEntity::falseColour(float value, float alpha) {
-    const float t = std::clamp(value, 0.0f, 1.0f);
-    // Hue 240 deg (blue) down to 0 deg (red).
-    const QColor colour = QColor::fromHsvF((1.0f - t) * (2.0f / 3.0f), 1.0f, 1.0f);
-    return {static_cast<float>(colour.redF()), static_cast<float>(colour.greenF()),
-            static_cast<float>(colour.blueF()), alpha};
+    // Hue from 240 deg (blue) down to 0 deg (red) at full saturation and value, in closed form:
+    // a million-cell grid is recoloured every second on the GUI thread.
+    const float hue = (1.0f - std::clamp(value, 0.0f, 1.0f)) * 4.0f;  // sixths of a turn, 0..4
+    const int sector = std::min(static_cast<int>(hue), 3);
+    const float f = hue - static_cast<float>(sector);
+    switch (sector) {
+        case 0:
+            return {1.0f, f, 0.0f, alpha};  // red to yellow
+        case 1:
+            return {1.0f - f, 1.0f, 0.0f, alpha};  // yellow to green
+        case 2:
+            return {0.0f, 1.0f, f, alpha};  // green to cyan
+        default:
+            return {0.0f, 1.0f - f, 1.0f, alpha};  // cyan to blue
+    }
 }
 
 void AlbedoLayerEntity::setGrid(int latitudeCount, int longitudeCount,
@@ -50,7 +84,6 @@ void AlbedoLayerEntity::setGrid(int latitudeCount, int longitudeCount,
     if (resized) {
         sunCosines_.clear();
         visibility_.clear();
-        rebuildGeometry();
     }
     recolour();
 }
@@ -106,51 +139,22 @@ void AlbedoLayerEntity::setOpacity(float opacity) {
     recolour();
 }
 
-void AlbedoLayerEntity::rebuildGeometry() {
-    const int latitudePieces =
-        static_cast<int>(std::ceil(180.0 / latitudeCount_ / kMaxPieceDegrees));
-    const int longitudePieces =
-        static_cast<int>(std::ceil(360.0 / longitudeCount_ / kMaxPieceDegrees));
-    verticesPerCell_ = kVerticesPerQuad * latitudePieces * longitudePieces;
-    QList<QVector3D> positions;
-    positions.reserve(cellCount() * verticesPerCell_);
-    const int rows = latitudeCount_ * latitudePieces;
-    const int columns = longitudeCount_ * longitudePieces;
-    const auto point = [rows, columns](int row, int column) {
-        const double latitude = (static_cast<double>(row) / rows - 0.5) * std::numbers::pi;
-        const double longitude =
-            (static_cast<double>(column) / columns - 0.5) * 2.0 * std::numbers::pi;
-        return kLayerRadius *
-               QVector3D(static_cast<float>(std::cos(latitude) * std::cos(longitude)),
-                         static_cast<float>(std::cos(latitude) * std::sin(longitude)),
-                         static_cast<float>(std::sin(latitude)));
-    };
-    // Cell by cell, so the colours go in the same order.
-    for (int cellRow = 0; cellRow < latitudeCount_; ++cellRow) {
-        for (int cellColumn = 0; cellColumn < longitudeCount_; ++cellColumn) {
-            for (int i = 0; i < latitudePieces; ++i) {
-                for (int j = 0; j < longitudePieces; ++j) {
-                    const int row = cellRow * latitudePieces + i;
-                    const int column = cellColumn * longitudePieces + j;
-                    positions << point(row, column) << point(row, column + 1)
-                              << point(row + 1, column + 1) << point(row, column)
-                              << point(row + 1, column + 1) << point(row + 1, column);
-                }
-            }
-        }
-    }
-    mesh_->setPositions(positions);
-}
-
 void AlbedoLayerEntity::recolour() {
     if (cellCount() == 0) return;
-    QList<QVector4D> colours;
-    colours.reserve(cellCount() * verticesPerCell_);
-    for (int cell = 0; cell < cellCount(); ++cell) {
-        const QVector4D colour = cellColour(cell);
-        for (int vertex = 0; vertex < verticesPerCell_; ++vertex) colours << colour;
+    // Row 0 (the South Pole) at v = 0, column 0 (-180 deg) at u = 0: EarthSphereGeometry's map.
+    QImage image(longitudeCount_, latitudeCount_, QImage::Format_RGBA8888);
+    for (int row = 0; row < latitudeCount_; ++row) {
+        uchar* line = image.scanLine(row);
+        for (int column = 0; column < longitudeCount_; ++column) {
+            const QVector4D colour = cellColour(row * longitudeCount_ + column);
+            uchar* texel = line + 4 * column;
+            texel[0] = byte(colour.x());
+            texel[1] = byte(colour.y());
+            texel[2] = byte(colour.z());
+            texel[3] = byte(colour.w());
+        }
     }
-    mesh_->setColours(colours);
+    cells_->setImage(image);
 }
 
 }  // namespace leme::views

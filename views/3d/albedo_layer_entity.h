@@ -5,7 +5,11 @@
 // the reflectivity table, the simulated albedo (reflectivity x cos of the Sun on lit cells; dark
 // cells left clear), the cells the spacecraft sees, or the cells one sensor sees (Fig 6.63):
 // those lit show the albedo they send, those dark a faint grey, so the footprint reads.
-// Follows grid-resolution changes: setGrid rebuilds the cells when their count changes.
+// The cells are the texels of one image on a sphere just above the Earth (sampled Nearest, so
+// each cell keeps one flat colour): a recolour writes the image and uploads it, and the sphere
+// stays the same few thousand triangles for any grid. Mesa without a GPU pays for every triangle
+// in every frame, and a quad per cell made the baseline's orbit frame ten times dearer (the
+// performance scenario's million cells would have been six million vertices).
 
 #include <QList>
 #include <QVector4D>
@@ -13,7 +17,7 @@
 
 namespace leme::views {
 
-class VertexMesh;
+class ImageTexture;
 
 class AlbedoLayerEntity : public Qt3DCore::QEntity {
     Q_OBJECT
@@ -36,7 +40,7 @@ class AlbedoLayerEntity : public Qt3DCore::QEntity {
     // The sensor (0: CSS1) of Layer::SeenBySensor.
     void setSensor(int sensor);
     int sensor() const { return sensor_; }
-    // The colour a cell is drawn in (RGBA; alpha 0: clear), as the vertices get it.
+    // The colour a cell is drawn in (RGBA; alpha 0: clear), as its texel gets it.
     QVector4D cellColour(int cell) const;
     void setOpacity(float opacity);
     Layer layer() const { return layer_; }
@@ -49,19 +53,17 @@ class AlbedoLayerEntity : public Qt3DCore::QEntity {
     static QVector4D falseColour(float value, float alpha);
 
   private:
-    void rebuildGeometry();
     void recolour();
 
     int latitudeCount_ = 0;
     int longitudeCount_ = 0;
-    int verticesPerCell_ = 0;
     QList<float> reflectivity_;
     QList<float> sunCosines_;
     QList<quint16> visibility_;
     int sensor_ = 0;
     Layer layer_ = Layer::Reflectivity;
     float opacity_ = 0.6f;
-    VertexMesh* mesh_;
+    ImageTexture* cells_;
 };
 
 }  // namespace leme::views

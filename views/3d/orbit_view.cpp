@@ -166,7 +166,7 @@ void OrbitView::buildAxes() {
 void OrbitView::buildEarth() {
     earth_->addComponent(earthTransform_);
     auto* sphere = new Qt3DRender::QGeometryRenderer;
-    auto* geometry = new EarthSphereGeometry(90, 180, sphere);
+    auto* geometry = new EarthSphereGeometry(36, 72, sphere);
     sphere->setGeometry(geometry);
     sphere->setPrimitiveType(Qt3DRender::QGeometryRenderer::Triangles);
     sphere->setVertexCount(geometry->indexCount());

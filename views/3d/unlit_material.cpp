@@ -1,6 +1,7 @@
 #include "views/3d/unlit_material.h"
 
 #include <QVector4D>
+#include <Qt3DRender/QAbstractTexture>
 #include <Qt3DRender/QBlendEquation>
 #include <Qt3DRender/QBlendEquationArguments>
 #include <Qt3DRender/QCullFace>
@@ -38,6 +39,25 @@ void main() {
     gl_Position = modelViewProjection * vec4(vertexPosition, 1.0);
 })";
 
+constexpr const char* kTextureVertexShader = R"(#version 150 core
+in vec3 vertexPosition;
+in vec2 vertexTexCoord;
+uniform mat4 modelViewProjection;
+out vec2 textureCoordinate;
+void main() {
+    textureCoordinate = vertexTexCoord;
+    gl_Position = modelViewProjection * vec4(vertexPosition, 1.0);
+})";
+
+constexpr const char* kTextureFragmentShader = R"(#version 150 core
+in vec2 textureCoordinate;
+uniform sampler2D colours;
+out vec4 outputColour;
+void main() {
+    outputColour = texture(colours, textureCoordinate);
+    if (outputColour.a <= 0.0) discard;
+})";
+
 constexpr const char* kFragmentShader = R"(#version 150 core
 in vec4 fragmentColour;
 out vec4 outputColour;
@@ -53,13 +73,15 @@ QVector4D toVector(const QColor& colour) {
 UnlitMaterial::UnlitMaterial(const QColor& colour, Qt3DCore::QNode* parent, Colouring colouring)
     : Qt3DRender::QMaterial(parent),
       colour_(colour),
-      translucent_(colour.alphaF() < 1.0 || colouring == Colouring::PerVertex),
+      translucent_(colour.alphaF() < 1.0 || colouring != Colouring::Uniform),
       colourParameter_(new Qt3DRender::QParameter(QStringLiteral("colour"), toVector(colour))),
       lineWidth_(new Qt3DRender::QLineWidth) {
     auto* shader = new Qt3DRender::QShaderProgram;
-    shader->setVertexShaderCode(colouring == Colouring::Uniform ? kUniformVertexShader
-                                                                : kPerVertexVertexShader);
-    shader->setFragmentShaderCode(kFragmentShader);
+    shader->setVertexShaderCode(colouring == Colouring::Uniform     ? kUniformVertexShader
+                                : colouring == Colouring::PerVertex ? kPerVertexVertexShader
+                                                                    : kTextureVertexShader);
+    shader->setFragmentShaderCode(colouring == Colouring::Texture ? kTextureFragmentShader
+                                                                  : kFragmentShader);
 
     auto* pass = new Qt3DRender::QRenderPass;
     pass->setShaderProgram(shader);
@@ -88,6 +110,11 @@ UnlitMaterial::UnlitMaterial(const QColor& colour, Qt3DCore::QNode* parent, Colo
 void UnlitMaterial::setColour(const QColor& colour) {
     colour_ = colour;
     colourParameter_->setValue(toVector(colour));
+}
+
+void UnlitMaterial::setTexture(Qt3DRender::QAbstractTexture* texture) {
+    texture->setParent(this);
+    addParameter(new Qt3DRender::QParameter(QStringLiteral("colours"), texture));
 }
 
 void UnlitMaterial::setLineWidth(float width) {
