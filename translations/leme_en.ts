@@ -1287,6 +1287,13 @@
     </message>
 </context>
 <context>
+    <name>leme::gui::scheduler::ThreadLanes</name>
+    <message>
+        <source>%1 stays where it is: within a thread, tasks run in schedule order, so that the results are the same whatever the threads. Move it to another thread instead.</source>
+        <translation>%1 stays where it is: within a thread, tasks run in schedule order, so that the results are the same whatever the threads. Move it to another thread instead.</translation>
+    </message>
+</context>
+<context>
     <name>leme::gui::scripts::ScriptsFeature</name>
     <message>
         <source>Scripts</source>
@@ -1326,6 +1333,10 @@
     <message>
         <source>%1 reloaded</source>
         <translation>%1 reloaded</translation>
+    </message>
+    <message>
+        <source>Cannot edit %1: it is not UTF-8 text</source>
+        <translation>Cannot edit %1: it is not UTF-8 text</translation>
     </message>
 </context>
 <context>
@@ -1453,6 +1464,10 @@ received  %2</translation>
     <message>
         <source>The scenario closed; the next one is shared too.</source>
         <translation>The scenario closed; the next one is shared too.</translation>
+    </message>
+    <message>
+        <source>Not shared: %1</source>
+        <translation>Not shared: %1</translation>
     </message>
 </context>
 <context>

@@ -471,4 +471,7 @@ pt = {
     'a snapshot is not restored while a recorded session plays back: use Branch here first': 'um instantâneo não é restaurado enquanto uma sessão gravada é reproduzida: use antes Ramificar aqui',
     'a snapshot is not restored while a session records: its node would go back in time': 'um instantâneo não é restaurado enquanto uma sessão grava: seu nó voltaria no tempo',
     'a journal is not replayed while a recorded session plays back: use Branch here first': 'um diário não é reproduzido enquanto uma sessão gravada é reproduzida: use antes Ramificar aqui',
+    'Cannot edit %1: it is not UTF-8 text': 'Não é possível editar %1: não é texto UTF-8',
+    'Not shared: %1': 'Não compartilhado: %1',
+    '%1 stays where it is: within a thread, tasks run in schedule order, so that the results are the same whatever the threads. Move it to another thread instead.': '%1 fica onde está: dentro de uma thread, as tarefas rodam na ordem do escalonamento, para que os resultados sejam os mesmos quaisquer que sejam as threads. Mova-a para outra thread.',
 }

@@ -18,6 +18,7 @@ class EventLogModel : public QAbstractTableModel {
     static constexpr int LevelRole = Qt::UserRole + 1;
 
     explicit EventLogModel(std::size_t limit = 50000, QObject* parent = nullptr);
+    std::size_t limit() const { return limit_; }
 
     void append(const std::vector<LogEntry>& entries);
     void clear();

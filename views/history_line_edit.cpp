@@ -10,6 +10,7 @@ HistoryLineEdit::HistoryLineEdit(QWidget* parent) : QLineEdit(parent) {}
 
 void HistoryLineEdit::remember(const QString& line) {
     if (!line.isEmpty() && (history_.isEmpty() || history_.back() != line)) history_ << line;
+    if (history_.size() > kMaxLines) history_.remove(0, history_.size() - kMaxLines);
     position_ = history_.size();
     draft_.clear();
 }

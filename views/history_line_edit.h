@@ -1,6 +1,7 @@
 #pragma once
 // A line edit that remembers what was entered: Up and Down walk through earlier lines, as in a
-// shell. A popup completer, when open, keeps the arrow keys for itself.
+// shell. A popup completer, when open, keeps the arrow keys for itself. The oldest lines go
+// beyond kMaxLines, so a long session's console does not grow for ever.
 
 #include <QLineEdit>
 #include <QStringList>
@@ -10,6 +11,9 @@ namespace leme::views {
 class HistoryLineEdit : public QLineEdit {
     Q_OBJECT
   public:
+    // As many as a shell keeps (bash's HISTSIZE is 500); more than a day's typing.
+    static constexpr qsizetype kMaxLines = 1000;
+
     explicit HistoryLineEdit(QWidget* parent = nullptr);
 
     void remember(const QString& line);

@@ -61,6 +61,9 @@ namespace {
 constexpr int kMaxRecentFiles = 8;
 constexpr int kProgressAfterMs = 1000;  // progress is shown for anything taking over a second
 constexpr int kStatusMessageMs = 6000;
+// Undo entries kept: a drag or a multi-field change is one entry, so 1000 are hours of hands-on
+// steering; an entry is a few hundred bytes, so a long session cannot grow the stack for ever.
+constexpr int kUndoLimit = 1000;
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
@@ -71,6 +74,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(worker_, &SimulationWorker::loaded, this, &MainWindow::onLoaded);
     treeModel_ = new views::ModelTreeModel(this);
     undo_ = new QUndoStack(this);
+    undo_->setUndoLimit(kUndoLimit);  // only while the stack is empty
     // Every entry point steers through this one path (undo, playback refusal, answers).
     steering_ = new SteeringController(*worker_, *undo_, this);
     connect(steering_, &SteeringController::answered, this,

@@ -11,10 +11,13 @@
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QLabel>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QPlainTextEdit>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QStatusBar>
+#include <QTcpServer>
 #include <QTextBlock>
 #include <QUndoStack>
 #include <cmath>
@@ -27,9 +30,19 @@
 #include "app/gui/breakpoints/breakpoints_dialog.h"
 #include "app/gui/breakpoints/breakpoints_feature.h"
 #include "app/gui/history/session_controller.h"
+#include "app/gui/plots/plot_docks.h"
+#include "app/gui/plots/plot_panel.h"
+#include "app/gui/plots/plots_feature.h"
 #include "app/gui/scheduler/scheduler_feature.h"
 #include "app/gui/scheduler/scheduler_panel.h"
+#include "app/gui/scripts/script_editor.h"
+#include "app/gui/scripts/scripts_feature.h"
+#include "app/gui/scripts/scripts_panel.h"
 #include "app/gui/serial_obc/serial_obc_panel.h"
+#include "app/gui/share/share_feature.h"
+#include "app/gui/share/share_panel.h"
+#include "app/gui/thermal/thermal_feature.h"
+#include "app/gui/thermal/thermal_panel.h"
 #include "app/gui/views3d/views3d_feature.h"
 #include "gui_test_support.h"
 #include "kernel/breakpoint.h"
@@ -90,6 +103,41 @@ void write(const QString& path, const QByteArray& bytes) {
 }
 
 QString lastLine(const QPlainTextEdit* text) { return text->document()->lastBlock().text(); }
+
+QByteArray read(const QString& path) {
+    QFile file(path);
+    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray("!missing");
+}
+
+// Types `text` over a spin box's contents and presses Return.
+void typeInto(QAbstractSpinBox* box, const QString& text) {
+    box->setFocus();
+    QTest::keyClick(box, Qt::Key_A, Qt::ControlModifier);
+    QTest::keyClicks(box, text);
+    QTest::keyClick(box, Qt::Key_Return);
+}
+
+// Two Python models, each with its own script, for the script dock.
+const char* kScript = R"PY(FIELDS = {
+    "Acc_U_Rate": {"type": "double", "default": 2.0},
+    "Acc_Y_Total": {"type": "double", "state": True},
+}
+
+def step(f):
+    f.Acc_Y_Total += f.Acc_U_Rate
+
+ENTRY_POINTS = {"Step": step}
+)PY";
+
+const char* kScriptScenario = R"(model Acc : PythonModel
+  Python_P_Script = "acc.py"
+model Other : PythonModel
+  Python_P_Script = "other.py"
+task T
+  Acc.Step
+  Other.Step
+schedule T period 0.1
+)";
 
 // Applies commands at once, as the worker does between instants (the serial panel's sender).
 class DirectSender : public views::CommandSender {
@@ -496,6 +544,185 @@ class BadInputTest : public QObject {
                      qPrintable(view->statusLabel()->text()));
             QVERIFY(!view->showsBodyMesh());
         }
+    }
+
+    // The script dock: code that does not load is refused by the kernel with the reason (and
+    // its line); the code that ran goes on, no reload is counted and none is journaled. A script
+    // file that is missing or not text is not opened, so Save cannot write another script's text
+    // (or this one's bytes, mangled) over it.
+    void scriptsPanelRefusesBadCodeAndFiles() {
+#ifndef LEME_WITH_PYTHON
+        QSKIP("built without Python (LEME_WITH_PYTHON=OFF)");
+#else
+        QDir().mkpath(dir("scripts"));
+        write(dir("scripts/acc.py"), kScript);
+        write(dir("scripts/other.py"), kScript);
+        write(dir("scripts/scenario.leme"), kScriptScenario);
+        MainWindow window;
+        window.show();
+        QVERIFY(testing::openAndWait(window, dir("scripts/scenario.leme")));
+        auto* panel = window.feature<scripts::ScriptsFeature>()->panel();
+        QTRY_COMPARE(panel->instance(), QStringLiteral("Acc"));
+        auto* save = panel->findChild<QPushButton*>();  // the first: Save and reload
+        auto* chooser = panel->findChild<QComboBox*>();
+        auto* status = panel->findChildren<QLabel*>().back();
+        QVERIFY(save && chooser && status);
+        const KernelState before = kernelState(*window.worker());
+
+        const std::vector<std::pair<QString, const char*>> bad = {
+            {QString(), "FIELDS"},
+            {kOverLong, "SyntaxError"},
+            {QStringLiteral("FIELDS = 5\nENTRY_POINTS = {}\n"), "FIELDS"},
+            {QStringLiteral("raise RuntimeError('not today')\n"), "not today"},
+            {QString::fromUtf8(kScript) + QStringLiteral("\x01\n"), "acc.py"},
+            // Other fields than the running code's: fixed while the scenario runs.
+            {QString::fromUtf8(kScript).replace(QStringLiteral("Acc_U_Rate"),
+                                                QStringLiteral("Acc_U_Speed")),
+             "other fields"},
+            {QStringLiteral("def step(f):\n    f.Acc_Y_Total +=\n"), "SyntaxError"},
+        };
+        for (const auto& [code, reason] : bad) {
+            panel->editor()->setPlainText(code);
+            status->clear();
+            save->click();
+            QTRY_VERIFY2(!status->text().isEmpty() && status->text() != panel->file(),
+                         qPrintable(code.left(40)));
+            QVERIFY2(status->text().contains(QLatin1String(reason)),
+                     qPrintable(code.left(40) + QStringLiteral(": ") + status->text()));
+            QCOMPARE(kernelState(*window.worker()), before);
+        }
+        // The last mistake is marked at its line.
+        QCOMPARE(panel->editor()->errorLine(), 2);
+
+        // Other's script is gone from the disk: not opened, and Save writes nothing.
+        QVERIFY(QFile::remove(dir("scripts/other.py")));
+        chooser->setCurrentIndex(1);
+        QCOMPARE(panel->instance(), QStringLiteral("Other"));
+        QVERIFY2(status->text().contains(QStringLiteral("Cannot read")) &&
+                     status->text().contains(QStringLiteral("other.py")),
+                 qPrintable(status->text()));
+        QVERIFY(panel->editor()->toPlainText().isEmpty());
+        QVERIFY(!save->isEnabled());
+        QVERIFY(!panel->save());
+        QVERIFY(!QFileInfo::exists(dir("scripts/other.py")));
+        // Reload asks the kernel, which says it cannot read the script.
+        panel->findChildren<QPushButton*>().at(1)->click();
+        QTRY_VERIFY2(status->text().contains(QStringLiteral("cannot read")),
+                     qPrintable(status->text()));
+        QCOMPARE(kernelState(*window.worker()), before);
+
+        // A picture where the script was: not opened as text, its bytes stay as they were.
+        const QByteArray picture("\x89PNG\r\n\x1a\n\0\0\0\rIHDR\xff\xfe", 20);
+        write(dir("scripts/other.py"), picture);
+        chooser->setCurrentIndex(0);
+        chooser->setCurrentIndex(1);
+        QVERIFY2(status->text().contains(QStringLiteral("not UTF-8 text")),
+                 qPrintable(status->text()));
+        QVERIFY(!panel->save());
+        QCOMPARE(read(dir("scripts/other.py")), picture);
+        panel->findChildren<QPushButton*>().at(1)->click();
+        QTRY_VERIFY2(status->text().contains(QStringLiteral("other.py")),
+                     qPrintable(status->text()));
+        QCOMPARE(kernelState(*window.worker()), before);
+        QCOMPARE(testing::kernelValue(*window.worker(), "Acc.Python_Y_Reloads"),
+                 QStringLiteral("0"));
+        QCOMPARE(testing::kernelValue(*window.worker(), "Other.Python_Y_Reloads"),
+                 QStringLiteral("0"));
+#endif
+    }
+
+    // The share dock: a port that is no port is never taken; a port that is taken is said so,
+    // and nothing is shared.
+    void sharePanelRefusesBadPorts() {
+        auto* feature = window_->feature<share::ShareFeature>();
+        share::SharePanel* panel = feature->panel();
+        auto* port = panel->findChild<QSpinBox*>(QStringLiteral("sharePort"));
+        auto* status = panel->findChild<QLabel*>(QStringLiteral("shareStatus"));
+        auto* startStop = panel->findChild<QPushButton*>(QStringLiteral("shareStartStop"));
+        auto* token = panel->findChild<QLineEdit*>(QStringLiteral("shareToken"));
+        QVERIFY(port && status && startStop && token);
+        const int value = port->value();
+        // Characters that are no digit are not taken (the box shows what it holds).
+        for (const QString& junk :
+             {QStringLiteral("abc"), QStringLiteral("nan"), QStringLiteral("--"),
+              QStringLiteral(" "), QStringLiteral("#"), QStringLiteral("+,")}) {
+            typeInto(port, junk);
+            QVERIFY2(port->value() == value,
+                     qPrintable(junk + QStringLiteral(" -> ") + QString::number(port->value())));
+        }
+        typeInto(port, QStringLiteral("70000"));
+        QVERIFY2(port->value() <= 65535, qPrintable(QString::number(port->value())));
+        port->setValue(value);
+        // The token and the addresses are to be read, not typed into.
+        QTest::keyClicks(token, QStringLiteral("guess"));
+        QVERIFY(token->text().isEmpty());
+
+        // A port another program listens on.
+        QTcpServer other;
+        QVERIFY(other.listen(QHostAddress::LocalHost, 0));
+        port->setValue(other.serverPort());
+        startStop->click();
+        QVERIFY(!feature->server());
+        QVERIFY2(status->text().startsWith(QStringLiteral("Not shared")) &&
+                     status->text().contains(QString::number(other.serverPort())),
+                 qPrintable(status->text()));
+        QCOMPARE(startStop->text(), QStringLiteral("Start sharing"));
+        QVERIFY(panel->findChild<QLineEdit*>(QStringLiteral("shareAddress"))->text().isEmpty());
+        QVERIFY(port->isEnabled());
+        port->setValue(value);
+
+        // No scenario open: nothing to share.
+        MainWindow empty;
+        auto* emptyFeature = empty.feature<share::ShareFeature>();
+        emptyFeature->panel()->findChild<QPushButton*>(QStringLiteral("shareStartStop"))->click();
+        QVERIFY(!emptyFeature->server());
+        QCOMPARE(emptyFeature->panel()->findChild<QLabel*>(QStringLiteral("shareStatus"))->text(),
+                 QStringLiteral("Open a scenario first."));
+    }
+
+    // The thermal panel takes clicks only: one that is not on a node of a strip (the names, a
+    // one-node disc, the colour scale, the heaters, a strip before its first frame) plots
+    // nothing, and a node clicked again is not plotted twice. Off a node there is nothing to
+    // refuse, so nothing is said: the panel's tooltip says where to click.
+    void thermalPanelPlotsOnlyNodes() {
+        MainWindow window;
+        window.show();
+        QVERIFY(testing::openAndWait(window, testing::scenarioPath("thermal")));
+        auto* feature = window.feature<thermal::ThermalFeature>();
+        thermal::ThermalPanel* panel = feature->panel();
+        QTRY_VERIFY(feature->dock()->isVisible());
+        feature->dock()->raise();
+        window.worker()->step();
+        QTRY_VERIFY(!panel->networks().empty() && !panel->networks().front().kelvin.empty());
+        std::size_t bar = 0, tank = 0;
+        for (std::size_t i = 0; i < panel->networks().size(); ++i) {
+            if (panel->networks()[i].kelvin.size() > 1) bar = i;
+            if (panel->networks()[i].kelvin.size() == 1) tank = i;
+        }
+        // Rows as the panel lays them out: 8 px margin, 44 px strips, a 14 px scale under each.
+        auto rowY = [](std::size_t row) { return 8 + int(row) * 66 + 22; };
+        const int stripX = panel->width() - 20;
+        QVERIFY(!panel->nodeAt(QPoint(stripX, rowY(bar))).isEmpty());
+        QSignalSpy plotted(panel, &thermal::ThermalPanel::plotRequested);
+        plots::PlotPanel* plot = window.feature<plots::PlotsFeature>()->docks()->current();
+        const int series = plot->seriesCount();
+        for (const QPoint& off :
+             {QPoint(20, rowY(bar)), QPoint(170, rowY(tank)), QPoint(stripX, rowY(bar) + 30),
+              QPoint(20, panel->height() - 5), QPoint(-5, -5)}) {
+            QTest::mouseClick(panel, Qt::LeftButton, {}, off);
+            QCOMPARE(plotted.count(), 0);
+        }
+        panel->setFrameLayout(&window.worker()->layout());  // as a scenario just opened
+        QTest::mouseClick(panel, Qt::LeftButton, {}, QPoint(stripX, rowY(bar)));
+        QCOMPARE(plotted.count(), 0);
+        QCOMPARE(plot->seriesCount(), series);
+        window.worker()->step();
+        QTRY_VERIFY(!panel->networks()[bar].kelvin.empty());
+        QTest::mouseClick(panel, Qt::LeftButton, {}, QPoint(stripX, rowY(bar)));
+        QTest::mouseClick(panel, Qt::LeftButton, {}, QPoint(stripX, rowY(bar)));
+        QCOMPARE(plotted.count(), 2);
+        QTRY_COMPARE(plot->seriesCount(), series + 1);
+        QCOMPARE(window.undoStack()->count(), 0);
     }
 
   private:

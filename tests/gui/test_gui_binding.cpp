@@ -316,7 +316,7 @@ class BindingTest : public QObject {
                  qPrintable(QString::number(sent)));
         // Every command of the drag (all but the release's) went out on a different frame.
         std::vector<std::uint64_t> serials(
-            binding->sentAtSerials().begin() + static_cast<std::ptrdiff_t>(sentBefore),
+            binding->sentAtSerials().end() - static_cast<std::ptrdiff_t>(sent),
             binding->sentAtSerials().end());
         QVERIFY(allDistinct(serials, serials.size() - 1));
         QCOMPARE(binding->lastSentValue(), std::vector<double>{knob->value()});
@@ -327,6 +327,36 @@ class BindingTest : public QObject {
             std::abs(
                 testing::kernelValue(*worker, "BaptaController.Bapta_Y_CommandedAngle").toDouble() -
                 last) < 1e-12);
+    }
+
+    // A long session of single edits (issue 21's soak): the undo stack keeps its newest entries
+    // up to its limit, and the binding the serials of its newest commands.
+    void aLongSessionKeepsTheNewestUndoEntries() {
+        SimulationWorker* worker = window_->worker();
+        QUndoStack* undo = window_->undoStack();
+        QVERIFY(undo->undoLimit() > 0);
+        BindingSpec spec;
+        spec.fieldPath = QStringLiteral("BaptaController.Bapta_Y_CommandedAngle");
+        spec.widgetType = QStringLiteral("Knob");
+        spec.force = true;
+        FieldBinding* binding = window_->bindings()->bind(spec);
+        QVERIFY(binding);
+        auto* knob = qobject_cast<widgets::KnobWidget*>(binding->widget());
+        QTRY_VERIFY(knob->isVisible());
+        const int edits = std::max(undo->undoLimit(), int(FieldBinding::kSerialsKept)) + 100;
+        for (int i = 0; i < edits; ++i) key(knob, Qt::Key_Up);  // each its own undo entry
+        QCOMPARE(binding->commandsSent(), std::uint64_t(edits));
+        QCOMPARE(binding->sentAtSerials().size(), FieldBinding::kSerialsKept);
+        // Read after every command's answer (one queue): the stack holds its last entries.
+        const QString last =
+            testing::kernelValue(*worker, "BaptaController.Bapta_Y_CommandedAngle");
+        QTRY_COMPARE(undo->count(), undo->undoLimit());
+        QVERIFY2(undo->text(undo->count() - 1).endsWith(QLatin1Char(' ') + last),
+                 qPrintable(undo->text(undo->count() - 1) + QStringLiteral(" / ") + last));
+        undo->undo();  // the newest entry, undone: the value before the last edit
+        QTRY_VERIFY(testing::kernelValue(*worker, "BaptaController.Bapta_Y_CommandedAngle") !=
+                    last);
+        QVERIFY(undo->text(undo->index() - 1) != undo->text(undo->index()));
     }
 
     void bindingsComeBackWithTheScenario() {

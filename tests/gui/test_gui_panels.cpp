@@ -366,9 +366,28 @@ class PanelsTest : public QObject {
         worker->hold();
         QTRY_VERIFY(worker->state() != SimulatorState::Executing);
         QTest::qWait(2 * PlotPanel::kFlushMs);
+        // The axis spans the plotted values (5 % either side), whatever they were on this
+        // machine: the values as the plot exports them.
+        const QString csv = QDir(settingsDir_.path()).filePath(QStringLiteral("cycle.csv"));
+        QVERIFY(plots->exportCsv(csv));
+        QFile file(csv);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        double low = 1e300, high = -1e300;
+        for (const QByteArray& line : file.readAll().split('\n').mid(1)) {
+            const QList<QByteArray> cells = line.split(',');
+            if (cells.size() < 2) continue;
+            low = std::min(low, cells[1].toDouble());
+            high = std::max(high, cells[1].toDouble());
+        }
+        QVERIFY2(high > low && high < 0.5, qPrintable(QStringLiteral("%1 %2").arg(low).arg(high)));
         const QValueAxis* axis = plots->valueAxis();
-        QVERIFY2(axis->max() < 0.1, qPrintable(QString::number(axis->max())));  // seconds
-        QVERIFY(axis->min() > -0.1);
+        const double span = axis->max() - axis->min();
+        QVERIFY2(span <= 1.5 * (high - low) && axis->min() <= low && axis->max() >= high,
+                 qPrintable(QStringLiteral("axis %1..%2, data %3..%4")
+                                .arg(axis->min())
+                                .arg(axis->max())
+                                .arg(low)
+                                .arg(high)));
     }
 
     void schedulerListsTheTasks() {

@@ -17,6 +17,8 @@
 
 #include "app/gui/binding/binding_manager.h"
 #include "app/gui/breakpoints/breakpoints_feature.h"
+#include "app/gui/field_history.h"
+#include "app/gui/frame_fields.h"
 #include "app/gui/layout_store.h"
 #include "app/gui/plots/plot_chart_view.h"
 #include "app/gui/plots/plot_docks.h"
@@ -30,6 +32,7 @@
 #include "views/console_panel.h"
 #include "views/event_log_model.h"
 #include "views/event_log_panel.h"
+#include "views/history_line_edit.h"
 #include "views/model_tree_model.h"
 #include "views/model_tree_panel.h"
 
@@ -251,6 +254,65 @@ class WorkbenchTest : public QObject {
         QCOMPARE(plots->first()->seriesCount(), 2);
         QCOMPARE(plots->plots()[1]->fieldPaths(),
                  QStringList{QStringLiteral("Body.Spin_Y_Attitude")});
+    }
+
+    // What a long session accumulates is bounded (issue 21's soak): the event log, the console's
+    // history, the field history and the plots each keep the newest up to their cap.
+    void aLongRunKeepsItsRecordsBounded() {
+        // The event log: the oldest rows go, in blocks as the worker delivers them.
+        views::EventLogModel log(window_->logPanel()->model()->limit());
+        const std::size_t entries = log.limit() + 100;
+        for (std::size_t i = 0; i < entries;) {
+            std::vector<LogEntry> block;
+            for (; i < entries && block.size() < 1000; ++i) {
+                block.push_back({i, 0, {}, LogLevel::Info, "Test", "entry " + std::to_string(i)});
+            }
+            log.append(block);
+        }
+        QCOMPARE(std::size_t(log.rowCount()), log.limit());
+        QCOMPARE(log.entry(0).message, std::string("entry 100"));
+        QCOMPARE(log.entry(log.rowCount() - 1).message, "entry " + std::to_string(entries - 1));
+
+        // The console's history: the newest lines.
+        auto* input = window_->console()->findChild<views::HistoryLineEdit*>();
+        QVERIFY(input);
+        const qsizetype lines = views::HistoryLineEdit::kMaxLines + 100;
+        for (qsizetype i = 0; i < lines; ++i) input->remember(QStringLiteral("set X %1").arg(i));
+        QCOMPARE(input->history().size(), views::HistoryLineEdit::kMaxLines);
+        QCOMPARE(input->history().front(), QStringLiteral("set X 100"));
+        QCOMPARE(input->history().back(), QStringLiteral("set X %1").arg(lines - 1));
+
+        // The field history over 10000 instants: at most its capacity, from t = 0 to the newest.
+        SimulationWorker* worker = window_->worker();
+        worker->runUntil(secondsToNanoseconds(1000.0));
+        QTRY_VERIFY_WITH_TIMEOUT(worker->frame().simulationTime >= secondsToNanoseconds(1000.0) &&
+                                     worker->state() != SimulatorState::Executing,
+                                 60000);
+        const FieldHistory& history = worker->history();
+        QVERIFY2(history.sampleCount() <= FieldHistory::kCapacity,
+                 qPrintable(QString::number(history.sampleCount())));
+        const auto position = findFieldIndex(worker->layout(), "Spring.Osc_Y_Position");
+        QVERIFY(position);
+        const QList<QPointF> past = history.series(*position, 0);
+        QCOMPARE(past.front().x(), 0.0);
+        QCOMPARE(past.back().x(), 1000.0);
+
+        // A plot of it, run on: at most its points, the newest kept.
+        plots::PlotPanel* plot = window_->feature<plots::PlotsFeature>()->docks()->first();
+        QVERIFY(plot->addField(QStringLiteral("Spring.Osc_Y_Position")));
+        QVERIFY(plot->points(0).size() <= plots::PlotPanel::kMaxPoints);
+        for (double until : {1200.0, 1400.0}) {
+            worker->runUntil(secondsToNanoseconds(until));
+            QTRY_VERIFY_WITH_TIMEOUT(
+                worker->frame().simulationTime >= secondsToNanoseconds(until) &&
+                    worker->state() != SimulatorState::Executing,
+                60000);
+            QTest::qWait(2 * plots::PlotPanel::kFlushMs);  // the chart has taken the points
+            QVERIFY2(plot->points(0).size() <= plots::PlotPanel::kMaxPoints,
+                     qPrintable(QString::number(plot->points(0).size())));
+            QCOMPARE(plot->points(0).back().x(), until);
+        }
+        QVERIFY(history.sampleCount() <= FieldHistory::kCapacity);
     }
 
     // View > Save layout as scenario default writes workbench.ini beside the scenario; someone

@@ -648,6 +648,7 @@ void FieldBinding::sendValue(const Values& value) {
     sentThisFrame_ = true;
     ++commandsSent_;
     sentAtSerials_.push_back(lastSerial_);
+    if (sentAtSerials_.size() > kSerialsKept) sentAtSerials_.pop_front();
     lastSent_ = value;
     reference_ = value;
     // One gesture from the press to the release (onUserFinished): the drag is one undo entry;

@@ -18,6 +18,7 @@
 #include <QStringList>
 #include <QVariant>
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <vector>
 
@@ -121,9 +122,10 @@ class FieldBinding : public QObject {
     // edit: one command for a field binding; a model binding's commands for the fields that
     // changed, and its trigger.
     std::uint64_t commandsSent() const { return commandsSent_; }
-    // The frame serial seen when each command was sent (the coalescing guarantee: distinct while
-    // dragging).
-    const std::vector<std::uint64_t>& sentAtSerials() const { return sentAtSerials_; }
+    // The frame serial seen when each of the last kSerialsKept commands was sent, oldest first
+    // (the coalescing guarantee: distinct while dragging). Bounded: a binding lives all session.
+    static constexpr std::size_t kSerialsKept = 1000;
+    const std::deque<std::uint64_t>& sentAtSerials() const { return sentAtSerials_; }
     const std::vector<double>& lastSentValue() const { return lastSent_; }
     bool hasPending() const { return pending_.has_value(); }
 
@@ -183,7 +185,7 @@ class FieldBinding : public QObject {
     std::optional<std::vector<double>> pending_;
     int inFlight_ = 0;  // commands sent and not answered: the frames may still show the old value
     std::uint64_t commandsSent_ = 0;
-    std::vector<std::uint64_t> sentAtSerials_;
+    std::deque<std::uint64_t> sentAtSerials_;
     std::vector<double> lastSent_;
 };
 

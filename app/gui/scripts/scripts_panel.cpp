@@ -8,6 +8,7 @@
 #include <QRegularExpression>
 #include <QSaveFile>
 #include <QShortcut>
+#include <QStringDecoder>
 #include <QVBoxLayout>
 
 #include "app/gui/scripts/python_highlighter.h"
@@ -54,9 +55,8 @@ void ScriptsPanel::setScripts(const QStringList& instances, const QStringList& f
     chooser_->addItems(instances);
     chooser_->blockSignals(false);
     const bool any = !instances.isEmpty();
-    save_->setEnabled(any);
+    setEditable(any);
     reload_->setEnabled(any);
-    editor_->setEnabled(any);
     if (!any) {
         editor_->setPlainText(QString());
         status_->setText(tr("This scenario has no Python model (docs/python.md)."));
@@ -75,16 +75,41 @@ QString ScriptsPanel::file() const {
 void ScriptsPanel::openChosen() {
     QFile in(file());
     if (!in.open(QIODevice::ReadOnly)) {
-        status_->setText(tr("Cannot read %1").arg(file()));
+        showUnreadable(tr("Cannot read %1").arg(file()));
         return;
     }
-    editor_->setPlainText(QString::fromUtf8(in.readAll()));
+    // Python source is UTF-8 text: anything else would come back from Save with its bytes
+    // replaced, so it is not opened for editing.
+    const QByteArray bytes = in.readAll();
+    QStringDecoder utf8(QStringDecoder::Utf8);
+    const QString text = utf8(bytes);
+    if (utf8.hasError() || bytes.contains('\0')) {
+        showUnreadable(tr("Cannot edit %1: it is not UTF-8 text").arg(file()));
+        return;
+    }
+    editor_->setPlainText(text);
     editor_->document()->setModified(false);
     editor_->markError(0, QString());
+    setEditable(true);
     status_->setText(file());
 }
 
+void ScriptsPanel::showUnreadable(const QString& message) {
+    // The editor would still hold the previous script, which Save would write over this file.
+    editor_->setPlainText(QString());
+    editor_->markError(0, QString());
+    setEditable(false);
+    status_->setText(message);
+}
+
+void ScriptsPanel::setEditable(bool editable) {
+    editable_ = editable;
+    editor_->setEnabled(editable);
+    save_->setEnabled(editable);
+}
+
 bool ScriptsPanel::save() {
+    if (!editable_) return false;  // the editor holds nothing of this file
     // Written beside and renamed over: a crash while saving keeps the previous script whole.
     QSaveFile out(file());
     if (!out.open(QIODevice::WriteOnly) || out.write(editor_->toPlainText().toUtf8()) < 0 ||

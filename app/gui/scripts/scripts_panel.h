@@ -22,7 +22,8 @@ class ScriptsPanel : public QWidget {
     QString instance() const;
     QString file() const;
     ScriptEditor* editor() const { return editor_; }
-    // Writes the editor's text to the file; false with the reason in the status line.
+    // Writes the editor's text to the file; false with the reason in the status line, or when
+    // the file could not be opened for editing.
     bool save();
     // The kernel's answer to a reload: an error is marked at its line of this file.
     void showAnswer(bool ok, const QString& message);
@@ -32,12 +33,15 @@ class ScriptsPanel : public QWidget {
 
   private:
     void openChosen();
+    void showUnreadable(const QString& message);
+    void setEditable(bool editable);
     QComboBox* chooser_;
     ScriptEditor* editor_;
     QPushButton* save_;
     QPushButton* reload_;
     QLabel* status_;
     QStringList files_;
+    bool editable_ = false;  // the editor holds the chosen file's text, for Save to write
 };
 
 }  // namespace leme::gui::scripts

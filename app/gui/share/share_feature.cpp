@@ -65,7 +65,7 @@ void ShareFeature::start() {
     QString error;
     if (!server_->start(error)) {
         server_.reset();
-        panel_->showStopped(error);
+        panel_->showStopped(tr("Not shared: %1").arg(error));
         return;
     }
     connect(server_.get(), &remote::SteeringServer::clientsChanged, this,

@@ -42,6 +42,7 @@ SharePanel::SharePanel(QWidget* parent) : QWidget(parent) {
     qr_->setAlignment(Qt::AlignCenter);
     status_ = new QLabel(tr("Not shared."), this);
     status_->setWordWrap(true);
+    status_->setObjectName(QStringLiteral("shareStatus"));
     clients_ = new QTableWidget(0, 5, this);
     clients_->setObjectName(QStringLiteral("shareClients"));
     clients_->setHorizontalHeaderLabels(

@@ -1,0 +1,204 @@
+// The soak's loop: the start (counters connected to the window's signals, the timers), the
+// GUI timer probe, the memory samples, and each round's pick of an action by its weight.
+
+#include "bench/soak/soak.h"
+
+#include <QAction>
+#include <QCoreApplication>
+#include <QGuiApplication>
+#include <cstdio>
+
+#include "app/gui/binding/binding_manager.h"
+#include "app/gui/binding/field_binding.h"
+#include "app/gui/simulation_worker.h"
+#include "app/gui/steering/steering_controller.h"
+#include "bench/soak/soak_measure.h"
+#include "kernel/simulator.h"
+
+using namespace leme::gui;
+
+namespace leme::soak {
+
+void Soak::print(const QString& line) {
+    std::printf("%s\n", qPrintable(line));
+    std::fflush(stdout);
+    if (report_.isOpen()) {
+        report_.write(line.toUtf8() + '\n');
+        report_.flush();
+    }
+}
+
+void Soak::collectFields() {
+    steerable_.clear();
+    plottable_.clear();
+    bindable_.clear();
+    const Simulator* sim = window_.worker()->simulator();
+    if (!sim) return;
+    const auto* factory = &window_.bindings()->factory();
+    for (const Field* f : sim->fields()) {
+        if (f->type() == FieldType::String) continue;  // device names and script paths
+        steerable_.push_back(f);
+        if (f->count() <= 16) plottable_.push_back(f);
+        if (!factory->typesFor(binding::describeField(*f)).isEmpty()) bindable_.push_back(f);
+    }
+}
+
+void Soak::start() {
+    if (!options_.report.isEmpty()) {
+        report_.setFileName(options_.report);
+        if (!report_.open(QIODevice::WriteOnly | QIODevice::Text | QIODevice::Truncate))
+            std::fprintf(stderr, "soak: cannot write %s\n", qPrintable(options_.report));
+    }
+    collectFields();
+    print(QStringLiteral("soak: %1 on %2, seed %3, %4 min, %5 steerable fields, %6 bindable, work "
+                         "folder %7%8")
+              .arg(QGuiApplication::platformName(), scenario_)
+              .arg(options_.seed)
+              .arg(options_.minutes)
+              .arg(steerable_.size())
+              .arg(bindable_.size())
+              .arg(work_, options_.with3d ? QStringLiteral(", 3D docks included") : QString()));
+
+    SteeringController* steering = window_.steering();
+    connect(steering, &SteeringController::answered, this,
+            [this](const SteeringCommand&, bool ok, const QString&) {
+                if (ok) {
+                    ++appliedSteers_;
+                } else {
+                    ++refusedSteers_;
+                }
+            });
+    connect(steering, &SteeringController::refusedInPlayback, this,
+            [this] { ++refusedInPlayback_; });
+    connect(window_.sessions(), &SessionController::failed, this, [this](const QString& message) {
+        ++sessionFailures_;
+        if (sessionFailures_ <= 20)
+            std::fprintf(stderr, "soak: session refused: %s\n", qPrintable(message));
+    });
+    connect(window_.worker(), &SimulationWorker::frameReady, this, [this] { ++frames_; });
+    connect(&window_, &MainWindow::scenarioLoaded, this, [this](bool ok) {
+        ++loads_;
+        if (ok) collectFields();
+        forced_.clear();  // a reload starts from the scenario's values
+    });
+
+    wall_.start();
+    probeClock_.start();
+    probeTimer_.setTimerType(Qt::PreciseTimer);
+    probeTimer_.setInterval(int(kProbeMs));
+    connect(&probeTimer_, &QTimer::timeout, this, &Soak::probe);
+    probeTimer_.start();
+    memoryTimer_.setInterval(1000);
+    connect(&memoryTimer_, &QTimer::timeout, this, &Soak::sampleMemory);
+    memoryTimer_.start();
+    minuteTimer_.setInterval(60000);
+    connect(&minuteTimer_, &QTimer::timeout, this, &Soak::minuteLine);
+    minuteTimer_.start();
+    // Modal dialogs run their own loop: this timer answers them from inside it.
+    dialogTimer_.setInterval(50);
+    connect(&dialogTimer_, &QTimer::timeout, this, &Soak::answerDialogs);
+    dialogTimer_.start();
+    static_cast<SoakApplication*>(QCoreApplication::instance())->slowestMs = 0;
+    sampleMemory();
+    scheduleNext();
+}
+
+void Soak::probe() {
+    const qint64 now = probeClock_.elapsed();
+    const qint64 late = now - expected_;
+    if (late >= 1000)
+        std::fprintf(stderr, "soak: %.1f s: the GUI timer fired %lld ms late (after %s)\n",
+                     double(wall_.elapsed()) / 1000.0, static_cast<long long>(late),
+                     qPrintable(lastAction_));
+    if (late > minuteWorst_) {
+        minuteWorst_ = late;
+        minuteWorstAfter_ = lastAction_;
+    }
+    expected_ = now + kProbeMs;
+}
+
+void Soak::sampleMemory() {
+    lastRss_ = readStatusKb("VmRSS");
+    peakRss_ = std::max(peakRss_, lastRss_);
+}
+
+void Soak::scheduleNext() {
+    if (finished_) return;
+    const int delay = std::uniform_int_distribution<int>(200, 1000)(rng_);
+    QTimer::singleShot(delay, this, &Soak::act);
+}
+
+// What the script puts back by itself: a hold or a slower pace lasts a few seconds, a playback
+// ends in a branch (or, when that fails, the scenario opened again).
+void Soak::keepRunning() {
+    const qint64 now = wall_.elapsed();
+    SimulationWorker* worker = window_.worker();
+    if (!worker->isReady()) return;
+    if (inPlayback()) {
+        if (playbackSinceMs_ < 0) playbackSinceMs_ = now;
+        if (now - playbackSinceMs_ > 20000) {
+            // Stuck in playback (every branch refused): File > Open recent, the scenario again.
+            count("reopen");
+            lastAction_ = QStringLiteral("reopen");
+            playbackSinceMs_ = -1;
+            window_.openScenario(scenario_);
+        }
+        return;
+    }
+    playbackSinceMs_ = -1;
+    if (resumeAtMs_ >= 0 && now >= resumeAtMs_) {
+        resumeAtMs_ = -1;
+        if (paceChanged_) {
+            if (QAction* afap = actionByText(QStringLiteral("As fast as possible")))
+                afap->trigger();
+            paceChanged_ = false;
+            count("pace", "afap");
+        }
+        if (worker->state() != SimulatorState::Executing && window_.runHoldAction()->isEnabled()) {
+            window_.runHoldAction()->trigger();
+            count("run/hold", "run");
+        }
+    }
+}
+
+void Soak::act() {
+    if (finished_) return;
+    if (wall_.elapsed() >= qint64(options_.minutes * 60000.0)) {
+        finish();
+        return;
+    }
+    keepRunning();
+    if (!window_.worker()->isReady()) {  // a branch or a reopen loading
+        scheduleNext();
+        return;
+    }
+    static const Kind kinds[] = {
+        {"steer", 30, &Soak::steerTree},        {"console", 8, &Soak::steerConsole},
+        {"undo", 8, &Soak::undoRedo},           {"dock", 10, &Soak::toggleDock},
+        {"bind", 4, &Soak::bindWidget},         {"widget", 6, &Soak::nudgeWidget},
+        {"plot", 5, &Soak::plotField},          {"store", 4, &Soak::storeSnapshot},
+        {"restore", 3, &Soak::restoreSnapshot}, {"record", 2, &Soak::recordSession},
+        {"playback", 3, &Soak::playBack},       {"branch", 3, &Soak::branch},
+        {"run/hold", 3, &Soak::runHold},        {"pace", 2, &Soak::pace},
+    };
+    int total = 0;
+    for (const Kind& k : kinds) total += k.weight;
+    int r = pick(total);
+    for (const Kind& k : kinds) {
+        if (r < k.weight) {
+            lastAction_ = QLatin1String(k.name);
+            if (trace_)
+                std::fprintf(stderr, "soak: %.1f s: %s\n", double(wall_.elapsed()) / 1000.0,
+                             k.name);
+            (this->*k.act)();
+            if (trace_)
+                std::fprintf(stderr, "soak: %.1f s: %s returned\n",
+                             double(wall_.elapsed()) / 1000.0, k.name);
+            break;
+        }
+        r -= k.weight;
+    }
+    scheduleNext();
+}
+
+}  // namespace leme::soak

@@ -1,0 +1,42 @@
+#include "bench/soak/soak_measure.h"
+
+#include <QElapsedTimer>
+#include <QFile>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <set>
+#include <string>
+
+namespace leme::soak {
+
+long readStatusKb(const char* key) {
+    QFile status(QStringLiteral("/proc/self/status"));
+    if (!status.open(QIODevice::ReadOnly | QIODevice::Text)) return -1;
+    const QByteArray wanted = QByteArray(key) + ':';
+    for (const QByteArray& line : status.readAll().split('\n')) {
+        if (line.startsWith(wanted))
+            return line.mid(wanted.size()).trimmed().split(' ')[0].toLong();
+    }
+    return -1;
+}
+
+namespace {
+int qtWarnings = 0;
+std::set<std::string> warningTexts;
+}  // namespace
+
+void messageHandler(QtMsgType type, const QMessageLogContext&, const QString& message) {
+    if (type == QtDebugMsg || type == QtInfoMsg) return;
+    ++qtWarnings;
+    const std::string text = message.toStdString();
+    // Each distinct text once (bounded), so a repeated warning cannot grow the soak itself.
+    if (warningTexts.size() < 50 && warningTexts.insert(text).second)
+        std::fprintf(stderr, "soak: qt %s: %s\n", type == QtWarningMsg ? "warning" : "critical",
+                     text.c_str());
+    if (type == QtFatalMsg) std::abort();
+}
+
+int qtWarningCount() { return qtWarnings; }
+
+}  // namespace leme::soak

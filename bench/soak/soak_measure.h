@@ -1,0 +1,65 @@
+#pragma once
+// What the soak measures besides its own counters: the process's memory (/proc/self/status),
+// every GUI event timed (the slowest of a minute is named), an exception escaping an event
+// handler (a failure), and Qt's warnings.
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QString>
+#include <cstdio>
+#include <exception>
+
+namespace leme::soak {
+
+// A value in kB of /proc/self/status ("VmRSS", "VmHWM"), or -1.
+long readStatusKb(const char* key);
+
+// Every event the GUI thread dispatches is timed; the slowest of each minute is named in the
+// minute's line (bounded: one entry a minute). An exception escaping an event is a failure.
+class SoakApplication : public QApplication {
+  public:
+    using QApplication::QApplication;
+    bool notify(QObject* receiver, QEvent* event) override {
+        const char* cls = receiver->metaObject()->className();
+        const int type = int(event->type());
+        const QString name = receiver->objectName();
+        QElapsedTimer clock;
+        clock.start();
+        bool result = false;
+        try {
+            result = QApplication::notify(receiver, event);
+        } catch (const std::exception& e) {
+            std::fprintf(stderr,
+                         "soak: FAILURE: exception from an event handler (%s, event %d): %s\n", cls,
+                         type, e.what());
+            failed = true;
+        } catch (...) {
+            std::fprintf(stderr, "soak: FAILURE: unknown exception from an event handler (%s)\n",
+                         cls);
+            failed = true;
+        }
+        const qint64 ms = clock.elapsed();
+        if (ms > slowestMs) {
+            slowestMs = ms;
+            slowest = QStringLiteral("%1%2 event %3")
+                          .arg(QLatin1String(cls),
+                               name.isEmpty() ? QString() : QStringLiteral(" \"%1\"").arg(name))
+                          .arg(type);
+        }
+        if (ms >= 1000)
+            std::fprintf(stderr, "soak: a GUI event took %lld ms: %s%s event %d\n",
+                         static_cast<long long>(ms), cls,
+                         name.isEmpty() ? "" : qPrintable(QStringLiteral(" \"%1\"").arg(name)),
+                         type);
+        return result;
+    }
+    qint64 slowestMs = 0;  // this minute's slowest event (an event holding a dialog's loop too)
+    QString slowest;
+    bool failed = false;
+};
+
+// Counts Qt's warnings and prints each distinct text once; aborts on a fatal one.
+void messageHandler(QtMsgType type, const QMessageLogContext& context, const QString& message);
+int qtWarningCount();
+
+}  // namespace leme::soak
