@@ -16,6 +16,7 @@
 #include <QTimer>
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <deque>
 #include <map>
 #include <memory>
@@ -147,8 +148,10 @@ class TimedApplication : public QApplication {
         const int type = event->type();
         QElapsedTimer clock;
         clock.start();
+        const double cpuBefore = threadCpuMs();
         const bool result = QApplication::notify(receiver, event);
         const qint64 ms = clock.elapsed();
+        const double cpuMs = threadCpuMs() - cpuBefore;
         if (ms >= 1) {
             std::string key = std::string(meta->className());
             if (parentMeta) key += std::string(" in ") + parentMeta->className();
@@ -158,6 +161,7 @@ class TimedApplication : public QApplication {
             Slow& slow = slowest_[key];
             slow.worstMs = std::max(slow.worstMs, ms);
             slow.all.push_back(ms);
+            slow.cpu.push_back(cpuMs);
             if (ms >= kSlowMs) ++slow.count;
         }
         return result;
@@ -175,15 +179,21 @@ class TimedApplication : public QApplication {
             if (slow.count == 0) continue;
             // The median and the 90th percentile of the events that took a millisecond or more.
             std::sort(slow.all.begin(), slow.all.end());
+            std::sort(slow.cpu.begin(), slow.cpu.end());
             const auto at = [&](double q) {
                 return static_cast<long long>(
                     slow.all[std::size_t(q * double(slow.all.size() - 1))]);
             };
+            // The GUI thread's own CPU time in them: far below the wall time, it was waiting.
+            const auto cpuAt = [&](double q) {
+                return slow.cpu[std::size_t(q * double(slow.cpu.size() - 1))];
+            };
             std::printf(
                 "slow GUI event: %s, worst %lld ms, %d times >= %lld ms (of %zu >= 1 ms: "
-                "median %lld, p90 %lld)\n",
+                "median %lld, p90 %lld; the GUI thread's CPU in them median %.1f, p90 %.1f)\n",
                 key.c_str(), static_cast<long long>(slow.worstMs), slow.count,
-                static_cast<long long>(kSlowMs), slow.all.size(), at(0.5), at(0.9));
+                static_cast<long long>(kSlowMs), slow.all.size(), at(0.5), at(0.9), cpuAt(0.5),
+                cpuAt(0.9));
         }
     }
 
@@ -193,7 +203,13 @@ class TimedApplication : public QApplication {
         qint64 worstMs = 0;
         int count = 0;
         std::vector<qint64> all;
+        std::vector<double> cpu;
     };
+    static double threadCpuMs() {
+        timespec now{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+        return double(now.tv_sec) * 1e3 + double(now.tv_nsec) * 1e-6;
+    }
     std::map<std::string, Slow> slowest_;
 };
 
