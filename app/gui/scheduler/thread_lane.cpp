@@ -42,7 +42,9 @@ ThreadLane::ThreadLane(int thread, QWidget* parent) : QFrame(parent), thread_(th
         placeholder_->setAlignment(Qt::AlignCenter);
         placeholder_->setEnabled(false);
         box->addWidget(placeholder_, 1);
+        // Narrow: it stays in view beside the lanes, and the lanes need the width.
         setMinimumWidth(140);
+        setMaximumWidth(170);
         return;
     }
     title_->setText(thread == 0 ? tr("Thread 0 (simulation)") : tr("Thread %1").arg(thread));
