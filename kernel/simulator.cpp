@@ -521,9 +521,13 @@ Result Simulator::applyQueued() {
         } else {
             const ControlCommand& c = std::get<ControlCommand>(item);
             if (c.speed) {
+                // Said once: the workbench sends its pace again when it opens and on each run.
+                const Speed before = time_.speed();
                 time_.setSpeed(*c.speed);
                 anchorPace();
-                logger_.info("Simulator", "speed " + formatSpeed(*c.speed));
+                if (before.mode != c.speed->mode || before.factor != c.speed->factor) {
+                    logger_.info("Simulator", "speed " + formatSpeed(*c.speed));
+                }
                 continue;
             }
             std::lock_guard lock(queueMutex_);

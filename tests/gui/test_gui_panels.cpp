@@ -3,6 +3,7 @@
 // points while running and exports them; the scheduler panel lists the tasks with their period.
 // The 3D docks render through Qt 3D, so this test runs on xcb (under xvfb-run in CI).
 
+#include <QChart>
 #include <QDockWidget>
 #include <QFile>
 #include <QGuiApplication>
@@ -17,6 +18,7 @@
 
 #include "app/gui/breakpoints/breakpoints_dialog.h"
 #include "app/gui/breakpoints/breakpoints_feature.h"
+#include "app/gui/plots/plot_chart_view.h"
 #include "app/gui/plots/plot_docks.h"
 #include "app/gui/plots/plot_panel.h"
 #include "app/gui/plots/plots_feature.h"
@@ -340,6 +342,29 @@ class PanelsTest : public QObject {
         QVERIFY(plots->exportPng(png));
         QVERIFY(QFile(png).size() > 0);
         plots->setPaused(false);
+    }
+
+    void aPlotOfEightElementsNamesThemShortly() {
+        // The eight CSS currents: "[0]".."[7]" in the legend, the field as the chart's title
+        // (eight full names do not fit a legend and come out elided to nothing); the CSV keeps
+        // the full names.
+        PlotPanel* plots = window_->feature<plots::PlotsFeature>()->docks()->addPlot();
+        QVERIFY(plots->addField(QStringLiteral("CSSAsbShadow.CSS_Y_Currents")));
+        QChart* chart = plots->chartView()->chart();
+        QCOMPARE(chart->title(), QStringLiteral("CSSAsbShadow.CSS_Y_Currents"));
+        QStringList names;
+        for (const QAbstractSeries* series : chart->series()) names << series->name();
+        QCOMPARE(names.size(), 8);
+        QCOMPARE(names.front(), QStringLiteral("[0]"));
+        QCOMPARE(names.back(), QStringLiteral("[7]"));
+        // A scalar beside them keeps its name.
+        QVERIFY(plots->addField(QStringLiteral("Monitor.Mon_Y_SunDetError")));
+        QCOMPARE(chart->series().back()->name(), QStringLiteral("Monitor.Mon_Y_SunDetError"));
+        const QString csv = QDir(settingsDir_.path()).filePath(QStringLiteral("currents.csv"));
+        QVERIFY(plots->exportCsv(csv));
+        QFile file(csv);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QVERIFY(file.readLine().startsWith("time_s,CSSAsbShadow.CSS_Y_Currents[0],"));
     }
 
     void aPlotOfMillisecondsFillsItsAxis() {

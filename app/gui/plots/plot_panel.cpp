@@ -75,6 +75,7 @@ void PlotPanel::setFrameLayout(const views::FrameLayout* layout) {
     }
     series_.clear();
     paths_.clear();
+    titles_.clear();
     layout_ = layout;
     empty_ = true;
     axesFitted_ = false;
@@ -107,12 +108,16 @@ bool PlotPanel::addField(const QString& path) {
         return false;
     }
     const QString fieldPath = QString::fromStdString(address->path);
+    // Many elements of one field: the legend says "[i]" and the chart's title the field, or the
+    // legend elides eight long names to nothing (the CSV keeps the full names).
+    const bool manyElements = count > kLegendFullNames;
+    if (manyElements) titles_ << fieldPath;
     for (std::size_t e = first; e < first + count; ++e) {
         Series s{*index, e,
                  field.count() == 1 ? fieldPath : QStringLiteral("%1[%2]").arg(fieldPath).arg(e),
                  nullptr};
         s.line = new QLineSeries;
-        s.line->setName(s.name);
+        s.line->setName(manyElements ? QStringLiteral("[%1]").arg(e) : s.name);
         // The past, from the field history, up to the last time this plot has shown.
         if (history_) {
             QList<QPointF> past = history_->series(*index, e);
@@ -132,7 +137,7 @@ bool PlotPanel::addField(const QString& path) {
         series_.push_back(s);
     }
     paths_ << path;
-    chart_->setTitle(QString());
+    chart_->setTitle(titles_.join(QStringLiteral(", ")));
     axesFitted_ = false;
     fitAxes();
     return true;

@@ -90,6 +90,8 @@ class PlotPanel : public QWidget {
     const FieldHistory* history_;
     const views::FrameLayout* layout_ = nullptr;
     QStringList paths_;
+    static constexpr std::size_t kLegendFullNames = 4;  // more elements: "[i]" in the legend
+    QStringList titles_;  // the fields whose elements the legend calls "[i]"
     QChart* chart_;
     PlotChartView* view_;
     QValueAxis* timeAxis_;
