@@ -385,9 +385,12 @@ class PanelsTest : public QObject {
         QTRY_VERIFY(answered);
         PlotPanel* plots = window_->feature<plots::PlotsFeature>()->docks()->addPlot();
         QVERIFY(plots->addField(QStringLiteral("Scheduler.Sched_Y_CycleTime")));
+        // Twenty simulated seconds of this run, measured: the field's past (earlier tests' runs,
+        // unmeasured zeros) comes with it from the field history and fills the plot already.
+        const Nanoseconds start = worker->frame().simulationTime;
         worker->setSpeed(Speed{});
         worker->run();
-        QTRY_VERIFY_WITH_TIMEOUT(plots->pointCount() > 20, 20000);
+        QTRY_VERIFY_WITH_TIMEOUT(worker->frame().simulationTime > start + 20 * kSecond, 20000);
         worker->hold();
         QTRY_VERIFY(worker->state() != SimulatorState::Executing);
         QTest::qWait(2 * PlotPanel::kFlushMs);
