@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs the whole CTest suite (GUI tests under xvfb-run).
-# LEME_PRESET=debug|release|asan-ubsan picks the build (release by default).
+# LEME_PRESET=debug|release|asan-ubsan|tsan picks the build (release by default); a sanitizer
+# preset's options and suppressions (tests/tsan.supp, tests/lsan.supp) come with its test preset
+# in CMakePresets.json, which the ctest line below uses.
 source "$(dirname "$0")/common.sh"
 leme_build
 cd "$LEME_ROOT"

@@ -33,6 +33,9 @@ SimulationWorker::SimulationWorker(QObject* parent) : QObject(parent) {
     timer_.setInterval(kFrameIntervalMs);
     timer_.setTimerType(Qt::PreciseTimer);
     connect(&timer_, &QTimer::timeout, this, &SimulationWorker::tick);
+    // From the simulation thread: it carries nothing, the outcome waits in outcome_.
+    connect(this, &SimulationWorker::loadFinished, this, &SimulationWorker::finishLoading,
+            Qt::QueuedConnection);
 }
 
 SimulationWorker::~SimulationWorker() { close(); }
@@ -55,13 +58,16 @@ void SimulationWorker::threadBody(const QString& scenario, int generation) {
     QStringList errors;
     for (const auto& e : loaded.errors) errors << QString::fromStdString(e);
     Simulator* sim = loaded.simulator.get();
+    // The scenario's pace goes to the GUI thread with the outcome: speed_ is that thread's (it
+    // reads it whenever it refreshes, also while this thread still loads).
+    Speed speed;
     if (sim) {
         simulator_ = std::move(loaded.simulator);
         layout_ = views::FrameLayout(sim->fields());
         history_.setLayout(&layout_);
         epoch_ = sim->timeKeeper().epoch();
         identity_ = sim->identity();
-        speed_ = sim->timeKeeper().speed();
+        speed = sim->timeKeeper().speed();
         sim->addInstantObserver([this, sim](Nanoseconds time) {
             captureFrame();
             if (stopAt_ && time >= *stopAt_) {
@@ -71,10 +77,16 @@ void SimulationWorker::threadBody(const QString& scenario, int generation) {
         });
         captureFrame();  // the state at time 0, before anything runs
     }
-    QMetaObject::invokeMethod(
-        this,
-        [this, generation, ok = sim != nullptr, errors] { finishLoading(generation, ok, errors); },
-        Qt::QueuedConnection);
+    // The outcome is handed over under lifecycleMutex_, which finishLoading() takes too: all this
+    // thread set up (simulator_, layout_, history_, epoch_, ...) is ordered before the GUI thread
+    // reads it through a std::mutex, not only through Qt's event queue (whose lock is inside Qt,
+    // where TSan cannot see it; a queued lambda's captures would be read across it). The queued
+    // signal carries nothing and only says when.
+    {
+        std::lock_guard lock(lifecycleMutex_);
+        outcome_ = LoadOutcome{generation, sim != nullptr, std::move(errors), speed};
+    }
+    Q_EMIT loadFinished(QPrivateSignal{});
     if (!sim) return;
     {
         std::lock_guard lock(lifecycleMutex_);
@@ -82,12 +94,28 @@ void SimulationWorker::threadBody(const QString& scenario, int generation) {
         serving_ = sim;
     }
     if (Result r = sim->serve(); !r) sim->logger().error("Simulator", r.message);
+    // The thread's last act: close() takes this lock again once the thread has finished, so all
+    // it did with the simulator is ordered before close() destroys it through a std::mutex,
+    // not only through QThread::wait() (whose ordering is inside Qt, where TSan cannot see it).
+    std::lock_guard lock(lifecycleMutex_);
+    serving_ = nullptr;
 }
 
-void SimulationWorker::finishLoading(int generation, bool ok, const QStringList& errors) {
-    if (!loading_ || generation != openGeneration_) return;  // closed while loading
+void SimulationWorker::finishLoading() {
+    LoadOutcome outcome;
+    {
+        std::lock_guard lock(lifecycleMutex_);
+        // None: closed while loading (close() dropped it), or already taken.
+        if (!outcome_) return;
+        outcome = std::move(*outcome_);
+        outcome_.reset();
+    }
+    if (!loading_ || outcome.generation != openGeneration_) return;  // closed while loading
+    const bool ok = outcome.ok;
+    const QStringList& errors = outcome.errors;
     loading_ = false;
     ready_ = ok;
+    if (ok) speed_ = outcome.speed;
     lastLogSequence_ = 0;
     shownLinksRevision_ = ~std::uint64_t{0};
     if (ok) {
@@ -108,7 +136,11 @@ void SimulationWorker::close() {
     thread_->wait();
     delete thread_;
     thread_ = nullptr;
-    serving_ = nullptr;
+    {
+        std::lock_guard lock(lifecycleMutex_);  // after the thread's last unlock (threadBody)
+        serving_ = nullptr;
+        outcome_.reset();  // a load nobody will take now
+    }
     if (simulator_) Q_EMIT threadStopped();
     // Whatever was still waiting for an answer is answered now, so no caller is left hanging.
     for (auto& p : pending_) {

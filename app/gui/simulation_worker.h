@@ -82,6 +82,8 @@ class SimulationWorker : public QObject, public views::CommandSender {
     // only that thread used may now be finished on the GUI thread.
     void threadStopped();
     void closed();
+    // The simulation thread has loaded (its outcome waits in outcome_): for finishLoading().
+    void loadFinished(QPrivateSignal);
 
   private:
     struct Pending {
@@ -89,7 +91,7 @@ class SimulationWorker : public QObject, public views::CommandSender {
         Answer reply;
     };
     void threadBody(const QString& scenario, int generation);
-    void finishLoading(int generation, bool ok, const QStringList& errors);
+    void finishLoading();
     void captureFrame();  // on the simulation thread
     void postCapture();
     void tick();
@@ -109,12 +111,20 @@ class SimulationWorker : public QObject, public views::CommandSender {
     bool loading_ = false;
     bool ready_ = false;
     std::uint64_t shownLinksRevision_ = ~std::uint64_t{0};  // none yet: the first frame tells
-    Speed speed_;
+    Speed speed_;  // GUI thread: the scenario's pace at load, then what setSpeed() asked
 
     // Closing while the thread still loads: it must not enter serve() once close() has run.
+    // The thread's load outcome waits here for finishLoading() on the GUI thread.
+    struct LoadOutcome {
+        int generation = 0;
+        bool ok = false;
+        QStringList errors;
+        Speed speed;
+    };
     std::mutex lifecycleMutex_;
     bool closing_ = false;
     Simulator* serving_ = nullptr;
+    std::optional<LoadOutcome> outcome_;
 
     // The frames: back_ on the simulation thread, shared_ under the mutex, front_ on the GUI.
     std::mutex frameMutex_;

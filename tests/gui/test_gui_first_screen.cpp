@@ -26,6 +26,7 @@
 #include "app/gui/plots/plots_feature.h"
 #include "app/gui/views3d/view_3d_holder.h"
 #include "gui_test_support.h"
+#include "tests/sanitizer_build.h"
 #include "views/3d/opengl_renderer.h"
 
 using namespace leme;
@@ -143,6 +144,11 @@ class FirstScreenTest : public QObject {
             formatSeconds(simulated).c_str());
         std::fflush(stdout);
         QVERIFY(simulated > 0);
+        // The 50 ms goal is the ordinary build's; a sanitizer's slowdown is not the GUI stalling.
+        if (leme::kSanitizerBuild) {
+            qInfo("sanitizer build: the 50 ms lateness goal is not asserted (sanitizer_build.h)");
+            return;
+        }
         QVERIFY2(worst < 50, qPrintable(QStringLiteral("worst lateness %1 ms").arg(worst)));
     }
 

@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "gui_test_support.h"
+#include "tests/sanitizer_build.h"
 #include "views/simulation_frame.h"
 
 using namespace leme;
@@ -53,6 +54,11 @@ class StallTest : public QObject {
         std::fflush(stdout);
         QVERIFY(frames > 0);
         QVERIFY(simulated > 0);
+        // The 50 ms goal is the ordinary build's; a sanitizer's slowdown is not the GUI stalling.
+        if (leme::kSanitizerBuild) {
+            qInfo("sanitizer build: the 50 ms lateness goal is not asserted (sanitizer_build.h)");
+            return;
+        }
         QVERIFY2(worst < 50, qPrintable(QStringLiteral("worst lateness %1 ms").arg(worst)));
     }
 

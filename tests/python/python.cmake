@@ -9,4 +9,17 @@ add_test(NAME python.module
   COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_LIST_DIR}/module)
 set_tests_properties(python.module PROPERTIES LABELS unit TIMEOUT 120
   ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:leme_module>;LEME_CLI=$<TARGET_FILE:leme-cli>;LEME_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+# Under AddressSanitizer (the asan-ubsan preset) the module needs the ASan runtime loaded before
+# Debian's python3, which is not built with it, starts, and libstdc++ with it (else ASan finds no
+# __cxa_throw to forward the module's first C++ exception to: a CHECK failure). What LeakSanitizer
+# would list when CPython exits is CPython's own (it frees little at exit): leaks are not checked in
+# this test (the module's C++ is, in test_python_model).
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                  OUTPUT_VARIABLE leme_libasan OUTPUT_STRIP_TRAILING_WHITESPACE)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so.6
+                  OUTPUT_VARIABLE leme_libstdcxx OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set_property(TEST python.module APPEND PROPERTY ENVIRONMENT
+               "LD_PRELOAD=${leme_libasan}:${leme_libstdcxx}" "ASAN_OPTIONS=detect_leaks=0")
+endif()
 add_dependencies(test_python_model leme_module)

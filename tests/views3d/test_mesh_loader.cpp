@@ -131,7 +131,8 @@ class MeshLoaderTest : public QObject {
         QVERIFY2(broken.error.contains(QStringLiteral("broken-body")), qPrintable(broken.error));
         // A .glb whose JSON chunk claims 3.5 GB (its total length, 32, is true) is refused
         // before Assimp allocates it.
-        const QByteArray glb("glTF\x02\0\0\0\x20\0\0\0\x44\x02\0\xd1JSON{}      ", 32);
+        // 12 bytes of header, 8 of chunk header, 12 of JSON: the 32 bytes the literal holds.
+        const QByteArray glb("glTF\x02\0\0\0\x20\0\0\0\x44\x02\0\xd1JSON{}          ", 32);
         const MeshData huge =
             MeshLoader::loadFromMemory(glb, QStringLiteral("glb"), QStringLiteral("huge"));
         QVERIFY(!huge.ok());
