@@ -72,7 +72,11 @@ class FileParser {
         : out_(out), errors_(errors), stack_(includeStack) {}
 
     void parse(const std::string& path, const SourceLocation* includedFrom) {
-        const std::string canonical = fs::weakly_canonical(fs::path(path)).string();
+        // The error_code form: a path the system refuses (too long, say) would throw here; it
+        // is then compared as written, and opening it below says what is wrong with it.
+        std::error_code unresolved;
+        const fs::path resolved = fs::weakly_canonical(fs::path(path), unresolved);
+        const std::string canonical = unresolved ? path : resolved.string();
         for (const auto& open : stack_) {
             if (open == canonical) {
                 error(*includedFrom, "include cycle: " + path + " is already being read");
