@@ -24,6 +24,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "accumulator_script.h"
 #include "app/gui/binding/binding_manager.h"
 #include "app/gui/binding/field_binding.h"
 #include "app/gui/binding/linkage_dialog.h"
@@ -118,17 +119,6 @@ void typeInto(QAbstractSpinBox* box, const QString& text) {
 }
 
 // Two Python models, each with its own script, for the script dock.
-const char* kScript = R"PY(FIELDS = {
-    "Acc_U_Rate": {"type": "double", "default": 2.0},
-    "Acc_Y_Total": {"type": "double", "state": True},
-}
-
-def step(f):
-    f.Acc_Y_Total += f.Acc_U_Rate
-
-ENTRY_POINTS = {"Step": step}
-)PY";
-
 const char* kScriptScenario = R"(model Acc : PythonModel
   Python_P_Script = "acc.py"
 model Other : PythonModel
@@ -555,8 +545,8 @@ class BadInputTest : public QObject {
         QSKIP("built without Python (LEME_WITH_PYTHON=OFF)");
 #else
         QDir().mkpath(dir("scripts"));
-        write(dir("scripts/acc.py"), kScript);
-        write(dir("scripts/other.py"), kScript);
+        write(dir("scripts/acc.py"), testing::kAccumulatorScript);
+        write(dir("scripts/other.py"), testing::kAccumulatorScript);
         write(dir("scripts/scenario.leme"), kScriptScenario);
         MainWindow window;
         window.show();
@@ -574,10 +564,10 @@ class BadInputTest : public QObject {
             {kOverLong, "SyntaxError"},
             {QStringLiteral("FIELDS = 5\nENTRY_POINTS = {}\n"), "FIELDS"},
             {QStringLiteral("raise RuntimeError('not today')\n"), "not today"},
-            {QString::fromUtf8(kScript) + QStringLiteral("\x01\n"), "acc.py"},
+            {QString::fromUtf8(testing::kAccumulatorScript) + QStringLiteral("\x01\n"), "acc.py"},
             // Other fields than the running code's: fixed while the scenario runs.
-            {QString::fromUtf8(kScript).replace(QStringLiteral("Acc_U_Rate"),
-                                                QStringLiteral("Acc_U_Speed")),
+            {QString::fromUtf8(testing::kAccumulatorScript)
+                 .replace(QStringLiteral("Acc_U_Rate"), QStringLiteral("Acc_U_Speed")),
              "other fields"},
             {QStringLiteral("def step(f):\n    f.Acc_Y_Total +=\n"), "SyntaxError"},
         };

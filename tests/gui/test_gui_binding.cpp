@@ -101,6 +101,15 @@ Field* field(QWidget* w, const char* name) {
 
 void key(QWidget* w, Qt::Key k) { QTest::keyClick(w, k); }
 
+// The first screen's knob: the solar arrays' commanded angle, forced.
+BindingSpec forcedCommandKnob() {
+    BindingSpec spec;
+    spec.fieldPath = QStringLiteral("BaptaController.Bapta_Y_CommandedAngle");
+    spec.widgetType = QStringLiteral("Knob");
+    spec.force = true;
+    return spec;
+}
+
 bool allDistinct(const std::vector<std::uint64_t>& serials, std::size_t count) {
     for (std::size_t i = 1; i < count && i < serials.size(); ++i) {
         if (serials[i] == serials[i - 1]) return false;
@@ -242,10 +251,7 @@ class BindingTest : public QObject {
     void knobTurnsTheSolarArray() {
         SimulationWorker* worker = window_->worker();
         const double sag0 = testing::kernelValue(*worker, "SAG1.SAG_Y_Angle").toDouble();
-        BindingSpec spec;
-        spec.fieldPath = QStringLiteral("BaptaController.Bapta_Y_CommandedAngle");
-        spec.widgetType = QStringLiteral("Knob");
-        spec.force = true;
+        BindingSpec spec = forcedCommandKnob();
         QString reason;
         FieldBinding* binding = window_->bindings()->bind(spec, &reason);
         QVERIFY2(binding, qPrintable(reason));
@@ -283,10 +289,7 @@ class BindingTest : public QObject {
 
     void dragIsCoalesced() {
         SimulationWorker* worker = window_->worker();
-        BindingSpec spec;
-        spec.fieldPath = QStringLiteral("BaptaController.Bapta_Y_CommandedAngle");
-        spec.widgetType = QStringLiteral("Knob");
-        spec.force = true;
+        BindingSpec spec = forcedCommandKnob();
         FieldBinding* binding = window_->bindings()->bind(spec);
         QVERIFY(binding);
         auto* knob = qobject_cast<widgets::KnobWidget*>(binding->widget());
@@ -335,10 +338,7 @@ class BindingTest : public QObject {
         SimulationWorker* worker = window_->worker();
         QUndoStack* undo = window_->undoStack();
         QVERIFY(undo->undoLimit() > 0);
-        BindingSpec spec;
-        spec.fieldPath = QStringLiteral("BaptaController.Bapta_Y_CommandedAngle");
-        spec.widgetType = QStringLiteral("Knob");
-        spec.force = true;
+        BindingSpec spec = forcedCommandKnob();
         FieldBinding* binding = window_->bindings()->bind(spec);
         QVERIFY(binding);
         auto* knob = qobject_cast<widgets::KnobWidget*>(binding->widget());
@@ -360,10 +360,7 @@ class BindingTest : public QObject {
     }
 
     void bindingsComeBackWithTheScenario() {
-        BindingSpec spec;
-        spec.fieldPath = QStringLiteral("BaptaController.Bapta_Y_CommandedAngle");
-        spec.widgetType = QStringLiteral("Knob");
-        spec.force = true;
+        BindingSpec spec = forcedCommandKnob();
         spec.useAdapter = true;
         spec.scale = 1.0;
         spec.max = 3.0;

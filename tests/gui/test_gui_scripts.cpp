@@ -7,6 +7,7 @@
 #include <QPushButton>
 #include <QTemporaryDir>
 
+#include "accumulator_script.h"
 #include "app/gui/scripts/script_editor.h"
 #include "app/gui/scripts/scripts_panel.h"
 #include "gui_test_support.h"
@@ -15,17 +16,6 @@ using namespace leme;
 using namespace leme::gui;
 
 namespace {
-
-const char* kScript = R"PY(FIELDS = {
-    "Acc_U_Rate": {"type": "double", "default": 2.0},
-    "Acc_Y_Total": {"type": "double", "state": True},
-}
-
-def step(f):
-    f.Acc_Y_Total += f.Acc_U_Rate
-
-ENTRY_POINTS = {"Step": step}
-)PY";
 
 const char* kScenario = R"(model Acc : PythonModel
   Python_P_Script = "acc.py"
@@ -52,7 +42,7 @@ class ScriptsTest : public QObject {
 
     void savingReloadsAndAMistakeIsMarkedAtItsLine() {
         QTemporaryDir folder;
-        write(folder.filePath("acc.py"), kScript);
+        write(folder.filePath("acc.py"), testing::kAccumulatorScript);
         write(folder.filePath("scenario.leme"), kScenario);
         MainWindow window;
         window.show();
@@ -63,12 +53,12 @@ class ScriptsTest : public QObject {
         QVERIFY(panel);
         QTRY_COMPARE(panel->instance(), QStringLiteral("Acc"));
         QTRY_VERIFY(dock->isVisible());
-        QCOMPARE(panel->editor()->toPlainText(), QString::fromUtf8(kScript));
+        QCOMPARE(panel->editor()->toPlainText(), QString::fromUtf8(testing::kAccumulatorScript));
         auto* save = panel->findChild<QPushButton*>();  // the first: Save and reload
         QVERIFY(save);
 
         // Edited and saved: the new code runs (a total that grows by 10 a step, not 2).
-        QString edited = QString::fromUtf8(kScript);
+        QString edited = QString::fromUtf8(testing::kAccumulatorScript);
         edited.replace(QStringLiteral("+= f.Acc_U_Rate"), QStringLiteral("+= 5 * f.Acc_U_Rate"));
         panel->editor()->setPlainText(edited);
         save->click();
