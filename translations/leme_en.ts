@@ -1848,6 +1848,13 @@ Values: true/false, numbers, [a,b,c], enum names.</translation>
     </message>
 </context>
 <context>
+    <name>leme::views::FrameSurface</name>
+    <message>
+        <source>No OpenGL: the 3D view is not available.</source>
+        <translation>No OpenGL: the 3D view is not available.</translation>
+    </message>
+</context>
+<context>
     <name>leme::views::ModelTreeModel</name>
     <message>
         <source>input</source>

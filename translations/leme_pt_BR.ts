@@ -1848,6 +1848,13 @@ Valores: true/false, números, [a,b,c], nomes de enumeração.</translation>
     </message>
 </context>
 <context>
+    <name>leme::views::FrameSurface</name>
+    <message>
+        <source>No OpenGL: the 3D view is not available.</source>
+        <translation>Sem OpenGL: a vista 3D não está disponível.</translation>
+    </message>
+</context>
+<context>
     <name>leme::views::ModelTreeModel</name>
     <message>
         <source>input</source>

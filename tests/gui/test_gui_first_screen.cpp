@@ -6,9 +6,11 @@
 // platform has no OpenGL.
 // With LEME_STALL_3D=1 it is also the stall benchmark with all of it open and fed: a 10 ms GUI
 // timer's worst lateness over an AFAP run, printed and checked against 50 ms, with the slowest
-// GUI events listed. Not in CI: on this GPU-less machine it is 120-290 ms today, because Qt 6's
-// Qt3DWindow renders on the GUI thread and Mesa draws each frame in software, even without
-// multisampling (docs/views.md, issue 14).
+// GUI events listed, and the frames each view showed meanwhile (they must keep coming: a view
+// that stopped drawing would make the figure meaningless). Not in CI, as a timing figure is a
+// benchmark's: the views draw on render threads of their own (scene_render_thread.h), and on
+// this GPU-less machine, with nothing else running, the worst lateness is 15-38 ms
+// (docs/views.md, issue 14).
 
 #include <QDir>
 #include <QDockWidget>
@@ -18,7 +20,9 @@
 #include <QSignalSpy>
 #include <QTimer>
 #include <cstdio>
+#include <memory>
 #include <set>
+#include <vector>
 
 #include "app/gui/binding/binding_manager.h"
 #include "app/gui/plots/plot_docks.h"
@@ -28,6 +32,7 @@
 #include "gui_test_support.h"
 #include "tests/sanitizer_build.h"
 #include "views/3d/opengl_renderer.h"
+#include "views/3d/scene_3d_widget.h"
 
 using namespace leme;
 using namespace leme::gui;
@@ -130,6 +135,11 @@ class FirstScreenTest : public QObject {
     void anAfapRunKeepsTheEventLoopResponsive() {
         if (!qEnvironmentVariableIsSet("LEME_STALL_3D"))
             QSKIP("the 3D stall benchmark: LEME_STALL_3D=1");
+        const auto views = window_->findChildren<views::Scene3DWidget*>();
+        std::vector<std::unique_ptr<QSignalSpy>> frames;
+        for (auto* view : views)
+            frames.push_back(std::make_unique<QSignalSpy>(view, &views::Scene3DWidget::frameShown));
+        QCOMPARE(frames.size(), std::size_t{2});
         window_->worker()->setSpeed(Speed{});
         window_->worker()->run();
         qint64 elapsedMs = 0;
@@ -142,8 +152,13 @@ class FirstScreenTest : public QObject {
             "timer lateness %lld ms over %.1f s wall (AFAP), %s s simulated\n",
             views::renderScale(), static_cast<long long>(worst), double(elapsedMs) / 1000.0,
             formatSeconds(simulated).c_str());
+        for (std::size_t i = 0; i < frames.size(); ++i)
+            std::printf("frames %s showed meanwhile: %lld\n", views[i]->metaObject()->className(),
+                        static_cast<long long>(frames[i]->count()));
         std::fflush(stdout);
         QVERIFY(simulated > 0);
+        // The views were fed ten times a second: each showed a frame at least every second.
+        for (const auto& shown : frames) QVERIFY(shown->count() >= elapsedMs / 1000);
         // The 50 ms goal is the ordinary build's; a sanitizer's slowdown is not the GUI stalling.
         if (leme::kSanitizerBuild) {
             qInfo("sanitizer build: the 50 ms lateness goal is not asserted (sanitizer_build.h)");

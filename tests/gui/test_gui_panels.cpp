@@ -5,16 +5,20 @@
 
 #include <QChart>
 #include <QDockWidget>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QGuiApplication>
 #include <QScreen>
 #include <QSignalSpy>
 #include <QTableWidget>
+#include <QThread>
 #include <QUndoStack>
 #include <QValueAxis>
-#include <Qt3DExtras/Qt3DWindow>
 #include <algorithm>
+#include <atomic>
 #include <map>
+#include <mutex>
+#include <thread>
 
 #include "app/gui/breakpoints/breakpoints_dialog.h"
 #include "app/gui/breakpoints/breakpoints_feature.h"
@@ -122,6 +126,31 @@ class PanelsTest : public QObject {
                                  1000);
     }
 
+    // The feeder never waits for a view drawing a frame (scene_render_thread.h): while another
+    // thread holds the attitude view's scene, as its render thread does during a frame, a feed
+    // returns at once and leaves that view for the retry, which feeds it once the frame ends.
+    void aViewDrawingAFrameIsFedLaterNotWaitedFor() {
+        auto* feature = window_->feature<views3d::Views3DFeature>();
+        views::AttitudeView* attitude = feature->attitudeView();
+        std::atomic<bool> held{false}, fedReturned{false}, waitedForTheFeed{false};
+        std::thread frame([&] {
+            const std::lock_guard scene(attitude->sceneMutex());
+            held = true;
+            QElapsedTimer clock;
+            clock.start();
+            while (!fedReturned && clock.elapsed() < 5000) QThread::msleep(1);
+            waitedForTheFeed = !fedReturned;
+        });
+        while (!held) QThread::msleep(1);
+        feature->feeder()->refresh();  // the newest frame again, to both views
+        fedReturned = true;
+        const bool behind = feature->feeder()->feeding();
+        frame.join();
+        QVERIFY(!waitedForTheFeed);
+        QVERIFY(behind);
+        QTRY_VERIFY_WITH_TIMEOUT(!feature->feeder()->feeding(), 2000);
+    }
+
     void docksRenderTheScenes() {
         // Each dock draws its scene (not a blank frame); the whole screen is kept for a look.
         for (views::Scene3DWidget* view :
@@ -162,17 +191,17 @@ class PanelsTest : public QObject {
         using Dimension = views::PanelEditor::Dimension;
         const QVector3D handle = view->panelEditor()->handlePosition(0, Dimension::Width);
         const QVector3D along = 0.55f * view->panelEditor()->handleAxis(0, Dimension::Width);
-        const QSize size = view->window3d()->size();
+        const QSize size = view->surfaceWidget()->size();
         const QPoint from = view->projectToFrame(view->bodyToWorld(handle), size).toPoint();
         const QPoint to = view->projectToFrame(view->bodyToWorld(handle + along), size).toPoint();
         QVERIFY2(QRect(QPoint(), size).contains(to), "the dragged handle is off the dock");
         auto* undo = window_->findChild<QUndoStack*>();
         QVERIFY(undo);
         const int commands = undo->count();
-        QTest::mousePress(view->window3d(), Qt::LeftButton, {}, from);
+        QTest::mousePress(view->surfaceWidget(), Qt::LeftButton, {}, from);
         QVERIFY(view->panelEditor()->dragging());
-        QTest::mouseMove(view->window3d(), to);
-        QTest::mouseRelease(view->window3d(), Qt::LeftButton, {}, to);
+        QTest::mouseMove(view->surfaceWidget(), to);
+        QTest::mouseRelease(view->surfaceWidget(), Qt::LeftButton, {}, to);
         QTRY_COMPARE(testing::kernelValue(*worker, "SAG1.SAG_P_Width").toDouble(), 1.5);
         QTRY_COMPARE(undo->count(), commands + 1);
         // One step on, the wing's output and the CSS assembly's input follow.

@@ -3,10 +3,12 @@
 // sensor (Fig 6.10); a body mesh in place of the cubes; a scripted drag on a wing handle
 // (Fig 6.11) that reports the dragged amount snapped to the grid.
 
+#include <QApplication>
 #include <QLabel>
+#include <QMouseEvent>
 #include <QSignalSpy>
 #include <QTest>
-#include <Qt3DExtras/Qt3DWindow>
+#include <QWheelEvent>
 #include <Qt3DRender/QCamera>
 #include <cmath>
 
@@ -34,7 +36,7 @@ bool isPayloadGold(const QColor& colour) {
 
 // Where a body-frame point of the view lands in its 3D window (logical pixels, as the mouse).
 QPoint inWindow(const AttitudeView& view, const QVector3D& body) {
-    return view.projectToFrame(view.bodyToWorld(body), view.window3d()->size()).toPoint();
+    return view.projectToFrame(view.bodyToWorld(body), view.surfaceWidget()->size()).toPoint();
 }
 
 }  // namespace
@@ -153,6 +155,43 @@ class AttitudeViewTest : public QObject {
         QCOMPARE(view.camera()->fieldOfView(), AttitudeView::kDefaultFieldOfView);
     }
 
+    // The view's own mouse control (camera_controller.h): a right-button drag orbits about the
+    // view centre (the distance to it is kept, the picture changes), a wheel notch takes a tenth
+    // of the distance, and a camera tied to the Sun ignores the mouse.
+    void mouseOrbitsAndZoomsTheFreeCamera() {
+        AttitudeView view;
+        const QImage before = showAndCapture(view, kFrameSize);
+        QVERIFY(!before.isNull());
+        QWidget* surface = view.surfaceWidget();
+        const QVector3D centre = view.camera()->viewCenter();
+        const QVector3D start = view.camera()->position();
+        const float distance = (start - centre).length();
+        const QPoint from(surface->width() / 2, surface->height() / 2);
+        QTest::mousePress(surface, Qt::RightButton, {}, from);
+        QMouseEvent move(QEvent::MouseMove, QPointF(from + QPoint(surface->height() / 4, 0)),
+                         surface->mapToGlobal(QPointF(from + QPoint(surface->height() / 4, 0))),
+                         Qt::NoButton, Qt::RightButton, Qt::NoModifier);
+        QApplication::sendEvent(surface, &move);
+        QTest::mouseRelease(surface, Qt::RightButton, {}, from + QPoint(surface->height() / 4, 0));
+        const QVector3D orbited = view.camera()->position();
+        QVERIFY((orbited - start).length() > 0.5f);
+        QCOMPARE(view.camera()->viewCenter(), centre);
+        QVERIFY(std::abs((orbited - centre).length() - distance) < 1e-3f);
+        const QImage after = nextFrame(view);
+        QVERIFY(pixelsThatDiffer(before, after, after.rect()) > after.width() * after.height() / 50);
+
+        QWheelEvent wheel(QPointF(from), surface->mapToGlobal(QPointF(from)), QPoint(),
+                          QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase,
+                          false);
+        QApplication::sendEvent(surface, &wheel);
+        QVERIFY(std::abs((view.camera()->position() - centre).length() - 0.9f * distance) < 1e-3f);
+
+        view.setCameraMode(AttitudeView::CameraMode::Sun);
+        const QVector3D tied = view.camera()->position();
+        QApplication::sendEvent(surface, &wheel);
+        QCOMPARE(view.camera()->position(), tied);
+    }
+
     void bodyMeshReplacesTheCubes() {
         AttitudeView view;
         QImage frame = showAndCapture(view, kFrameSize);
@@ -197,14 +236,14 @@ class AttitudeViewTest : public QObject {
         QVERIFY((handle - QVector3D(0.0f, 1.7f, 0.0f)).length() < 1e-5f);
         const QPoint from = inWindow(view, handle);
         const QPoint to = inWindow(view, handle + QVector3D(0.0f, 0.55f, 0.0f));
-        QTest::mousePress(view.window3d(), Qt::LeftButton, {}, from);
+        QTest::mousePress(view.surfaceWidget(), Qt::LeftButton, {}, from);
         QVERIFY(view.panelEditor()->dragging());
-        QTest::mouseMove(view.window3d(), (from + to) / 2);
-        QTest::mouseMove(view.window3d(), to);
+        QTest::mouseMove(view.surfaceWidget(), (from + to) / 2);
+        QTest::mouseMove(view.surfaceWidget(), to);
         QVERIFY(!dragged.isEmpty());
         QVERIFY2(view.statusLabel()->text().contains(QStringLiteral("1.500")),
                  qPrintable(view.statusLabel()->text()));
-        QTest::mouseRelease(view.window3d(), Qt::LeftButton, {}, to);
+        QTest::mouseRelease(view.surfaceWidget(), Qt::LeftButton, {}, to);
         QCOMPARE(edited.size(), 1);
         QCOMPARE(edited.front().at(0).value<std::size_t>(), std::size_t{0});
         QCOMPARE(edited.front().at(1).value<PanelEditor::Dimension>(),
@@ -222,9 +261,9 @@ class AttitudeViewTest : public QObject {
         QVERIFY(countPixels(frame, PanelEditor::kHandleColour, 12) > 20);
 
         // Away from every handle the press is the camera's.
-        QTest::mousePress(view.window3d(), Qt::LeftButton, {}, QPoint(5, 5));
+        QTest::mousePress(view.surfaceWidget(), Qt::LeftButton, {}, QPoint(5, 5));
         QVERIFY(!view.panelEditor()->dragging());
-        QTest::mouseRelease(view.window3d(), Qt::LeftButton, {}, QPoint(5, 5));
+        QTest::mouseRelease(view.surfaceWidget(), Qt::LeftButton, {}, QPoint(5, 5));
         QCOMPARE(edited.size(), 1);
     }
 
@@ -244,9 +283,9 @@ class AttitudeViewTest : public QObject {
         QSignalSpy edited(&view, &AttitudeView::panelEdited);
         const QPoint from = inWindow(view, handle);
         const QPoint to = inWindow(view, handle + 0.33f * wing.heightAxis());
-        QTest::mousePress(view.window3d(), Qt::LeftButton, {}, from);
-        QTest::mouseMove(view.window3d(), to);
-        QTest::mouseRelease(view.window3d(), Qt::LeftButton, {}, to);
+        QTest::mousePress(view.surfaceWidget(), Qt::LeftButton, {}, from);
+        QTest::mouseMove(view.surfaceWidget(), to);
+        QTest::mouseRelease(view.surfaceWidget(), Qt::LeftButton, {}, to);
         QCOMPARE(edited.size(), 1);
         QCOMPARE(edited.front().at(1).value<PanelEditor::Dimension>(),
                  PanelEditor::Dimension::Height);

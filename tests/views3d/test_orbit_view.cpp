@@ -7,6 +7,7 @@
 
 #include "view_test_support.h"
 #include "views/3d/orbit_view.h"
+#include "views/3d/scene_change.h"
 
 using leme::views::AlbedoLayerEntity;
 using leme::views::OrbitView;
@@ -33,14 +34,6 @@ QList<QVector3D> baselineOrbit(int samples) {
             static_cast<float>(radius * z));
     }
     return positions;
-}
-
-int pixelsThatDiffer(const QImage& a, const QImage& b, const QRect& area) {
-    int count = 0;
-    for (int y = area.top(); y <= area.bottom(); ++y)
-        for (int x = area.left(); x <= area.right(); ++x)
-            if (!nearColour(a.pixelColor(x, y), b.pixelColor(x, y), 10)) ++count;
-    return count;
 }
 
 }  // namespace
@@ -108,8 +101,11 @@ class OrbitViewTest : public QObject {
         for (int row = 0; row < rows; ++row)
             for (int column = 0; column < columns; ++column)
                 reflectivity << static_cast<float>(std::abs(row - 8.5) / 8.5);
-        view.albedoLayer()->setGrid(rows, columns, reflectivity);
-        view.albedoLayer()->setOpacity(0.8f);
+        {
+            const leme::views::SceneChange change(view);  // the layer's nodes, not a setter
+            view.albedoLayer()->setGrid(rows, columns, reflectivity);
+            view.albedoLayer()->setOpacity(0.8f);
+        }
         view.setAlbedoLayerVisible(true);
         const QImage layered = nextFrame(view);
         saveFrame(layered, QStringLiteral("view-orbit-albedo.png"));
@@ -126,7 +122,10 @@ class OrbitViewTest : public QObject {
         for (int row = 0; row < rows; ++row)
             for (int column = 0; column < columns; ++column)
                 northwards << static_cast<float>(row) / (rows - 1);
-        view.albedoLayer()->setGrid(rows, columns, northwards);
+        {
+            const leme::views::SceneChange change(view);
+            view.albedoLayer()->setGrid(rows, columns, northwards);
+        }
         const QImage tilted = nextFrame(view);
         const auto colourAt = [&](float latitudeDegrees) {
             const float b = latitudeDegrees * static_cast<float>(std::numbers::pi) / 180.0f;
@@ -168,9 +167,12 @@ class OrbitViewTest : public QObject {
         const QImage plain = showAndCapture(view, kFrameSize);
         QVERIFY(!plain.isNull());
         AlbedoLayerEntity* layer = view.albedoLayer();
-        layer->setGrid(rows, columns, reflectivity);
-        layer->setCellState(sun, visibility);
-        layer->setOpacity(0.9f);
+        {
+            const leme::views::SceneChange change(view);
+            layer->setGrid(rows, columns, reflectivity);
+            layer->setCellState(sun, visibility);
+            layer->setOpacity(0.9f);
+        }
         view.showAlbedoLayer(AlbedoLayerEntity::Layer::SeenBySpacecraft);
         QImage frame = nextFrame(view);
         saveFrame(frame, QStringLiteral("view-orbit-seen-cells.png"));

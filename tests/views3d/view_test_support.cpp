@@ -74,6 +74,14 @@ int countPixels(const QImage& image, const QColor& colour, int tolerance) {
     return count;
 }
 
+int pixelsThatDiffer(const QImage& a, const QImage& b, const QRect& area) {
+    int count = 0;
+    for (int y = area.top(); y <= area.bottom(); ++y)
+        for (int x = area.left(); x <= area.right(); ++x)
+            if (!nearColour(a.pixelColor(x, y), b.pixelColor(x, y), 10)) ++count;
+    return count;
+}
+
 int countPixelsDifferentFrom(const QImage& image, const QColor& colour, int tolerance) {
     return image.width() * image.height() - countPixels(image, colour, tolerance);
 }

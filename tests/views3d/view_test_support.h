@@ -26,6 +26,8 @@ QString saveFrame(const QImage& frame, const QString& fileName);
 bool nearColour(const QColor& a, const QColor& b, int tolerance);
 int countPixels(const QImage& image, const QColor& colour, int tolerance);
 int countPixelsDifferentFrom(const QImage& image, const QColor& colour, int tolerance);
+// Pixels of `area` whose colours in `a` and `b` differ by more than 10 in a channel.
+int pixelsThatDiffer(const QImage& a, const QImage& b, const QRect& area);
 // Pixels of `colour` within `radius` of the segment.
 int countPixelsNear(const QImage& image, const QLineF& segment, double radius, const QColor& colour,
                     int tolerance);

@@ -9,16 +9,18 @@ add_library(leme_views3d STATIC
   image_texture.cpp
   arrow_entity.cpp
   attitude_view.cpp
+  camera_controller.cpp
   earth_sphere_geometry.cpp
   forward_effect.cpp
+  frame_surface.cpp
   mesh_loader.cpp
   opengl_renderer.cpp
   orbit_tube_geometry.cpp
   orbit_view.cpp
   panel_editor.cpp
   scene_3d_widget.cpp
+  scene_render_thread.cpp
   solar_panel_entity.cpp
-  stretched_frame.cpp
   sun_sensor_entity.cpp
   triangle_mesh.cpp
   unlit_material.cpp

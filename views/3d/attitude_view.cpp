@@ -15,7 +15,6 @@
 #include <Qt3DCore/QTransform>
 #include <Qt3DExtras/QCuboidMesh>
 #include <Qt3DExtras/QDiffuseSpecularMaterial>
-#include <Qt3DExtras/Qt3DWindow>
 #include <Qt3DRender/QCamera>
 #include <Qt3DRender/QDirectionalLight>
 #include <QtConcurrent/QtConcurrentRun>
@@ -23,6 +22,7 @@
 #include <cmath>
 
 #include "views/3d/arrow_entity.h"
+#include "views/3d/scene_change.h"
 #include "views/3d/triangle_mesh.h"
 #include "views/3d/unlit_material.h"
 #include "views/3d/vertex_mesh.h"
@@ -103,8 +103,8 @@ AttitudeView::AttitudeView(QWidget* parent)
         const bool ok = setBodyMesh(meshWatcher_.result());
         Q_EMIT bodyMeshLoaded(ok, bodyMeshError_);
     });
-    // Mouse input of the 3D window reaches the editor first; the camera gets what it leaves.
-    window3d()->installEventFilter(this);
+    // Mouse input of the surface reaches the editor first; the camera gets what it leaves.
+    surfaceWidget()->installEventFilter(this);
     buildToolBar();
     sortTranslucentEntities();
 }
@@ -190,6 +190,7 @@ void AttitudeView::buildToolBar() {
 }
 
 void AttitudeView::setCameraMode(CameraMode mode, std::size_t sensor) {
+    const SceneChange change(*this);
     cameraMode_ = mode;
     cameraSensor_ = std::min(sensor, kSensorCount - 1);
     setCameraControlEnabled(mode == CameraMode::Free);
@@ -236,11 +237,11 @@ void AttitudeView::loadBodyMesh(const QString& path, float scale, const QVector3
 }
 
 bool AttitudeView::setBodyMesh(const MeshData& mesh) {
+    const SceneChange change(*this);
     bodyMeshError_ = mesh.error;
     if (!mesh.ok() && !mesh.error.isEmpty()) return false;  // a refused file keeps what is shown
     if (bodyMesh_ != nullptr) {
-        bodyMesh_->setParent(static_cast<Qt3DCore::QNode*>(nullptr));
-        bodyMesh_->deleteLater();
+        delete bodyMesh_;  // now, with the scene held (a deleteLater would run outside it)
         bodyMesh_ = nullptr;
     }
     const bool shown = mesh.ok();
@@ -257,6 +258,7 @@ bool AttitudeView::setBodyMesh(const MeshData& mesh) {
 }
 
 void AttitudeView::setEditMode(bool on) {
+    const SceneChange change(*this);
     editor_->setEnabled(on);
     if (auto* action = toolBar()->findChild<QAction*>(QStringLiteral("EditPanelsAction")))
         action->setChecked(on);
@@ -275,10 +277,11 @@ void AttitudeView::showDragged(std::size_t panel, PanelEditor::Dimension dimensi
 }
 
 bool AttitudeView::eventFilter(QObject* watched, QEvent* event) {
-    if (watched != window3d() || !editor_->enabled())
+    if (watched != surfaceWidget() || !editor_->enabled())
         return Scene3DWidget::eventFilter(watched, event);
     auto* mouse = dynamic_cast<QMouseEvent*>(event);
     if (mouse == nullptr) return false;
+    const SceneChange change(*this);  // the handles and the wing follow the drag
     switch (event->type()) {
         case QEvent::MouseButtonPress:
             if (mouse->button() == Qt::LeftButton && editor_->press(mouse->position())) {
@@ -338,6 +341,7 @@ void AttitudeView::buildBody() {
 }
 
 void AttitudeView::setAttitude(double x, double y, double z, double w) {
+    const SceneChange change(*this);
     attitude_ = QQuaternion(static_cast<float>(w), static_cast<float>(x), static_cast<float>(y),
                             static_cast<float>(z))
                     .normalized();
@@ -347,6 +351,7 @@ void AttitudeView::setAttitude(double x, double y, double z, double w) {
 }
 
 void AttitudeView::setSunDirection(const QVector3D& sunBody) {
+    const SceneChange change(*this);
     sunBody_ = sunBody;
     simulatedSun_->setArrow(QVector3D(), sunBody, kSunArrowLength);
     for (auto* sensor : sensors_) sensor->setSunDirection(sunBody);
@@ -354,11 +359,13 @@ void AttitudeView::setSunDirection(const QVector3D& sunBody) {
 }
 
 void AttitudeView::setDeterminedSun(const QVector3D& sunBody) {
+    const SceneChange change(*this);
     determinedSun_->setArrow(QVector3D(), sunBody, kSunArrowLength);
 }
 
 void AttitudeView::setPanel(std::size_t index, double angle, double offset, double width,
                             double height, int side) {
+    const SceneChange change(*this);
     if (index >= kPanelCount) return;
     fed_[index] = {.angle = angle,
                    .offset = offset,
@@ -392,6 +399,7 @@ void AttitudeView::setPanel(std::size_t index, double angle, double offset, doub
 }
 
 void AttitudeView::previewPanel(std::size_t index, const PanelPlacement& placement) {
+    const SceneChange change(*this);
     if (index >= kPanelCount) return;
     const PanelPlacement& fed = fed_[index];
     // Which dimension differs from the fed wing is the one being edited.
@@ -409,6 +417,7 @@ void AttitudeView::previewPanel(std::size_t index, const PanelPlacement& placeme
 }
 
 void AttitudeView::clearPanelPreview(std::size_t index) {
+    const SceneChange change(*this);
     if (index >= kPanelCount) return;
     previews_[index].reset();
     applyPanel(index);
@@ -424,12 +433,14 @@ const PanelPlacement& AttitudeView::panel(std::size_t index) const {
 }
 
 void AttitudeView::setSensorShadowed(std::size_t index, bool shadowed) {
+    const SceneChange change(*this);
     if (index < kSensorCount) sensors_[index]->setShadowed(shadowed);
 }
 
 void AttitudeView::setSensorMask(std::size_t sensor, std::size_t mask, double azimuthMin,
                                  double azimuthMax, double elevationMin, double elevationMax,
                                  bool enabled) {
+    const SceneChange change(*this);
     if (sensor >= kSensorCount) return;
     sensors_[sensor]->setMask(mask, {.azimuthMin = azimuthMin,
                                      .azimuthMax = azimuthMax,
@@ -439,6 +450,7 @@ void AttitudeView::setSensorMask(std::size_t sensor, std::size_t mask, double az
 }
 
 void AttitudeView::turnLabelsToCamera() {
+    const SceneChange change(*this);
     // The labels live in the body frame; undo the attitude so they keep facing the viewer.
     const QVector3D forward = (camera()->position() - camera()->viewCenter()).normalized();
     const QQuaternion facing = QQuaternion::fromDirection(forward, camera()->upVector());

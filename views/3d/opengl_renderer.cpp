@@ -10,27 +10,37 @@ namespace leme::views {
 
 namespace {
 
-bool askTheDriver() {
+struct Driver {
+    bool available = false;
+    bool software = false;
+};
+
+Driver askTheDriver() {
     QOpenGLContext context;
-    if (!context.create()) return false;
+    if (!context.create()) return {};
     QOffscreenSurface surface;
     surface.setFormat(context.format());
     surface.create();
-    if (!surface.isValid() || !context.makeCurrent(&surface)) return false;
+    if (!surface.isValid() || !context.makeCurrent(&surface)) return {};
     const auto* name = context.functions()->glGetString(GL_RENDERER);
     const QByteArray renderer =
         name ? QByteArray(reinterpret_cast<const char*>(name)).toLower() : QByteArray();
     context.doneCurrent();
-    return renderer.contains("llvmpipe") || renderer.contains("softpipe") ||
-           renderer.contains("software");
+    return {.available = true,
+            .software = renderer.contains("llvmpipe") || renderer.contains("softpipe") ||
+                        renderer.contains("software")};
+}
+
+const Driver& driver() {
+    static const Driver answer = askTheDriver();
+    return answer;
 }
 
 }  // namespace
 
-bool openGLIsSoftware() {
-    static const bool software = askTheDriver();
-    return software;
-}
+bool openGLIsSoftware() { return driver().software; }
+
+bool openGLIsAvailable() { return driver().available; }
 
 double renderScale() {
     static const double scale = [] {

@@ -22,6 +22,7 @@
 
 #include "views/3d/earth_sphere_geometry.h"
 #include "views/3d/orbit_tube_geometry.h"
+#include "views/3d/scene_change.h"
 #include "views/3d/triangle_mesh.h"
 #include "views/3d/unlit_material.h"
 #include "views/3d/vertex_mesh.h"
@@ -131,6 +132,7 @@ void OrbitView::buildToolBar() {
     opacity->setValue(60);
     opacity->setSuffix(tr(" %"));
     connect(opacity, &QSpinBox::valueChanged, this, [this](int percent) {
+        const SceneChange change(*this);
         albedoLayer_->setOpacity(static_cast<float>(percent) / 100.0f);
     });
     toolBar()->addWidget(opacity);
@@ -142,6 +144,7 @@ void OrbitView::buildToolBar() {
 }
 
 void OrbitView::showAlbedoLayer(AlbedoLayerEntity::Layer layer, int sensor) {
+    const SceneChange change(*this);
     albedoLayer_->setSensor(sensor);
     albedoLayer_->setLayer(layer);
     setAlbedoLayerVisible(true);
@@ -175,6 +178,7 @@ void OrbitView::buildEarth() {
 }
 
 bool OrbitView::setEarthTexture(const QString& path) {
+    const SceneChange change(*this);
     Qt3DRender::QMaterial* material = nullptr;
     // QTextureLoader reports nothing on a missing file; check first so the fallback is certain.
     const bool readable = !path.isEmpty() && QImageReader(path).canRead();
@@ -202,7 +206,7 @@ bool OrbitView::setEarthTexture(const QString& path) {
     }
     if (earthMaterial_ != nullptr) {
         earthSurface_->removeComponent(earthMaterial_);
-        earthMaterial_->deleteLater();
+        delete earthMaterial_;  // now, with the scene held (a deleteLater would run outside it)
     }
     earthMaterial_ = material;
     earthSurface_->addComponent(material);
@@ -230,6 +234,7 @@ void OrbitView::buildShadowCone() {
 }
 
 void OrbitView::setOrbit(const QList<QVector3D>& positionsMetres) {
+    const SceneChange change(*this);
     QList<QVector3D> points;
     points.reserve(positionsMetres.size());
     for (const QVector3D& position : positionsMetres) points << toScene(position);
@@ -239,11 +244,13 @@ void OrbitView::setOrbit(const QList<QVector3D>& positionsMetres) {
 int OrbitView::orbitTriangleCount() const { return orbitTube_->triangleCount(); }
 
 void OrbitView::setSpacecraftPosition(const QVector3D& positionMetres) {
+    const SceneChange change(*this);
     spacecraftPosition_ = toScene(positionMetres);
     spacecraftTransform_->setTranslation(spacecraftPosition_);
 }
 
 void OrbitView::setSunDirection(const QVector3D& sunJ2000) {
+    const SceneChange change(*this);
     if (sunJ2000.lengthSquared() <= 0.0f) return;
     sunDirection_ = sunJ2000.normalized();
     sunLight_->setWorldDirection(-sunDirection_);
@@ -258,12 +265,14 @@ void OrbitView::setSunDirection(const QVector3D& sunJ2000) {
 }
 
 void OrbitView::setGmst(double gmst) {
+    const SceneChange change(*this);
     gmst_ = gmst;
     const auto degrees = static_cast<float>(gmst * 180.0 / std::numbers::pi);
     earthTransform_->setRotation(QQuaternion::fromAxisAndAngle(0.0f, 0.0f, 1.0f, degrees));
 }
 
 void OrbitView::setAlbedoLayerVisible(bool visible) {
+    const SceneChange change(*this);
     const bool changed = visible != albedoLayer_->isEnabled();
     albedoLayer_->setEnabled(visible);
     if (changed) Q_EMIT albedoLayerVisibilityChanged(visible);

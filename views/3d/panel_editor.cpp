@@ -3,7 +3,6 @@
 #include <Qt3DCore/QEntity>
 #include <Qt3DCore/QTransform>
 #include <Qt3DExtras/QCuboidMesh>
-#include <Qt3DExtras/Qt3DWindow>
 #include <Qt3DRender/QCamera>
 #include <algorithm>
 #include <cmath>
@@ -82,7 +81,7 @@ QVector3D PanelEditor::handleAxis(std::size_t panel, Dimension dimension) const 
 
 QPointF PanelEditor::handleInWindow(std::size_t panel, Dimension dimension) const {
     const QVector3D world = view_->bodyToWorld(handlePosition(panel, dimension));
-    return view_->projectToFrame(world, view_->window3d()->size());
+    return view_->projectToFrame(world, view_->surfaceWidget()->size());
 }
 
 void PanelEditor::placeHandles() {

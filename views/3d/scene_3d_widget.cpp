@@ -5,13 +5,14 @@
 #include <QFileDialog>
 #include <QLabel>
 #include <QMatrix4x4>
+#include <QMouseEvent>
+#include <QOffscreenSurface>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
+#include <QWheelEvent>
 #include <Qt3DCore/QEntity>
-#include <Qt3DExtras/QOrbitCameraController>
-#include <Qt3DExtras/Qt3DWindow>
 #include <Qt3DRender/QCamera>
 #include <Qt3DRender/QCameraSelector>
 #include <Qt3DRender/QClearBuffers>
@@ -30,11 +31,14 @@
 #include <Qt3DRender/QViewport>
 #include <algorithm>
 #include <cmath>
-#include <memory>
+#include <utility>
 
+#include "views/3d/camera_controller.h"
 #include "views/3d/forward_effect.h"
+#include "views/3d/frame_surface.h"
 #include "views/3d/opengl_renderer.h"
-#include "views/3d/stretched_frame.h"
+#include "views/3d/scene_change.h"
+#include "views/3d/scene_render_thread.h"
 #include "views/3d/unlit_material.h"
 
 namespace leme::views {
@@ -43,19 +47,17 @@ namespace {
 
 // Qt 6.4 defaults to its RHI renderer, which wants Vulkan-style shaders with Qt's private uniform
 // block layouts; our annotation shaders are plain GLSL 3.2, so ask for the OpenGL renderer unless
-// the user chose one. Qt3DWindow reads this when it is constructed.
-Qt3DExtras::Qt3DWindow* makeWindow() {
+// the user chose one. The render aspect reads it when its thread starts.
+QSurfaceFormat sceneFormat() {
     if (!qEnvironmentVariableIsSet("QT3D_RENDERER")) qputenv("QT3D_RENDERER", "opengl");
-    auto* window = new Qt3DExtras::Qt3DWindow;
-    // Qt3DWindow asks for 4x multisampling. Mesa's software rasterizer (no GPU) pays for it on
-    // every pixel of every frame, and Qt 6.4 renders on the GUI thread: there the edges stay
-    // aliased so the GUI stays responsive. A GPU keeps the multisampling.
-    if (openGLIsSoftware()) {
-        QSurfaceFormat format = window->format();
-        format.setSamples(0);
-        window->setFormat(format);
-    }
-    return window;
+    QSurfaceFormat format = QSurfaceFormat::defaultFormat();
+    format.setVersion(4, 3);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    format.setStencilBufferSize(8);
+    // Qt 3D's context takes the default format, as a Qt3DWindow sets it.
+    QSurfaceFormat::setDefaultFormat(format);
+    return format;
 }
 
 Qt3DRender::QTechniqueFilter* makeForwardFilter(Qt3DRender::QFrameGraphNode* parent) {
@@ -64,47 +66,64 @@ Qt3DRender::QTechniqueFilter* makeForwardFilter(Qt3DRender::QFrameGraphNode* par
     return techniques;
 }
 
-Qt3DRender::QTexture2D* makeTargetTexture(Qt3DRender::QAbstractTexture::TextureFormat format) {
-    auto* texture = new Qt3DRender::QTexture2D;
+Qt3DRender::QTexture2D* makeTargetTexture(Qt3DRender::QAbstractTexture::TextureFormat format,
+                                          Qt3DCore::QNode* parent) {
+    auto* texture = new Qt3DRender::QTexture2D(parent);
     texture->setFormat(format);
     texture->setGenerateMipMaps(false);
-    // Nearest: each drawn pixel becomes a block of whole pixels, so a line keeps its exact
-    // colour (UnlitMaterial draws it the window's width times the scale).
     texture->setMinificationFilter(Qt3DRender::QAbstractTexture::Nearest);
     texture->setMagnificationFilter(Qt3DRender::QAbstractTexture::Nearest);
     texture->setSize(64, 64);
     return texture;
 }
 
+// The target's colour as a window would show it: translucent shapes blend their alpha into the
+// target's too, which a window ignores and an image must not keep (it would show the dock's
+// background through the Earth).
+QImage opaque(const QImage& frame) {
+    if (frame.format() != QImage::Format_ARGB32_Premultiplied &&
+        frame.format() != QImage::Format_ARGB32)
+        return frame.convertToFormat(QImage::Format_RGB32);
+    return QImage(frame.constBits(), frame.width(), frame.height(), frame.bytesPerLine(),
+                  QImage::Format_RGB32)
+        .copy();
+}
+
 }  // namespace
 
 Scene3DWidget::Scene3DWidget(QWidget* parent)
     : QWidget(parent),
-      window_(makeWindow()),
-      root_(new Qt3DCore::QEntity),
-      camera_(window_->camera()),
-      controller_(new Qt3DExtras::QOrbitCameraController(root_)),
-      clearBuffers_(nullptr),
-      capture_(nullptr),
+      offscreen_(std::make_unique<QOffscreenSurface>()),
+      engineRoot_(new Qt3DCore::QEntity),
+      root_(new Qt3DCore::QEntity(engineRoot_.data())),
+      camera_(new Qt3DRender::QCamera(engineRoot_.data())),
+      controller_(new CameraController(camera_, this)),
       translucentLayer_(new Qt3DRender::QLayer(root_)),
-      stretchedLayer_(new Qt3DRender::QLayer(root_)),
+      renderScale_(views::renderScale()),  // the driver's, not this view's getter
       toolBar_(new QToolBar(this)),
-      status_(new QLabel(this)) {
-    // Our own frame graph instead of QForwardRenderer's: the forward pass for the opaque scene,
-    // then the translucent layer sorted back to front (into the smaller target when drawn
-    // scaled, then stretched over the window), then the capture of the finished window.
-    auto* surface = new Qt3DRender::QRenderSurfaceSelector;
-    surface->setSurface(window_);
-    Qt3DRender::QFrameGraphNode* sceneParent = surface;
-    renderScale_ = renderScale();
-    scaled_ = renderScale_ < 1.0;
-    if (scaled_) {
-        auto* selector = new Qt3DRender::QRenderTargetSelector(surface);
-        buildScaledTarget(selector);
-        selector->setTarget(scaledTarget_);
-        sceneParent = selector;
-    }
-    auto* viewport = new Qt3DRender::QViewport(sceneParent);
+      status_(new QLabel(this)),
+      surface_(new FrameSurface(this)) {
+    offscreen_->setFormat(sceneFormat());
+    offscreen_->create();
+    // The frame graph: into the target (sized to the surface times the render scale), the
+    // forward pass for the opaque scene, then the translucent layer sorted back to front, then
+    // the capture of the finished target, which is what the surface shows.
+    surfaceSelector_ = new Qt3DRender::QRenderSurfaceSelector;
+    surfaceSelector_->setSurface(offscreen_.get());
+    auto* targetSelector = new Qt3DRender::QRenderTargetSelector(surfaceSelector_);
+    auto* target = new Qt3DRender::QRenderTarget(targetSelector);
+    targetColour_ = makeTargetTexture(Qt3DRender::QAbstractTexture::RGBA8_UNorm, target);
+    targetDepth_ = makeTargetTexture(Qt3DRender::QAbstractTexture::D24, target);
+    auto* colour = new Qt3DRender::QRenderTargetOutput(target);
+    colour->setAttachmentPoint(Qt3DRender::QRenderTargetOutput::Color0);
+    colour->setTexture(targetColour_);
+    auto* depth = new Qt3DRender::QRenderTargetOutput(target);
+    depth->setAttachmentPoint(Qt3DRender::QRenderTargetOutput::Depth);
+    depth->setTexture(targetDepth_);
+    target->addOutput(colour);
+    target->addOutput(depth);
+    targetSelector->setTarget(target);
+    auto* viewport = new Qt3DRender::QViewport(targetSelector);
     auto* cameraSelector = new Qt3DRender::QCameraSelector(viewport);
     cameraSelector->setCamera(camera_);
     auto* techniques = makeForwardFilter(cameraSelector);
@@ -113,7 +132,6 @@ Scene3DWidget::Scene3DWidget(QWidget* parent)
     clearBuffers_->setClearColor(clearColour_);
     auto* opaque = new Qt3DRender::QLayerFilter(clearBuffers_);
     opaque->addLayer(translucentLayer_);
-    opaque->addLayer(stretchedLayer_);
     opaque->setFilterMode(Qt3DRender::QLayerFilter::DiscardAnyMatchingLayers);
     auto* translucent = new Qt3DRender::QLayerFilter(techniques);
     translucent->addLayer(translucentLayer_);
@@ -121,28 +139,17 @@ Scene3DWidget::Scene3DWidget(QWidget* parent)
     auto* sort = new Qt3DRender::QSortPolicy(translucent);
     sort->setSortTypes(
         QList<Qt3DRender::QSortPolicy::SortType>{Qt3DRender::QSortPolicy::BackToFront});
-    if (scaled_) {
-        auto* windowViewport = new Qt3DRender::QViewport(surface);
-        auto* windowCamera = new Qt3DRender::QCameraSelector(windowViewport);
-        windowCamera->setCamera(camera_);
-        auto* stretched = new Qt3DRender::QLayerFilter(makeForwardFilter(windowCamera));
-        stretched->addLayer(stretchedLayer_);
-        new StretchedFrame(scaledColour_, stretchedLayer_, root_);
-        connect(window_, &QWindow::widthChanged, this, &Scene3DWidget::fitScaledTarget);
-        connect(window_, &QWindow::heightChanged, this, &Scene3DWidget::fitScaledTarget);
-        fitScaledTarget();
-    }
-    // Its own last branch, so it reads the finished window.
-    capture_ = new Qt3DRender::QRenderCapture(surface);
+    // Its own last branch, so it reads the finished target.
+    capture_ = new Qt3DRender::QRenderCapture(targetSelector);
     new Qt3DRender::QNoDraw(capture_);
-    window_->setActiveFrameGraph(surface);
-    // Render when something changed, not continuously: without a GPU, Mesa renders in software
-    // and a continuous 60 Hz redraw takes the CPU the simulation and the GUI thread need.
-    window_->renderSettings()->setRenderPolicy(Qt3DRender::QRenderSettings::OnDemand);
+    auto* settings = new Qt3DRender::QRenderSettings;
+    settings->setActiveFrameGraph(surfaceSelector_);
+    // A frame when something changed, not continuously: without a GPU, Mesa renders in
+    // software and a continuous redraw takes the CPU the simulation needs.
+    settings->setRenderPolicy(Qt3DRender::QRenderSettings::OnDemand);
+    engineRoot_->addComponent(settings);
 
-    window_->setRootEntity(root_);
     camera_->lens()->setPerspectiveProjection(kDefaultFieldOfView, 4.0f / 3.0f, 0.05f, 1000.0f);
-    controller_->setCamera(camera_);
     resetView();
 
     toolBar_->setIconSize(QSize(16, 16));
@@ -156,40 +163,158 @@ Scene3DWidget::Scene3DWidget(QWidget* parent)
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(0);
     layout->addWidget(toolBar_);
-    container_ = QWidget::createWindowContainer(window_, this);
-    container_->setMinimumSize(160, 120);
-    container_->setFocusPolicy(Qt::StrongFocus);
-    layout->addWidget(container_, 1);
+    surface_->setMinimumSize(160, 120);
+    surface_->setFocusPolicy(Qt::StrongFocus);
+    surface_->installEventFilter(this);
+    connect(surface_, &FrameSurface::resized, this, &Scene3DWidget::fitTarget);
+    retry_.setSingleShot(true);
+    retry_.setInterval(kRetryMs);
+    connect(&retry_, &QTimer::timeout, this, [this] {
+        runDeferred();
+        if (changedSincePending_ && !pending_) requestFrame();
+    });
+    layout->addWidget(surface_, 1);
     layout->addWidget(status_);
+    fitTarget();
 }
 
-Scene3DWidget::~Scene3DWidget() = default;
-
-void Scene3DWidget::buildScaledTarget(Qt3DRender::QFrameGraphNode* owner) {
-    scaledTarget_ = new Qt3DRender::QRenderTarget(owner);
-    scaledColour_ = makeTargetTexture(Qt3DRender::QAbstractTexture::RGBA8_UNorm);
-    scaledDepth_ = makeTargetTexture(Qt3DRender::QAbstractTexture::D24);
-    auto* colour = new Qt3DRender::QRenderTargetOutput;
-    colour->setAttachmentPoint(Qt3DRender::QRenderTargetOutput::Color0);
-    colour->setTexture(scaledColour_);
-    auto* depth = new Qt3DRender::QRenderTargetOutput;
-    depth->setAttachmentPoint(Qt3DRender::QRenderTargetOutput::Depth);
-    depth->setTexture(scaledDepth_);
-    scaledTarget_->addOutput(colour);
-    scaledTarget_->addOutput(depth);
+Scene3DWidget::~Scene3DWidget() {
+    // The scene and its engine end on the render thread (or with engineRoot_ if it never
+    // started).
+    if (!renderThread_) return;
+    {
+        const std::lock_guard scene(*sceneMutex_);
+        qDeleteAll(shownReplies_);
+        delete pending_;
+    }
+    if (renderThread_->guiCaughtUp()) {
+        renderThread_->stop();
+        return;
+    }
+    // Gone before the GUI thread ran what Qt 3D left it at the start: the thread, the scene and
+    // their surface end once it has.
+    SceneRenderThread* thread = renderThread_.get();
+    thread->setCaptureInFlight(false);
+    thread->whenGuiCaughtUp(
+        [thread = std::shared_ptr<SceneRenderThread>(std::move(renderThread_)),
+         surface = std::shared_ptr<QOffscreenSurface>(std::move(offscreen_))]() mutable {
+            thread->stop();
+            thread.reset();
+            surface.reset();
+        });
 }
 
-void Scene3DWidget::fitScaledTarget() {
-    const qreal ratio = window_->devicePixelRatio();
-    const QSize pixels(std::max(1, int(std::lround(window_->width() * ratio))),
-                       std::max(1, int(std::lround(window_->height() * ratio))));
-    const QSize drawn(std::max(1, int(std::lround(pixels.width() * renderScale_))),
-                      std::max(1, int(std::lround(pixels.height() * renderScale_))));
-    scaledColour_->setSize(drawn.width(), drawn.height());
-    scaledDepth_->setSize(drawn.width(), drawn.height());
+std::recursive_mutex& Scene3DWidget::sceneMutex() { return *sceneMutex_; }
+
+QWidget* Scene3DWidget::surfaceWidget() const { return surface_; }
+
+void Scene3DWidget::showEvent(QShowEvent* event) {
+    QWidget::showEvent(event);
+    startRendering();
+    requestFrame();
+}
+
+void Scene3DWidget::startRendering() {
+    if (renderThread_ || !openGLIsAvailable()) return;  // no OpenGL: the surface says so
+    renderThread_ = std::make_unique<SceneRenderThread>(std::move(engineRoot_), sceneMutex_);
+    renderThread_->start();
+}
+
+void Scene3DWidget::sceneChanged() {
+    changedSincePending_ = true;
+    if (renderThread_ && !pending_) requestFrame();
+}
+
+void Scene3DWidget::requestFrame() {
+    startRendering();
+    if (!renderThread_) return;
+    if (pending_) {
+        changedSincePending_ = true;  // one more when this one lands
+        return;
+    }
+    // Not a change of the scene, and never a wait: the render thread holds the scene only while
+    // it draws a frame; then this is tried again in a moment.
+    const std::unique_lock scene(*sceneMutex_, std::try_to_lock);
+    if (!scene.owns_lock()) {
+        changedSincePending_ = true;
+        retry_.start();
+        return;
+    }
+    qDeleteAll(shownReplies_);  // the capture node keeps a list of its replies
+    shownReplies_.clear();
+    changedSincePending_ = false;
+    pending_ = capture_->requestCapture();
+    ++pendingSerial_;
+    connect(pending_, &Qt3DRender::QRenderCaptureReply::completed, this, &Scene3DWidget::takeFrame,
+            Qt::QueuedConnection);
+    renderThread_->setCaptureInFlight(true);
+}
+
+void Scene3DWidget::takeFrame() {
+    if (pending_ == nullptr) return;
+    renderThread_->setCaptureInFlight(false);
+    surface_->setFrame(opaque(pending_->image()));  // written before completed() was sent
+    shownReplies_.push_back(pending_);              // deleted with the scene held, later
+    pending_ = nullptr;
+    shownSerial_ = pendingSerial_;
+    Q_EMIT frameShown();
+    if (changedSincePending_) requestFrame();
+}
+
+void Scene3DWidget::changeWhenFree(std::function<void()> change) {
+    deferred_.push_back(std::move(change));
+    runDeferred();
+}
+
+void Scene3DWidget::runDeferred() {
+    if (deferred_.empty()) return;
+    const SceneChange change(*this, std::try_to_lock);
+    if (!change.owns()) {
+        retry_.start();
+        return;
+    }
+    const auto changes = std::exchange(deferred_, {});
+    for (const auto& run : changes) run();
+}
+
+QImage Scene3DWidget::lastFrame() const { return surface_->frame(); }
+
+void Scene3DWidget::fitTarget() {
+    // The size when the scene is free, not the size of the moment: a resize never waits.
+    changeWhenFree([this] {
+        const QSize pixels = surface_->pixelSize();
+        const QSize drawn(
+            std::max(1, static_cast<int>(std::lround(pixels.width() * renderScale_))),
+            std::max(1, static_cast<int>(std::lround(pixels.height() * renderScale_))));
+        targetColour_->setSize(drawn.width(), drawn.height());
+        targetDepth_->setSize(drawn.width(), drawn.height());
+        surfaceSelector_->setExternalRenderTargetSize(drawn);
+        camera_->setAspectRatio(static_cast<float>(pixels.width()) /
+                                static_cast<float>(std::max(1, pixels.height())));
+    });
+}
+
+bool Scene3DWidget::eventFilter(QObject* watched, QEvent* event) {
+    if (watched != surface_) return QWidget::eventFilter(watched, event);
+    const QEvent::Type type = event->type();
+    const bool mouse = type == QEvent::MouseButtonPress || type == QEvent::MouseMove ||
+                       type == QEvent::MouseButtonRelease || type == QEvent::Wheel;
+    if (!mouse || !controller_->enabled()) return false;
+    const SceneChange change(*this);  // the camera's nodes
+    switch (type) {
+        case QEvent::MouseButtonPress:
+            return controller_->mousePress(*static_cast<QMouseEvent*>(event));
+        case QEvent::MouseMove:
+            return controller_->mouseMove(*static_cast<QMouseEvent*>(event), surface_->height());
+        case QEvent::MouseButtonRelease:
+            return controller_->mouseRelease(*static_cast<QMouseEvent*>(event));
+        default:
+            return controller_->wheel(*static_cast<QWheelEvent*>(event));
+    }
 }
 
 void Scene3DWidget::resetView() {
+    const SceneChange change(*this);
     setFieldOfView(kDefaultFieldOfView);
     camera_->setUpVector(homeUp_);
     camera_->setPosition(homePosition_);
@@ -205,18 +330,21 @@ void Scene3DWidget::setHomeView(const QVector3D& position, const QVector3D& view
 }
 
 void Scene3DWidget::setClearColour(const QColor& colour) {
+    const SceneChange change(*this);
     clearColour_ = colour;
     clearBuffers_->setClearColor(colour);
 }
 
 void Scene3DWidget::setCameraSpeeds(float linear, float look) {
-    controller_->setLinearSpeed(linear);
-    controller_->setLookSpeed(look);
+    controller_->setSpeeds(linear, look);
 }
 
 void Scene3DWidget::setCameraControlEnabled(bool enabled) { controller_->setEnabled(enabled); }
 
-void Scene3DWidget::setFieldOfView(float degrees) { camera_->lens()->setFieldOfView(degrees); }
+void Scene3DWidget::setFieldOfView(float degrees) {
+    const SceneChange change(*this);
+    camera_->lens()->setFieldOfView(degrees);
+}
 
 void Scene3DWidget::chooseScreenshotFile() {
     const QString path = QFileDialog::getSaveFileName(this, tr("Save the view"), QString(),
@@ -230,8 +358,8 @@ void Scene3DWidget::chooseScreenshotFile() {
 void Scene3DWidget::rayThrough(const QPointF& windowPoint, QVector3D& origin,
                                QVector3D& direction) const {
     const QMatrix4x4 inverse = (camera_->projectionMatrix() * camera_->viewMatrix()).inverted();
-    const auto w = static_cast<float>(std::max(1, window_->width()));
-    const auto h = static_cast<float>(std::max(1, window_->height()));
+    const auto w = static_cast<float>(std::max(1, surface_->width()));
+    const auto h = static_cast<float>(std::max(1, surface_->height()));
     const float x = 2.0f * static_cast<float>(windowPoint.x()) / w - 1.0f;
     const float y = 1.0f - 2.0f * static_cast<float>(windowPoint.y()) / h;
     const QVector3D nearPoint = inverse.map(QVector3D(x, y, -1.0f));
@@ -241,6 +369,7 @@ void Scene3DWidget::rayThrough(const QPointF& windowPoint, QVector3D& origin,
 }
 
 void Scene3DWidget::sortTranslucentEntities() {
+    const SceneChange change(*this);
     const auto entities = root_->findChildren<Qt3DCore::QEntity*>();
     for (Qt3DCore::QEntity* entity : entities) {
         const auto materials = entity->componentsOfType<UnlitMaterial>();
@@ -250,20 +379,24 @@ void Scene3DWidget::sortTranslucentEntities() {
     }
 }
 
-Qt3DRender::QRenderCaptureReply* Scene3DWidget::requestCapture() {
-    return capture_->requestCapture();
-}
-
 QImage Scene3DWidget::captureFrame(int timeoutMilliseconds) {
-    std::unique_ptr<Qt3DRender::QRenderCaptureReply> reply(requestCapture());
-    if (!reply) return {};
-    if (!reply->isComplete()) {
+    if (!openGLIsAvailable()) return {};
+    // A frame asked for now: one already being drawn may predate the latest change, so then
+    // the one after it.
+    const quint64 wanted = pendingSerial_ + 1;
+    requestFrame();
+    if (shownSerial_ < wanted) {
         QEventLoop loop;
+        const auto connection = connect(this, &Scene3DWidget::frameShown, &loop, [&] {
+            if (shownSerial_ >= wanted) loop.quit();
+        });
         QTimer::singleShot(timeoutMilliseconds, &loop, &QEventLoop::quit);
-        connect(reply.get(), &Qt3DRender::QRenderCaptureReply::completed, &loop, &QEventLoop::quit);
         loop.exec();
+        disconnect(connection);
     }
-    return reply->isComplete() ? reply->image() : QImage();
+    if (shownSerial_ < wanted || surface_->frame().isNull()) return {};
+    return surface_->frame().scaled(surface_->pixelSize(), Qt::IgnoreAspectRatio,
+                                    Qt::FastTransformation);
 }
 
 bool Scene3DWidget::saveScreenshot(const QString& path, int timeoutMilliseconds) {
@@ -275,6 +408,20 @@ QPointF Scene3DWidget::projectToFrame(const QVector3D& world, const QSize& frame
     const QMatrix4x4 viewProjection = camera_->projectionMatrix() * camera_->viewMatrix();
     const QVector3D ndc = viewProjection.map(world);  // divides by w
     return {(ndc.x() + 1.0) * 0.5 * frameSize.width(), (1.0 - ndc.y()) * 0.5 * frameSize.height()};
+}
+
+SceneChange::SceneChange(Scene3DWidget& view) : view_(view), lock_(view.sceneMutex()) {
+    ++view_.changeDepth_;
+}
+
+SceneChange::SceneChange(Scene3DWidget& view, std::try_to_lock_t)
+    : view_(view), lock_(view.sceneMutex(), std::try_to_lock) {
+    if (owns()) ++view_.changeDepth_;
+}
+
+SceneChange::~SceneChange() {
+    if (!owns()) return;
+    if (--view_.changeDepth_ == 0) view_.sceneChanged();
 }
 
 }  // namespace leme::views

@@ -7,12 +7,15 @@
 #include "app/gui/simulation_worker.h"
 #include "kernel/simulator.h"
 #include "views/3d/orbit_view.h"
+#include "views/3d/scene_change.h"
 
 namespace leme::gui::views3d {
 
 namespace {
 
-struct LayerCopy {
+}  // namespace
+
+struct AlbedoLayerSource::LayerCopy {
     int rows = 0;
     int columns = 0;
     QList<float> reflectivity;
@@ -20,9 +23,11 @@ struct LayerCopy {
     QList<quint16> visibility;
 };
 
+namespace {
+
 // On the simulation thread: the albedo grid as its model's last entry point left it, by the
 // kernel's inspection interface (no model class is named here).
-Result copyLayer(Simulator& simulator, LayerCopy& copy) {
+Result copyLayer(Simulator& simulator, AlbedoLayerSource::LayerCopy& copy) {
     InspectionTable table;
     if (!simulator.inspect("albedo-grid", table)) {
         return Result::failure("no model of the scenario shows an albedo grid");
@@ -77,12 +82,25 @@ void AlbedoLayerSource::refresh() {
                          self->pending_ = false;
                          self->problem_ = QString::fromStdString(result.message);
                          if (!result.ok) return;
-                         views::AlbedoLayerEntity* layer = self->orbit_->albedoLayer();
-                         layer->setGrid(copy->rows, copy->columns, copy->reflectivity);
-                         layer->setCellState(copy->sunCosines, copy->visibility);
-                         ++self->refreshes_;
-                         Q_EMIT self->refreshed();
+                         self->unapplied_ = copy;
+                         self->apply();
                      });
+}
+
+void AlbedoLayerSource::apply() {
+    if (!unapplied_ || !orbit_) return;
+    // The view may be drawing a frame: then the copy waits a moment rather than the GUI.
+    const views::SceneChange change(*orbit_, std::try_to_lock);
+    if (!change.owns()) {
+        QTimer::singleShot(kRetryMs, this, &AlbedoLayerSource::apply);
+        return;
+    }
+    views::AlbedoLayerEntity* layer = orbit_->albedoLayer();
+    layer->setGrid(unapplied_->rows, unapplied_->columns, unapplied_->reflectivity);
+    layer->setCellState(unapplied_->sunCosines, unapplied_->visibility);
+    unapplied_.reset();
+    ++refreshes_;
+    Q_EMIT refreshed();
 }
 
 }  // namespace leme::gui::views3d

@@ -8,6 +8,7 @@
 
 #include <QObject>
 #include <QTimer>
+#include <memory>
 
 namespace leme::views {
 class OrbitView;
@@ -23,6 +24,8 @@ class AlbedoLayerSource : public QObject {
     Q_OBJECT
   public:
     static constexpr int kIntervalMs = 1000;
+    static constexpr int kRetryMs = 5;  // while the view draws a frame
+    struct LayerCopy;
 
     AlbedoLayerSource(SimulationWorker* worker, views::OrbitView* orbit, QObject* parent = nullptr);
 
@@ -35,10 +38,13 @@ class AlbedoLayerSource : public QObject {
     void refreshed();
 
   private:
+    void apply();
+
     SimulationWorker* worker_;
     views::OrbitView* orbit_;
     QTimer timer_;
     bool pending_ = false;
+    std::shared_ptr<LayerCopy> unapplied_;  // copied, waiting for the view
     int refreshes_ = 0;
     QString problem_;
 };

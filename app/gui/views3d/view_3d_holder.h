@@ -1,15 +1,10 @@
 #pragma once
-// Holds a Qt 3D view in a dock and keeps its latest rendered frame (one capture a second while
-// shown) painted underneath: the native GL window covers it on screen, but QWidget::grab() (the
-// --screenshot mode) cannot see native windows and shows the frame instead of a blank dock.
+// Holds a 3D view in a dock and answers for its frames: the screenshot mode and the first-screen
+// test ask it for a fresh frame and wait for it (the view draws on its own thread, and
+// QWidget::grab() shows whatever frame is on the screen).
 
 #include <QImage>
 #include <QWidget>
-
-class QTimer;
-namespace Qt3DRender {
-class QRenderCaptureReply;
-}
 
 namespace leme::views {
 class Scene3DWidget;
@@ -20,25 +15,17 @@ namespace leme::gui::views3d {
 class View3DHolder : public QWidget {
     Q_OBJECT
   public:
-    static constexpr int kCaptureMs = 1000;
-    View3DHolder(views::Scene3DWidget* view, QWidget* parent = nullptr);
-    const QImage& lastFrame() const { return lastFrame_; }
-    // Asks for a frame now (a screenshot wants the latest); frameCaptured() when it came.
+    explicit View3DHolder(views::Scene3DWidget* view, QWidget* parent = nullptr);
+    // The frame on the screen, as drawn; null before the first.
+    QImage lastFrame() const;
+    // Asks for a frame of the scene as it is now; frameCaptured() when it is on the screen.
     void captureNow();
 
   Q_SIGNALS:
     void frameCaptured();
 
-  protected:
-    void paintEvent(QPaintEvent* event) override;
-
   private:
-    void capture();
-
     views::Scene3DWidget* view_;
-    QTimer* timer_;
-    Qt3DRender::QRenderCaptureReply* pending_ = nullptr;
-    QImage lastFrame_;
 };
 
 }  // namespace leme::gui::views3d

@@ -3,7 +3,6 @@
 #include <QDockWidget>
 #include <QLabel>
 #include <QMainWindow>
-#include <QOpenGLContext>
 #include <QRegularExpression>
 #include <array>
 
@@ -14,6 +13,7 @@
 #include "app/gui/views3d/view_inputs_panel.h"
 #include "app/gui/views3d/views_3d_feeder.h"
 #include "views/3d/attitude_view.h"
+#include "views/3d/opengl_renderer.h"
 #include "views/3d/orbit_view.h"
 #include "views/model_tree_model.h"
 #include "views/model_tree_panel.h"
@@ -22,8 +22,7 @@ namespace leme::gui::views3d {
 
 Views3DFeature::Views3DFeature(const WorkbenchContext& context) : WorkbenchFeature(context) {
     // Qt 3D needs OpenGL (the offscreen platform has none): without it the docks say so.
-    QOpenGLContext probe;
-    const bool hasGl = probe.create();
+    const bool hasGl = views::openGLIsAvailable();
     attitude_ = hasGl ? new views::AttitudeView(window()) : nullptr;
     orbit_ = hasGl ? new views::OrbitView(window()) : nullptr;
     feeder_ = new Views3DFeeder(attitude_, orbit_, this);

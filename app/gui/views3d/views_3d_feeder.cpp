@@ -8,6 +8,7 @@
 #include "models/environment/sidereal_time.h"
 #include "views/3d/attitude_view.h"
 #include "views/3d/orbit_view.h"
+#include "views/3d/scene_change.h"
 
 namespace leme::gui::views3d {
 
@@ -64,9 +65,9 @@ double Views3DFeeder::scalar(const views::SimulationFrame& frame, const Index& f
 }
 
 void Views3DFeeder::showFrame(const views::SimulationFrame& frame) {
-    // Qt 3D syncs its scene on the GUI thread and Mesa renders in software: feeding the views
-    // ten times a second keeps an AFAP run's GUI responsive. The newest frame in between is
-    // kept and fed when the interval ends, so the views always end on the last frame.
+    // Ten frames a second are enough to follow a run, and the views' render threads share the
+    // CPU with the simulation (Mesa renders in software without a GPU). The newest frame in
+    // between is kept and fed when the interval ends, so the views always end on the last one.
     if (fed_.isValid() && fed_.elapsed() < kFeedIntervalMs) {
         latest_ = frame;
         ++serial_;
@@ -84,7 +85,6 @@ void Views3DFeeder::refresh() {
     if (!layout_ || !layout_->holds(latest_)) return;
     attitudeSerial_ = orbitSerial_ = serial_ - 1;  // both are given the newest frame again
     feed(latest_);
-    feed(latest_);  // held: the other view at once too
 }
 
 void Views3DFeeder::feed(const views::SimulationFrame& frame) {
@@ -96,33 +96,27 @@ void Views3DFeeder::feed(const views::SimulationFrame& frame) {
     }
     if (!attitude_ || !orbit_ || !layout_ || !layout_->holds(frame)) return;
     growTrail(frame);
-    // A closed view is not fed: any change makes Qt 3D prepare a frame on the GUI thread.
+    // A closed view is not fed: it has no frame to draw.
     const bool attitudeShown = attitude_->isVisible();
     const bool orbitShown = orbit_->isVisible();
     if (!orbitShown) trailSinceFed_ = kMaxTrailPoints;  // the whole trail when it is shown again
-    // Qt 3D renders every changed view in the same GUI event: a view that lacks the newest frame
-    // is fed, and with both behind they take turns, so one event draws one view.
-    const bool attitudeBehind = attitudeShown && attitudeSerial_ != serial_;
-    const bool orbitBehind = orbitShown && orbitSerial_ != serial_;
-    bool attitudeNow = attitudeBehind;
-    bool orbitNow = orbitBehind;
-    if (attitudeBehind && orbitBehind) {
-        attitudeNow = !orbitTurn_;
-        orbitNow = orbitTurn_;
-        orbitTurn_ = !orbitTurn_;
-    }
-    if (attitudeNow) {
-        feedAttitude(frame);
-        attitudeSerial_ = serial_;
-    }
-    if (orbitNow) {
-        feedOrbit(frame);
-        orbitSerial_ = serial_;
-    }
-    // The other view gets this frame at the next turn, so both end on the last one; then the
-    // feeding stops until a new frame comes.
-    if (attitudeBehind != attitudeNow || orbitBehind != orbitNow)
-        trailing_.start(static_cast<int>(kFeedIntervalMs));
+    // Each view draws on its own thread; one busy with a frame is fed at the retry rather than
+    // waited for, so the GUI thread never waits for Mesa.
+    bool behind = false;
+    const auto feedIfFree = [&](views::Scene3DWidget& view, std::uint64_t& viewSerial,
+                                auto feedView) {
+        if (viewSerial == serial_) return;
+        const views::SceneChange change(view, std::try_to_lock);
+        if (!change.owns()) {
+            behind = true;
+            return;
+        }
+        (this->*feedView)(frame);
+        viewSerial = serial_;
+    };
+    if (attitudeShown) feedIfFree(*attitude_, attitudeSerial_, &Views3DFeeder::feedAttitude);
+    if (orbitShown) feedIfFree(*orbit_, orbitSerial_, &Views3DFeeder::feedOrbit);
+    if (behind) trailing_.start(kRetryMs);
 }
 
 void Views3DFeeder::feedAttitude(const views::SimulationFrame& frame) {

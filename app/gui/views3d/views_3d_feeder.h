@@ -45,7 +45,7 @@ class Views3DFeeder : public QObject {
     void showFrame(const views::SimulationFrame& frame);
 
     int trailSize() const { return static_cast<int>(trail_.size()); }
-    // A view still lacks the newest frame (it is given it at the next turn).
+    // A view still lacks the newest frame (it was drawing; it is given it at the retry).
     bool feeding() const { return trailing_.isActive(); }
 
     // Feeds the newest frame again (a view was opened while the run is held).
@@ -80,13 +80,13 @@ class Views3DFeeder : public QObject {
     void growTrail(const views::SimulationFrame& frame);
     void feedOrbit(const views::SimulationFrame& frame);
     void feedLatest();
-    bool orbitTurn_ = false;
     // Which frame each view was last given: frames are counted as they come.
     std::uint64_t serial_ = 0, attitudeSerial_ = 0, orbitSerial_ = 0;
     QElapsedTimer fed_;
     QTimer trailing_;
     views::SimulationFrame latest_;
-    static constexpr qint64 kFeedIntervalMs = 100;  // both open: each view every other feed
+    static constexpr qint64 kFeedIntervalMs = 100;
+    static constexpr int kRetryMs = 5;  // a view that was drawing a frame
 };
 
 }  // namespace leme::gui::views3d
