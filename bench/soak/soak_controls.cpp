@@ -29,7 +29,7 @@ void Soak::toggleDock() {
         if (name.startsWith(QLatin1String("BindingDock"))) continue;  // unbinding is bindWidget's
         if (!options_.with3d &&
             (name == QLatin1String("AttitudeDock") || name == QLatin1String("OrbitDock")))
-            continue;  // Qt 3D renders in software on the GUI thread: --with-3d
+            continue;  // showing a 3D dock loads its scene and costs CPU: --with-3d
         docks.push_back(dock);
     }
     if (docks.empty()) return count("dock", "none");
