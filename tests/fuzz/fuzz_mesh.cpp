@@ -1,9 +1,10 @@
 // Body meshes (views/3d/mesh_loader.cpp): any bytes give triangles or a message; nothing crashes.
 // Each input is read as the format it looks like, as a user's file would be named for the
-// attitude view's dialog (.glb, .gltf, .stl, .obj); Assimp tries its other readers when that one
-// refuses the bytes, as it does for a file opened from disk. Assimp is the system's, not
-// instrumented: libFuzzer sees the coverage of Leme's code only, and AddressSanitizer catches a
-// bad access inside Assimp only where it goes through memcpy, malloc or free.
+// attitude view's dialog (.glb, .gltf, .stl, .obj), by that format's Assimp readers only, as a
+// file so named is read from disk (an OBJ without a face line is refused before Assimp). Assimp
+// is the system's, not instrumented: libFuzzer sees the coverage of Leme's code only, and
+// AddressSanitizer catches a bad access inside Assimp only where it goes through memcpy, malloc
+// or free.
 #include <cstdlib>
 #include <cstring>
 

@@ -1,5 +1,6 @@
 #include "views/3d/mesh_loader.h"
 
+#include <assimp/BaseImporter.h>
 #include <assimp/DefaultIOSystem.h>
 #include <assimp/MemoryIOWrapper.h>
 #include <assimp/postprocess.h>
@@ -13,6 +14,7 @@
 #include <assimp/Importer.hpp>
 #include <cstdint>
 #include <optional>
+#include <set>
 #include <string>
 
 namespace leme::views {
@@ -85,6 +87,63 @@ QString glbTooLong(const QByteArray& head, qint64 fileSize) {
         .arg(fileSize);
 }
 
+// The formats the attitude view's dialog lists. A file named as one of them is read by that
+// format's readers only: when they refused the bytes, Assimp went on to ask every other reader
+// whether it knew them, and a broken .gltf with a "v " in its first 200 bytes was then read as
+// an OBJ (and paid that reader's 32 MB of buffers, below). Any other name keeps Assimp's own
+// detection, so whatever else Assimp reads still opens through "All files".
+bool listedFormat(const std::string& extension) {
+    return extension == "gltf" || extension == "glb" || extension == "obj" || extension == "stl";
+}
+
+// Leaves `importer` only the readers that claim `extension` (lower case); the removed ones are
+// no longer the importer's to delete.
+void keepReadersOf(Assimp::Importer& importer, const std::string& extension) {
+    for (std::size_t i = importer.GetImporterCount(); i-- > 0;) {
+        Assimp::BaseImporter* reader = importer.GetImporter(i);
+        std::set<std::string> extensions;
+        reader->GetExtensionList(extensions);
+        if (extensions.count(extension) != 0) continue;
+        if (importer.UnregisterLoader(reader) == aiReturn_SUCCESS) delete reader;
+    }
+}
+
+// An OBJ holds triangles in its face statements only: a line whose first word is `f`. Assimp
+// 5.2's OBJ reader allocates and fills two 16 MB buffers for any file, however small, before it
+// reads a line (13 ms a file under AddressSanitizer, 1.3 ms without), so a file named .obj with
+// no face line at all (text of another kind, a binary file) is refused before Assimp, with the
+// message Assimp's empty scene would have given. Lenient on purpose: any `f` that starts a line
+// after blanks counts, also where Assimp's line continuations would join it to the line before.
+class ObjFaceScan {
+  public:
+    // Feeds the next bytes of the file; true once a face line has been seen.
+    bool feed(const char* data, std::size_t size) {
+        for (std::size_t i = 0; i < size && !found_; ++i) {
+            const char c = data[i];
+            if (c == '\n' || c == '\r' || c == '\f' || c == '\0')
+                lineStart_ = true;
+            else if (c == 'f' && lineStart_)
+                found_ = true;
+            else if (c != ' ' && c != '\t')
+                lineStart_ = false;
+        }
+        return found_;
+    }
+    bool found() const { return found_; }
+
+  private:
+    bool lineStart_ = true;
+    bool found_ = false;
+};
+
+MeshData noTriangles(const QString& name) {
+    MeshData data;
+    data.error = QCoreApplication::translate("MeshLoader",
+                                             "Cannot read the mesh %1: it holds no triangles")
+                     .arg(name);
+    return data;
+}
+
 MeshData triangles(const Assimp::Importer& importer, const aiScene* scene, const QString& name,
                    float scale, const QVector3D& offset) {
     MeshData data;
@@ -111,10 +170,7 @@ MeshData triangles(const Assimp::Importer& importer, const aiScene* scene, const
             }
         }
     }
-    if (data.positions.isEmpty())
-        data.error = QCoreApplication::translate("MeshLoader",
-                                                 "Cannot read the mesh %1: it holds no triangles")
-                         .arg(name);
+    if (data.positions.isEmpty()) return noTriangles(name);
     return data;
 }
 
@@ -129,13 +185,30 @@ MeshData MeshLoader::load(const QString& path, float scale, const QVector3D& off
                 .arg(name);
         return data;
     }
+    const std::string extension = QFileInfo(path).suffix().toLower().toStdString();
     QFile file(path);
     QString tooLong;
-    if (file.open(QIODevice::ReadOnly)) tooLong = glbTooLong(file.read(20), file.size());
+    bool faceless = false;
+    if (file.open(QIODevice::ReadOnly)) {
+        tooLong = glbTooLong(file.read(20), file.size());
+        if (extension == "obj") {
+            file.seek(0);
+            ObjFaceScan scan;
+            while (!scan.found()) {
+                const QByteArray chunk = file.read(1 << 20);
+                if (chunk.isEmpty()) break;
+                scan.feed(chunk.constData(), static_cast<std::size_t>(chunk.size()));
+            }
+            // A read error is left to Assimp, which says what it is.
+            faceless = !scan.found() && file.error() == QFileDevice::NoError;
+        }
+    }
     file.close();
     if (!tooLong.isEmpty()) return refused(name, tooLong);
+    if (faceless) return noTriangles(name);
     Assimp::Importer importer;
     importer.SetIOHandler(new MeshFiles);  // the importer owns it
+    if (listedFormat(extension)) keepReadersOf(importer, extension);
     const aiScene* scene =
         importer.ReadFile(QFileInfo(path).absoluteFilePath().toStdString(), kPostProcessing);
     return triangles(importer, scene, name, scale, offset);
@@ -147,9 +220,14 @@ MeshData MeshLoader::loadFromMemory(const QByteArray& bytes, const QString& form
     // with its magic prefix, so an OBJ's fallback materials file was the OBJ again.
     if (const QString tooLong = glbTooLong(bytes.left(20), bytes.size()); !tooLong.isEmpty())
         return refused(name, tooLong);
-    const std::string file = "mesh." + format.toStdString();
+    const std::string extension = format.toLower().toStdString();
+    if (extension == "obj" &&
+        !ObjFaceScan().feed(bytes.constData(), static_cast<std::size_t>(bytes.size())))
+        return noTriangles(name);
+    const std::string file = "mesh." + extension;
     Assimp::Importer importer;
     importer.SetIOHandler(new MeshFiles(file, bytes));
+    if (listedFormat(extension)) keepReadersOf(importer, extension);
     const aiScene* scene = importer.ReadFile(file, kPostProcessing);
     return triangles(importer, scene, name, scale, offset);
 }
