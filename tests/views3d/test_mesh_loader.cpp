@@ -1,6 +1,7 @@
 // The body mesh loader (issue 8): Assimp reads the small glTF and OBJ shipped in resources/meshes
 // and an STL, with their node transforms, scale and offset, from a file or from memory, and
-// refuses a broken or missing file with a message that names it.
+// refuses a broken or missing file with a message that names it; a file named as one of the
+// formats the view lists is read as that format only, and an OBJ without faces is refused early.
 
 #include <QFile>
 #include <QTemporaryDir>
@@ -115,6 +116,66 @@ class MeshLoaderTest : public QObject {
         const MeshData mesh = MeshLoader::load(obj.fileName());
         QVERIFY2(mesh.ok(), qPrintable(mesh.error));
         QCOMPARE(mesh.positions.size(), 3);
+    }
+
+    void readsAListedFormatWithItsOwnReadersOnly() {
+        // Broken JSON that is also an OBJ: Assimp asked its other readers once the glTF readers
+        // refused it, and this ".gltf" showed as the triangle its OBJ lines make. A file named
+        // .gltf, .glb, .obj or .stl is now that format or refused; the same bytes as .obj read.
+        const QByteArray objLike("{ \"asset\": not JSON\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+        const MeshData asGltf =
+            MeshLoader::loadFromMemory(objLike, QStringLiteral("gltf"), QStringLiteral("body"));
+        QVERIFY(!asGltf.ok());
+        QVERIFY2(asGltf.error.contains(QStringLiteral("body")), qPrintable(asGltf.error));
+        const MeshData asObj =
+            MeshLoader::loadFromMemory(objLike, QStringLiteral("obj"), QStringLiteral("body"));
+        QVERIFY2(asObj.ok(), qPrintable(asObj.error));
+        QCOMPARE(asObj.positions.size(), 3);
+
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        QFile file(dir.filePath(QStringLiteral("not-a-gltf.GLTF")));
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(objLike);
+        file.close();
+        const MeshData fromDisk = MeshLoader::load(file.fileName());
+        QVERIFY(!fromDisk.ok());
+        QVERIFY2(fromDisk.error.contains(QStringLiteral("not-a-gltf.GLTF")),
+                 qPrintable(fromDisk.error));
+    }
+
+    void refusesAnObjWithoutAFaceLine() {
+        // Vertices and a line but no face: no triangles, said before Assimp reads the file.
+        const QByteArray faceless("v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\n# f 1 2 3 is a comment\n");
+        const MeshData mesh =
+            MeshLoader::loadFromMemory(faceless, QStringLiteral("obj"), QStringLiteral("wire"));
+        QVERIFY(!mesh.ok());
+        QVERIFY2(mesh.error.contains(QStringLiteral("wire")) &&
+                     mesh.error.contains(QStringLiteral("no triangles")),
+                 qPrintable(mesh.error));
+
+        // From disk the file is scanned in 1 MB pieces: a face line after the first piece (and
+        // after a CR LF) still counts, and a file without one is refused the same way.
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        QByteArray big;
+        while (big.size() < 1536 * 1024) big += "# a long header comment, f not first\r\n";
+        QFile withFace(dir.filePath(QStringLiteral("late-face.obj")));
+        QVERIFY(withFace.open(QIODevice::WriteOnly));
+        withFace.write(big + "v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 3\r\n");
+        withFace.close();
+        const MeshData late = MeshLoader::load(withFace.fileName());
+        QVERIFY2(late.ok(), qPrintable(late.error));
+        QCOMPARE(late.positions.size(), 3);
+        QFile withoutFace(dir.filePath(QStringLiteral("no-face.obj")));
+        QVERIFY(withoutFace.open(QIODevice::WriteOnly));
+        withoutFace.write(big + faceless);
+        withoutFace.close();
+        const MeshData none = MeshLoader::load(withoutFace.fileName());
+        QVERIFY(!none.ok());
+        QVERIFY2(none.error.contains(QStringLiteral("no-face.obj")) &&
+                     none.error.contains(QStringLiteral("no triangles")),
+                 qPrintable(none.error));
     }
 
     void readsFromMemory() {

@@ -138,9 +138,9 @@ class ObjFaceScan {
 
 MeshData noTriangles(const QString& name) {
     MeshData data;
-    data.error = QCoreApplication::translate("MeshLoader",
-                                             "Cannot read the mesh %1: it holds no triangles")
-                     .arg(name);
+    data.error =
+        QCoreApplication::translate("MeshLoader", "Cannot read the mesh %1: it holds no triangles")
+            .arg(name);
     return data;
 }
 
