@@ -2,7 +2,10 @@
 // Reads a spacecraft mesh with Assimp (glTF, OBJ, STL and whatever else it knows) into one flat
 // triangle list in the body frame: every node's transform applied, then `scale` and `offset`
 // (so a CAD model in millimetres or with its origin elsewhere sits on the body centre). Pure
-// CPU work without Qt 3D, so it can run off the GUI thread.
+// CPU work without Qt 3D, so it can run off the GUI thread. A file named .gltf, .glb, .obj or
+// .stl (the formats the attitude view lists) is read by that format's readers only, never as
+// another format Assimp's detection would guess; an OBJ without a face line is refused before
+// Assimp. Any other name is left to Assimp's detection.
 
 #include <QByteArray>
 #include <QList>
