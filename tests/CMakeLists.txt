@@ -1,6 +1,19 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Test timeouts in sanitizer builds (issue 21). The TIMEOUT properties below are set for the
+# ordinary build; under ASan+UBSan in Debug (the asan-ubsan preset) or TSan Leme runs several
+# times slower, so in a build whose flags carry -fsanitize= every test's TIMEOUT is multiplied by
+# LEME_TEST_TIMEOUT_FACTOR at the end of this file (the one place it is done). The ordinary build
+# keeps factor 1. Tests GoogleTest discovers carry no TIMEOUT (CTest then sets none).
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  set(leme_timeout_factor_default 5)
+else()
+  set(leme_timeout_factor_default 1)
+endif()
+set(LEME_TEST_TIMEOUT_FACTOR ${leme_timeout_factor_default} CACHE STRING
+    "Factor on every test's TIMEOUT (5 by default in a -fsanitize= build, else 1)")
+
 # leme_test(NAME LABEL sources...): one GoogleTest binary, its tests registered with CTest.
 function(leme_test name label)
   add_executable(${name} ${ARGN})
@@ -55,3 +68,16 @@ if(TARGET leme_hdf5)
   include(batch.cmake)  # leme-batch over MPI and HDF5 output (docs/batch.md)
 endif()
 include(docs/docs.cmake)  # the examples of README.md and docs/*.md, run as written
+
+# Scale the timeouts (see LEME_TEST_TIMEOUT_FACTOR above): every test added in this directory,
+# including those of the files it includes.
+if(NOT LEME_TEST_TIMEOUT_FACTOR EQUAL 1)
+  get_property(leme_all_tests DIRECTORY PROPERTY TESTS)
+  foreach(leme_t IN LISTS leme_all_tests)
+    get_test_property(${leme_t} TIMEOUT leme_timeout)
+    if(leme_timeout)
+      math(EXPR leme_timeout "${leme_timeout} * ${LEME_TEST_TIMEOUT_FACTOR}")
+      set_tests_properties(${leme_t} PROPERTIES TIMEOUT ${leme_timeout})
+    endif()
+  endforeach()
+endif()
