@@ -8,6 +8,7 @@
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QMouseEvent>
+#include <QOpenGLContext>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -27,6 +28,7 @@
 #include "app/gui/simulation_worker.h"
 #include "kernel/field.h"
 #include "kernel/simulator.h"
+#include "tests/gl_driver_pin.h"
 
 namespace leme::gui::testing {
 
@@ -101,6 +103,16 @@ inline void useTemporarySettings(QTemporaryDir& dir) {
     QCoreApplication::setApplicationName(QStringLiteral("leme-tests"));
     QSettings::setDefaultFormat(QSettings::IniFormat);
     QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, dir.path());
+}
+
+// For a test whose 3D docks render with Mesa (xcb): in a sanitizer build, load the GL driver now
+// with a throwaway context and keep it loaded to the end, so that LeakSanitizer's report at exit
+// names its libraries (tests/gl_driver_pin.h). Nothing happens in the ordinary build or on a
+// platform without OpenGL.
+inline void pinGlDriverForLeakReport() {
+    if (!leme::kSanitizerBuild) return;
+    QOpenGLContext context;
+    if (context.create()) leme::test::pinGlDriverLibraries();
 }
 
 inline bool openAndWait(MainWindow& window, const QString& path, int timeoutMs = 60000) {

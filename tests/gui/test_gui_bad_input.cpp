@@ -152,6 +152,7 @@ class BadInputTest : public QObject {
         QVERIFY(settingsDir_.isValid());
         QVERIFY(work_.isValid());
         testing::useTemporarySettings(settingsDir_);
+        testing::pinGlDriverForLeakReport();  // the 3D docks use Mesa (gui_test_support.h)
         // A copy of the testing scenario (it includes ../common), to spoil its workbench.ini.
         copyTree(testing::scenarioPath("testing"), dir("testing"));
         copyTree(testing::scenarioPath("common"), dir("common"));

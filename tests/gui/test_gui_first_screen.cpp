@@ -51,6 +51,7 @@ class FirstScreenTest : public QObject {
     void initTestCase() {
         QVERIFY(settingsDir_.isValid());
         testing::useTemporarySettings(settingsDir_);
+        testing::pinGlDriverForLeakReport();  // the 3D docks use Mesa (gui_test_support.h)
         window_ = std::make_unique<MainWindow>();
         window_->show();
         QVERIFY(testing::openAndWait(*window_, testing::scenarioPath("baseline")));

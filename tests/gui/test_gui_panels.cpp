@@ -50,6 +50,7 @@ class PanelsTest : public QObject {
     void initTestCase() {
         QVERIFY(settingsDir_.isValid());
         testing::useTemporarySettings(settingsDir_);
+        testing::pinGlDriverForLeakReport();  // the 3D docks use Mesa (gui_test_support.h)
         window_ = std::make_unique<MainWindow>();
         window_->resize(1400, 900);
         window_->show();

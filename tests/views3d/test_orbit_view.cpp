@@ -202,6 +202,12 @@ class OrbitViewTest : public QObject {
 
     void orbitIsATube() {
         OrbitView view;
+        // Shown, as in the other cases: Qt 3D 6.4 hands a Qt3DWindow's root entity to its aspect
+        // engine when the window is first shown, and a window deleted without ever being shown
+        // never deletes its scene (every node of it is a leak in the asan-ubsan build).
+        view.resize(kFrameSize);
+        view.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&view, 10000));
         const QList<QVector3D> orbit = baselineOrbit(240);
         view.setOrbit(orbit);
         // Six faces of two triangles along each of the 240 segments.

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "tests/gl_driver_pin.h"
 #include "views/3d/scene_3d_widget.h"
 
 namespace leme::views::test {
@@ -21,6 +22,8 @@ QString openGlProblem() {
     QOpenGLContext context;
     context.setFormat(format);
     if (!context.create()) return QStringLiteral("no OpenGL context could be created");
+    // The driver is loaded now: in a sanitizer build keep it to the end (tests/gl_driver_pin.h).
+    leme::test::pinGlDriverLibraries();
     if (context.format().majorVersion() < 3 ||
         (context.format().majorVersion() == 3 && context.format().minorVersion() < 2))
         return QStringLiteral("OpenGL %1.%2 only; Qt 3D needs 3.2 core")
