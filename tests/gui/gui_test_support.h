@@ -105,10 +105,11 @@ inline void useTemporarySettings(QTemporaryDir& dir) {
     QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, dir.path());
 }
 
-// For a test whose 3D docks render with Mesa (xcb): in a sanitizer build, load the GL driver now
-// with a throwaway context and keep it loaded to the end, so that LeakSanitizer's report at exit
-// names its libraries (tests/gl_driver_pin.h). Nothing happens in the ordinary build or on a
-// platform without OpenGL.
+// A GUI test's process loads Mesa whenever OpenGL is there: on xcb, and offscreen too when a
+// display is set (Qt's offscreen platform then finds GLX; the 3D views' probe in the workbench
+// makes a context). In a sanitizer build, load the GL driver now with a throwaway context and keep
+// it loaded to the end, so that LeakSanitizer's report at exit names its libraries
+// (tests/gl_driver_pin.h). Nothing happens in the ordinary build or without OpenGL.
 inline void pinGlDriverForLeakReport() {
     if (!leme::kSanitizerBuild) return;
     QOpenGLContext context;

@@ -58,6 +58,7 @@ class HistoryTest : public QObject {
     void initTestCase() {
         QVERIFY(settingsDir_.isValid());
         testing::useTemporarySettings(settingsDir_);
+        testing::pinGlDriverForLeakReport();  // Mesa, if GL is found (gui_test_support.h)
         sessionDir_ = QDir(work_.path()).filePath(QStringLiteral("session"));
     }
 

@@ -108,6 +108,7 @@ class SchedulerPanelTest : public QObject {
     void initTestCase() {
         QVERIFY(settingsDir_.isValid());
         testing::useTemporarySettings(settingsDir_);
+        testing::pinGlDriverForLeakReport();  // Mesa, if GL is found (gui_test_support.h)
     }
 
     void init() {

@@ -38,6 +38,7 @@ class ScriptsTest : public QObject {
     void initTestCase() {
         QVERIFY(settingsDir_.isValid());
         testing::useTemporarySettings(settingsDir_);
+        testing::pinGlDriverForLeakReport();  // Mesa, if GL is found (gui_test_support.h)
     }
 
     void savingReloadsAndAMistakeIsMarkedAtItsLine() {

@@ -22,6 +22,7 @@ class StallTest : public QObject {
     void initTestCase() {
         QVERIFY(settingsDir_.isValid());
         testing::useTemporarySettings(settingsDir_);
+        testing::pinGlDriverForLeakReport();  // Mesa, if GL is found (gui_test_support.h)
     }
 
     void afapRunKeepsTheEventLoopResponsive() {

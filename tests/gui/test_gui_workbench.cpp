@@ -46,6 +46,7 @@ class WorkbenchTest : public QObject {
     void initTestCase() {
         QVERIFY(settingsDir_.isValid());
         testing::useTemporarySettings(settingsDir_);
+        testing::pinGlDriverForLeakReport();  // Mesa, if GL is found (gui_test_support.h)
     }
 
     void init() {

@@ -23,6 +23,7 @@ class TestGuiShare : public QObject {
     void initTestCase() {
         QVERIFY(settingsDir_.isValid());
         gui::testing::useTemporarySettings(settingsDir_);
+        gui::testing::pinGlDriverForLeakReport();  // Mesa, if GL is found (gui_test_support.h)
         window_ = std::make_unique<MainWindow>();
         window_->show();
         QVERIFY(gui::testing::openAndWait(*window_, gui::testing::scenarioPath("baseline")));
