@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdlib>
 
 #include "kernel/journal.h"
@@ -40,7 +42,17 @@ TEST(PowerCut, SnapshotIsThePreviousOrANewOneWhole) {
     auto writer = loadScenarioOrNull(kBaselineScenario);
     auto checker = loadScenarioOrNull(kBaselineScenario);
     ASSERT_TRUE(writer && checker);
+    // One round as the child does it, timed: the kill comes at most 20 ms after the child starts,
+    // or three rounds where a round takes longer (Debug with AddressSanitizer: about 20 ms for a
+    // second of the baseline is not enough, and a kill before the first new snapshot is in place
+    // tests nothing).
+    const auto roundStart = std::chrono::steady_clock::now();
+    writer->run(writer->simulationTime() + kSecond);
     ASSERT_TRUE(storeSnapshotFile(*writer, file));
+    const auto round = std::chrono::duration_cast<std::chrono::microseconds>(
+        std::chrono::steady_clock::now() - roundStart);
+    const std::chrono::microseconds maxDelay = std::max<std::chrono::microseconds>(
+        milliseconds(20), 3 * round);
     std::string previous;
     ASSERT_TRUE(readFile(file, previous));
 
@@ -49,7 +61,7 @@ TEST(PowerCut, SnapshotIsThePreviousOrANewOneWhole) {
     for (int kill = 0; kill < kKills; ++kill) {
         std::string error;
         ASSERT_TRUE(killer.killForked(
-            milliseconds(20),
+            maxDelay,
             [&](const std::function<void()>& ready) {
                 ready();
                 for (;;) {  // a second of simulation, then a snapshot, until killed
