@@ -142,8 +142,18 @@ void SimulationWorker::close() {
         outcome_.reset();  // a load nobody will take now
     }
     if (simulator_) Q_EMIT threadStopped();
+    const bool wasOpen = ready_ || loading_;
+    ++openGeneration_;
+    ready_ = false;
+    loading_ = false;
     // Whatever was still waiting for an answer is answered now, so no caller is left hanging.
-    for (auto& p : pending_) {
+    // Taken out first, as pollAnswers() does, and once the worker is no longer ready: a reply may
+    // post again (the scheduler panel reads again on its answer), which is then refused at once
+    // instead of being pushed onto the list being answered (a use after free when it grew, found
+    // by AddressSanitizer in test_gui_panels) and dropped unanswered.
+    std::vector<Pending> waiting;
+    waiting.swap(pending_);
+    for (auto& p : waiting) {
         if (p.answer.valid() &&
             p.answer.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
             if (p.reply) p.reply(p.answer.get());
@@ -151,11 +161,6 @@ void SimulationWorker::close() {
             p.reply(Result::failure(tr("the simulation was closed").toStdString()));
         }
     }
-    pending_.clear();
-    const bool wasOpen = ready_ || loading_;
-    ++openGeneration_;
-    ready_ = false;
-    loading_ = false;
     simulator_.reset();
     history_.setLayout(nullptr);
     layout_ = {};

@@ -361,6 +361,28 @@ class WorkbenchTest : public QObject {
         QCOMPARE(window_->bindings()->bindings().front()->spec().fieldPath, spec.fieldPath);
     }
 
+    // Closing answers what is still pending; a reply that posts again then (the scheduler panel
+    // reads again on its answer) is refused at once. It was pushed onto the list being answered:
+    // a use after free once the list grew (AddressSanitizer, test_gui_panels), and the new task
+    // was dropped without an answer.
+    void aReplyPostingAgainWhileClosingIsRefused() {
+        SimulationWorker* worker = window_->worker();
+        const auto nothing = [](Simulator&) { return Result::success(); };
+        int replies = 0;
+        int refusals = 0;
+        for (int i = 0; i < 8; ++i) {
+            worker->runTask(nothing, [&](const Result&) {
+                ++replies;
+                worker->runTask(nothing, [&](const Result& again) {
+                    if (!again.ok) ++refusals;
+                });
+            });
+        }
+        worker->close();
+        QCOMPARE(replies, 8);
+        QCOMPARE(refusals, 8);
+    }
+
   private:
     QTemporaryDir settingsDir_;
     std::unique_ptr<MainWindow> window_;
