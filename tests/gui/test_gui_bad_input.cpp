@@ -437,7 +437,10 @@ class BadInputTest : public QObject {
     void filesOfTheWrongKindAreRefused() {
         SimulationWorker& worker = *window_->worker();
         const QString scenario = worker.scenario();
-        write(dir("picture.png"), QByteArray("\x89PNG\r\n\x1a\n\0\0\0\rIHDR\xff\xfe", 20));
+        // The PNG signature and the start of its IHDR chunk: 18 bytes (the size is the array's,
+        // less its terminating zero; 20 read past the literal, found by AddressSanitizer).
+        static constexpr char kPngStart[] = "\x89PNG\r\n\x1a\n\0\0\0\rIHDR\xff\xfe";
+        write(dir("picture.png"), QByteArray(kPngStart, sizeof kPngStart - 1));
         write(dir("notes.txt"), "this is not a snapshot\n");
         write(dir("garbage.journal"),
               "# time command path value\n0 set Spring.Osc_P_Mass 2\nabc\x01\n"
