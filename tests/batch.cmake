@@ -23,3 +23,17 @@ foreach(case ${batch_cases})
             ${PROJECT_SOURCE_DIR})
   set_tests_properties(batch.${case} PROPERTIES LABELS batch TIMEOUT 600 RUN_SERIAL TRUE)
 endforeach()
+# Under AddressSanitizer (the asan-ubsan preset): Open MPI unloads its plugins (mca_*.so) at
+# MPI_Finalize, so what they keep shows as `<unknown module>` in LeakSanitizer's report at exit,
+# which no suppression can name (Open MPI's mca_base_component_disable_dlclose did not change
+# that here). Leaks are not checked in the runs under mpiexec; ASan's other checks and UBSan's
+# still are. Leme's batch code is leak-checked in test_batch_sweep and, through leme-cli, in
+# batch.record_h5.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+  foreach(case ${batch_cases})
+    if(NOT case STREQUAL "record_h5")
+      set_property(TEST batch.${case} APPEND PROPERTY ENVIRONMENT
+                   "ASAN_OPTIONS=detect_leaks=0 check_initialization_order=1 strict_init_order=1")
+    endif()
+  endforeach()
+endif()
