@@ -21,7 +21,8 @@ foreach(case ${batch_cases})
     COMMAND ${LEME_BATCH_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/batch/test_batch.py ${case}
             ${batch_program} $<TARGET_FILE:leme-cli> "${MPIEXEC_EXECUTABLE}"
             ${PROJECT_SOURCE_DIR})
-  set_tests_properties(batch.${case} PROPERTIES LABELS batch TIMEOUT 600 RUN_SERIAL TRUE)
+  set_tests_properties(batch.${case} PROPERTIES LABELS batch TIMEOUT 600 RUN_SERIAL TRUE
+                       ENVIRONMENT "LEME_TEST_TIMEOUT_FACTOR=${LEME_TEST_TIMEOUT_FACTOR}")
 endforeach()
 # Under AddressSanitizer (the asan-ubsan preset): Open MPI unloads its plugins (mca_*.so) at
 # MPI_Finalize, so what they keep shows as `<unknown module>` in LeakSanitizer's report at exit,

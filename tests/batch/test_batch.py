@@ -47,6 +47,9 @@ BASELINE = os.path.join(SOURCE, "scenarios", "baseline")
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
            OMPI_MCA_rmaps_base_oversubscribe="1")
 failures = []
+# The timeouts below are the ordinary build's; CTest passes LEME_TEST_TIMEOUT_FACTOR (5 in a
+# sanitizer build, tests/CMakeLists.txt), by which they are multiplied.
+SLOWER = float(os.environ.get("LEME_TEST_TIMEOUT_FACTOR", "1"))
 
 
 def check(condition, message):
@@ -56,7 +59,7 @@ def check(condition, message):
 
 
 def run(args, expect=0, **kw):
-    p = subprocess.run(args, capture_output=True, text=True, env=ENV, timeout=600, **kw)
+    p = subprocess.run(args, capture_output=True, text=True, env=ENV, timeout=600 * SLOWER, **kw)
     if p.returncode != expect:
         print("command:", " ".join(args), "\nexit", p.returncode, "\nstdout:", p.stdout,
               "\nstderr:", p.stderr)
@@ -174,7 +177,7 @@ def case_resume():
         p = subprocess.Popen([MPIRUN, "-np", "2", "--oversubscribe", BATCH, sweep, "--out", out],
                              env=ENV, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                              start_new_session=True)
-        deadline = time.time() + 300
+        deadline = time.time() + 300 * SLOWER
         while time.time() < deadline and p.poll() is None:
             if os.path.isdir(runs) and len([f for f in os.listdir(runs)
                                             if f.endswith(".run")]) >= 2:
@@ -186,7 +189,7 @@ def case_resume():
         # they are gone (one may be in the middle of storing a record).
         for pid in ranks_writing_to(out):
             os.kill(pid, signal.SIGKILL)
-        deadline = time.time() + 10
+        deadline = time.time() + 10 * SLOWER
         while ranks_writing_to(out) and time.time() < deadline:
             time.sleep(0.05)
         before = {f: os.stat(os.path.join(runs, f)).st_mtime_ns

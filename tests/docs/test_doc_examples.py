@@ -61,7 +61,9 @@ import sys
 import tempfile
 from pathlib import Path
 
-TIMEOUT_S = 300
+# An example's time limit; CTest passes LEME_TEST_TIMEOUT_FACTOR (5 in a sanitizer build,
+# tests/CMakeLists.txt), by which it is multiplied.
+TIMEOUT_S = 300 * float(os.environ.get("LEME_TEST_TIMEOUT_FACTOR", "1"))
 COMMAND_LANGUAGES = {"sh", "bash", "console"}
 FENCE = re.compile(r"^( {0,3})(`{3,}|~{3,})(.*)$")
 EXITS = re.compile(r"#\s*exits\s+(\d+)\s*$")
