@@ -143,6 +143,14 @@ class DirectSender : public views::CommandSender {
     Simulator& sim_;
 };
 
+// The PNG signature and the start of its IHDR chunk: 18 bytes, the literal's size less its
+// terminating zero (a size of 20 read past the literal: a global-buffer-overflow, found by
+// AddressSanitizer).
+QByteArray pngStart() {
+    static constexpr char bytes[] = "\x89PNG\r\n\x1a\n\0\0\0\rIHDR\xff\xfe";
+    return QByteArray(bytes, sizeof bytes - 1);
+}
+
 }  // namespace
 
 class BadInputTest : public QObject {
@@ -437,10 +445,7 @@ class BadInputTest : public QObject {
     void filesOfTheWrongKindAreRefused() {
         SimulationWorker& worker = *window_->worker();
         const QString scenario = worker.scenario();
-        // The PNG signature and the start of its IHDR chunk: 18 bytes (the size is the array's,
-        // less its terminating zero; 20 read past the literal, found by AddressSanitizer).
-        static constexpr char kPngStart[] = "\x89PNG\r\n\x1a\n\0\0\0\rIHDR\xff\xfe";
-        write(dir("picture.png"), QByteArray(kPngStart, sizeof kPngStart - 1));
+        write(dir("picture.png"), pngStart());
         write(dir("notes.txt"), "this is not a snapshot\n");
         write(dir("garbage.journal"),
               "# time command path value\n0 set Spring.Osc_P_Mass 2\nabc\x01\n"
@@ -606,7 +611,7 @@ class BadInputTest : public QObject {
         QCOMPARE(kernelState(*window.worker()), before);
 
         // A picture where the script was: not opened as text, its bytes stay as they were.
-        const QByteArray picture("\x89PNG\r\n\x1a\n\0\0\0\rIHDR\xff\xfe", 20);
+        const QByteArray picture = pngStart();
         write(dir("scripts/other.py"), picture);
         chooser->setCurrentIndex(0);
         chooser->setCurrentIndex(1);
