@@ -143,6 +143,14 @@ class DirectSender : public views::CommandSender {
     Simulator& sim_;
 };
 
+// The PNG signature and the start of its IHDR chunk: 18 bytes, the literal's size less its
+// terminating zero (a size of 20 read past the literal: a global-buffer-overflow, found by
+// AddressSanitizer).
+QByteArray pngStart() {
+    static constexpr char bytes[] = "\x89PNG\r\n\x1a\n\0\0\0\rIHDR\xff\xfe";
+    return QByteArray(bytes, sizeof bytes - 1);
+}
+
 }  // namespace
 
 class BadInputTest : public QObject {
@@ -152,6 +160,7 @@ class BadInputTest : public QObject {
         QVERIFY(settingsDir_.isValid());
         QVERIFY(work_.isValid());
         testing::useTemporarySettings(settingsDir_);
+        testing::pinGlDriverForLeakReport();  // the 3D docks use Mesa (gui_test_support.h)
         // A copy of the testing scenario (it includes ../common), to spoil its workbench.ini.
         copyTree(testing::scenarioPath("testing"), dir("testing"));
         copyTree(testing::scenarioPath("common"), dir("common"));
@@ -436,7 +445,7 @@ class BadInputTest : public QObject {
     void filesOfTheWrongKindAreRefused() {
         SimulationWorker& worker = *window_->worker();
         const QString scenario = worker.scenario();
-        write(dir("picture.png"), QByteArray("\x89PNG\r\n\x1a\n\0\0\0\rIHDR\xff\xfe", 20));
+        write(dir("picture.png"), pngStart());
         write(dir("notes.txt"), "this is not a snapshot\n");
         write(dir("garbage.journal"),
               "# time command path value\n0 set Spring.Osc_P_Mass 2\nabc\x01\n"
@@ -602,7 +611,7 @@ class BadInputTest : public QObject {
         QCOMPARE(kernelState(*window.worker()), before);
 
         // A picture where the script was: not opened as text, its bytes stay as they were.
-        const QByteArray picture("\x89PNG\r\n\x1a\n\0\0\0\rIHDR\xff\xfe", 20);
+        const QByteArray picture = pngStart();
         write(dir("scripts/other.py"), picture);
         chooser->setCurrentIndex(0);
         chooser->setCurrentIndex(1);
