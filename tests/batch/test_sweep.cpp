@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <string>
+#include <unistd.h>
 
 #include "batch/random_draw.h"
 #include "batch/sweep.h"
@@ -21,8 +23,16 @@ struct Parsed {
     std::vector<std::string> errors;
 };
 
+// One file per test process: CTest runs these tests side by side, and a shared name let one
+// test read another's sweep.
+std::string sweepPath() {
+    return (std::filesystem::temp_directory_path() /
+            ("leme_test_sweep_" + std::to_string(::getpid()) + ".sweep"))
+        .string();
+}
+
 Parsed parse(const std::string& text) {
-    const auto path = std::filesystem::temp_directory_path() / "leme_test_sweep.sweep";
+    const std::filesystem::path path = sweepPath();
     std::ofstream(path) << text;
     Parsed p;
     p.ok = parseSweepFile(path.string(), p.sweep, p.errors);
@@ -104,8 +114,7 @@ TEST(BatchSweep, UnclosedQuoteAndHugeIntegerSpanAreErrors) {
                      "seed 1\nvary A.P_A list 1, \"two, 3\nvary A.P_B integer 0 "
                      "9007199254740992\n");
     ASSERT_FALSE(p.ok);
-    const std::string f =
-        std::filesystem::temp_directory_path().string() + "/leme_test_sweep.sweep";
+    const std::string f = sweepPath();
     const std::vector<std::string> expected = {
         f + ":5:20: error: vary A.P_A list: a quote that is not closed",
         f + ":6:22: error: vary A.P_B integer: expected whole numbers LOW <= HIGH, fewer than "
@@ -157,8 +166,7 @@ TEST(BatchSweep, ErrorsNameTheLineColumnAndField) {
         "frobnicate\n"                      // 8
         "keep final A.Y_X\n");
     ASSERT_FALSE(p.ok);
-    const std::string f =
-        std::filesystem::temp_directory_path().string() + "/leme_test_sweep.sweep";
+    const std::string f = sweepPath();
     const std::vector<std::string> expected = {
         f + ":2:7: error: until: expected a non-negative time in seconds, got \"ten\"",
         f + ":3:23: error: vary A.P_A range: expected step or count, got \"stride\"",
