@@ -2,12 +2,13 @@
 
 #include <QCoreApplication>
 #include <QMessageLogContext>
-#include <utility>
 #include <Qt3DCore/QAspectEngine>
 #include <Qt3DCore/QEntity>
 #include <Qt3DRender/QRenderAspect>
 #include <sys/resource.h>
 #include <unistd.h>
+
+#include <utility>
 
 namespace leme::views {
 

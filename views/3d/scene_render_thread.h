@@ -28,7 +28,7 @@ namespace leme::views {
 class SceneRenderThread : public QThread {
     Q_OBJECT
   public:
-    // The thread's niceness (Linux, per thread): ten steps below the GUI thread's share of a core.
+    // The thread's niceness (Linux sets it per thread): ten steps below the GUI thread's.
     static constexpr int kNiceness = 10;
     static constexpr int kLaterStepMs = 2;
     static constexpr int kStepsBeforeSlow = 50;
