@@ -37,7 +37,8 @@ inline void pinGlDriverLibraries() {
         },
         &names);
     // Outside dl_iterate_phdr, which holds the loader's lock. The handles are never closed.
-    for (const std::string& name : names) dlopen(name.c_str(), RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+    for (const std::string& name : names)
+        dlopen(name.c_str(), RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
 #endif
 }
 

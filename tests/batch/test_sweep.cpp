@@ -3,13 +3,13 @@
 // range, the moments of the uniform and normal distributions, and the errors' file:line:column.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <string>
-#include <unistd.h>
 
 #include "batch/random_draw.h"
 #include "batch/sweep.h"

@@ -51,8 +51,8 @@ TEST(PowerCut, SnapshotIsThePreviousOrANewOneWhole) {
     ASSERT_TRUE(storeSnapshotFile(*writer, file));
     const auto round = std::chrono::duration_cast<std::chrono::microseconds>(
         std::chrono::steady_clock::now() - roundStart);
-    const std::chrono::microseconds maxDelay = std::max<std::chrono::microseconds>(
-        milliseconds(20), 3 * round);
+    const std::chrono::microseconds maxDelay =
+        std::max<std::chrono::microseconds>(milliseconds(20), 3 * round);
     std::string previous;
     ASSERT_TRUE(readFile(file, previous));
 

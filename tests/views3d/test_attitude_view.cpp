@@ -178,11 +178,11 @@ class AttitudeViewTest : public QObject {
         QCOMPARE(view.camera()->viewCenter(), centre);
         QVERIFY(std::abs((orbited - centre).length() - distance) < 1e-3f);
         const QImage after = nextFrame(view);
-        QVERIFY(pixelsThatDiffer(before, after, after.rect()) > after.width() * after.height() / 50);
+        QVERIFY(pixelsThatDiffer(before, after, after.rect()) >
+                after.width() * after.height() / 50);
 
         QWheelEvent wheel(QPointF(from), surface->mapToGlobal(QPointF(from)), QPoint(),
-                          QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase,
-                          false);
+                          QPoint(0, 120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
         QApplication::sendEvent(surface, &wheel);
         QVERIFY(std::abs((view.camera()->position() - centre).length() - 0.9f * distance) < 1e-3f);
 

@@ -1,13 +1,13 @@
 #include "views/3d/scene_render_thread.h"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <QCoreApplication>
 #include <QMessageLogContext>
 #include <Qt3DCore/QAspectEngine>
 #include <Qt3DCore/QEntity>
 #include <Qt3DRender/QRenderAspect>
-#include <sys/resource.h>
-#include <unistd.h>
-
 #include <utility>
 
 namespace leme::views {

@@ -69,7 +69,7 @@ class SceneRenderThread : public QThread {
     std::mutex wakeMutex_;
     std::condition_variable wakeUp_;
     bool stopping_ = false;
-    bool inFlight_ = false;   // all three guarded by wakeMutex_
+    bool inFlight_ = false;     // all three guarded by wakeMutex_
     unsigned long flight_ = 0;  // counts the captures
 };
 

@@ -11,9 +11,7 @@
 
 namespace leme::gui::views3d {
 
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 struct AlbedoLayerSource::LayerCopy {
     int rows = 0;
