@@ -512,6 +512,9 @@ void MainWindow::openScenario(const QString& path) {
 
 void MainWindow::load(const QString& path) {
     if (worker_->isReady()) saveLayout();
+    ++loadGeneration_;
+    layoutPending_ = false;
+    setUpdatesEnabled(true);
     treeModel_->setSimulator(nullptr, nullptr, nullptr);
     steering_->setFrames(nullptr, nullptr);
     console_->setSender(nullptr);
@@ -560,14 +563,50 @@ void MainWindow::onLoaded(bool ok, const QStringList& errors) {
     for (const auto& model : sim->models()) collect(*model);
     console_->setCompletions(fieldPaths, entryPaths);
     addRecent(path);
-    restoreLayout();
-    for (WorkbenchFeature* feature : features_) feature->layoutRestored();
-    applySpeed();
-    statusBar()->showMessage(
-        tr("Loaded %1: %2 fields").arg(QFileInfo(path).fileName()).arg(sim->fields().size()),
-        kStatusMessageMs);
-    refreshState();
-    Q_EMIT scenarioLoaded(true);
+    // The layout (docks, plots, bound widgets) and the rest come a step a turn of the event
+    // loop, with the window's painting held until the last: a load done in one go held the GUI
+    // for 60 to 130 ms (leme-soak, at each branch).
+    layoutPending_ = true;
+    setUpdatesEnabled(false);
+    std::deque<std::function<void()>> steps;
+    for (std::function<void()>& step : layoutSteps()) steps.push_back(std::move(step));
+    const QString loaded = tr("Loaded %1: %2 fields")
+                               .arg(QFileInfo(path).fileName())
+                               .arg(sim->fields().size());
+    steps.push_back([this, loaded] {
+        layoutPending_ = false;
+        setUpdatesEnabled(true);
+        for (WorkbenchFeature* feature : features_) feature->layoutRestored();
+        applySpeed();
+        statusBar()->showMessage(loaded, kStatusMessageMs);
+        refreshState();
+        Q_EMIT scenarioLoaded(true);
+    });
+    runLoadSteps(std::move(steps));
+}
+
+void MainWindow::runLoadSteps(std::deque<std::function<void()>> steps) {
+    if (steps.empty()) return;
+    // A zero timer, not a posted call: calls posted while posted events are being sent run in
+    // the same pass, before any timer.
+    auto* turn = new QTimer(this);
+    turn->setSingleShot(true);
+    const int generation = loadGeneration_;
+    connect(turn, &QTimer::timeout, this,
+            [this, turn, generation, steps = std::move(steps)]() mutable {
+        turn->deleteLater();
+        if (generation != loadGeneration_) return;  // load() began another
+        if (!worker_->isReady()) {
+            layoutPending_ = false;
+            setUpdatesEnabled(true);
+            return;
+        }
+        const std::function<void()> step = std::move(steps.front());
+        steps.pop_front();
+        step();
+        runLoadSteps(std::move(steps));
+    });
+    turn->start(0);
 }
 
 void MainWindow::onFrame(const views::SimulationFrame& frame) {
@@ -802,6 +841,9 @@ void MainWindow::rebuildRecentMenu() {
 }
 
 void MainWindow::saveLayout() {
+    // Between a load and its layout the window does not show that layout yet: the saved one
+    // stands.
+    if (layoutPending_) return;
     const LayoutStore store(worker_->scenario());
     store.setValue(QStringLiteral("window/state"), saveState());
     store.setValue(QStringLiteral("window/treeHeader"), treePanel_->view()->header()->saveState());
@@ -809,18 +851,30 @@ void MainWindow::saveLayout() {
 }
 
 void MainWindow::restoreLayout() {
-    const LayoutStore store(worker_->scenario());
+    for (const std::function<void()>& step : layoutSteps()) step();
+}
+
+std::vector<std::function<void()>> MainWindow::layoutSteps() {
+    std::vector<std::function<void()>> steps;
     // The features first: restoreState places only docks that exist (the plots it names).
-    for (WorkbenchFeature* feature : features_) feature->restoreLayout(store);
-    const QByteArray state = store.value(QStringLiteral("window/state")).toByteArray();
-    restoreState(state.isEmpty() ? defaultLayout_ : state);
-    // No saved state: the scenario's first screen as its workbench.ini writes it.
-    if (state.isEmpty()) {
-        for (const QString& problem : DockArrangement::read(store).apply(*this))
-            logWarning("Workbench", store.defaultFile() + QStringLiteral(": ") + problem);
+    for (WorkbenchFeature* feature : features_) {
+        steps.emplace_back([this, feature] {
+            feature->restoreLayout(LayoutStore(worker_->scenario()));
+        });
     }
-    const QByteArray header = store.value(QStringLiteral("window/treeHeader")).toByteArray();
-    if (!header.isEmpty()) treePanel_->view()->header()->restoreState(header);
+    steps.emplace_back([this] {
+        const LayoutStore store(worker_->scenario());
+        const QByteArray state = store.value(QStringLiteral("window/state")).toByteArray();
+        restoreState(state.isEmpty() ? defaultLayout_ : state);
+        // No saved state: the scenario's first screen as its workbench.ini writes it.
+        if (state.isEmpty()) {
+            for (const QString& problem : DockArrangement::read(store).apply(*this))
+                logWarning("Workbench", store.defaultFile() + QStringLiteral(": ") + problem);
+        }
+        const QByteArray header = store.value(QStringLiteral("window/treeHeader")).toByteArray();
+        if (!header.isEmpty()) treePanel_->view()->header()->restoreState(header);
+    });
+    return steps;
 }
 
 bool MainWindow::saveLayoutAsScenarioDefault(QString* error) {

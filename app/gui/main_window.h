@@ -9,6 +9,7 @@
 #include <QMessageBox>
 #include <QPointer>
 #include <QStringList>
+#include <deque>
 #include <functional>
 #include <vector>
 
@@ -120,6 +121,9 @@ class MainWindow : public QMainWindow {
     void recordSession();
     void connectSessions();
     void onLoaded(bool ok, const QStringList& errors);
+    // Runs the load's steps one a turn of the event loop, after the timers due by then; the
+    // rest not at all if another load began meanwhile.
+    void runLoadSteps(std::deque<std::function<void()>> steps);
     // Whether `path` is a scenario that parses (a folder holding scenario.leme, or a .leme file).
     static bool readsAsScenario(const QString& path, QStringList& errors);
     // Closes what is open and loads `path` (openScenario without the check).
@@ -147,6 +151,8 @@ class MainWindow : public QMainWindow {
     void rebuildRecentMenu();
     void saveLayout();
     void restoreLayout();
+    // The layout's restore in steps: each feature's, then the window's dock state.
+    std::vector<std::function<void()>> layoutSteps();
     void chooseLanguage(const QString& language);
 
     SimulationWorker* worker_;
@@ -165,6 +171,8 @@ class MainWindow : public QMainWindow {
     QAction* lastDockAction_ = nullptr;  // where View lists the next dock made later
     QMenu* recentMenu_ = nullptr;
     QProgressDialog* loadProgress_ = nullptr;
+    int loadGeneration_ = 0;     // load() counts; a step of an older load is dropped
+    bool layoutPending_ = false;  // loaded, its layout not yet restored: nothing to save
     QByteArray defaultLayout_;
 
     QAction* open_ = nullptr;

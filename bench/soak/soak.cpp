@@ -106,7 +106,8 @@ void Soak::start() {
 void Soak::probe() {
     const qint64 now = probeClock_.elapsed();
     const qint64 late = now - expected_;
-    if (late >= 1000)
+    const qint64 traceMs = static_cast<SoakApplication*>(QCoreApplication::instance())->traceMs;
+    if (late >= 1000 || (traceMs > 0 && late >= traceMs))
         std::fprintf(stderr, "soak: %.1f s: the GUI timer fired %lld ms late (after %s)\n",
                      double(wall_.elapsed()) / 1000.0, static_cast<long long>(late),
                      qPrintable(lastAction_));

@@ -25,6 +25,7 @@ class SoakApplication : public QApplication {
         const QString name = receiver->objectName();
         QElapsedTimer clock;
         clock.start();
+        ++depth_;
         bool result = false;
         try {
             result = QApplication::notify(receiver, event);
@@ -38,7 +39,13 @@ class SoakApplication : public QApplication {
                          cls);
             failed = true;
         }
+        --depth_;
         const qint64 ms = clock.elapsed();
+        if (traceMs > 0 && ms >= traceMs)
+            std::fprintf(stderr, "soak: %.1f s: slow event %lld ms at depth %d: %s%s event %d\n",
+                         double(sinceStart_.elapsed()) / 1000.0, static_cast<long long>(ms), depth_, cls,
+                         name.isEmpty() ? "" : qPrintable(QStringLiteral(" \"%1\"").arg(name)),
+                         type);
         if (ms > slowestMs) {
             slowestMs = ms;
             slowest = QStringLiteral("%1%2 event %3")
@@ -56,6 +63,17 @@ class SoakApplication : public QApplication {
     qint64 slowestMs = 0;  // this minute's slowest event (an event holding a dialog's loop too)
     QString slowest;
     bool failed = false;
+    // LEME_SOAK_SLOW_MS=N prints every event of N ms or more, nested ones first (the depth
+    // says which holds which), to find where a stall's time goes.
+    qint64 traceMs = qEnvironmentVariableIntValue("LEME_SOAK_SLOW_MS");
+
+  private:
+    int depth_ = 0;
+    QElapsedTimer sinceStart_ = [] {
+        QElapsedTimer t;
+        t.start();
+        return t;
+    }();
 };
 
 // Counts Qt's warnings and prints each distinct text once; aborts on a fatal one.

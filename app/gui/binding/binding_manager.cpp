@@ -92,6 +92,7 @@ void BindingManager::restore() {
     const LayoutStore store(scenario_);
     const QList<QVariantMap> saved = store.records(QStringLiteral("bindings/list"));
     nextDock_ = 1;
+    restoring_ = true;
     for (const QVariantMap& item : saved) {
         QString reason;
         const BindingSpec spec = BindingSpec::fromVariant(item);
@@ -100,6 +101,7 @@ void BindingManager::restore() {
                                       .arg(spec.widgetType, spec.fieldPath, reason));
         }
     }
+    restoring_ = false;
     saveBindings();  // drops what no longer binds
     // Closing a binding's dock removes the binding, so every binding left is shown.
     for (QDockWidget* dock : docks_) dock->show();
@@ -115,7 +117,8 @@ void BindingManager::restoreDockState() {
 }
 
 void BindingManager::saveBindings() const {
-    if (scenario_.isEmpty()) return;
+    // Each write rewrites the settings file: a restore of N bindings writes it once, not N times.
+    if (scenario_.isEmpty() || restoring_) return;
     QList<QVariantMap> list;
     for (const FieldBinding* b : bindings_) list << b->spec().toVariant();
     LayoutStore(scenario_).setRecords(QStringLiteral("bindings/list"), list);

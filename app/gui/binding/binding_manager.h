@@ -69,6 +69,7 @@ class BindingManager : public QObject {
     QString scenario_;
     QMenu* menu_ = nullptr;
     bool clearing_ = false;
+    bool restoring_ = false;  // restore() writes the list once, after the last bind
     int nextDock_ = 1;
 };
 
