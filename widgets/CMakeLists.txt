@@ -2,6 +2,7 @@
 # translates kernel field metadata into steering_value.h descriptions.
 add_library(leme_widgets STATIC
   analemma_widget.cpp
+  cached_disc.cpp
   irradiance_widget.cpp
   keplerian_elements.cpp
   knob_widget.cpp

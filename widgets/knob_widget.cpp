@@ -1,5 +1,7 @@
 #include "knob_widget.h"
 
+#include "cached_disc.h"
+
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -143,12 +145,16 @@ void KnobWidget::paintEvent(QPaintEvent* /*event*/) {
         painter.drawLine(c + (r + 1.0) * outward, c + (r + 5.0) * outward);
     }
 
-    QRadialGradient body(c + QPointF(-0.3 * r, -0.3 * r), 1.3 * r);
-    body.setColorAt(0.0, QColor(245, 245, 248));
-    body.setColorAt(1.0, QColor(150, 155, 170));
-    painter.setPen(QPen(QColor(70, 75, 90), 1.5));
-    painter.setBrush(body);
-    painter.drawEllipse(c, r, r);
+    drawCachedDisc(painter, c, r, QStringLiteral("knob"),
+                   [](QPainter& into, const QPointF& at, double radius) {
+                       QRadialGradient body(at + QPointF(-0.3 * radius, -0.3 * radius),
+                                            1.3 * radius);
+                       body.setColorAt(0.0, QColor(245, 245, 248));
+                       body.setColorAt(1.0, QColor(150, 155, 170));
+                       into.setPen(QPen(QColor(70, 75, 90), 1.5));
+                       into.setBrush(body);
+                       into.drawEllipse(at, radius, radius);
+                   });
 
     // The travelled arc from zero (wrapping) or the minimum, so the position reads at a glance.
     const double pointer = pointerAngle(value_);

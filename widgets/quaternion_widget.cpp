@@ -1,5 +1,7 @@
 #include "quaternion_widget.h"
 
+#include "cached_disc.h"
+
 #include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QLabel>
@@ -139,13 +141,15 @@ void QuaternionWidget::paintEvent(QPaintEvent* /*event*/) {
     const double radius = OrthographicView::discRadius(area);
 
     // The trackball: a translucent ball, so the gizmo inside stays readable.
-    QRadialGradient ball(centre + QPointF(-0.3 * radius, -0.35 * radius), 1.3 * radius);
-    ball.setColorAt(0.0, QColor(255, 255, 255, 230));
-    ball.setColorAt(1.0, QColor(150, 165, 190, 200));
-    painter.setPen(QPen(QColor(80, 90, 110), 1.0));
-    painter.setBrush(ball);
-    painter.drawEllipse(centre, radius, radius);
-    painter.setBrush(Qt::NoBrush);
+    drawCachedDisc(painter, centre, radius, QStringLiteral("trackball"),
+                   [](QPainter& into, const QPointF& c, double r) {
+                       QRadialGradient ball(c + QPointF(-0.3 * r, -0.35 * r), 1.3 * r);
+                       ball.setColorAt(0.0, QColor(255, 255, 255, 230));
+                       ball.setColorAt(1.0, QColor(150, 165, 190, 200));
+                       into.setPen(QPen(QColor(80, 90, 110), 1.0));
+                       into.setBrush(ball);
+                       into.drawEllipse(c, r, r);
+                   });
 
     SpherePainter sphere(painter, view_, area);
     sphere.drawGreatCircle({0, 0, 1}, QColor(120, 130, 150));

@@ -1,5 +1,7 @@
 #include "sphere_painter.h"
 
+#include "cached_disc.h"
+
 #include <QPainterPath>
 #include <QRadialGradient>
 
@@ -11,14 +13,18 @@ SpherePainter::SpherePainter(QPainter& painter, const OrthographicView& view, co
 void SpherePainter::drawShadedSphere() {
     const QPointF centre = OrthographicView::discCentre(area_);
     const double radius = OrthographicView::discRadius(area_);
-    // Light from the upper left, as a desk lamp: the highlight tells the front from the back.
-    QRadialGradient shade(centre + QPointF(-0.35 * radius, -0.4 * radius), 1.4 * radius);
-    shade.setColorAt(0.0, QColor(250, 252, 255));
-    shade.setColorAt(0.55, QColor(170, 190, 215));
-    shade.setColorAt(1.0, QColor(70, 90, 120));
-    painter_.setPen(QPen(QColor(60, 70, 90), 1.0));
-    painter_.setBrush(shade);
-    painter_.drawEllipse(centre, radius, radius);
+    drawCachedDisc(painter_, centre, radius, QStringLiteral("sphere"),
+                   [](QPainter& into, const QPointF& c, double r) {
+                       // Light from the upper left, as a desk lamp: the highlight tells the
+                       // front from the back.
+                       QRadialGradient shade(c + QPointF(-0.35 * r, -0.4 * r), 1.4 * r);
+                       shade.setColorAt(0.0, QColor(250, 252, 255));
+                       shade.setColorAt(0.55, QColor(170, 190, 215));
+                       shade.setColorAt(1.0, QColor(70, 90, 120));
+                       into.setPen(QPen(QColor(60, 70, 90), 1.0));
+                       into.setBrush(shade);
+                       into.drawEllipse(c, r, r);
+                   });
     painter_.setBrush(Qt::NoBrush);
 }
 

@@ -1,5 +1,7 @@
 #include "torque_pad_widget.h"
 
+#include "cached_disc.h"
+
 #include <QCheckBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -113,13 +115,15 @@ void TorquePadWidget::paintEvent(QPaintEvent* /*event*/) {
     const double radius = 0.5 * pad.width();
     const QColor textColour = palette().windowText().color();
 
-    QRadialGradient well(centre, radius);
-    well.setColorAt(0.0, QColor(250, 250, 252));
-    well.setColorAt(1.0, QColor(205, 210, 222));
-    painter.setPen(QPen(QColor(90, 95, 110), 1.5));
-    painter.setBrush(well);
-    painter.drawEllipse(centre, radius, radius);
-    painter.setBrush(Qt::NoBrush);
+    drawCachedDisc(painter, centre, radius, QStringLiteral("pad"),
+                   [](QPainter& into, const QPointF& c, double r) {
+                       QRadialGradient well(c, r);
+                       well.setColorAt(0.0, QColor(250, 250, 252));
+                       well.setColorAt(1.0, QColor(205, 210, 222));
+                       into.setPen(QPen(QColor(90, 95, 110), 1.5));
+                       into.setBrush(well);
+                       into.drawEllipse(c, r, r);
+                   });
     painter.setPen(QPen(QColor(170, 175, 190), 1.0, Qt::DotLine));
     for (double fraction : {0.25, 0.5, 0.75})
         painter.drawEllipse(centre, fraction * radius, fraction * radius);
