@@ -203,7 +203,8 @@ TEST(Snapshots, AFailingModelRestoreRollsBack) {
     a.sim->storeState(payload);
     // Cut the payload inside the model section: the checksum layer is bypassed on purpose.
     auto bytes = payload.bytes();
-    bytes.resize(bytes.size() - 40);
+    ASSERT_GT(bytes.size(), 40u);
+    bytes.erase(bytes.end() - 40, bytes.end());  // (a resize is a grow too, to GCC's -O1 ASan)
     NoisySim b;
     ASSERT_TRUE(b.sim->run(3'000'000'000));
     const std::string before = stateBytes(*b.sim);
