@@ -596,9 +596,10 @@ void MainWindow::runLoadSteps(std::deque<std::function<void()>> steps) {
             [this, turn, generation, steps = std::move(steps)]() mutable {
         turn->deleteLater();
         if (generation != loadGeneration_) return;  // load() began another
-        if (!worker_->isReady()) {
+        if (!worker_->isReady()) {  // closed (the window too) before the load finished
             layoutPending_ = false;
             setUpdatesEnabled(true);
+            Q_EMIT scenarioLoaded(false);
             return;
         }
         const std::function<void()> step = std::move(steps.front());

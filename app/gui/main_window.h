@@ -101,6 +101,8 @@ class MainWindow : public QMainWindow {
     bool saveLayoutAsScenarioDefault(QString* error);
 
   Q_SIGNALS:
+    // A load's end, once its layout is restored; false if it failed, or if the window closed
+    // before the load finished.
     void scenarioLoaded(bool ok);
 
   protected:

@@ -4,6 +4,9 @@
 // default layout (workbench.ini); plots that show the past from the field history, several
 // plots, drops from the tree, zoom.
 
+#include <QTemporaryDir>
+#include <QFile>
+#include <QDir>
 #include <QCompleter>
 #include <QDockWidget>
 #include <QLineEdit>
@@ -185,6 +188,43 @@ class WorkbenchTest : public QObject {
         QVERIFY(console);
         console->hide();
         window_->close();  // saves the layout of this scenario
+        window_ = std::make_unique<MainWindow>();
+        window_->show();
+        QVERIFY(testing::openAndWait(*window_, testing::scenarioPath("testing")));
+        console = window_->findChild<QDockWidget*>(QStringLiteral("ConsoleDock"));
+        QVERIFY(console->isHidden());
+        console->show();
+    }
+
+    // A load restores its layout on later turns of the event loop (MainWindow::runLoadSteps).
+    // Closed in between, the window must not save what it still shows, the layout of the
+    // scenario before, over the one it was loading.
+    void aLayoutIsNotSavedBeforeItIsRestored() {
+        auto* console = window_->findChild<QDockWidget*>(QStringLiteral("ConsoleDock"));
+        QVERIFY(console);
+        console->hide();  // "testing" keeps its console hidden
+        // A copy elsewhere is another scenario, with a layout of its own: the console shown.
+        QTemporaryDir copies;
+        QVERIFY(QDir(copies.path()).mkpath(QStringLiteral("testing")) &&
+                QDir(copies.path()).mkpath(QStringLiteral("common")));
+        for (const char* file : {"testing/scenario.leme", "common/time.leme"}) {
+            QVERIFY(QFile::copy(testing::scenarioPath(file), copies.filePath(QLatin1String(file))));
+        }
+        QVERIFY(testing::openAndWait(*window_, copies.filePath(QStringLiteral("testing"))));
+        console->show();
+
+        bool closed = false;
+        connect(window_->worker(), &SimulationWorker::loaded, window_.get(), [&](bool ok) {
+            if (!ok || closed) return;
+            closed = true;
+            window_->close();  // after the window's own onLoaded, before its layout steps
+        });
+        QSignalSpy finished(window_.get(), &MainWindow::scenarioLoaded);
+        window_->openScenario(testing::scenarioPath("testing"));
+        QVERIFY(finished.wait(60000));
+        QVERIFY(closed);
+        QCOMPARE(finished.front().front().toBool(), false);  // closed before it finished
+
         window_ = std::make_unique<MainWindow>();
         window_->show();
         QVERIFY(testing::openAndWait(*window_, testing::scenarioPath("testing")));

@@ -4,10 +4,11 @@
 set(LEME_WIDGET_TEST_CLASSES
   Vector3DWidgetTest QuaternionWidgetTest KnobWidgetTest SliderWidgetTest ToggleWidgetTest
   OrbitalElementsWidgetTest AnalemmaWidgetTest IrradianceWidgetTest TorquePadWidgetTest
-  WidgetFactoryTest)
+  WidgetFactoryTest CachedDiscTest)
 
 add_executable(test_widgets
   widgets/widget_test_support.cpp
+  widgets/test_cached_disc.cpp
   widgets/test_analemma_widget.cpp
   widgets/test_irradiance_widget.cpp
   widgets/test_knob_widget.cpp
