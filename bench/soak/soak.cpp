@@ -121,6 +121,8 @@ void Soak::probe() {
 void Soak::sampleMemory() {
     lastRss_ = readStatusKb("VmRSS");
     peakRss_ = std::max(peakRss_, lastRss_);
+    lastHeap_ = heapInUseKb();
+    peakHeap_ = std::max(peakHeap_, lastHeap_);
 }
 
 void Soak::scheduleNext() {

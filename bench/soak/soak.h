@@ -152,6 +152,9 @@ class Soak : public QObject {
     long peakRss_ = 0;
     long rssMinute2_ = -1;
     long lastRss_ = 0;
+    long peakHeap_ = 0;  // heapInUseKb()
+    long heapMinute2_ = -1;
+    long lastHeap_ = 0;
     int minute_ = 0;
     int minutesOverGoal_ = 0;
     int frames_ = 0;

@@ -8,6 +8,21 @@
 #include <set>
 #include <string>
 
+#if defined(__SANITIZE_ADDRESS__)  // GCC
+#define LEME_SOAK_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)  // clang
+#define LEME_SOAK_ASAN 1
+#endif
+#endif
+#ifdef LEME_SOAK_ASAN
+#include <cstddef>
+// sanitizer/allocator_interface.h's declaration (GCC does not ship that header; libasan has it).
+extern "C" std::size_t __sanitizer_get_current_allocated_bytes();
+#else
+#include <malloc.h>
+#endif
+
 namespace leme::soak {
 
 long readStatusKb(const char* key) {
@@ -19,6 +34,15 @@ long readStatusKb(const char* key) {
             return line.mid(wanted.size()).trimmed().split(' ')[0].toLong();
     }
     return -1;
+}
+
+long heapInUseKb() {
+#ifdef LEME_SOAK_ASAN
+    return static_cast<long>(__sanitizer_get_current_allocated_bytes() / 1024);
+#else
+    const struct mallinfo2 info = mallinfo2();  // every arena: small blocks and mmapped ones
+    return static_cast<long>((info.uordblks + info.hblkhd) / 1024);
+#endif
 }
 
 namespace {

@@ -14,6 +14,11 @@ namespace leme::soak {
 // A value in kB of /proc/self/status ("VmRSS", "VmHWM"), or -1.
 long readStatusKb(const char* key);
 
+// The heap in use (allocated and not yet freed), in kB: the sanitizer allocator's count in an
+// ASan build, glibc's otherwise. Unlike VmRSS it holds neither ASan's quarantine of freed blocks
+// nor what the allocator keeps for reuse, so its growth is memory something still holds.
+long heapInUseKb();
+
 // Every event the GUI thread dispatches is timed; the slowest of each minute is named in the
 // minute's line (bounded: one entry a minute). An exception escaping an event is a failure.
 class SoakApplication : public QApplication {

@@ -47,7 +47,10 @@ QString actionsText(const std::map<std::string, int>& actions) {
 void Soak::minuteLine() {
     ++minute_;
     sampleMemory();
-    if (minute_ == 2) rssMinute2_ = lastRss_;
+    if (minute_ == 2) {
+        rssMinute2_ = lastRss_;
+        heapMinute2_ = lastHeap_;
+    }
     auto* app = static_cast<SoakApplication*>(QCoreApplication::instance());
     if (minuteWorst_ > worst_) {
         worst_ = minuteWorst_;
@@ -58,7 +61,7 @@ void Soak::minuteLine() {
     const views::SimulationFrame& frame = window_.worker()->frame();
     print(QStringLiteral("minute %1: wall %2 s, sim %3 s, %4 frames, mode %5; actions: %6; "
                          "steering %7 applied, %8 refused (%9 in playback), session refusals %10, "
-                         "loads %11; VmRSS %12 MB; worst lateness %13 ms (after %14; slowest event "
+                         "loads %11; VmRSS %12 MB, heap in use %18 MB; worst lateness %13 ms (after %14; slowest event "
                          "%15 ms, %16); qt warnings %17")
               .arg(minute_)
               .arg(double(wall_.elapsed()) / 1000.0, 0, 'f', 1)
@@ -79,7 +82,8 @@ void Soak::minuteLine() {
               .arg(minuteWorstAfter_)
               .arg(app->slowestMs)
               .arg(app->slowest)
-              .arg(qtWarningCount()));
+              .arg(qtWarningCount())
+              .arg(double(lastHeap_) / 1024.0, 0, 'f', 1));
     minuteActions_.clear();
     frames_ = 0;
     minuteWorst_ = 0;
@@ -126,6 +130,11 @@ void Soak::finish() {
               .arg(double(lastRss_) / 1024.0, 0, 'f', 1)
               .arg(growth == -1 ? QStringLiteral("- (under 2 minutes)")
                                 : QStringLiteral("%1 MB").arg(double(growth) / 1024.0, 0, 'f', 1)));
+    print(QStringLiteral("summary: heap in use: peak %1 MB, at minute 2 %2 MB, at the end %3 MB")
+              .arg(double(peakHeap_) / 1024.0, 0, 'f', 1)
+              .arg(heapMinute2_ >= 0 ? QString::number(double(heapMinute2_) / 1024.0, 'f', 1)
+                                     : QStringLiteral("-"))
+              .arg(double(lastHeap_) / 1024.0, 0, 'f', 1));
     print(
         QStringLiteral("summary: worst GUI timer lateness %1 ms (minute %2, after %3); stall goal "
                        "%4 ms: %5; minutes over the goal %6")
