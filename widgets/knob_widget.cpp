@@ -1,7 +1,5 @@
 #include "knob_widget.h"
 
-#include "cached_disc.h"
-
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -9,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+
+#include "cached_disc.h"
 
 namespace leme::widgets {
 

@@ -1,7 +1,5 @@
 #include "quaternion_widget.h"
 
-#include "cached_disc.h"
-
 #include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QLabel>
@@ -9,6 +7,7 @@
 #include <QPainter>
 #include <QVBoxLayout>
 
+#include "cached_disc.h"
 #include "sphere_painter.h"
 
 namespace leme::widgets {

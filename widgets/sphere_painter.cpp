@@ -1,9 +1,9 @@
 #include "sphere_painter.h"
 
-#include "cached_disc.h"
-
 #include <QPainterPath>
 #include <QRadialGradient>
+
+#include "cached_disc.h"
 
 namespace leme::widgets {
 

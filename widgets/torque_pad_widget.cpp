@@ -1,7 +1,5 @@
 #include "torque_pad_widget.h"
 
-#include "cached_disc.h"
-
 #include <QCheckBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -9,6 +7,7 @@
 #include <QPainter>
 #include <QVBoxLayout>
 
+#include "cached_disc.h"
 #include "vector_math.h"
 
 namespace leme::widgets {

@@ -570,9 +570,8 @@ void MainWindow::onLoaded(bool ok, const QStringList& errors) {
     setUpdatesEnabled(false);
     std::deque<std::function<void()>> steps;
     for (std::function<void()>& step : layoutSteps()) steps.push_back(std::move(step));
-    const QString loaded = tr("Loaded %1: %2 fields")
-                               .arg(QFileInfo(path).fileName())
-                               .arg(sim->fields().size());
+    const QString loaded =
+        tr("Loaded %1: %2 fields").arg(QFileInfo(path).fileName()).arg(sim->fields().size());
     steps.push_back([this, loaded] {
         layoutPending_ = false;
         setUpdatesEnabled(true);
@@ -594,19 +593,19 @@ void MainWindow::runLoadSteps(std::deque<std::function<void()>> steps) {
     const int generation = loadGeneration_;
     connect(turn, &QTimer::timeout, this,
             [this, turn, generation, steps = std::move(steps)]() mutable {
-        turn->deleteLater();
-        if (generation != loadGeneration_) return;  // load() began another
-        if (!worker_->isReady()) {  // closed (the window too) before the load finished
-            layoutPending_ = false;
-            setUpdatesEnabled(true);
-            Q_EMIT scenarioLoaded(false);
-            return;
-        }
-        const std::function<void()> step = std::move(steps.front());
-        steps.pop_front();
-        step();
-        runLoadSteps(std::move(steps));
-    });
+                turn->deleteLater();
+                if (generation != loadGeneration_) return;  // load() began another
+                if (!worker_->isReady()) {  // closed (the window too) before the load finished
+                    layoutPending_ = false;
+                    setUpdatesEnabled(true);
+                    Q_EMIT scenarioLoaded(false);
+                    return;
+                }
+                const std::function<void()> step = std::move(steps.front());
+                steps.pop_front();
+                step();
+                runLoadSteps(std::move(steps));
+            });
     turn->start(0);
 }
 
@@ -859,9 +858,8 @@ std::vector<std::function<void()>> MainWindow::layoutSteps() {
     std::vector<std::function<void()>> steps;
     // The features first: restoreState places only docks that exist (the plots it names).
     for (WorkbenchFeature* feature : features_) {
-        steps.emplace_back([this, feature] {
-            feature->restoreLayout(LayoutStore(worker_->scenario()));
-        });
+        steps.emplace_back(
+            [this, feature] { feature->restoreLayout(LayoutStore(worker_->scenario())); });
     }
     steps.emplace_back([this] {
         const LayoutStore store(worker_->scenario());

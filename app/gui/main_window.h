@@ -173,7 +173,7 @@ class MainWindow : public QMainWindow {
     QAction* lastDockAction_ = nullptr;  // where View lists the next dock made later
     QMenu* recentMenu_ = nullptr;
     QProgressDialog* loadProgress_ = nullptr;
-    int loadGeneration_ = 0;     // load() counts; a step of an older load is dropped
+    int loadGeneration_ = 0;      // load() counts; a step of an older load is dropped
     bool layoutPending_ = false;  // loaded, its layout not yet restored: nothing to save
     QByteArray defaultLayout_;
 

@@ -49,14 +49,13 @@ class SoakApplication : public QApplication {
         if (traceMs > 0 && ms >= traceMs) {
             // A bare QWidget (a viewport, a dock's inside) is named by what holds it.
             const QObject* holder = receiver->parent();
-            const QString within = name.isEmpty() && holder
-                                       ? QStringLiteral(" in %1").arg(QLatin1String(
-                                             holder->metaObject()->className()))
-                                       : QString();
+            const QString within =
+                name.isEmpty() && holder
+                    ? QStringLiteral(" in %1").arg(QLatin1String(holder->metaObject()->className()))
+                    : QString();
             std::fprintf(stderr, "soak: %.1f s: slow event %lld ms at depth %d: %s%s%s event %d\n",
-                         double(sinceStart_.elapsed()) / 1000.0, static_cast<long long>(ms),
-                         depth_, cls,
-                         name.isEmpty() ? "" : qPrintable(QStringLiteral(" \"%1\"").arg(name)),
+                         double(sinceStart_.elapsed()) / 1000.0, static_cast<long long>(ms), depth_,
+                         cls, name.isEmpty() ? "" : qPrintable(QStringLiteral(" \"%1\"").arg(name)),
                          qPrintable(within), type);
         }
         if (ms > slowestMs) {

@@ -61,7 +61,8 @@ void Soak::minuteLine() {
     const views::SimulationFrame& frame = window_.worker()->frame();
     print(QStringLiteral("minute %1: wall %2 s, sim %3 s, %4 frames, mode %5; actions: %6; "
                          "steering %7 applied, %8 refused (%9 in playback), session refusals %10, "
-                         "loads %11; VmRSS %12 MB, heap in use %18 MB; worst lateness %13 ms (after %14; slowest event "
+                         "loads %11; VmRSS %12 MB, heap in use %18 MB; worst lateness %13 ms "
+                         "(after %14; slowest event "
                          "%15 ms, %16); qt warnings %17")
               .arg(minute_)
               .arg(double(wall_.elapsed()) / 1000.0, 0, 'f', 1)

@@ -4,14 +4,14 @@
 // default layout (workbench.ini); plots that show the past from the field history, several
 // plots, drops from the tree, zoom.
 
-#include <QTemporaryDir>
-#include <QFile>
-#include <QDir>
 #include <QCompleter>
+#include <QDir>
 #include <QDockWidget>
+#include <QFile>
 #include <QLineEdit>
 #include <QMimeData>
 #include <QPlainTextEdit>
+#include <QTemporaryDir>
 #include <QTreeView>
 #include <QUndoStack>
 #include <QValueAxis>
