@@ -20,6 +20,7 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QThreadPool>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -128,6 +129,7 @@ int main(int argc, char** argv) {
     Soak soak(window, options, work, scenario);
     soak.start();
     const int code = app.exec();
+    QThreadPool::globalInstance()->waitForDone();  // the session folders being deleted
     if (!options.keep.isEmpty())
         std::printf("soak: the work folder %s is kept\n", qPrintable(work));
     return soak.finished() ? code : 1;
