@@ -55,7 +55,9 @@ void ConsolePanel::setCompletions(const QStringList& fieldPaths,
     }
     for (const QString& path : entryPointPaths) lines << QStringLiteral("trigger ") + path;
     lines.sort(Qt::CaseInsensitive);
-    completions_->setStringList(lines);
+    // The same scenario opened again (a branch reopens it) keeps its list: a new one resets the
+    // completer's model, a few ms of the load.
+    if (lines != completions_->stringList()) completions_->setStringList(lines);
 }
 
 void ConsolePanel::print(const QString& text) { output_->appendPlainText(text); }

@@ -824,6 +824,7 @@ void MainWindow::offerBranchHere(const QString& reason) {
 void MainWindow::addRecent(const QString& path) {
     QSettings settings;
     QStringList recent = settings.value(QStringLiteral("recentFiles")).toStringList();
+    if (recent.value(0) == path) return;  // opened again (a branch does): list and menu stand
     recent.removeAll(path);
     recent.prepend(path);
     while (recent.size() > kMaxRecentFiles) recent.removeLast();
