@@ -118,6 +118,28 @@ class MeshLoaderTest : public QObject {
         QCOMPARE(mesh.positions.size(), 3);
     }
 
+    void leavesAnObjNamingItselfAsItsMaterialsUnread() {
+        // `mtllib panel.obj` made Assimp read the OBJ as its own materials, and its "bump" line,
+        // a map before any newmtl, crashed the MTL reader (found by fuzz_mesh). Both from a file
+        // and from memory, and through a line continuation too.
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QByteArray text(
+            "mtllib panel.obj\nmtl\\\nlib panel.obj\nbump cells.png\n"
+            "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+        QFile obj(dir.filePath(QStringLiteral("panel.obj")));
+        QVERIFY(obj.open(QIODevice::WriteOnly));
+        obj.write(text);
+        obj.close();
+        const MeshData fromFile = MeshLoader::load(obj.fileName());
+        QVERIFY2(fromFile.ok(), qPrintable(fromFile.error));
+        QCOMPARE(fromFile.positions.size(), 3);
+        const MeshData fromMemory =
+            MeshLoader::loadFromMemory(text, QStringLiteral("obj"), QStringLiteral("panel.obj"));
+        QVERIFY2(fromMemory.ok(), qPrintable(fromMemory.error));
+        QCOMPARE(fromMemory.positions.size(), 3);
+    }
+
     void readsAListedFormatWithItsOwnReadersOnly() {
         // Broken JSON that is also an OBJ: Assimp asked its other readers once the glTF readers
         // refused it, and this ".gltf" showed as the triangle its OBJ lines make. A file named

@@ -108,6 +108,27 @@ void keepReadersOf(Assimp::Importer& importer, const std::string& extension) {
     }
 }
 
+// An OBJ's material libraries are not read at all: the view paints the body its own colour, and
+// Assimp 5.2's MTL reader writes through a null material when a map (bump, map_Kd) comes before
+// the first newmtl. Refusing .mtl files was not enough: `mtllib body.obj` names the OBJ itself,
+// which was then read as its own materials (found by tests/fuzz/fuzz_mesh). So every mtllib line
+// becomes a comment; first the reader's line continuations (a backslash before the newline) are
+// joined as it joins them, so that none can spell one across two lines.
+QByteArray withoutMaterialLibraries(QByteArray obj) {
+    obj.replace("\\\r\n", "   ");
+    obj.replace("\\\n", "  ");
+    qsizetype at = 0;
+    while (at < obj.size()) {
+        qsizetype word = at;
+        while (word < obj.size() && (obj[word] == ' ' || obj[word] == '\t')) ++word;
+        if (obj.mid(word, 6) == "mtllib") obj[word] = '#';
+        const qsizetype end = obj.indexOf('\n', at);
+        if (end < 0) break;
+        at = end + 1;
+    }
+    return obj;
+}
+
 // An OBJ holds triangles in its face statements only: a line whose first word is `f`. Assimp
 // 5.2's OBJ reader allocates and fills two 16 MB buffers for any file, however small, before it
 // reads a line (13 ms a file under AddressSanitizer, 1.3 ms without), so a file named .obj with
@@ -187,25 +208,16 @@ MeshData MeshLoader::load(const QString& path, float scale, const QVector3D& off
     }
     const std::string extension = QFileInfo(path).suffix().toLower().toStdString();
     QFile file(path);
-    QString tooLong;
-    bool faceless = false;
-    if (file.open(QIODevice::ReadOnly)) {
-        tooLong = glbTooLong(file.read(20), file.size());
-        if (extension == "obj") {
-            file.seek(0);
-            ObjFaceScan scan;
-            while (!scan.found()) {
-                const QByteArray chunk = file.read(1 << 20);
-                if (chunk.isEmpty()) break;
-                scan.feed(chunk.constData(), static_cast<std::size_t>(chunk.size()));
-            }
-            // A read error is left to Assimp, which says what it is.
-            faceless = !scan.found() && file.error() == QFileDevice::NoError;
-        }
+    if (extension == "obj") {
+        // An OBJ needs no other file (its materials are not read): it is read as bytes, which
+        // lets its mtllib lines go first (withoutMaterialLibraries).
+        if (!file.open(QIODevice::ReadOnly)) return refused(name, file.errorString());
+        return loadFromMemory(file.readAll(), QStringLiteral("obj"), name, scale, offset);
     }
+    QString tooLong;
+    if (file.open(QIODevice::ReadOnly)) tooLong = glbTooLong(file.read(20), file.size());
     file.close();
     if (!tooLong.isEmpty()) return refused(name, tooLong);
-    if (faceless) return noTriangles(name);
     Assimp::Importer importer;
     importer.SetIOHandler(new MeshFiles);  // the importer owns it
     if (listedFormat(extension)) keepReadersOf(importer, extension);
@@ -226,7 +238,8 @@ MeshData MeshLoader::loadFromMemory(const QByteArray& bytes, const QString& form
         return noTriangles(name);
     const std::string file = "mesh." + extension;
     Assimp::Importer importer;
-    importer.SetIOHandler(new MeshFiles(file, bytes));
+    importer.SetIOHandler(
+        new MeshFiles(file, extension == "obj" ? withoutMaterialLibraries(bytes) : bytes));
     if (listedFormat(extension)) keepReadersOf(importer, extension);
     const aiScene* scene = importer.ReadFile(file, kPostProcessing);
     return triangles(importer, scene, name, scale, offset);
