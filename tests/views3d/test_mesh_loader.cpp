@@ -121,11 +121,12 @@ class MeshLoaderTest : public QObject {
     void leavesAnObjNamingItselfAsItsMaterialsUnread() {
         // `mtllib panel.obj` made Assimp read the OBJ as its own materials, and its "bump" line,
         // a map before any newmtl, crashed the MTL reader (found by fuzz_mesh). Both from a file
-        // and from memory, and through a line continuation too.
+        // and from memory, after \r and \f line ends, and spelt through line continuations.
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
         const QByteArray text(
-            "mtllib panel.obj\nmtl\\\nlib panel.obj\nbump cells.png\n"
+            "mtllib panel.obj\nmtl\\\nlib panel.obj\r  mtllib panel.obj\f"
+            "mt\\\r\nl\\\nlib panel.obj\nbump cells.png\n"
             "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
         QFile obj(dir.filePath(QStringLiteral("panel.obj")));
         QVERIFY(obj.open(QIODevice::WriteOnly));

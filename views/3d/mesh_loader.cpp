@@ -112,21 +112,32 @@ void keepReadersOf(Assimp::Importer& importer, const std::string& extension) {
 // Assimp 5.2's MTL reader writes through a null material when a map (bump, map_Kd) comes before
 // the first newmtl. Refusing .mtl files was not enough: `mtllib body.obj` names the OBJ itself,
 // which was then read as its own materials (found by tests/fuzz/fuzz_mesh). So every mtllib line
-// becomes a comment; first the reader's line continuations (a backslash before the newline) are
-// joined as it joins them, so that none can spell one across two lines.
-QByteArray withoutMaterialLibraries(QByteArray obj) {
-    obj.replace("\\\r\n", "   ");
-    obj.replace("\\\n", "  ");
-    qsizetype at = 0;
-    while (at < obj.size()) {
-        qsizetype word = at;
-        while (word < obj.size() && (obj[word] == ' ' || obj[word] == '\t')) ++word;
-        if (obj.mid(word, 6) == "mtllib") obj[word] = '#';
-        const qsizetype end = obj.indexOf('\n', at);
-        if (end < 0) break;
-        at = end + 1;
+// becomes a comment. Any of \n \r \f \0 ends a line for the reader, and a backslash before the
+// end joins the next line: the joins are made here first, so the reader has none left to make
+// and its lines are the ones scanned.
+QByteArray withoutMaterialLibraries(const QByteArray& obj) {
+    const auto endsLine = [](char c) { return c == '\n' || c == '\r' || c == '\f' || c == '\0'; };
+    QByteArray joined;
+    joined.reserve(obj.size());
+    for (qsizetype i = 0; i < obj.size();) {
+        if (joined.endsWith('\\') && endsLine(obj[i])) {
+            joined.chop(1);
+            while (i < obj.size() && endsLine(obj[i]) && obj[i] != '\n') ++i;
+            if (i < obj.size() && obj[i] == '\n') ++i;
+            continue;
+        }
+        joined.append(obj[i++]);
     }
-    return obj;
+    bool lineStart = true;
+    for (qsizetype i = 0; i < joined.size(); ++i) {
+        if (endsLine(joined[i])) {
+            lineStart = true;
+        } else if (lineStart && joined[i] != ' ' && joined[i] != '\t') {
+            if (joined.mid(i, 6) == "mtllib") joined[i] = '#';
+            lineStart = false;
+        }
+    }
+    return joined;
 }
 
 // An OBJ holds triangles in its face statements only: a line whose first word is `f`. Assimp
