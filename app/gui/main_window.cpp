@@ -568,8 +568,7 @@ void MainWindow::onLoaded(bool ok, const QStringList& errors) {
     // for 60 to 130 ms (leme-soak, at each branch).
     layoutPending_ = true;
     setUpdatesEnabled(false);
-    std::deque<std::function<void()>> steps;
-    for (std::function<void()>& step : layoutSteps()) steps.push_back(std::move(step));
+    std::deque<std::function<void()>> steps = layoutSteps();
     const QString loaded =
         tr("Loaded %1: %2 fields").arg(QFileInfo(path).fileName()).arg(sim->fields().size());
     steps.push_back([this, loaded] {
@@ -855,8 +854,8 @@ void MainWindow::restoreLayout() {
     for (const std::function<void()>& step : layoutSteps()) step();
 }
 
-std::vector<std::function<void()>> MainWindow::layoutSteps() {
-    std::vector<std::function<void()>> steps;
+std::deque<std::function<void()>> MainWindow::layoutSteps() {
+    std::deque<std::function<void()>> steps;
     // The features first: restoreState places only docks that exist (the plots it names).
     for (WorkbenchFeature* feature : features_) {
         steps.emplace_back(

@@ -154,7 +154,7 @@ class MainWindow : public QMainWindow {
     void saveLayout();
     void restoreLayout();
     // The layout's restore in steps: each feature's, then the window's dock state.
-    std::vector<std::function<void()>> layoutSteps();
+    std::deque<std::function<void()>> layoutSteps();
     void chooseLanguage(const QString& language);
 
     SimulationWorker* worker_;

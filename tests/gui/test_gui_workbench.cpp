@@ -188,12 +188,7 @@ class WorkbenchTest : public QObject {
         QVERIFY(console);
         console->hide();
         window_->close();  // saves the layout of this scenario
-        window_ = std::make_unique<MainWindow>();
-        window_->show();
-        QVERIFY(testing::openAndWait(*window_, testing::scenarioPath("testing")));
-        console = window_->findChild<QDockWidget*>(QStringLiteral("ConsoleDock"));
-        QVERIFY(console->isHidden());
-        console->show();
+        QVERIFY(consoleHiddenInANewWindow());
     }
 
     // A load restores its layout on later turns of the event loop (MainWindow::runLoadSteps).
@@ -225,12 +220,7 @@ class WorkbenchTest : public QObject {
         QVERIFY(closed);
         QCOMPARE(finished.front().front().toBool(), false);  // closed before it finished
 
-        window_ = std::make_unique<MainWindow>();
-        window_->show();
-        QVERIFY(testing::openAndWait(*window_, testing::scenarioPath("testing")));
-        console = window_->findChild<QDockWidget*>(QStringLiteral("ConsoleDock"));
-        QVERIFY(console->isHidden());
-        console->show();
+        QVERIFY(consoleHiddenInANewWindow());
     }
 
     // The spring's closed form x(t) = cos(2t) (k = 4 N/m, m = 1 kg) checks the plotted past.
@@ -424,6 +414,18 @@ class WorkbenchTest : public QObject {
     }
 
   private:
+    // A new window on "testing" (the saved layout as the next start reads it): whether its
+    // console is hidden. It is shown again after, for the tests that follow.
+    bool consoleHiddenInANewWindow() {
+        window_ = std::make_unique<MainWindow>();
+        window_->show();
+        if (!testing::openAndWait(*window_, testing::scenarioPath("testing"))) return false;
+        auto* console = window_->findChild<QDockWidget*>(QStringLiteral("ConsoleDock"));
+        const bool hidden = console && console->isHidden();
+        if (console) console->show();
+        return hidden;
+    }
+
     QTemporaryDir settingsDir_;
     std::unique_ptr<MainWindow> window_;
 };

@@ -108,35 +108,47 @@ void keepReadersOf(Assimp::Importer& importer, const std::string& extension) {
     }
 }
 
+// Any of \n \r \f \0 ends a line for Assimp's OBJ reader.
+bool endsObjLine(char c) { return c == '\n' || c == '\r' || c == '\f' || c == '\0'; }
+
+// Calls `atWord(i)` with the index of each line's first character that is not a blank, until it
+// returns true; returns whether it did.
+template <typename AtWord>
+bool findLineWord(const QByteArray& text, AtWord atWord) {
+    bool lineStart = true;
+    for (qsizetype i = 0; i < text.size(); ++i) {
+        if (endsObjLine(text[i])) {
+            lineStart = true;
+        } else if (lineStart && text[i] != ' ' && text[i] != '\t') {
+            if (atWord(i)) return true;
+            lineStart = false;
+        }
+    }
+    return false;
+}
+
 // An OBJ's material libraries are not read at all: the view paints the body its own colour, and
 // Assimp 5.2's MTL reader writes through a null material when a map (bump, map_Kd) comes before
 // the first newmtl. Refusing .mtl files was not enough: `mtllib body.obj` names the OBJ itself,
 // which was then read as its own materials (found by tests/fuzz/fuzz_mesh). So every mtllib line
-// becomes a comment. Any of \n \r \f \0 ends a line for the reader, and a backslash before the
-// end joins the next line: the joins are made here first, so the reader has none left to make
-// and its lines are the ones scanned.
+// becomes a comment. A backslash before a line's end joins the next line: the joins are made
+// here first, so the reader has none left to make and its lines are the ones scanned.
 QByteArray withoutMaterialLibraries(const QByteArray& obj) {
-    const auto endsLine = [](char c) { return c == '\n' || c == '\r' || c == '\f' || c == '\0'; };
     QByteArray joined;
     joined.reserve(obj.size());
     for (qsizetype i = 0; i < obj.size();) {
-        if (joined.endsWith('\\') && endsLine(obj[i])) {
+        if (joined.endsWith('\\') && endsObjLine(obj[i])) {
             joined.chop(1);
-            while (i < obj.size() && endsLine(obj[i]) && obj[i] != '\n') ++i;
+            while (i < obj.size() && endsObjLine(obj[i]) && obj[i] != '\n') ++i;
             if (i < obj.size() && obj[i] == '\n') ++i;
             continue;
         }
         joined.append(obj[i++]);
     }
-    bool lineStart = true;
-    for (qsizetype i = 0; i < joined.size(); ++i) {
-        if (endsLine(joined[i])) {
-            lineStart = true;
-        } else if (lineStart && joined[i] != ' ' && joined[i] != '\t') {
-            if (joined.mid(i, 6) == "mtllib") joined[i] = '#';
-            lineStart = false;
-        }
-    }
+    findLineWord(joined, [&](qsizetype i) {
+        if (joined.mid(i, 6) == "mtllib") joined[i] = '#';
+        return false;
+    });
     return joined;
 }
 
@@ -146,27 +158,9 @@ QByteArray withoutMaterialLibraries(const QByteArray& obj) {
 // no face line at all (text of another kind, a binary file) is refused before Assimp, with the
 // message Assimp's empty scene would have given. Lenient on purpose: any `f` that starts a line
 // after blanks counts, also where Assimp's line continuations would join it to the line before.
-class ObjFaceScan {
-  public:
-    // Feeds the next bytes of the file; true once a face line has been seen.
-    bool feed(const char* data, std::size_t size) {
-        for (std::size_t i = 0; i < size && !found_; ++i) {
-            const char c = data[i];
-            if (c == '\n' || c == '\r' || c == '\f' || c == '\0')
-                lineStart_ = true;
-            else if (c == 'f' && lineStart_)
-                found_ = true;
-            else if (c != ' ' && c != '\t')
-                lineStart_ = false;
-        }
-        return found_;
-    }
-    bool found() const { return found_; }
-
-  private:
-    bool lineStart_ = true;
-    bool found_ = false;
-};
+bool hasFaceLine(const QByteArray& obj) {
+    return findLineWord(obj, [&](qsizetype i) { return obj[i] == 'f'; });
+}
 
 MeshData noTriangles(const QString& name) {
     MeshData data;
@@ -244,9 +238,7 @@ MeshData MeshLoader::loadFromMemory(const QByteArray& bytes, const QString& form
     if (const QString tooLong = glbTooLong(bytes.left(20), bytes.size()); !tooLong.isEmpty())
         return refused(name, tooLong);
     const std::string extension = format.toLower().toStdString();
-    if (extension == "obj" &&
-        !ObjFaceScan().feed(bytes.constData(), static_cast<std::size_t>(bytes.size())))
-        return noTriangles(name);
+    if (extension == "obj" && !hasFaceLine(bytes)) return noTriangles(name);
     const std::string file = "mesh." + extension;
     Assimp::Importer importer;
     importer.SetIOHandler(
