@@ -39,7 +39,6 @@ void ModelTreeModel::setSimulator(const Simulator* simulator, const FrameLayout*
     ++generation_;
     nodes_.clear();
     topLevel_.clear();
-    groups_.clear();
     nodeOfPath_.clear();
     frame_ = {};
     layout_ = layout;
@@ -52,9 +51,6 @@ void ModelTreeModel::setSimulator(const Simulator* simulator, const FrameLayout*
         for (const auto& model : simulator->models()) addModel(*model, -1, fieldIndexOf);
         // Read on the simulation thread, after the links may change (setDependencies).
         dependencies_.clear();
-        for (std::size_t i = 0; i < nodes_.size(); ++i) {
-            if (!nodes_[i].children.empty()) groups_.push_back(static_cast<int>(i));
-        }
     }
     endResetModel();
 }
@@ -116,12 +112,7 @@ void ModelTreeModel::addModel(const Model& model, int parent,
 void ModelTreeModel::showFrame(const SimulationFrame& frame) {
     if (!layout_ || !layout_->holds(frame)) return;
     frame_ = frame;
-    for (const int group : groups_) {
-        const auto& children = nodes_[static_cast<std::size_t>(group)].children;
-        Q_EMIT dataChanged(indexOfNode(children.front(), ValueColumn),
-                           indexOfNode(children.back(), ForcedColumn),
-                           {Qt::DisplayRole, Qt::FontRole, Qt::ForegroundRole});
-    }
+    Q_EMIT valuesChanged();
 }
 
 std::vector<int>& ModelTreeModel::childrenOf(int node) {
@@ -226,9 +217,9 @@ QVariant ModelTreeModel::data(const QModelIndex& index, int role) const {
                     tip += QStringLiteral("\n") +
                            tr("Depends on: %1").arg(d.dependsOn.join(QStringLiteral(", ")));
                 if (!d.affects.isEmpty()) {
-                    tip += QStringLiteral("\n") + tr("Affects (%1 in all): %2")
-                                                      .arg(d.affects.size())
-                                                      .arg(d.affects.first());
+                    tip +=
+                        QStringLiteral("\n") +
+                        tr("Affects (%1 in all): %2").arg(d.affects.size()).arg(d.affects.first());
                 }
                 return tip;
             }

@@ -78,6 +78,11 @@ class ModelTreeModel : public QAbstractItemModel {
     QMimeData* mimeData(const QModelIndexList& indexes) const override;
 
   Q_SIGNALS:
+    // A new frame's values are shown: every value, forced mark and colour may have changed.
+    // One signal rather than dataChanged per parent: a tree view maps each dataChanged to rows
+    // by a search through its items, and the hundreds of them a frame made were a quarter of the
+    // GUI thread's time at 60 frames a second. Names and structure do not change with a frame.
+    void valuesChanged();
     // After the kernel answered a command sent from this tree (ok, or its refusal).
     void steeringAnswered(const leme::SteeringCommand& command, bool ok, const QString& message);
 
@@ -110,7 +115,6 @@ class ModelTreeModel : public QAbstractItemModel {
     SimulationFrame frame_;
     std::vector<Node> nodes_;
     std::vector<int> topLevel_;
-    std::vector<int> groups_;  // nodes with children, for per-parent dataChanged
     QHash<QString, int> nodeOfPath_;
     DependencyMap dependencies_;
     int generation_ = 0;  // answers meant for an earlier tree are dropped

@@ -52,6 +52,10 @@ ModelTreePanel::ModelTreePanel(ModelTreeModel* model, QWidget* parent)
     view_->setColumnWidth(ModelTreeModel::KindColumn, 160);
     view_->setColumnWidth(ModelTreeModel::ForcedColumn, 60);
     connect(view_, &QTreeView::customContextMenuRequested, this, &ModelTreePanel::showContextMenu);
+    // A frame changes values only: the rows on screen are painted again with them (nothing is
+    // painted while the panel is hidden).
+    connect(model_, &ModelTreeModel::valuesChanged, view_->viewport(),
+            qOverload<>(&QWidget::update));
     connect(model_, &QAbstractItemModel::modelReset, view_, [this] {
         // Models open one level deep: instances and their fields, not every element.
         for (int row = 0; row < proxy_->rowCount(); ++row) view_->expand(proxy_->index(row, 0));

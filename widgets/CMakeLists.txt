@@ -9,6 +9,7 @@ add_library(leme_widgets STATIC
   orbital_elements_widget.cpp
   orthographic_view.cpp
   quaternion_widget.cpp
+  readout_label.cpp
   slider_widget.cpp
   sphere_painter.cpp
   steering_value.cpp

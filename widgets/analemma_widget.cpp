@@ -24,7 +24,9 @@ AnalemmaWidget::AnalemmaWidget(QWidget* parent)
       year_(QDate::currentDate().year()),
       fieldPanel_(new QWidget(this)),
       dateTimeField_(new QDateTimeEdit(fieldPanel_)),
-      readout_(new QLabel(fieldPanel_)) {
+      readout_(new ReadoutLabel(fieldPanel_)) {
+    // paintEvent fills the whole widget first: what lies behind it need not be painted.
+    setAttribute(Qt::WA_OpaquePaintEvent);
     dateTimeField_->setObjectName(QStringLiteral("dateTime"));
     dateTimeField_->setTimeSpec(Qt::UTC);
     dateTimeField_->setDisplayFormat(QStringLiteral("yyyy-MM-dd HH:mm 'UTC'"));
@@ -35,7 +37,7 @@ AnalemmaWidget::AnalemmaWidget(QWidget* parent)
     grid->setContentsMargins(0, 0, 0, 0);
     grid->addWidget(new QLabel(tr("Date"), fieldPanel_), 0, 0);
     grid->addWidget(dateTimeField_, 0, 1);
-    grid->addWidget(readout_, 1, 0, 1, 2);
+    grid->addWidget(readout_, 1, 0, 1, 2, Qt::AlignLeft);
     auto* layout = new QVBoxLayout(this);
     layout->addStretch(1);  // the analemma is painted above the fields
     layout->addWidget(fieldPanel_);
@@ -141,10 +143,10 @@ void AnalemmaWidget::showDateTime() {
         dateTimeField_->setDateTime(dateTime_);
     }
     const SunState s = sun();
-    readout_->setText(tr("δ %1°   EoT %2 min   r %3 AU")
-                          .arg(degrees(s.declination), 0, 'f', 2)
-                          .arg(s.equationOfTime, 0, 'f', 2)
-                          .arg(s.distance, 0, 'f', 5));
+    readout_->setReadout(tr("δ %1°   EoT %2 min   r %3 AU")
+                             .arg(degrees(s.declination), 0, 'f', 2)
+                             .arg(s.equationOfTime, 0, 'f', 2)
+                             .arg(s.distance, 0, 'f', 5));
     update();
 }
 

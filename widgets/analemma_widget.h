@@ -9,6 +9,7 @@
 #include <QWidget>
 #include <vector>
 
+#include "readout_label.h"
 #include "steering_value.h"
 #include "sun_ephemeris.h"
 
@@ -93,7 +94,7 @@ class AnalemmaWidget : public QWidget {
 
     QWidget* fieldPanel_;
     QDateTimeEdit* dateTimeField_;
-    QLabel* readout_;
+    ReadoutLabel* readout_;  // at the frame rate
 };
 
 }  // namespace leme::widgets

@@ -19,6 +19,8 @@ IrradianceWidget::IrradianceWidget(QWidget* parent)
       fieldPanel_(new QWidget(this)),
       levelField_(new QDoubleSpinBox(fieldPanel_)),
       readout_(new QLabel(fieldPanel_)) {
+    // paintEvent fills the whole widget first: what lies behind it need not be painted.
+    setAttribute(Qt::WA_OpaquePaintEvent);
     levelField_->setObjectName(QStringLiteral("level"));
     levelField_->setRange(kLevelMinimum, kLevelMaximum);
     levelField_->setDecimals(2);

@@ -18,6 +18,8 @@ constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;
 }  // namespace
 
 KnobWidget::KnobWidget(QWidget* parent) : QWidget(parent) {
+    // paintEvent fills the whole widget first: what lies behind it need not be painted.
+    setAttribute(Qt::WA_OpaquePaintEvent);
     setFocusPolicy(Qt::StrongFocus);
     setUnit(QStringLiteral("°"));
     connect(this, &KnobWidget::valueChanged, this,

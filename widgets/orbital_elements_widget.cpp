@@ -46,6 +46,8 @@ OrbitalElementsWidget::OrbitalElementsWidget(QWidget* parent)
     : QWidget(parent),
       fieldPanel_(new QWidget(this)),
       meanAnomalyKnob_(new KnobWidget(fieldPanel_)) {
+    // paintEvent fills the whole widget first: what lies behind it need not be painted.
+    setAttribute(Qt::WA_OpaquePaintEvent);
     const QString degree = QStringLiteral("°");
     fields_ = {
         makeField(fieldPanel_, QStringLiteral("semiMajorAxis"), kMinimumSemiMajorAxis / 1e3, 1e9, 3,

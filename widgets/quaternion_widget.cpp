@@ -29,6 +29,8 @@ QDoubleSpinBox* makeField(QWidget* parent, const QString& name, double limit, in
 
 QuaternionWidget::QuaternionWidget(QWidget* parent)
     : QWidget(parent), fieldPanel_(new QWidget(this)) {
+    // paintEvent fills the whole widget first: what lies behind it need not be painted.
+    setAttribute(Qt::WA_OpaquePaintEvent);
     const QString degree = QStringLiteral("°");
     eulerFields_ = {makeField(fieldPanel_, QStringLiteral("yaw"), 180.0, 4, degree),
                     makeField(fieldPanel_, QStringLiteral("pitch"), 90.0, 4, degree),

@@ -13,6 +13,8 @@ constexpr int kTrackHeight = 24;
 
 ToggleWidget::ToggleWidget(QWidget* parent)
     : QWidget(parent), onText_(tr("On")), offText_(tr("Off")) {
+    // paintEvent fills the whole widget first: what lies behind it need not be painted.
+    setAttribute(Qt::WA_OpaquePaintEvent);
     setFocusPolicy(Qt::StrongFocus);
     setCursor(Qt::PointingHandCursor);
     connect(this, &ToggleWidget::valueChanged, this,

@@ -22,6 +22,8 @@ TorquePadWidget::TorquePadWidget(QWidget* parent)
       fieldPanel_(new QWidget(this)),
       latch_(new QCheckBox(tr("Latch"), fieldPanel_)),
       readout_(new QLabel(fieldPanel_)) {
+    // paintEvent fills the whole widget first: what lies behind it need not be painted.
+    setAttribute(Qt::WA_OpaquePaintEvent);
     latch_->setObjectName(QStringLiteral("latch"));
     latch_->setToolTip(tr("Keep the torque after the mouse is released"));
     readout_->setObjectName(QStringLiteral("readout"));

@@ -40,7 +40,9 @@ Vector3DWidget::Vector3DWidget(QWidget* parent)
           makeField(fieldPanel_, QStringLiteral("elevation"), -90.0, 90.0, 3, QStringLiteral("°"))),
       magnitudeField_(makeField(fieldPanel_, QStringLiteral("magnitude"), 0.0, 1e12, 6, QString())),
       scaleLabel_(new QLabel(fieldPanel_)),
-      readout_(new QLabel(fieldPanel_)) {
+      readout_(new ReadoutLabel(fieldPanel_)) {
+    // paintEvent fills the whole widget first: what lies behind it need not be painted.
+    setAttribute(Qt::WA_OpaquePaintEvent);
     azimuthField_->setWrapping(true);
     readout_->setObjectName(QStringLiteral("readout"));
     readout_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -54,7 +56,7 @@ Vector3DWidget::Vector3DWidget(QWidget* parent)
     grid->addWidget(new QLabel(tr("Magnitude"), fieldPanel_), 2, 0);
     grid->addWidget(magnitudeField_, 2, 1);
     grid->addWidget(scaleLabel_, 2, 2);
-    grid->addWidget(readout_, 3, 0, 1, 3);
+    grid->addWidget(readout_, 3, 0, 1, 3, Qt::AlignLeft);
 
     auto* layout = new QVBoxLayout(this);
     layout->addStretch(1);  // the sphere is painted in the space above the fields
@@ -137,12 +139,12 @@ void Vector3DWidget::showValueInFields() {
         azimuthField_->setValue(degrees(azimuthOf(direction_)));
     elevationField_->setValue(degrees(elevationOf(direction_)));
     magnitudeField_->setValue(magnitude_);
-    readout_->setText(QStringLiteral("(%1, %2, %3) %4")
-                          .arg(value_[0], 0, 'g', 7)
-                          .arg(value_[1], 0, 'g', 7)
-                          .arg(value_[2], 0, 'g', 7)
-                          .arg(unit_)
-                          .trimmed());
+    readout_->setReadout(QStringLiteral("(%1, %2, %3) %4")
+                             .arg(value_[0], 0, 'g', 7)
+                             .arg(value_[1], 0, 'g', 7)
+                             .arg(value_[2], 0, 'g', 7)
+                             .arg(unit_)
+                             .trimmed());
 }
 
 QRectF Vector3DWidget::sphereArea() const {

@@ -7,6 +7,7 @@
 #include <QWidget>
 
 #include "orthographic_view.h"
+#include "readout_label.h"
 #include "steering_value.h"
 
 class QDoubleSpinBox;
@@ -100,7 +101,7 @@ class Vector3DWidget : public QWidget {
     QDoubleSpinBox* elevationField_;
     QDoubleSpinBox* magnitudeField_;
     QLabel* scaleLabel_;
-    QLabel* readout_;
+    ReadoutLabel* readout_;  // at the frame rate
 };
 
 }  // namespace leme::widgets

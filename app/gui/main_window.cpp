@@ -514,7 +514,7 @@ void MainWindow::load(const QString& path) {
     if (worker_->isReady()) saveLayout();
     ++loadGeneration_;
     layoutPending_ = false;
-    setUpdatesEnabled(true);
+    holdPainting(false);
     treeModel_->setSimulator(nullptr, nullptr, nullptr);
     steering_->setFrames(nullptr, nullptr);
     console_->setSender(nullptr);
@@ -567,13 +567,13 @@ void MainWindow::onLoaded(bool ok, const QStringList& errors) {
     // loop, with the window's painting held until the last: a load done in one go held the GUI
     // for 60 to 130 ms (leme-soak, at each branch).
     layoutPending_ = true;
-    setUpdatesEnabled(false);
+    holdPainting(true);
     std::deque<std::function<void()>> steps = layoutSteps();
     const QString loaded =
         tr("Loaded %1: %2 fields").arg(QFileInfo(path).fileName()).arg(sim->fields().size());
     steps.push_back([this, loaded] {
         layoutPending_ = false;
-        setUpdatesEnabled(true);
+        holdPainting(false);
         for (WorkbenchFeature* feature : features_) feature->layoutRestored();
         applySpeed();
         statusBar()->showMessage(loaded, kStatusMessageMs);
@@ -596,7 +596,7 @@ void MainWindow::runLoadSteps(std::deque<std::function<void()>> steps) {
                 if (generation != loadGeneration_) return;  // load() began another
                 if (!worker_->isReady()) {  // closed (the window too) before the load finished
                     layoutPending_ = false;
-                    setUpdatesEnabled(true);
+                    holdPainting(false);
                     Q_EMIT scenarioLoaded(false);
                     return;
                 }
@@ -606,6 +606,16 @@ void MainWindow::runLoadSteps(std::deque<std::function<void()>> steps) {
                 runLoadSteps(std::move(steps));
             });
     turn->start(0);
+}
+
+void MainWindow::holdPainting(bool hold) {
+    if (hold == !updatesEnabled()) return;
+    setUpdatesEnabled(!hold);
+    // Qt 6.4 keeps the widgets marked dirty while painting is held, and turning it on again
+    // asks for a repaint only if none was: without this request nothing is painted until some
+    // widget's geometry changes.
+    if (!hold)
+        QCoreApplication::postEvent(this, new QEvent(QEvent::UpdateRequest), Qt::LowEventPriority);
 }
 
 void MainWindow::onFrame(const views::SimulationFrame& frame) {
@@ -621,22 +631,31 @@ void MainWindow::onBreakpoint(const QString& message) {
 }
 
 void MainWindow::refreshState() {
+    // Each action is set once, to its final state: an action set off and on again is two
+    // changes, each laying the tool bar out, and this runs ten times a second.
     const bool ready = worker_->isReady();
-    for (QAction* action : needsScenario_) action->setEnabled(ready);
     // A played-back node shows recorded values: running from them would not be the recorded
     // run; "Branch here" is the way back to live.
     const bool playback = history_->sessions()->mode() == SessionController::Mode::Playback;
-    for (QAction* action : {runHold_, step_, recordSession_, restoreSnapshot_, replayJournal_})
-        action->setEnabled(ready && !playback);
     // A restore while recording would append frames and journal lines from an earlier time to
     // the node, which its reader then refuses: branch, or stop recording, first.
     const bool recording = history_->sessions()->mode() == SessionController::Mode::Recording;
-    if (recording) restoreSnapshot_->setEnabled(false);
+    const auto enabledNow = [&](const QAction* action) {
+        if (action == restoreSnapshot_) return ready && !playback && !recording;
+        if (action == runHold_ || action == step_ || action == recordSession_ ||
+            action == replayJournal_)
+            return ready && !playback;
+        return ready;
+    };
+    for (QAction* action : needsScenario_) action->setEnabled(enabledNow(action));
     const SimulatorState state = worker_->state();
     const bool running = state == SimulatorState::Executing;
-    runHold_->setText(running ? tr("&Hold") : tr("&Run"));
-    runHold_->setIcon(QIcon::fromTheme(running ? QStringLiteral("media-playback-pause")
-                                               : QStringLiteral("media-playback-start")));
+    const QString runHoldText = running ? tr("&Hold") : tr("&Run");
+    if (runHold_->text() != runHoldText) {
+        runHold_->setText(runHoldText);
+        runHold_->setIcon(QIcon::fromTheme(running ? QStringLiteral("media-playback-pause")
+                                                   : QStringLiteral("media-playback-start")));
+    }
     status_->showState(state, worker_->speed());
 }
 

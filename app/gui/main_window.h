@@ -126,6 +126,8 @@ class MainWindow : public QMainWindow {
     // Runs the load's steps one a turn of the event loop, after the timers due by then; the
     // rest not at all if another load began meanwhile.
     void runLoadSteps(std::deque<std::function<void()>> steps);
+    // Holds the window's painting while a load lays it out, or lets it paint again.
+    void holdPainting(bool hold);
     // Whether `path` is a scenario that parses (a folder holding scenario.leme, or a .leme file).
     static bool readsAsScenario(const QString& path, QStringList& errors);
     // Closes what is open and loads `path` (openScenario without the check).

@@ -1,7 +1,6 @@
 #include "app/gui/simulation_status.h"
 
 #include <QHBoxLayout>
-#include <QLabel>
 
 namespace leme::gui {
 
@@ -40,8 +39,8 @@ QString speedText(const Speed& speed) {
     return {};
 }
 
-QLabel* addLabel(QHBoxLayout* layout, QWidget* parent, const QString& toolTip) {
-    auto* label = new QLabel(parent);
+widgets::ReadoutLabel* addLabel(QHBoxLayout* layout, QWidget* parent, const QString& toolTip) {
+    auto* label = new widgets::ReadoutLabel(parent);
     label->setToolTip(toolTip);
     label->setFrameShape(QFrame::StyledPanel);
     label->setContentsMargins(4, 0, 4, 0);
@@ -65,17 +64,17 @@ SimulationStatus::SimulationStatus(QWidget* parent) : QWidget(parent) {
 void SimulationStatus::reset() {
     samples_.clear();
     achieved_ = 0.0;
-    time_->setText(tr("t = — s"));
-    mode_->setText(stateText(SimulatorState::Building));
-    speed_->setText(tr("× —"));
-    overruns_->setText(tr("overruns: 0"));
+    time_->setReadout(tr("t = — s"));
+    mode_->setReadout(stateText(SimulatorState::Building));
+    speed_->setReadout(tr("× —"));
+    overruns_->setReadout(tr("overruns: 0"));
 }
 
 void SimulationStatus::showFrame(const views::SimulationFrame& frame, TaiNanoseconds epoch) {
-    time_->setText(tr("t = %1 s  |  %2")
-                       .arg(QString::fromStdString(formatSeconds(frame.simulationTime)),
-                            QString::fromStdString(formatUtc(epoch + frame.simulationTime))));
-    overruns_->setText(tr("overruns: %1").arg(frame.overruns));
+    time_->setReadout(tr("t = %1 s  |  %2")
+                          .arg(QString::fromStdString(formatSeconds(frame.simulationTime)),
+                               QString::fromStdString(formatUtc(epoch + frame.simulationTime))));
+    overruns_->setReadout(tr("overruns: %1").arg(frame.overruns));
 
     const qint64 now = wall_.elapsed();
     samples_.push_back({now, frame.simulationTime});
@@ -86,16 +85,16 @@ void SimulationStatus::showFrame(const views::SimulationFrame& frame, TaiNanosec
         achieved_ = nanosecondsToSeconds(frame.simulationTime - first.simulation) /
                     (static_cast<double>(wallSpan) / 1000.0);
     }
-    speed_->setText(tr("× %1 real time").arg(achieved_, 0, 'f', achieved_ < 10 ? 2 : 0));
+    speed_->setReadout(tr("× %1 real time").arg(achieved_, 0, 'f', achieved_ < 10 ? 2 : 0));
 }
 
 void SimulationStatus::showState(SimulatorState state, const Speed& speed) {
-    mode_->setText(stateText(state) + QStringLiteral(" · ") + speedText(speed));
+    mode_->setReadout(stateText(state) + QStringLiteral(" · ") + speedText(speed));
     if (state != SimulatorState::Executing) {
         // Held: nothing advances, so the achieved speed is zero from now on.
         samples_.clear();
         achieved_ = 0.0;
-        speed_->setText(tr("× 0 real time"));
+        speed_->setReadout(tr("× 0 real time"));
     }
 }
 

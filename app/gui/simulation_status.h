@@ -10,8 +10,7 @@
 #include "kernel/calendar.h"
 #include "kernel/simulator.h"
 #include "views/simulation_frame.h"
-
-class QLabel;
+#include "widgets/readout_label.h"
 
 namespace leme::gui {
 
@@ -35,10 +34,11 @@ class SimulationStatus : public QWidget {
         qint64 wallMs;
         Nanoseconds simulation;
     };
-    QLabel* time_;
-    QLabel* mode_;
-    QLabel* speed_;
-    QLabel* overruns_;
+    // Readouts: their texts change at every frame without laying out the window again.
+    widgets::ReadoutLabel* time_;
+    widgets::ReadoutLabel* mode_;
+    widgets::ReadoutLabel* speed_;
+    widgets::ReadoutLabel* overruns_;
     QElapsedTimer wall_;
     std::deque<Sample> samples_;
     double achieved_ = 0.0;

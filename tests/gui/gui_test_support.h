@@ -37,6 +37,7 @@ namespace leme::gui::testing {
 struct TracedEvent {
     qint64 endMs;
     qint64 durationMs;
+    double cpuMs;  // the GUI thread's CPU time in it: far below durationMs, it was waiting
     std::string what;
 };
 inline QElapsedTimer& traceClock() {
@@ -148,6 +149,25 @@ inline QString kernelValue(SimulationWorker& worker, const std::string& path,
     return QString::fromStdString(*text);
 }
 
+// Counts the events of one type that reach `watched` (its paints, its layout requests).
+class EventCounter : public QObject {
+  public:
+    EventCounter(QObject* watched, QEvent::Type type) : type_(type) {
+        watched->installEventFilter(this);
+    }
+    int count() const { return count_; }
+
+  protected:
+    bool eventFilter(QObject* /*watched*/, QEvent* event) override {
+        if (event->type() == type_) ++count_;
+        return false;
+    }
+
+  private:
+    QEvent::Type type_;
+    int count_ = 0;
+};
+
 // An application that times every event the GUI thread dispatches, so a stall measurement that
 // fails says what was slow (LEME_TIMED_TEST_MAIN instead of QTEST_MAIN).
 class TimedApplication : public QApplication {
@@ -169,7 +189,7 @@ class TimedApplication : public QApplication {
             std::string key = std::string(meta->className());
             if (parentMeta) key += std::string(" in ") + parentMeta->className();
             key += " event " + std::to_string(type);
-            recentEvents.push_back({traceClock().elapsed(), ms, key});
+            recentEvents.push_back({traceClock().elapsed(), ms, cpuMs, key});
             if (recentEvents.size() > 64) recentEvents.pop_front();
             Slow& slow = slowest_[key];
             slow.worstMs = std::max(slow.worstMs, ms);
@@ -185,8 +205,8 @@ class TimedApplication : public QApplication {
 
     void printSlowest() const {
         for (const TracedEvent& event : worstWindow)
-            std::printf("in the worst late window: %s, %lld ms, ended at %lld ms\n",
-                        event.what.c_str(), static_cast<long long>(event.durationMs),
+            std::printf("in the worst late window: %s, %lld ms (CPU %.1f ms), ended at %lld ms\n",
+                        event.what.c_str(), static_cast<long long>(event.durationMs), event.cpuMs,
                         static_cast<long long>(event.endMs));
         for (auto [key, slow] : slowest_) {
             if (slow.count == 0) continue;

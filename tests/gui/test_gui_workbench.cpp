@@ -96,6 +96,35 @@ class WorkbenchTest : public QObject {
         QVERIFY(window_->logPanel()->model()->rowCount() > 0);
     }
 
+    void aRunIsPaintedAfterTheLoadWithoutLayingTheWindowOut() {
+        // The load held the window's painting (MainWindow::holdPainting): the frames after it
+        // are painted, the status readouts and the tree's values alike. A frame's new texts lay
+        // out nothing: a window laid out at each frame cost more than painting it, and was what
+        // hid a load that left nothing painted at all.
+        testing::EventCounter timePaints(window_->status()->timeLabel(), QEvent::Paint);
+        testing::EventCounter treePaints(window_->treePanel()->view()->viewport(), QEvent::Paint);
+        testing::EventCounter layouts(window_.get(), QEvent::LayoutRequest);
+        QSignalSpy treeRowsChanged(window_->treeModel(), &QAbstractItemModel::dataChanged);
+        int frames = 0;
+        connect(window_->worker(), &SimulationWorker::frameReady, this, [&frames] { ++frames; });
+        window_->worker()->setSpeed(Speed{});
+        window_->worker()->run();
+        QTest::qWait(1500);
+        window_->worker()->hold();
+        QVERIFY(frames >= 20);  // 60 a second
+        QVERIFY2(timePaints.count() >= frames / 4,
+                 qPrintable(
+                     QStringLiteral("%1 paints of %2 frames").arg(timePaints.count()).arg(frames)));
+        QVERIFY2(treePaints.count() >= frames / 4,
+                 qPrintable(
+                     QStringLiteral("%1 paints of %2 frames").arg(treePaints.count()).arg(frames)));
+        // A readout grows a few times (t = 9 s to 10 s...); the run and hold change the tool bar.
+        QVERIFY2(
+            layouts.count() <= frames / 4,
+            qPrintable(QStringLiteral("%1 layouts in %2 frames").arg(layouts.count()).arg(frames)));
+        QCOMPARE(treeRowsChanged.count(), 0);  // one repaint a frame (valuesChanged)
+    }
+
     void editsAndForcesInTheTree() {
         ModelTreeModel* tree = window_->treeModel();
         SimulationWorker* worker = window_->worker();

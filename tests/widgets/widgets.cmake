@@ -4,7 +4,7 @@
 set(LEME_WIDGET_TEST_CLASSES
   Vector3DWidgetTest QuaternionWidgetTest KnobWidgetTest SliderWidgetTest ToggleWidgetTest
   OrbitalElementsWidgetTest AnalemmaWidgetTest IrradianceWidgetTest TorquePadWidgetTest
-  WidgetFactoryTest CachedDiscTest)
+  WidgetFactoryTest CachedDiscTest ReadoutLabelTest)
 
 add_executable(test_widgets
   widgets/widget_test_support.cpp
@@ -14,6 +14,7 @@ add_executable(test_widgets
   widgets/test_knob_widget.cpp
   widgets/test_orbital_elements_widget.cpp
   widgets/test_quaternion_widget.cpp
+  widgets/test_readout_label.cpp
   widgets/test_slider_widget.cpp
   widgets/test_toggle_widget.cpp
   widgets/test_torque_pad_widget.cpp

@@ -47,7 +47,7 @@ SerialObcPanel::SerialObcPanel(views::CommandSender* sender, QWidget* parent)
 
     state_ = new QLabel(this);
     state_->setObjectName(QStringLiteral("state"));
-    stats_ = new QLabel(this);
+    stats_ = new widgets::ReadoutLabel(this);
     stats_->setObjectName(QStringLiteral("stats"));
     stats_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     answer_ = new QLabel(this);
@@ -110,7 +110,7 @@ void SerialObcPanel::setFrameLayout(const views::FrameLayout* layout) {
         w->setEnabled(on);
     }
     state_->setText(on ? QString() : tr("This scenario has no ObcIF model."));
-    stats_->clear();
+    stats_->setReadout(QString());
     frames_->clear();
 }
 
@@ -207,8 +207,11 @@ void SerialObcPanel::showFrame(const views::SimulationFrame& frame) {
                         : tr("Not connected");
     if (fault) state += QStringLiteral(" — ") + tr("LINK FAULT: commands held");
     state_->setText(state);
-    state_->setStyleSheet(fault ? QStringLiteral("color: #c0392b; font-weight: bold") : QString());
-    stats_->setText(
+    // A style sheet set again repolishes the label, at every frame: only a change is set.
+    const QString stateStyle =
+        fault ? QStringLiteral("color: #c0392b; font-weight: bold") : QString();
+    if (state_->styleSheet() != stateStyle) state_->setStyleSheet(stateStyle);
+    stats_->setReadout(
         tr("Frames sent %1, received %2, bad %3, garbage bytes %4, dropped %5\n"
            "Round trip %6 ms, OBC cycle %7, last commands %8 s ago\nTorque %9 N·m")
             .arg(text(frame, QStringLiteral("ObcIF_Y_FramesSent")),

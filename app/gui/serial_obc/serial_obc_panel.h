@@ -13,6 +13,7 @@
 
 #include "views/command_sender.h"
 #include "views/simulation_frame.h"
+#include "widgets/readout_label.h"
 
 class QComboBox;
 class QLabel;
@@ -54,7 +55,7 @@ class SerialObcPanel : public QWidget {
     QPushButton* connect_;
     QPushButton* disconnect_;
     QLabel* state_;
-    QLabel* stats_;
+    widgets::ReadoutLabel* stats_;  // at the frame rate
     QLabel* answer_;
     QPlainTextEdit* frames_;
 };
