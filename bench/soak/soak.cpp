@@ -111,11 +111,15 @@ void Soak::probe() {
         std::fprintf(stderr, "soak: %.1f s: the GUI timer fired %lld ms late (after %s)\n",
                      double(wall_.elapsed()) / 1000.0, static_cast<long long>(late),
                      qPrintable(lastAction_));
-    if (late > minuteWorst_) {
-        minuteWorst_ = late;
+    const qint64 own = std::max<qint64>(
+        0, late - static_cast<qint64>(machineWaits_.since(double(now - lastProbe_))));
+    if (late > minuteWorst_) minuteWorst_ = late;
+    if (own > minuteWorstOwn_) {
+        minuteWorstOwn_ = own;
         minuteWorstAfter_ = lastAction_;
     }
     expected_ = now + kProbeMs;
+    lastProbe_ = now;
 }
 
 void Soak::sampleMemory() {

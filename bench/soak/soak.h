@@ -19,6 +19,7 @@
 #include "app/gui/history/session_controller.h"
 #include "app/gui/main_window.h"
 #include "kernel/field.h"
+#include "tests/machine_waits.h"
 
 class QAction;
 
@@ -143,6 +144,12 @@ class Soak : public QObject {
     QTimer minuteTimer_;
     QTimer dialogTimer_;
     qint64 expected_ = kProbeMs;
+    qint64 lastProbe_ = 0;
+    // The lateness less the machine's waits (tests/machine_waits.h): the stall goal's figure.
+    MachineWaits machineWaits_;
+    qint64 minuteWorstOwn_ = 0;
+    qint64 worstOwn_ = 0;
+    int minutesOverGoalOwn_ = 0;
     qint64 minuteWorst_ = 0;
     QString minuteWorstAfter_;
     qint64 worst_ = 0;

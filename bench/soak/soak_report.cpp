@@ -52,18 +52,20 @@ void Soak::minuteLine() {
         heapMinute2_ = lastHeap_;
     }
     auto* app = static_cast<SoakApplication*>(QCoreApplication::instance());
-    if (minuteWorst_ > worst_) {
-        worst_ = minuteWorst_;
+    worst_ = std::max(worst_, minuteWorst_);
+    if (minuteWorstOwn_ > worstOwn_) {
+        worstOwn_ = minuteWorstOwn_;
         worstAfter_ = minuteWorstAfter_;
         worstAtMinute_ = minute_;
     }
     if (minuteWorst_ >= kStallGoalMs) ++minutesOverGoal_;
+    if (minuteWorstOwn_ >= kStallGoalMs) ++minutesOverGoalOwn_;
     const views::SimulationFrame& frame = window_.worker()->frame();
     print(QStringLiteral("minute %1: wall %2 s, sim %3 s, %4 frames, mode %5; actions: %6; "
                          "steering %7 applied, %8 refused (%9 in playback), session refusals %10, "
                          "loads %11; VmRSS %12 MB, heap in use %18 MB; worst lateness %13 ms "
-                         "(after %14; slowest event "
-                         "%15 ms, %16); qt warnings %17")
+                         "of the workbench's own, %19 ms on the wall clock (after %14; slowest "
+                         "event %15 ms, %16); qt warnings %17")
               .arg(minute_)
               .arg(double(wall_.elapsed()) / 1000.0, 0, 'f', 1)
               .arg(QString::fromStdString(formatSeconds(frame.simulationTime)))
@@ -79,15 +81,17 @@ void Soak::minuteLine() {
               .arg(sessionFailures_)
               .arg(loads_)
               .arg(double(lastRss_) / 1024.0, 0, 'f', 1)
-              .arg(minuteWorst_)
+              .arg(minuteWorstOwn_)
               .arg(minuteWorstAfter_)
               .arg(app->slowestMs)
               .arg(app->slowest)
               .arg(qtWarningCount())
-              .arg(double(lastHeap_) / 1024.0, 0, 'f', 1));
+              .arg(double(lastHeap_) / 1024.0, 0, 'f', 1)
+              .arg(minuteWorst_));
     minuteActions_.clear();
     frames_ = 0;
     minuteWorst_ = 0;
+    minuteWorstOwn_ = 0;
     app->slowestMs = 0;
     app->slowest.clear();
 }
@@ -95,8 +99,9 @@ void Soak::minuteLine() {
 void Soak::finish() {
     finished_ = true;
     // The part-minute since the last line counts for the worst.
-    if (minuteWorst_ > worst_) {
-        worst_ = minuteWorst_;
+    worst_ = std::max(worst_, minuteWorst_);
+    if (minuteWorstOwn_ > worstOwn_) {
+        worstOwn_ = minuteWorstOwn_;
         worstAfter_ = minuteWorstAfter_;
         worstAtMinute_ = minute_ + 1;
     }
@@ -136,15 +141,20 @@ void Soak::finish() {
               .arg(heapMinute2_ >= 0 ? QString::number(double(heapMinute2_) / 1024.0, 'f', 1)
                                      : QStringLiteral("-"))
               .arg(double(lastHeap_) / 1024.0, 0, 'f', 1));
-    print(
-        QStringLiteral("summary: worst GUI timer lateness %1 ms (minute %2, after %3); stall goal "
-                       "%4 ms: %5; minutes over the goal %6")
-            .arg(worst_)
-            .arg(worstAtMinute_)
-            .arg(worstAfter_)
-            .arg(kStallGoalMs)
-            .arg(worst_ < kStallGoalMs ? QStringLiteral("within") : QStringLiteral("OVER"))
-            .arg(minutesOverGoal_));
+    print(QStringLiteral("summary: worst GUI timer lateness of the workbench's own %1 ms (minute "
+                         "%2, after %3); stall goal %4 ms: %5; minutes over the goal %6. On the "
+                         "wall clock, with the machine's waits: worst %7 ms, minutes over %8%9")
+              .arg(worstOwn_)
+              .arg(worstAtMinute_)
+              .arg(worstAfter_)
+              .arg(kStallGoalMs)
+              .arg(worstOwn_ < kStallGoalMs ? QStringLiteral("within") : QStringLiteral("OVER"))
+              .arg(minutesOverGoalOwn_)
+              .arg(worst_)
+              .arg(minutesOverGoal_)
+              .arg(machineWaits_.known()
+                       ? QString()
+                       : QStringLiteral(" (the machine's waits are not known here)")));
     print(QStringLiteral("summary: %1")
               .arg(failed ? QStringLiteral("FAILED (exception)")
                           : QStringLiteral("no crash, no exception")));

@@ -14,6 +14,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QThread>
 #include <QTimer>
 #include <algorithm>
 #include <cstdio>
@@ -29,6 +30,7 @@
 #include "kernel/field.h"
 #include "kernel/simulator.h"
 #include "tests/gl_driver_pin.h"
+#include "tests/machine_waits.h"
 
 namespace leme::gui::testing {
 
@@ -49,41 +51,71 @@ inline QElapsedTimer& traceClock() {
     return clock;
 }
 inline std::deque<TracedEvent> recentEvents;
+// The wall time the GUI thread has spent dispatching events (the outermost ones), in ms, as
+// TimedApplication counts it; negative without one.
+inline double guiBusyMs = -1.0;
 inline std::vector<TracedEvent> worstWindow;
 
-// The stall measurement: the worst lateness of a 10 ms GUI timer over LEME_STALL_SECONDS (else
-// `defaultMs`) of wall time, on a plain event loop (QTest::qWait sleeps between its rounds and
-// would add its own stalls). `elapsedMs` gets the wall time it took.
-inline qint64 worstTimerLateness(qint64 defaultMs, qint64* elapsedMs = nullptr) {
+// What the stall measurement found. `worstMs` is the timer's worst lateness on the wall clock.
+// `worstOwnMs` is the part of each lateness that is the workbench's: no more than the time the
+// GUI thread spent handling events since the timer's last turn (TimedApplication counts it), and
+// without the time the GUI thread, ready to run, waited for a CPU that this process was not using.
+// The rest is the machine's. On the 2-vCPU VMs these tests run on, `perf sched timehist` showed
+// a CPU left idle for 32 ms, then given to another program, while the GUI thread, woken by its
+// timer, waited on it for 40 ms (a hypervisor's pause); and timer wake-ups 50 ms late while the
+// GUI thread had nothing to do. Time the GUI thread spends waiting inside an event (on a lock the
+// simulation holds, say) still counts, and so does a CPU this process's own threads took.
+struct StallMeasurement {
+    qint64 worstMs = 0;
+    qint64 worstOwnMs = 0;
+    qint64 elapsedMs = 0;
+    bool waitsKnown = false;  // false: no schedstat, the machine's waits are not left out
+};
+
+// The stall measurement: a 10 ms GUI timer over LEME_STALL_SECONDS (else `defaultMs`) of wall
+// time, on a plain event loop (QTest::qWait sleeps between its rounds and would add its own
+// stalls).
+inline StallMeasurement measureStalls(qint64 defaultMs) {
     constexpr qint64 kIntervalMs = 10;
     const qint64 durationMs = qEnvironmentVariableIntValue("LEME_STALL_SECONDS") > 0
                                   ? qEnvironmentVariableIntValue("LEME_STALL_SECONDS") * 1000
                                   : defaultMs;
+    StallMeasurement found;
+    leme::MachineWaits machineWaits;
+    found.waitsKnown = machineWaits.known();
     QElapsedTimer clock;
     clock.start();
     qint64 expected = kIntervalMs;
-    qint64 worst = 0;
+    qint64 previousFire = 0;
+    double previousBusy = guiBusyMs;
     QTimer probe;
     probe.setTimerType(Qt::PreciseTimer);
     probe.setInterval(int(kIntervalMs));
     QObject::connect(&probe, &QTimer::timeout, [&] {
         const qint64 now = clock.elapsed();
-        if (now - expected > worst) {
-            worst = now - expected;
-            const qint64 windowStart = traceClock().elapsed() - worst - kIntervalMs;
+        const qint64 late = std::max<qint64>(0, now - expected);
+        double own = double(late) - machineWaits.since(double(now - previousFire));
+        if (guiBusyMs >= 0.0) own = std::min(own, guiBusyMs - previousBusy);
+        const auto ownMs = static_cast<qint64>(std::max(0.0, own));
+        if (late > found.worstMs) found.worstMs = late;
+        if (ownMs > found.worstOwnMs) {
+            found.worstOwnMs = ownMs;
+            const qint64 windowStart = traceClock().elapsed() - late - kIntervalMs;
             worstWindow.clear();
             for (const TracedEvent& event : recentEvents)
                 if (event.endMs >= windowStart) worstWindow.push_back(event);
         }
         expected = now + kIntervalMs;
+        previousFire = now;
+        previousBusy = guiBusyMs;
     });
     probe.start();
     QEventLoop loop;
     QTimer::singleShot(int(durationMs), &loop, &QEventLoop::quit);
     loop.exec();
     probe.stop();
-    if (elapsedMs) *elapsedMs = clock.elapsed();
-    return worst;
+    found.elapsedMs = clock.elapsed();
+    return found;
 }
 
 // A mouse event as a user's hand makes it (press, move with the button held, release).
@@ -172,7 +204,7 @@ class EventCounter : public QObject {
 // fails says what was slow (LEME_TIMED_TEST_MAIN instead of QTEST_MAIN).
 class TimedApplication : public QApplication {
   public:
-    using QApplication::QApplication;
+    TimedApplication(int& argc, char** argv) : QApplication(argc, argv) { guiBusyMs = 0.0; }
     bool notify(QObject* receiver, QEvent* event) override {
         // Taken before: the receiver may be gone after (a deferred delete).
         const QMetaObject* meta = receiver->metaObject();
@@ -182,8 +214,11 @@ class TimedApplication : public QApplication {
         QElapsedTimer clock;
         clock.start();
         const double cpuBefore = threadCpuMs();
+        ++depth_;
         const bool result = QApplication::notify(receiver, event);
+        --depth_;
         const qint64 ms = clock.elapsed();
+        if (depth_ == 0) guiBusyMs += double(clock.nsecsElapsed()) / 1e6;
         const double cpuMs = threadCpuMs() - cpuBefore;
         if (ms >= 1) {
             std::string key = std::string(meta->className());
@@ -244,6 +279,7 @@ class TimedApplication : public QApplication {
         return double(now.tv_sec) * 1e3 + double(now.tv_nsec) * 1e-6;
     }
     std::map<std::string, Slow> slowest_;
+    int depth_ = 0;  // of the events being dispatched: 0 outside them
 };
 
 }  // namespace leme::gui::testing

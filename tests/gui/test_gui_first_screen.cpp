@@ -143,15 +143,17 @@ class FirstScreenTest : public QObject {
         QCOMPARE(frames.size(), std::size_t{2});
         window_->worker()->setSpeed(Speed{});
         window_->worker()->run();
-        qint64 elapsedMs = 0;
         static_cast<testing::TimedApplication*>(QCoreApplication::instance())->forgetSlowest();
-        const qint64 worst = testing::worstTimerLateness(15000, &elapsedMs);
+        const testing::StallMeasurement stalls = testing::measureStalls(15000);
+        const qint64 elapsedMs = stalls.elapsedMs;
         const Nanoseconds simulated = window_->worker()->frame().simulationTime;
         window_->worker()->hold();
         std::printf(
             "GUI stall with the first screen (3D views open, drawn at %.2f of their size): worst "
-            "timer lateness %lld ms over %.1f s wall (AFAP), %s s simulated\n",
-            views::renderScale(), static_cast<long long>(worst), double(elapsedMs) / 1000.0,
+            "timer lateness %lld ms of the workbench's own (%lld ms on the wall clock) over "
+            "%.1f s wall (AFAP), %s s simulated\n",
+            views::renderScale(), static_cast<long long>(stalls.worstOwnMs),
+            static_cast<long long>(stalls.worstMs), double(elapsedMs) / 1000.0,
             formatSeconds(simulated).c_str());
         for (std::size_t i = 0; i < frames.size(); ++i)
             std::printf("frames %s showed meanwhile: %lld\n", views[i]->metaObject()->className(),
@@ -165,7 +167,8 @@ class FirstScreenTest : public QObject {
             qInfo("sanitizer build: the 50 ms lateness goal is not asserted (sanitizer_build.h)");
             return;
         }
-        QVERIFY2(worst < 50, qPrintable(QStringLiteral("worst lateness %1 ms").arg(worst)));
+        QVERIFY2(stalls.worstOwnMs < 50,
+                 qPrintable(QStringLiteral("worst lateness %1 ms").arg(stalls.worstOwnMs)));
     }
 
   private:
