@@ -28,6 +28,9 @@ class SoakApplication : public QApplication {
         const char* cls = receiver->metaObject()->className();
         const int type = int(event->type());
         const QString name = receiver->objectName();
+        // Taken before: the receiver may be gone after its event (a timer deleting itself).
+        const QObject* holder = receiver->parent();
+        const char* holderClass = holder ? holder->metaObject()->className() : nullptr;
         QElapsedTimer clock;
         clock.start();
         ++depth_;
@@ -48,11 +51,9 @@ class SoakApplication : public QApplication {
         const qint64 ms = clock.elapsed();
         if (traceMs > 0 && ms >= traceMs) {
             // A bare QWidget (a viewport, a dock's inside) is named by what holds it.
-            const QObject* holder = receiver->parent();
-            const QString within =
-                name.isEmpty() && holder
-                    ? QStringLiteral(" in %1").arg(QLatin1String(holder->metaObject()->className()))
-                    : QString();
+            const QString within = name.isEmpty() && holderClass
+                                       ? QStringLiteral(" in %1").arg(QLatin1String(holderClass))
+                                       : QString();
             std::fprintf(stderr, "soak: %.1f s: slow event %lld ms at depth %d: %s%s%s event %d\n",
                          double(sinceStart_.elapsed()) / 1000.0, static_cast<long long>(ms), depth_,
                          cls, name.isEmpty() ? "" : qPrintable(QStringLiteral(" \"%1\"").arg(name)),
