@@ -7,8 +7,9 @@
 // branched (the history panel), hold/run/step and the pace. Every minute it prints one line:
 // elapsed, simulated time, actions per kind, refusals, VmRSS and the worst lateness of a 10 ms
 // GUI timer in that minute (measured all along, as tests/gui/gui_test_support.h's
-// measureStalls does over a shorter span; the workbench's own and on the wall clock). At the end a summary. Exit status 0 unless a
-// crash, an exception or an assertion (a refused command or a kernel error is not a failure).
+// measureStalls does over a shorter span; the workbench's own and on the wall clock). At the
+// end a summary. Exit status 0 unless a crash, an exception or an assertion (a refused command
+// or a kernel error is not a failure).
 //
 //   leme-soak --minutes 30 --seed 1 [--report FILE] [--with-3d] [--keep DIR]
 //

@@ -14,7 +14,6 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
-#include <QThread>
 #include <QTimer>
 #include <algorithm>
 #include <cstdio>
@@ -29,6 +28,7 @@
 #include "app/gui/simulation_worker.h"
 #include "kernel/field.h"
 #include "kernel/simulator.h"
+#include "tests/event_counter.h"
 #include "tests/gl_driver_pin.h"
 #include "tests/machine_waits.h"
 
@@ -181,24 +181,7 @@ inline QString kernelValue(SimulationWorker& worker, const std::string& path,
     return QString::fromStdString(*text);
 }
 
-// Counts the events of one type that reach `watched` (its paints, its layout requests).
-class EventCounter : public QObject {
-  public:
-    EventCounter(QObject* watched, QEvent::Type type) : type_(type) {
-        watched->installEventFilter(this);
-    }
-    int count() const { return count_; }
-
-  protected:
-    bool eventFilter(QObject* /*watched*/, QEvent* event) override {
-        if (event->type() == type_) ++count_;
-        return false;
-    }
-
-  private:
-    QEvent::Type type_;
-    int count_ = 0;
-};
+using leme::EventCounter;  // tests/event_counter.h
 
 // An application that times every event the GUI thread dispatches, so a stall measurement that
 // fails says what was slow (LEME_TIMED_TEST_MAIN instead of QTEST_MAIN).

@@ -6,27 +6,11 @@
 #include <QTest>
 #include <QVBoxLayout>
 
+#include "tests/event_counter.h"
 #include "widget_test_support.h"
 #include "widgets/readout_label.h"
 
 using namespace leme::widgets;
-
-namespace {
-
-// Counts the layout requests that reach a widget.
-class LayoutRequests : public QObject {
-  public:
-    explicit LayoutRequests(QWidget* widget) { widget->installEventFilter(this); }
-    int count = 0;
-
-  protected:
-    bool eventFilter(QObject* /*watched*/, QEvent* event) override {
-        if (event->type() == QEvent::LayoutRequest) ++count;
-        return false;
-    }
-};
-
-}  // namespace
 
 class ReadoutLabelTest : public QObject {
     Q_OBJECT
@@ -46,16 +30,16 @@ class ReadoutLabelTest : public QObject {
         const QSize first = readout->size();
         QCOMPARE(first, readout->sizeHint());
 
-        LayoutRequests requests(&parent);
+        leme::EventCounter requests(&parent, QEvent::LayoutRequest);
         readout->setReadout(QStringLiteral("(2, 1, 0) m"));  // narrower
         QCoreApplication::processEvents();
-        QCOMPARE(requests.count, 0);
+        QCOMPARE(requests.count(), 0);
         QCOMPARE(readout->size(), first);  // it never shrinks
         QCOMPARE(readout->text(), QStringLiteral("(2, 1, 0) m"));
 
         label->setText(QStringLiteral("(2, 1, 0) m"));
         QCoreApplication::processEvents();
-        QVERIFY(requests.count > 0);  // what a plain label costs
+        QVERIFY(requests.count() > 0);  // what a plain label costs
     }
 
     void aWiderTextGrowsTheLabelOnce() {
@@ -69,16 +53,16 @@ class ReadoutLabelTest : public QObject {
         QCoreApplication::processEvents();
         const int narrow = readout->width();
 
-        LayoutRequests requests(&parent);
+        leme::EventCounter requests(&parent, QEvent::LayoutRequest);
         readout->setReadout(QStringLiteral("t = 123456.7 s  |  2026-12-17 03:20:33.000 UTC"));
         QCoreApplication::processEvents();
         QVERIFY(readout->width() > narrow);
         QCOMPARE(readout->size(), readout->sizeHint());  // the whole text is shown
-        QVERIFY(requests.count > 0);
-        const int grown = requests.count;
+        QVERIFY(requests.count() > 0);
+        const int grown = requests.count();
         readout->setReadout(QStringLiteral("t = 123456.8 s"));
         QCoreApplication::processEvents();
-        QCOMPARE(requests.count, grown);
+        QCOMPARE(requests.count(), grown);
     }
 
     void anotherFontFitsTheTextAgain() {
