@@ -9,6 +9,7 @@ add_library(leme_views STATIC
   history_line_edit.cpp
   model_tree_model.cpp
   model_tree_panel.cpp
+  model_tree_structure.cpp
   simulation_frame.cpp
 )
 target_link_libraries(leme_views PUBLIC leme_kernel Qt6::Widgets PRIVATE leme_warnings)

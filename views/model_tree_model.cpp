@@ -8,7 +8,6 @@
 
 #include "kernel/field.h"
 #include "kernel/literal.h"
-#include "kernel/model.h"
 #include "kernel/simulator.h"
 
 namespace leme::views {
@@ -33,111 +32,52 @@ QString fieldKindText(FieldKind kind) {
 
 ModelTreeModel::ModelTreeModel(QObject* parent) : QAbstractItemModel(parent) {}
 
-void ModelTreeModel::setSimulator(const Simulator* simulator, const FrameLayout* layout,
+void ModelTreeModel::setStructure(ModelTreeStructure structure, const FrameLayout* layout,
                                   CommandSender* sender) {
     beginResetModel();
     ++generation_;
-    nodes_.clear();
-    topLevel_.clear();
-    nodeOfPath_.clear();
+    rows_ = std::move(structure);
     frame_ = {};
     layout_ = layout;
     sender_ = sender;
-    if (simulator && layout) {
-        std::unordered_map<const void*, std::size_t> fieldIndexOf;
-        for (std::size_t i = 0; i < simulator->fields().size(); ++i) {
-            fieldIndexOf[simulator->fields()[i]] = i;
-        }
-        for (const auto& model : simulator->models()) addModel(*model, -1, fieldIndexOf);
-        // Read on the simulation thread, after the links may change (setDependencies).
-        dependencies_.clear();
-    }
+    // Read on the simulation thread, after the links may change (setDependencies).
+    dependencies_.clear();
     endResetModel();
 }
 
-int ModelTreeModel::addNode(Node node) {
-    const int id = static_cast<int>(nodes_.size());
-    auto& siblings = childrenOf(node.parent);
-    node.row = static_cast<int>(siblings.size());
-    siblings.push_back(id);
-    nodeOfPath_.insert(node.path, id);
-    nodes_.push_back(std::move(node));
-    return id;
-}
+void ModelTreeModel::clear() { setStructure({}, nullptr, nullptr); }
 
-void ModelTreeModel::addModel(const Model& model, int parent,
-                              const std::unordered_map<const void*, std::size_t>& fieldIndexOf) {
-    Node modelNode;
-    modelNode.kind = NodeKind::Model;
-    modelNode.name = QString::fromStdString(model.name());
-    modelNode.path = QString::fromStdString(model.path());
-    modelNode.parent = parent;
-    modelNode.kindText = QString::fromStdString(model.typeName());
-    const int self = addNode(std::move(modelNode));
-
-    for (const auto& field : model.fields()) {
-        const auto found = fieldIndexOf.find(field.get());
-        if (found == fieldIndexOf.end()) continue;
-        Node fieldNode;
-        fieldNode.kind = NodeKind::Field;
-        fieldNode.name = QString::fromStdString(field->name());
-        fieldNode.path = QString::fromStdString(field->path());
-        fieldNode.parent = self;
-        fieldNode.fieldIndex = found->second;
-        const int fieldId = addNode(std::move(fieldNode));
-        if (field->isScalar()) continue;
-        for (std::size_t e = 0; e < field->count(); ++e) {
-            Node elementNode;
-            elementNode.kind = NodeKind::Element;
-            elementNode.name = QStringLiteral("[%1]").arg(e);
-            elementNode.path = QString::fromStdString(field->path()) + elementNode.name;
-            elementNode.parent = fieldId;
-            elementNode.fieldIndex = found->second;
-            elementNode.element = e;
-            addNode(std::move(elementNode));
-        }
-    }
-    for (const auto& entry : model.entryPoints()) {
-        Node entryNode;
-        entryNode.kind = NodeKind::EntryPoint;
-        entryNode.name = QString::fromStdString(entry->name);
-        entryNode.path = QString::fromStdString(entry->path);
-        entryNode.parent = self;
-        entryNode.kindText = QString::fromStdString(entry->description);
-        addNode(std::move(entryNode));
-    }
-    for (const auto& child : model.children()) addModel(*child, self, fieldIndexOf);
+void ModelTreeModel::detach() {
+    ++generation_;
+    frame_ = {};
+    layout_ = nullptr;
+    sender_ = nullptr;
+    dependencies_.clear();
+    Q_EMIT valuesChanged(true);
 }
 
 void ModelTreeModel::showFrame(const SimulationFrame& frame) {
     if (!layout_ || !layout_->holds(frame)) return;
+    const bool forcingChanged = frame.forced != frame_.forced;
     frame_ = frame;
-    Q_EMIT valuesChanged();
-}
-
-std::vector<int>& ModelTreeModel::childrenOf(int node) {
-    return node < 0 ? topLevel_ : nodes_[static_cast<std::size_t>(node)].children;
-}
-
-const std::vector<int>& ModelTreeModel::childrenOf(int node) const {
-    return node < 0 ? topLevel_ : nodes_[static_cast<std::size_t>(node)].children;
+    Q_EMIT valuesChanged(forcingChanged);
 }
 
 const ModelTreeModel::Node* ModelTreeModel::nodeAt(const QModelIndex& index) const {
     if (!index.isValid() || index.model() != this) return nullptr;
     const auto id = static_cast<std::size_t>(index.internalId());
-    return id < nodes_.size() ? &nodes_[id] : nullptr;
+    return id < rows_.nodes.size() ? &rows_.nodes[id] : nullptr;
 }
 
 QModelIndex ModelTreeModel::indexOfNode(int node, int column) const {
-    return createIndex(nodes_[static_cast<std::size_t>(node)].row, column,
+    return createIndex(rows_.nodes[static_cast<std::size_t>(node)].row, column,
                        static_cast<quintptr>(node));
 }
 
 QModelIndex ModelTreeModel::index(int row, int column, const QModelIndex& parent) const {
     if (column < 0 || column >= ColumnCount || row < 0) return {};
     const int parentNode = parent.isValid() ? static_cast<int>(parent.internalId()) : -1;
-    const auto& children = childrenOf(parentNode);
+    const auto& children = rows_.childrenOf(parentNode);
     if (static_cast<std::size_t>(row) >= children.size()) return {};
     return createIndex(row, column, static_cast<quintptr>(children[static_cast<std::size_t>(row)]));
 }
@@ -151,7 +91,7 @@ QModelIndex ModelTreeModel::parent(const QModelIndex& child) const {
 int ModelTreeModel::rowCount(const QModelIndex& parent) const {
     if (parent.isValid() && parent.column() != 0) return 0;
     const int parentNode = parent.isValid() ? static_cast<int>(parent.internalId()) : -1;
-    return static_cast<int>(childrenOf(parentNode).size());
+    return static_cast<int>(rows_.childrenOf(parentNode).size());
 }
 
 int ModelTreeModel::columnCount(const QModelIndex&) const { return ColumnCount; }
@@ -323,12 +263,12 @@ QString ModelTreeModel::refusalOf(const QModelIndex& index) const {
 }
 
 QModelIndex ModelTreeModel::indexOfPath(const QString& path) const {
-    const auto found = nodeOfPath_.constFind(path);
-    return found == nodeOfPath_.constEnd() ? QModelIndex() : indexOfNode(found.value(), 0);
+    const auto found = rows_.nodeOfPath.constFind(path);
+    return found == rows_.nodeOfPath.constEnd() ? QModelIndex() : indexOfNode(found.value(), 0);
 }
 
 void ModelTreeModel::setRefusal(int node, const QString& refusal) {
-    auto& n = nodes_[static_cast<std::size_t>(node)];
+    auto& n = rows_.nodes[static_cast<std::size_t>(node)];
     if (n.refusal == refusal) return;
     n.refusal = refusal;
     Q_EMIT dataChanged(indexOfNode(node, NameColumn), indexOfNode(node, ForcedColumn),
@@ -336,13 +276,21 @@ void ModelTreeModel::setRefusal(int node, const QString& refusal) {
 }
 
 ModelTreeModel::DependencyMap ModelTreeModel::readDependencies(const Simulator& simulator) {
+    // Each path is made once and shared by every list that names it: the lists name tens of
+    // thousands of fields in all (`affects` is transitive), and freeing as many strings of their
+    // own held the GUI thread 4 to 9 ms at each reload.
+    QHash<const Field*, QString> pathOf;
+    pathOf.reserve(static_cast<qsizetype>(simulator.fields().size()));
+    for (const Field* f : simulator.fields()) pathOf.insert(f, QString::fromStdString(f->path()));
+    const auto path = [&pathOf](const Field* f) {
+        const auto found = pathOf.constFind(f);
+        return found != pathOf.constEnd() ? found.value() : QString::fromStdString(f->path());
+    };
     DependencyMap map;
     for (const Field* f : simulator.fields()) {
-        Dependencies& d = map[QString::fromStdString(f->path())];
-        for (const Field* s : simulator.directSources(*f))
-            d.dependsOn << QString::fromStdString(s->path());
-        for (const Field* a : simulator.affectedBy(*f))
-            d.affects << QString::fromStdString(a->path());
+        Dependencies& d = map[pathOf.value(f)];
+        for (const Field* s : simulator.directSources(*f)) d.dependsOn << path(s);
+        for (const Field* a : simulator.affectedBy(*f)) d.affects << path(a);
     }
     return map;
 }

@@ -1,23 +1,21 @@
 #pragma once
 // The instance hierarchy as the kernel published it (thesis Fig 5.12): models (composite children
 // nested), their fields and entry points, vector/quaternion/array fields expanded to elements.
-// Structure and metadata come from the simulator once; values and forcing from each frame.
+// The rows come once a load (ModelTreeStructure, read on the simulation thread); values and
+// forcing from each frame.
 // Edits become steering commands; a refusal is kept on the row and shown in red with its reason.
 
 #include <QAbstractItemModel>
 #include <QHash>
 #include <QString>
-#include <unordered_map>
-#include <vector>
 
 #include "kernel/steering_command.h"
 #include "views/command_sender.h"
+#include "views/model_tree_structure.h"
 #include "views/simulation_frame.h"
 
 namespace leme {
-class Model;
 class Simulator;
-struct EntryPoint;
 }  // namespace leme
 
 namespace leme::views {
@@ -26,16 +24,21 @@ class ModelTreeModel : public QAbstractItemModel {
     Q_OBJECT
   public:
     enum Column { NameColumn, ValueColumn, UnitColumn, KindColumn, ForcedColumn, ColumnCount };
-    enum class NodeKind { Model, Field, Element, EntryPoint };
+    using NodeKind = ModelTreeStructure::NodeKind;
     // The steering path of a row ("Inst.Field", "Inst.Field[2]", "Inst.EntryPoint").
     static constexpr int PathRole = Qt::UserRole + 1;
     static const char* const kFieldPathsMimeType;
 
     explicit ModelTreeModel(QObject* parent = nullptr);
 
-    // Rebuilds the tree from a loaded simulator (metadata only: safe on the GUI thread), or
-    // empties it when `simulator` is null.
-    void setSimulator(const Simulator* simulator, const FrameLayout* layout, CommandSender* sender);
+    // The tree of a loaded scenario: its rows, the layout of its frames, where edits go.
+    void setStructure(ModelTreeStructure structure, const FrameLayout* layout,
+                      CommandSender* sender);
+    void clear();
+    // The scenario closes: its values, units and steering go with it, the rows stay (names
+    // only) until the next scenario's replace them. One reset a reload, not two: a reset of
+    // the tree's thousand rows is a few ms of the GUI thread.
+    void detach();
     void showFrame(const SimulationFrame& frame);
 
     NodeKind nodeKind(const QModelIndex& index) const;
@@ -78,33 +81,18 @@ class ModelTreeModel : public QAbstractItemModel {
     QMimeData* mimeData(const QModelIndexList& indexes) const override;
 
   Q_SIGNALS:
-    // A new frame's values are shown: every value, forced mark and colour may have changed.
-    // One signal rather than dataChanged per parent: a tree view maps each dataChanged to rows
-    // by a search through its items, and the hundreds of them a frame made were a quarter of the
-    // GUI thread's time at 60 frames a second. Names and structure do not change with a frame.
-    void valuesChanged();
+    // A new frame's values are shown: every value may have changed, and with `forcingChanged`
+    // the forced marks and colours too. One signal rather than dataChanged per parent: a tree
+    // view maps each dataChanged to rows by a search through its items, and the hundreds of them
+    // a frame made were a quarter of the GUI thread's time at 60 frames a second. Names and
+    // structure do not change with a frame.
+    void valuesChanged(bool forcingChanged);
     // After the kernel answered a command sent from this tree (ok, or its refusal).
     void steeringAnswered(const leme::SteeringCommand& command, bool ok, const QString& message);
 
   private:
-    struct Node {
-        NodeKind kind = NodeKind::Model;
-        QString name;
-        QString path;
-        int parent = -1;
-        int row = 0;
-        std::vector<int> children;
-        std::size_t fieldIndex = 0;  // Field and Element
-        std::size_t element = 0;     // Element
-        QString kindText;            // Model: its type; EntryPoint: its description
-        QString refusal;             // the kernel's last refusal for this row, if any
-    };
-    int addNode(Node node);
-    void addModel(const Model& model, int parent,
-                  const std::unordered_map<const void*, std::size_t>& fieldIndexOf);
+    using Node = ModelTreeStructure::Node;
     const Node* nodeAt(const QModelIndex& index) const;
-    std::vector<int>& childrenOf(int node);
-    const std::vector<int>& childrenOf(int node) const;
     QString nodeValueText(const Node& node) const;
     bool nodeForced(const Node& node) const;
     void setRefusal(int node, const QString& refusal);
@@ -113,9 +101,7 @@ class ModelTreeModel : public QAbstractItemModel {
     const FrameLayout* layout_ = nullptr;
     CommandSender* sender_ = nullptr;
     SimulationFrame frame_;
-    std::vector<Node> nodes_;
-    std::vector<int> topLevel_;
-    QHash<QString, int> nodeOfPath_;
+    ModelTreeStructure rows_;
     DependencyMap dependencies_;
     int generation_ = 0;  // answers meant for an earlier tree are dropped
 };

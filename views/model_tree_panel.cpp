@@ -52,10 +52,7 @@ ModelTreePanel::ModelTreePanel(ModelTreeModel* model, QWidget* parent)
     view_->setColumnWidth(ModelTreeModel::KindColumn, 160);
     view_->setColumnWidth(ModelTreeModel::ForcedColumn, 60);
     connect(view_, &QTreeView::customContextMenuRequested, this, &ModelTreePanel::showContextMenu);
-    // A frame changes values only: the rows on screen are painted again with them (nothing is
-    // painted while the panel is hidden).
-    connect(model_, &ModelTreeModel::valuesChanged, view_->viewport(),
-            qOverload<>(&QWidget::update));
+    connect(model_, &ModelTreeModel::valuesChanged, this, &ModelTreePanel::repaintValues);
     connect(model_, &QAbstractItemModel::modelReset, view_, [this] {
         // Models open one level deep: instances and their fields, not every element.
         for (int row = 0; row < proxy_->rowCount(); ++row) view_->expand(proxy_->index(row, 0));
@@ -65,6 +62,18 @@ ModelTreePanel::ModelTreePanel(ModelTreeModel* model, QWidget* parent)
     layout->setContentsMargins(2, 2, 2, 2);
     layout->addWidget(filter_);
     layout->addWidget(view_);
+}
+
+void ModelTreePanel::repaintValues(bool forcingChanged) {
+    // The rows on screen are painted again (nothing is painted while the panel is hidden). A
+    // forced row is bold and coloured whole; otherwise only the value column's text changed,
+    // and the other columns are not laid out again: text shaping was most of the tree's paint,
+    // a few ms a frame.
+    QWidget* viewport = view_->viewport();
+    if (forcingChanged) return viewport->update();
+    const QHeaderView* header = view_->header();
+    viewport->update(QRect(header->sectionViewportPosition(ModelTreeModel::ValueColumn), 0,
+                           header->sectionSize(ModelTreeModel::ValueColumn), viewport->height()));
 }
 
 QModelIndex ModelTreePanel::sourceIndex(const QModelIndex& viewIndex) const {

@@ -34,6 +34,7 @@ class ModelTreePanel : public QWidget {
     void breakpointRequested(const QString& fieldPath, const QString& currentValue);
 
   private:
+    void repaintValues(bool forcingChanged);
     void showContextMenu(const QPoint& position);
     void askAndSteer(const QModelIndex& source, SteeringAction action);
     void showDependencies(const QModelIndex& source);

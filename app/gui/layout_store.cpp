@@ -10,6 +10,22 @@ namespace leme::gui {
 
 LayoutStore::LayoutStore(const QString& scenarioPath) : scenario_(scenarioPath) {}
 
+LayoutStore::~LayoutStore() = default;
+
+QSettings& LayoutStore::user() const {
+    if (!user_) user_ = std::make_unique<QSettings>();
+    return *user_;
+}
+
+QSettings* LayoutStore::scenarioDefault() const {
+    if (!defaultLookedFor_) {
+        defaultLookedFor_ = true;
+        if (QFileInfo::exists(defaultFile()))
+            default_ = std::make_unique<QSettings>(defaultFile(), QSettings::IniFormat);
+    }
+    return default_.get();
+}
+
 QString LayoutStore::userGroup() const {
     // Hashed because QSettings keys treat '/' as groups.
     const QByteArray hash =
@@ -25,16 +41,19 @@ QString LayoutStore::defaultFile() const {
 
 QVariant LayoutStore::value(const QString& key) const {
     if (!isOpen()) return {};
-    QSettings user;
     const QString userKey = userGroup() + key;
-    if (user.contains(userKey)) return user.value(userKey);
-    if (!QFileInfo::exists(defaultFile())) return {};
-    QSettings scenarioDefault(defaultFile(), QSettings::IniFormat);
-    return scenarioDefault.value(key);
+    if (user().contains(userKey)) return user().value(userKey);
+    QSettings* fallback = scenarioDefault();
+    return fallback ? fallback->value(key) : QVariant();
 }
 
 void LayoutStore::setValue(const QString& key, const QVariant& value) const {
-    if (isOpen()) QSettings().setValue(userGroup() + key, value);
+    if (!isOpen()) return;
+    // An unchanged value is not set: a set one writes the file again (a few ms), and most saves
+    // (each branch's reload saves the layout) change nothing.
+    const QString userKey = userGroup() + key;
+    if (user().contains(userKey) && user().value(userKey) == value) return;
+    user().setValue(userKey, value);
 }
 
 namespace {
@@ -54,36 +73,38 @@ QList<QVariantMap> readRecords(QSettings& settings, const QString& key) {
 
 QList<QVariantMap> LayoutStore::records(const QString& key) const {
     if (!isOpen()) return {};
-    QSettings user;
-    if (user.contains(userGroup() + key + QStringLiteral("/size"))) {
-        return readRecords(user, userGroup() + key);
+    if (user().contains(userGroup() + key + QStringLiteral("/size"))) {
+        return readRecords(user(), userGroup() + key);
     }
-    if (!QFileInfo::exists(defaultFile())) return {};
-    QSettings scenarioDefault(defaultFile(), QSettings::IniFormat);
-    return readRecords(scenarioDefault, key);
+    QSettings* fallback = scenarioDefault();
+    return fallback ? readRecords(*fallback, key) : QList<QVariantMap>();
 }
 
 void LayoutStore::setRecords(const QString& key, const QList<QVariantMap>& records) const {
     if (!isOpen()) return;
-    QSettings user;
-    user.remove(userGroup() + key);
-    user.beginWriteArray(userGroup() + key, int(records.size()));
+    QSettings& settings = user();
+    if (settings.contains(userGroup() + key + QStringLiteral("/size")) &&
+        readRecords(settings, userGroup() + key) == records)
+        return;  // unchanged, as in setValue
+    settings.remove(userGroup() + key);
+    settings.beginWriteArray(userGroup() + key, int(records.size()));
     for (int i = 0; i < records.size(); ++i) {
-        user.setArrayIndex(i);
+        settings.setArrayIndex(i);
         for (auto it = records[i].begin(); it != records[i].end(); ++it) {
-            user.setValue(it.key(), it.value());
+            settings.setValue(it.key(), it.value());
         }
     }
-    user.endArray();
+    settings.endArray();
 }
 
 bool LayoutStore::saveAsScenarioDefault(QString* error) const {
-    QSettings user;
-    user.beginGroup(userGroup());
-    const QStringList keys = user.allKeys();
+    QSettings& settings = user();
+    settings.beginGroup(userGroup());
+    const QStringList keys = settings.allKeys();
     QSettings file(defaultFile(), QSettings::IniFormat);
     file.clear();
-    for (const QString& key : keys) file.setValue(key, user.value(key));
+    for (const QString& key : keys) file.setValue(key, settings.value(key));
+    settings.endGroup();
     file.sync();
     if (file.status() != QSettings::NoError) {
         if (error)
@@ -95,7 +116,7 @@ bool LayoutStore::saveAsScenarioDefault(QString* error) const {
 }
 
 void LayoutStore::forgetUserLayout() const {
-    if (isOpen()) QSettings().remove(userGroup().chopped(1));
+    if (isOpen()) user().remove(userGroup().chopped(1));
 }
 
 QStringList LayoutStore::textList(const QVariant& value) {

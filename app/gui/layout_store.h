@@ -12,6 +12,9 @@
 #include <QStringList>
 #include <QVariant>
 #include <QVariantMap>
+#include <memory>
+
+class QSettings;
 
 namespace leme::gui {
 
@@ -20,6 +23,11 @@ class LayoutStore {
     static constexpr const char* kDefaultFileName = "workbench.ini";
 
     explicit LayoutStore(const QString& scenarioPath = QString());
+    // What was set is written to the user's settings file here, once: a QSettings a value
+    // wrote the whole file again, several times a save (7 ms of each branch's reload).
+    ~LayoutStore();
+    LayoutStore(const LayoutStore&) = delete;
+    LayoutStore& operator=(const LayoutStore&) = delete;
 
     bool isOpen() const { return !scenario_.isEmpty(); }
     QVariant value(const QString& key) const;
@@ -39,7 +47,12 @@ class LayoutStore {
 
   private:
     QString userGroup() const;
+    QSettings& user() const;
+    QSettings* scenarioDefault() const;  // null when the scenario has no default file
     QString scenario_;
+    mutable std::unique_ptr<QSettings> user_;
+    mutable std::unique_ptr<QSettings> default_;
+    mutable bool defaultLookedFor_ = false;
 };
 
 }  // namespace leme::gui

@@ -515,7 +515,7 @@ void MainWindow::load(const QString& path) {
     ++loadGeneration_;
     layoutPending_ = false;
     holdPainting(false);
-    treeModel_->setSimulator(nullptr, nullptr, nullptr);
+    treeModel_->detach();
     steering_->setFrames(nullptr, nullptr);
     console_->setSender(nullptr);
     for (WorkbenchFeature* feature : features_) feature->closing();
@@ -527,12 +527,18 @@ void MainWindow::load(const QString& path) {
     setWindowTitle(tr("%1 — Leme").arg(QFileInfo(path).fileName()));
     statusBar()->showMessage(tr("Loading %1…").arg(path));
     delete loadProgress_;
-    loadProgress_ = new QProgressDialog(tr("Loading %1…").arg(QFileInfo(path).fileName()),
-                                        QString(), 0, 0, this);
-    loadProgress_->setWindowTitle(tr("Leme"));
-    loadProgress_->setMinimumDuration(kProgressAfterMs);
-    loadProgress_->setWindowModality(Qt::WindowModal);
-    loadProgress_->setValue(0);
+    loadProgress_ = nullptr;
+    // The dialog is made only for a load still going after a second: made at once, it was 3 to
+    // 4 ms of every branch's reload, which takes a few ms in all.
+    const QString text = tr("Loading %1…").arg(QFileInfo(path).fileName());
+    QTimer::singleShot(kProgressAfterMs, this, [this, text, generation = loadGeneration_] {
+        if (generation != loadGeneration_ || !worker_->isLoading() || loadProgress_) return;
+        loadProgress_ = new QProgressDialog(text, QString(), 0, 0, this);
+        loadProgress_->setWindowTitle(tr("Leme"));
+        loadProgress_->setMinimumDuration(0);
+        loadProgress_->setWindowModality(Qt::WindowModal);
+        loadProgress_->setValue(0);
+    });
     refreshState();
 }
 
@@ -541,36 +547,34 @@ void MainWindow::onLoaded(bool ok, const QStringList& errors) {
     loadProgress_ = nullptr;
     const QString path = worker_->scenario();
     if (!ok) {
+        treeModel_->clear();
         setWindowTitle(tr("Leme"));
         showLoadErrors(path, errors);
         refreshState();
         Q_EMIT scenarioLoaded(false);
         return;
     }
-    const Simulator* sim = worker_->simulator();
     steering_->setFrames(&worker_->layout(), &worker_->frame());
-    treeModel_->setSimulator(sim, &worker_->layout(), steering_);
+    // The tree's rows were read on the simulation thread: the GUI thread only takes them.
+    treeModel_->setStructure(worker_->treeStructure(), &worker_->layout(), steering_);
     for (WorkbenchFeature* feature : features_) feature->opened();
     onFrame(worker_->frame());  // the state at time 0 came before the tree existed
     console_->setSender(steering_);
-    QStringList fieldPaths;
-    QStringList entryPaths;
-    for (const Field* f : sim->fields()) fieldPaths << QString::fromStdString(f->path());
-    std::function<void(const Model&)> collect = [&](const Model& model) {
-        for (const auto& e : model.entryPoints()) entryPaths << QString::fromStdString(e->path);
-        for (const auto& child : model.children()) collect(*child);
-    };
-    for (const auto& model : sim->models()) collect(*model);
-    console_->setCompletions(fieldPaths, entryPaths);
-    addRecent(path);
     // The layout (docks, plots, bound widgets) and the rest come a step a turn of the event
     // loop, with the window's painting held until the last: a load done in one go held the GUI
     // for 60 to 130 ms (leme-soak, at each branch).
     layoutPending_ = true;
     holdPainting(true);
-    std::deque<std::function<void()>> steps = layoutSteps();
-    const QString loaded =
-        tr("Loaded %1: %2 fields").arg(QFileInfo(path).fileName()).arg(sim->fields().size());
+    std::deque<std::function<void()>> steps;
+    steps.push_back([this, path] {
+        const views::ModelTreeStructure& rows = worker_->treeStructure();
+        console_->setCompletions(rows.fieldPaths, rows.entryPointPaths);
+        addRecent(path);
+    });
+    for (auto& step : layoutSteps()) steps.push_back(std::move(step));
+    const QString loaded = tr("Loaded %1: %2 fields")
+                               .arg(QFileInfo(path).fileName())
+                               .arg(worker_->treeStructure().fieldPaths.size());
     steps.push_back([this, loaded] {
         layoutPending_ = false;
         holdPainting(false);

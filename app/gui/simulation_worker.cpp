@@ -41,13 +41,17 @@ SimulationWorker::SimulationWorker(QObject* parent) : QObject(parent) {
 SimulationWorker::~SimulationWorker() { close(); }
 
 void SimulationWorker::open(const QString& scenario) {
-    close();
+    // The closed scenario is destroyed by the thread that loads the next one, before it loads:
+    // destroyed here, it held the GUI thread 4 to 5 ms of each reopen (a branch).
+    std::shared_ptr<Simulator> last = stop();
     scenario_ = scenario;
     loading_ = true;
     closing_ = false;
     ++openGeneration_;
-    thread_ = QThread::create(
-        [this, scenario, generation = openGeneration_] { threadBody(scenario, generation); });
+    thread_ = QThread::create([this, scenario, generation = openGeneration_, last]() mutable {
+        last.reset();
+        threadBody(scenario, generation);
+    });
     thread_->setObjectName(QStringLiteral("leme-simulation"));
     thread_->start();
 }
@@ -64,6 +68,7 @@ void SimulationWorker::threadBody(const QString& scenario, int generation) {
     if (sim) {
         simulator_ = std::move(loaded.simulator);
         layout_ = views::FrameLayout(sim->fields());
+        treeStructure_ = views::ModelTreeStructure::read(*sim);
         history_.setLayout(&layout_);
         epoch_ = sim->timeKeeper().epoch();
         identity_ = sim->identity();
@@ -125,8 +130,10 @@ void SimulationWorker::finishLoading() {
     Q_EMIT loaded(ok, errors);
 }
 
-void SimulationWorker::close() {
-    if (!thread_) return;
+void SimulationWorker::close() { stop(); }  // what stop() gives back is destroyed here
+
+std::unique_ptr<Simulator> SimulationWorker::stop() {
+    if (!thread_) return nullptr;
     timer_.stop();
     {
         std::lock_guard lock(lifecycleMutex_);
@@ -161,13 +168,15 @@ void SimulationWorker::close() {
             p.reply(Result::failure(tr("the simulation was closed").toStdString()));
         }
     }
-    simulator_.reset();
+    std::unique_ptr<Simulator> last = std::move(simulator_);
     history_.setLayout(nullptr);
     layout_ = {};
+    treeStructure_ = {};
     back_ = shared_ = front_ = {};
     fresh_ = false;
     stopAt_.reset();
     if (wasOpen) Q_EMIT closed();
+    return last;
 }
 
 SimulatorState SimulationWorker::state() const {

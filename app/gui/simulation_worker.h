@@ -21,6 +21,7 @@
 #include "kernel/model_registry.h"
 #include "kernel/simulator.h"
 #include "views/command_sender.h"
+#include "views/model_tree_structure.h"
 #include "views/simulation_frame.h"
 
 class QThread;
@@ -50,6 +51,8 @@ class SimulationWorker : public QObject, public views::CommandSender {
     // any thread), as the Share server does: never to read values from this thread.
     Simulator* postTarget() const { return ready_ ? simulator_.get() : nullptr; }
     const views::FrameLayout& layout() const { return layout_; }
+    // The model tree's rows, read on the simulation thread at load.
+    const views::ModelTreeStructure& treeStructure() const { return treeStructure_; }
     const views::SimulationFrame& frame() const { return front_; }
     // The recent past of the plottable fields, recorded on the simulation thread.
     const FieldHistory& history() const { return history_; }
@@ -81,6 +84,7 @@ class SimulationWorker : public QObject, public views::CommandSender {
     // In close(), once the simulation thread has stopped and before the simulator goes: what
     // only that thread used may now be finished on the GUI thread.
     void threadStopped();
+    // The scenario was let go (close() or another open()): nothing of it may be read now.
     void closed();
     // The simulation thread has loaded (its outcome waits in outcome_): for finishLoading().
     void loadFinished(QPrivateSignal);
@@ -90,6 +94,9 @@ class SimulationWorker : public QObject, public views::CommandSender {
         std::future<Result> answer;
         Answer reply;
     };
+    // Stops the simulation thread and lets go of the scenario (`closed`); gives back the
+    // simulator, for the caller to destroy.
+    std::unique_ptr<Simulator> stop();
     void threadBody(const QString& scenario, int generation);
     void finishLoading();
     void captureFrame();  // on the simulation thread
@@ -103,6 +110,7 @@ class SimulationWorker : public QObject, public views::CommandSender {
     QTimer timer_;
     std::unique_ptr<Simulator> simulator_;
     views::FrameLayout layout_;
+    views::ModelTreeStructure treeStructure_;
     FieldHistory history_;
     TaiNanoseconds epoch_ = 0;
     std::uint64_t identity_ = 0;

@@ -50,8 +50,10 @@ class SoakApplication : public QApplication {
         --depth_;
         const qint64 ms = clock.elapsed();
         if (traceMs > 0 && ms >= traceMs) {
-            // A bare QWidget (a viewport, a dock's inside) is named by what holds it.
-            const QString within = name.isEmpty() && holderClass
+            // A bare QWidget (a dock's inside) or one of Qt's own (a scroll area's viewport) is
+            // named by what holds it.
+            const bool anonymous = name.isEmpty() || name.startsWith(QLatin1String("qt_"));
+            const QString within = anonymous && holderClass
                                        ? QStringLiteral(" in %1").arg(QLatin1String(holderClass))
                                        : QString();
             std::fprintf(stderr, "soak: %.1f s: slow event %lld ms at depth %d: %s%s%s event %d\n",

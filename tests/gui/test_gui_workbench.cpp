@@ -8,14 +8,17 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QFile>
+#include <QHeaderView>
 #include <QLineEdit>
 #include <QMimeData>
+#include <QPaintEvent>
 #include <QPlainTextEdit>
 #include <QTemporaryDir>
 #include <QTreeView>
 #include <QUndoStack>
 #include <QValueAxis>
 #include <QWheelEvent>
+#include <algorithm>
 #include <cmath>
 
 #include "app/gui/binding/binding_manager.h"
@@ -42,6 +45,23 @@
 using namespace leme;
 using namespace leme::gui;
 using leme::views::ModelTreeModel;
+
+namespace {
+
+// The rectangles a widget is asked to paint.
+class PaintRecorder : public QObject {
+  public:
+    explicit PaintRecorder(QWidget* watched) { watched->installEventFilter(this); }
+    QList<QRect> rects;
+
+  protected:
+    bool eventFilter(QObject* /*watched*/, QEvent* event) override {
+        if (event->type() == QEvent::Paint) rects << static_cast<QPaintEvent*>(event)->rect();
+        return false;
+    }
+};
+
+}  // namespace
 
 class WorkbenchTest : public QObject {
     Q_OBJECT
@@ -123,6 +143,39 @@ class WorkbenchTest : public QObject {
             layouts.count() <= frames / 4,
             qPrintable(QStringLiteral("%1 layouts in %2 frames").arg(layouts.count()).arg(frames)));
         QCOMPARE(treeRowsChanged.count(), 0);  // one repaint a frame (valuesChanged)
+    }
+
+    void aFrameRepaintsTheTreesValuesAndAForceItsRows() {
+        // A frame changes the value column only: the other columns are not painted, nor their
+        // text laid out, again. A force makes its row bold and coloured: the whole tree is.
+        ModelTreeModel* tree = window_->treeModel();
+        QTreeView* view = window_->treePanel()->view();
+        const QHeaderView* header = view->header();
+        const int left = header->sectionViewportPosition(ModelTreeModel::ValueColumn);
+        const int right = left + header->sectionSize(ModelTreeModel::ValueColumn);
+        QVERIFY(left > 0 && right < view->viewport()->width());  // other columns are on screen
+        window_->worker()->setSpeed(Speed{});
+        window_->worker()->run();
+        QTest::qWait(300);  // the first frame paints everything
+        PaintRecorder paints(view->viewport());
+        QTest::qWait(1000);
+        QVERIFY(paints.rects.size() >= 10);  // 60 frames a second
+        for (const QRect& rect : paints.rects) {
+            QVERIFY2(rect.left() >= left && rect.left() + rect.width() <= right,
+                     qPrintable(QStringLiteral("painted x %1 to %2, the value column is %3 to %4")
+                                    .arg(rect.left())
+                                    .arg(rect.left() + rect.width())
+                                    .arg(left)
+                                    .arg(right)));
+        }
+        paints.rects.clear();
+        const QModelIndex element = tree->indexOfPath(QStringLiteral("Body.Spin_P_Rate_B[2]"));
+        tree->steer(element, SteeringAction::Force, QStringLiteral("0.5"));
+        QTRY_VERIFY(tree->isForced(element));
+        QTRY_VERIFY(std::any_of(paints.rects.begin(), paints.rects.end(), [&](const QRect& r) {
+            return r.left() == 0 && r.width() == view->viewport()->width();
+        }));
+        window_->worker()->hold();
     }
 
     void editsAndForcesInTheTree() {

@@ -110,12 +110,13 @@ TEST(PowerCut, LayoutAndBindingsAreThePreviousOrANewVersion) {
     for (int kill = 0; kill < kKills; ++kill) {
         std::string error;
         ASSERT_TRUE(killer.killForked(
-            std::chrono::milliseconds(150),  // a version is three synced writes: about 45 ms
+            std::chrono::milliseconds(150),  // a version is two synced writes: about 30 ms
             [&](const std::function<void()>& ready) {
                 useSettingsIn(user);
-                const LayoutStore store(scenario);
                 ready();
                 for (int k = lastUser + 1;; ++k) {
+                    // A store a save, as the workbench does: what it set is written as it goes.
+                    const LayoutStore store(scenario);
                     writeVersion(store, k);
                     store.saveAsScenarioDefault(nullptr);  // View > Save layout as default
                 }

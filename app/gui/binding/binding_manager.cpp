@@ -116,17 +116,28 @@ void BindingManager::restoreDockState() {
     for (QDockWidget* dock : docks_) dock->show();
 }
 
-void BindingManager::saveBindings() const {
+void BindingManager::save() const { save(LayoutStore(scenario_)); }
+
+void BindingManager::save(const LayoutStore& store) const {
+    saveBindings(store);
+    saveState(store);
+}
+
+void BindingManager::saveBindings() const { saveBindings(LayoutStore(scenario_)); }
+
+void BindingManager::saveBindings(const LayoutStore& store) const {
     // Each write rewrites the settings file: a restore of N bindings writes it once, not N times.
     if (scenario_.isEmpty() || restoring_) return;
     QList<QVariantMap> list;
     for (const FieldBinding* b : bindings_) list << b->spec().toVariant();
-    LayoutStore(scenario_).setRecords(QStringLiteral("bindings/list"), list);
+    store.setRecords(QStringLiteral("bindings/list"), list);
 }
 
-void BindingManager::saveState() const {
+void BindingManager::saveState() const { saveState(LayoutStore(scenario_)); }
+
+void BindingManager::saveState(const LayoutStore& store) const {
     if (scenario_.isEmpty()) return;
-    LayoutStore(scenario_).setValue(QStringLiteral("bindings/state"), window_.saveState());
+    store.setValue(QStringLiteral("bindings/state"), window_.saveState());
 }
 
 void BindingManager::setMenu(QMenu* menu) {

@@ -16,8 +16,9 @@ class QMainWindow;
 class QMenu;
 
 namespace leme::gui {
+class LayoutStore;
 class SimulationWorker;
-}
+}  // namespace leme::gui
 
 namespace leme::gui::binding {
 
@@ -42,11 +43,10 @@ class BindingManager : public QObject {
 
     // The menu that lists the binding docks (View > Bound widgets).
     void setMenu(QMenu* menu);
-    // Saves the bindings and the dock state now (before the layout is written elsewhere).
-    void save() const {
-        saveBindings();
-        saveState();
-    }
+    // Saves the bindings and the dock state now, in `store` when the window's layout goes there
+    // too (one write of the settings file).
+    void save() const;
+    void save(const LayoutStore& store) const;
 
   Q_SIGNALS:
     // A saved binding that could not be made again (its field is gone, a number is not one).
@@ -57,7 +57,9 @@ class BindingManager : public QObject {
 
   private:
     void saveBindings() const;
+    void saveBindings(const LayoutStore& store) const;
     void saveState() const;
+    void saveState(const LayoutStore& store) const;
     void clear();
 
     QMainWindow& window_;

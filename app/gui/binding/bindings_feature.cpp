@@ -27,7 +27,7 @@ void BindingsFeature::opened() { bind_->setEnabled(true); }
 void BindingsFeature::closing() { bind_->setEnabled(false); }
 
 // The manager keeps its own keys of the same store (bindings/list, bindings/state).
-void BindingsFeature::saveLayout(const LayoutStore&) const { manager_->save(); }
+void BindingsFeature::saveLayout(const LayoutStore& store) const { manager_->save(store); }
 
 void BindingsFeature::restoreLayout(const LayoutStore&) { manager_->restore(); }
 
