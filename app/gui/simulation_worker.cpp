@@ -43,15 +43,16 @@ SimulationWorker::~SimulationWorker() { close(); }
 void SimulationWorker::open(const QString& scenario) {
     // The closed scenario is destroyed by the thread that loads the next one, before it loads:
     // destroyed here, it held the GUI thread 4 to 5 ms of each reopen (a branch).
-    std::shared_ptr<Simulator> last = stop();
+    std::unique_ptr<Simulator> last = stop();
     scenario_ = scenario;
     loading_ = true;
     closing_ = false;
     ++openGeneration_;
-    thread_ = QThread::create([this, scenario, generation = openGeneration_, last]() mutable {
-        last.reset();
-        threadBody(scenario, generation);
-    });
+    thread_ = QThread::create(
+        [this, scenario, generation = openGeneration_, last = std::move(last)]() mutable {
+            last.reset();
+            threadBody(scenario, generation);
+        });
     thread_->setObjectName(QStringLiteral("leme-simulation"));
     thread_->start();
 }
