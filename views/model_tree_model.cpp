@@ -34,7 +34,8 @@ ModelTreeModel::ModelTreeModel(QObject* parent) : QAbstractItemModel(parent) {}
 
 void ModelTreeModel::setStructure(ModelTreeStructure structure, const FrameLayout* layout,
                                   CommandSender* sender) {
-    beginResetModel();
+    const bool sameRows = rows_.sameRowsAs(structure);
+    if (!sameRows) beginResetModel();
     ++generation_;
     rows_ = std::move(structure);
     frame_ = {};
@@ -42,7 +43,11 @@ void ModelTreeModel::setStructure(ModelTreeStructure structure, const FrameLayou
     sender_ = sender;
     // Read on the simulation thread, after the links may change (setDependencies).
     dependencies_.clear();
-    endResetModel();
+    if (!sameRows) {
+        endResetModel();
+        return;
+    }
+    Q_EMIT valuesChanged(true);  // whole rows: the old run's refusals and forcing went with it
 }
 
 void ModelTreeModel::clear() { setStructure({}, nullptr, nullptr); }

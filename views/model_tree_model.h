@@ -31,7 +31,9 @@ class ModelTreeModel : public QAbstractItemModel {
 
     explicit ModelTreeModel(QObject* parent = nullptr);
 
-    // The tree of a loaded scenario: its rows, the layout of its frames, where edits go.
+    // The tree of a loaded scenario: its rows, the layout of its frames, where edits go. Rows
+    // the same as those shown (ModelTreeStructure::sameRowsAs: the same scenario opened again)
+    // are taken without a reset, so the tree keeps what is expanded, selected and scrolled to.
     void setStructure(ModelTreeStructure structure, const FrameLayout* layout,
                       CommandSender* sender);
     void clear();
@@ -40,6 +42,9 @@ class ModelTreeModel : public QAbstractItemModel {
     // the tree's thousand rows is a few ms of the GUI thread.
     void detach();
     void showFrame(const SimulationFrame& frame);
+    bool showsRowsOf(const ModelTreeStructure& structure) const {
+        return rows_.sameRowsAs(structure);
+    }
 
     NodeKind nodeKind(const QModelIndex& index) const;
     QString pathOf(const QModelIndex& index) const;

@@ -19,6 +19,21 @@ ModelTreeStructure ModelTreeStructure::read(const Simulator& simulator) {
     return structure;
 }
 
+bool ModelTreeStructure::sameRowsAs(const ModelTreeStructure& other) const {
+    if (topLevel != other.topLevel || nodes.size() != other.nodes.size() ||
+        fieldPaths != other.fieldPaths || entryPointPaths != other.entryPointPaths)
+        return false;
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+        const Node& a = nodes[i];
+        const Node& b = other.nodes[i];
+        if (a.kind != b.kind || a.parent != b.parent || a.row != b.row ||
+            a.fieldIndex != b.fieldIndex || a.element != b.element || a.children != b.children ||
+            a.name != b.name || a.path != b.path || a.kindText != b.kindText)
+            return false;
+    }
+    return true;
+}
+
 int ModelTreeStructure::add(Node node) {
     const int id = static_cast<int>(nodes.size());
     auto& siblings = childrenOf(node.parent);

@@ -43,6 +43,9 @@ struct ModelTreeStructure {
     // Metadata only; call where the simulator may be read (the simulation thread, or before
     // it runs).
     static ModelTreeStructure read(const Simulator& simulator);
+    // The same rows, in the same places, for the same fields (the refusals aside): the same
+    // scenario opened again, its models and fields unchanged, so the tree's indexes stay valid.
+    bool sameRowsAs(const ModelTreeStructure& other) const;
 
     std::vector<int>& childrenOf(int node) {
         return node < 0 ? topLevel : nodes[static_cast<std::size_t>(node)].children;

@@ -26,6 +26,7 @@
 #include <QUndoStack>
 #include <iostream>
 #include <memory>
+#include <utility>
 
 #include "app/gui/binding/bindings_feature.h"
 #include "app/gui/breakpoints/breakpoints_feature.h"
@@ -515,10 +516,18 @@ void MainWindow::load(const QString& path) {
     ++loadGeneration_;
     layoutPending_ = false;
     holdPainting(false);
+    // A branch opens the open scenario again: what the window shows may stay where it is.
+    reopening_ = worker_->isReady() && QFileInfo(path).absoluteFilePath() == worker_->scenario();
     treeModel_->detach();
     steering_->setFrames(nullptr, nullptr);
     console_->setSender(nullptr);
-    for (WorkbenchFeature* feature : features_) feature->closing();
+    for (WorkbenchFeature* feature : features_) {
+        if (reopening_) {
+            feature->reopening();
+        } else {
+            feature->closing();
+        }
+    }
     undo_->clear();
     logPanel_->clear();
     status_->reset();
@@ -546,7 +555,11 @@ void MainWindow::onLoaded(bool ok, const QStringList& errors) {
     delete loadProgress_;
     loadProgress_ = nullptr;
     const QString path = worker_->scenario();
+    const bool reopened = std::exchange(reopening_, false);
     if (!ok) {
+        if (reopened) {  // what the features kept for the scenario goes with it
+            for (WorkbenchFeature* feature : features_) feature->closing();
+        }
         treeModel_->clear();
         setWindowTitle(tr("Leme"));
         showLoadErrors(path, errors);
@@ -554,31 +567,51 @@ void MainWindow::onLoaded(bool ok, const QStringList& errors) {
         Q_EMIT scenarioLoaded(false);
         return;
     }
+    // The same scenario, its rows unchanged: the docks, plots and bound widgets stay where they
+    // are and show the new run. Laying the window out again and painting all of it took 20 to
+    // 47 ms of each branch (leme-soak).
+    auto inPlace =
+        std::make_shared<bool>(reopened && treeModel_->showsRowsOf(worker_->treeStructure()));
     steering_->setFrames(&worker_->layout(), &worker_->frame());
     // The tree's rows were read on the simulation thread: the GUI thread only takes them.
     treeModel_->setStructure(worker_->treeStructure(), &worker_->layout(), steering_);
     for (WorkbenchFeature* feature : features_) feature->opened();
     onFrame(worker_->frame());  // the state at time 0 came before the tree existed
     console_->setSender(steering_);
-    // The layout (docks, plots, bound widgets) and the rest come a step a turn of the event
-    // loop, with the window's painting held until the last: a load done in one go held the GUI
-    // for 60 to 130 ms (leme-soak, at each branch).
-    layoutPending_ = true;
-    holdPainting(true);
     std::deque<std::function<void()>> steps;
     steps.push_back([this, path] {
         const views::ModelTreeStructure& rows = worker_->treeStructure();
         console_->setCompletions(rows.fieldPaths, rows.entryPointPaths);
         addRecent(path);
     });
-    for (auto& step : layoutSteps()) steps.push_back(std::move(step));
+    if (*inPlace) {
+        // A step, as the layout's are: what the features post to the simulation thread (a
+        // binding's adapters) comes after what the load's own answer posted (a branch's
+        // restore, which would drop them).
+        steps.push_back([this, inPlace] {
+            for (WorkbenchFeature* feature : features_) *inPlace = feature->reopened() && *inPlace;
+            if (*inPlace) return;
+            layoutPending_ = true;
+            holdPainting(true);
+            restoreLayout();  // rare: the rows are the same, a binding is not
+        });
+    } else {
+        // The layout (docks, plots, bound widgets) and the rest come a step a turn of the event
+        // loop, with the window's painting held until the last: a load done in one go held the
+        // GUI for 60 to 130 ms (leme-soak, at each branch).
+        layoutPending_ = true;
+        holdPainting(true);
+        for (auto& step : layoutSteps()) steps.push_back(std::move(step));
+    }
     const QString loaded = tr("Loaded %1: %2 fields")
                                .arg(QFileInfo(path).fileName())
                                .arg(worker_->treeStructure().fieldPaths.size());
-    steps.push_back([this, loaded] {
+    steps.push_back([this, loaded, inPlace] {
         layoutPending_ = false;
         holdPainting(false);
-        for (WorkbenchFeature* feature : features_) feature->layoutRestored();
+        if (!*inPlace) {
+            for (WorkbenchFeature* feature : features_) feature->layoutRestored();
+        }
         applySpeed();
         statusBar()->showMessage(loaded, kStatusMessageMs);
         refreshState();

@@ -177,6 +177,7 @@ class MainWindow : public QMainWindow {
     QProgressDialog* loadProgress_ = nullptr;
     int loadGeneration_ = 0;      // load() counts; a step of an older load is dropped
     bool layoutPending_ = false;  // loaded, its layout not yet restored: nothing to save
+    bool reopening_ = false;      // the load in progress opens the open scenario again
     QByteArray defaultLayout_;
 
     QAction* open_ = nullptr;

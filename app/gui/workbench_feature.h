@@ -84,6 +84,15 @@ class WorkbenchFeature : public QObject {
     virtual void opened() {}
     // Before the scenario closes or another one opens: drop everything that points into it.
     virtual void closing() {}
+    // Before the open scenario opens again (a branch; File > Open of the same one): drop what
+    // points into the run, as closing() does; docks and widgets may stay, for reopened().
+    virtual void reopening() { closing(); }
+    // After opened(), when the scenario opened again has the rows it had (its models, fields
+    // and entry points): show the new run in what was kept, in place of restoreLayout() and
+    // layoutRestored(), so the window is not laid out and painted anew. False when that cannot
+    // be (a kept binding no longer binds): the window then restores the whole layout, as for
+    // another scenario. After reopening(), a load that fails calls closing().
+    virtual bool reopened() { return true; }
     // A new frame on the GUI thread (about 10 a second while running).
     virtual void frame(const views::SimulationFrame& frame) { (void)frame; }
     // The simulation held on a breakpoint.

@@ -7,6 +7,7 @@
 #include <QElapsedTimer>
 #include <QString>
 #include <cstdio>
+#include <ctime>
 #include <exception>
 
 namespace leme::soak {
@@ -33,6 +34,7 @@ class SoakApplication : public QApplication {
         const char* holderClass = holder ? holder->metaObject()->className() : nullptr;
         QElapsedTimer clock;
         clock.start();
+        const qint64 cpuBefore = traceMs > 0 ? threadCpuUs() : 0;
         ++depth_;
         bool result = false;
         try {
@@ -56,9 +58,14 @@ class SoakApplication : public QApplication {
             const QString within = anonymous && holderClass
                                        ? QStringLiteral(" in %1").arg(QLatin1String(holderClass))
                                        : QString();
-            std::fprintf(stderr, "soak: %.1f s: slow event %lld ms at depth %d: %s%s%s event %d\n",
-                         double(sinceStart_.elapsed()) / 1000.0, static_cast<long long>(ms), depth_,
-                         cls, name.isEmpty() ? "" : qPrintable(QStringLiteral(" \"%1\"").arg(name)),
+            // The GUI thread's own CPU time in it: the rest it waited (for a CPU, or a lock).
+            const qint64 cpuMs = (threadCpuUs() - cpuBefore) / 1000;
+            std::fprintf(stderr,
+                         "soak: %.1f s: slow event %lld ms (%lld on the CPU) at depth %d: %s%s%s "
+                         "event %d\n",
+                         double(sinceStart_.elapsed()) / 1000.0, static_cast<long long>(ms),
+                         static_cast<long long>(cpuMs), depth_, cls,
+                         name.isEmpty() ? "" : qPrintable(QStringLiteral(" \"%1\"").arg(name)),
                          qPrintable(within), type);
         }
         if (ms > slowestMs) {
@@ -83,6 +90,11 @@ class SoakApplication : public QApplication {
     qint64 traceMs = qEnvironmentVariableIntValue("LEME_SOAK_SLOW_MS");
 
   private:
+    static qint64 threadCpuUs() {
+        timespec t{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+        return qint64(t.tv_sec) * 1000000 + t.tv_nsec / 1000;
+    }
     int depth_ = 0;
     QElapsedTimer sinceStart_ = [] {
         QElapsedTimer t;

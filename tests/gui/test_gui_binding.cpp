@@ -1,7 +1,8 @@
 // Issue 7's binding on the baseline scenario: a widget type that cannot steer a field is refused
 // with the factory's reason; a Vector3D widget forcing the Sun position moves the Sun in the
 // kernel; a knob forcing the BAPTA commanded angle turns the solar array; dragging sends at most
-// one command per frame and always the value on release; bindings come back with the scenario.
+// one command per frame and always the value on release; bindings come back with the scenario,
+// and the same scenario opened again (a branch) keeps the bound widget, rebound, in its dock.
 // Issue 14: every widget type the factory offers binds, by its properties alone, to a field of
 // the baseline (OrbitalElements to the six elements of SCDynamics, firing UpdateStateVector) and
 // a user change on it reaches the kernel; a widget without the steering contract is refused.
@@ -14,7 +15,9 @@
 #include <QGroupBox>
 #include <QListWidget>
 #include <QMouseEvent>
+#include <QPointer>
 #include <QStringList>
+#include <QTimer>
 #include <QUndoStack>
 #include <algorithm>
 #include <cmath>
@@ -395,6 +398,50 @@ class BindingTest : public QObject {
         window_ = std::make_unique<MainWindow>();
         QVERIFY(testing::openAndWait(*window_, testing::scenarioPath("baseline")));
         QVERIFY(window_->bindings()->bindings().empty());
+    }
+
+    void aReopenKeepsTheBoundWidgetInItsDockAndBindsItToTheNewRun() {
+        // A branch opens the open scenario again (SessionController::branchHere). Its rows the
+        // same, the window is neither laid out again nor held from painting: the bound widget
+        // is the same widget, in the same dock and place, bound to the new run. The new run's
+        // kernel has the binding's adapter again, or the knob's command would not be clamped.
+        BindingSpec spec = forcedCommandKnob();
+        spec.useAdapter = true;
+        spec.max = 3.0;
+        FieldBinding* binding = window_->bindings()->bind(spec);
+        QVERIFY(binding);
+        const QPointer<QWidget> widget = binding->widget();
+        const QPointer<QDockWidget> dock = window_->bindings()->dockOf(binding);
+        QTRY_VERIFY(dock->isVisible() && widget->width() > 60);
+        const QRect placed = dock->geometry();
+        const QString oldAdapter = binding->adapterName();
+
+        int heldTurns = 0;
+        QTimer watch;
+        connect(&watch, &QTimer::timeout, this, [&] { heldTurns += !window_->updatesEnabled(); });
+        watch.start(0);
+        QVERIFY(testing::openAndWait(*window_, testing::scenarioPath("baseline")));
+        watch.stop();
+        QCOMPARE(heldTurns, 0);
+
+        QCOMPARE(window_->bindings()->bindings().size(), std::size_t{1});
+        FieldBinding* again = window_->bindings()->bindings().front();
+        QCOMPARE(again->widget(), widget.data());
+        QCOMPARE(window_->bindings()->dockOf(again), dock.data());
+        QVERIFY(dock->isVisible());
+        QCOMPARE(dock->geometry(), placed);
+        QVERIFY(again->adapterName() != oldAdapter);
+        auto* knob = qobject_cast<widgets::KnobWidget*>(again->widget());
+        QVERIFY(knob);
+        knob->setValue(2.5);
+        turnKnob(knob, 90.0, 3, 0);  // 2.5 + pi/2 > 3: the adapter's maximum
+        QTRY_VERIFY(std::abs(testing::kernelValue(*window_->worker(),
+                                                  "BaptaController.Bapta_Y_CommandedAngle")
+                                 .toDouble() -
+                             3.0) < 1e-12);
+        // Closing the kept dock unbinds it, as any binding's.
+        dock->close();
+        QTRY_VERIFY(window_->bindings()->bindings().empty());
     }
 
     // Issue 14: one row per factory type, a compatible field of the baseline and a user change.

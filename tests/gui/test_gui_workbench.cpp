@@ -13,7 +13,9 @@
 #include <QMimeData>
 #include <QPaintEvent>
 #include <QPlainTextEdit>
+#include <QPointer>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QTreeView>
 #include <QUndoStack>
 #include <QValueAxis>
@@ -432,17 +434,8 @@ class WorkbenchTest : public QObject {
     // without a layout of their own then gets its docks, plots and bound widgets.
     void theScenarioCarriesADefaultLayout() {
         QTemporaryDir copy;
-        const QDir root(QStringLiteral(LEME_SOURCE_DIR));
-        for (const char* folder : {"testing", "common"}) {
-            QDir(copy.path()).mkpath(QLatin1String(folder));
-            const QDir from(root.filePath(QStringLiteral("scenarios/") + QLatin1String(folder)));
-            for (const QString& file : from.entryList(QDir::Files)) {
-                QVERIFY(QFile::copy(
-                    from.filePath(file),
-                    QDir(copy.path()).filePath(QLatin1String(folder) + QLatin1Char('/') + file)));
-            }
-        }
-        const QString scenario = QDir(copy.path()).filePath(QStringLiteral("testing"));
+        const QString scenario = copyOfTesting(copy);
+        QVERIFY(!scenario.isEmpty());
         window_ = std::make_unique<MainWindow>();
         window_->show();
         QVERIFY(testing::openAndWait(*window_, scenario));
@@ -495,7 +488,118 @@ class WorkbenchTest : public QObject {
         QCOMPARE(refusals, 8);
     }
 
+    // A branch opens the open scenario again. Its rows the same, nothing of the window is made
+    // again: the tree keeps what the user expanded, the plots their fields (and show the new
+    // run), and the window is never held from painting (MainWindow::onLoaded).
+    void aReopenKeepsTheTreeAndThePlotsAsTheyAre() {
+        views::ModelTreePanel* tree = window_->treePanel();
+        const QModelIndex spring = tree->viewIndexOfPath(QStringLiteral("Spring"));
+        tree->view()->expand(spring);
+        SimulationWorker* worker = window_->worker();
+        const auto ranTo = [worker](double seconds) {
+            worker->runUntil(secondsToNanoseconds(seconds));
+            return QTest::qWaitFor([&] {
+                return worker->frame().simulationTime >= secondsToNanoseconds(seconds) &&
+                       worker->state() != SimulatorState::Executing;
+            });
+        };
+        QVERIFY(ranTo(3.0));
+        plots::PlotDocks* plots = window_->feature<plots::PlotsFeature>()->docks();
+        plots->restoreFieldLists({});  // one plot, empty: the earlier tests' are in the layout
+        QVERIFY(plots->plotField(QStringLiteral("Spring.Osc_Y_Position")));
+        plots::PlotPanel* plot = plots->first();
+        const QVariantList fields = plots->fieldLists();
+        QVERIFY(plot->points(0).size() >= 31);  // the run's past, from the field history
+
+        int heldTurns = 0;
+        QTimer watch;
+        connect(&watch, &QTimer::timeout, this, [&] { heldTurns += !window_->updatesEnabled(); });
+        watch.start(0);
+        QVERIFY(testing::openAndWait(*window_, testing::scenarioPath("testing")));
+        watch.stop();
+        QCOMPARE(heldTurns, 0);
+        QVERIFY(tree->view()->isExpanded(tree->viewIndexOfPath(QStringLiteral("Spring"))));
+        QCOMPARE(plots->first(), plot);
+        QCOMPARE(plots->fieldLists(), fields);
+        QVERIFY(plot->points(0).size() <= 1);  // the old run's points went with it
+        QVERIFY(ranTo(3.0));
+        QTest::qWait(2 * plots::PlotPanel::kFlushMs);  // the chart has taken the points
+        // The new run's, from t = 0: the spring's closed form x(t) = cos(2t) (k = 4 N/m, m = 1 kg).
+        const QList<QPointF> again = plot->points(0);
+        QVERIFY2(again.size() >= 2, qPrintable(QString::number(again.size())));
+        QCOMPARE(again.front().x(), 0.0);
+        for (const QPointF& p : again) QVERIFY(std::abs(p.y() - std::cos(2.0 * p.x())) < 1e-12);
+    }
+
+    // The same scenario with other rows (its file changed) is laid out again, as another one is:
+    // the binding made again from the saved layout, and painting held while that is done.
+    void aReopenOfAChangedScenarioRestoresItsLayout() {
+        QTemporaryDir copy;
+        const QString scenario = copyOfTesting(copy);
+        QVERIFY(!scenario.isEmpty());
+        QVERIFY(testing::openAndWait(*window_, scenario));
+        binding::BindingSpec spec;
+        spec.fieldPath = QStringLiteral("Sensor.Gain_P_Gain");
+        spec.widgetType = QStringLiteral("Slider");
+        const QPointer<QWidget> widget = window_->bindings()->bind(spec)->widget();
+        QVERIFY(widget);
+        QVERIFY(appendToScenario(scenario, "model Extra : Counter\n"));
+        int heldTurns = 0;
+        QTimer watch;
+        connect(&watch, &QTimer::timeout, this, [&] { heldTurns += !window_->updatesEnabled(); });
+        watch.start(0);
+        QVERIFY(testing::openAndWait(*window_, scenario));
+        watch.stop();
+        QVERIFY(heldTurns > 0);
+        QVERIFY(window_->treeModel()->indexOfPath(QStringLiteral("Extra")).isValid());
+        QVERIFY(!widget);  // made again, from the layout saved at the reopen
+        QCOMPARE(window_->bindings()->bindings().size(), std::size_t{1});
+        QCOMPARE(window_->bindings()->bindings().front()->spec().fieldPath, spec.fieldPath);
+    }
+
+    // A reopen whose load fails leaves no widget bound to nothing: the kept docks go.
+    void aFailedReopenLeavesNoUnboundWidget() {
+        QTemporaryDir copy;
+        const QString scenario = copyOfTesting(copy);
+        QVERIFY(!scenario.isEmpty());
+        QVERIFY(testing::openAndWait(*window_, scenario));
+        binding::BindingSpec spec;
+        spec.fieldPath = QStringLiteral("Sensor.Gain_P_Gain");
+        spec.widgetType = QStringLiteral("Slider");
+        const QPointer<QWidget> widget = window_->bindings()->bind(spec)->widget();
+        QVERIFY(widget);
+        QVERIFY(appendToScenario(scenario, "model Extra : NoSuchModelType\n"));
+        QVERIFY(!testing::openAndWait(*window_, scenario));
+        QTRY_VERIFY(!widget);
+        QVERIFY(window_->bindings()->bindings().empty());
+        for (const QDockWidget* dock : window_->findChildren<QDockWidget*>()) {
+            QVERIFY2(!dock->objectName().startsWith(QStringLiteral("BindingDock")),
+                     qPrintable(dock->objectName()));
+        }
+    }
+
   private:
+    // The "testing" scenario (and the common files it includes) copied into `dir`; its path.
+    static QString copyOfTesting(const QTemporaryDir& dir) {
+        const QDir root(QStringLiteral(LEME_SOURCE_DIR));
+        for (const char* folder : {"testing", "common"}) {
+            QDir(dir.path()).mkpath(QLatin1String(folder));
+            const QDir from(root.filePath(QStringLiteral("scenarios/") + QLatin1String(folder)));
+            for (const QString& file : from.entryList(QDir::Files)) {
+                if (!QFile::copy(
+                        from.filePath(file),
+                        QDir(dir.path()).filePath(QLatin1String(folder) + QLatin1Char('/') + file)))
+                    return {};
+            }
+        }
+        return QDir(dir.path()).filePath(QStringLiteral("testing"));
+    }
+
+    static bool appendToScenario(const QString& scenario, const char* text) {
+        QFile file(QDir(scenario).filePath(QStringLiteral("scenario.leme")));
+        return file.open(QIODevice::Append) && file.write(text) > 0;
+    }
+
     // A new window on "testing" (the saved layout as the next start reads it): whether its
     // console is hidden. It is shown again after, for the tests that follow.
     bool consoleHiddenInANewWindow() {

@@ -7,6 +7,7 @@
 #include <QMessageBox>
 #include <QSettings>
 #include <algorithm>
+#include <utility>
 
 #include "app/gui/binding/linkage_dialog.h"
 #include "app/gui/layout_store.h"
@@ -23,7 +24,7 @@ BindingManager::BindingManager(QMainWindow& window, SimulationWorker& worker,
       factory_(widgets::WidgetFactory::withBuiltinWidgets()) {
     connect(&worker_, &SimulationWorker::closed, this, [this] {
         saveState();
-        clear();
+        if (!std::exchange(keepOnClose_, false)) clear();
     });
     window_.installEventFilter(this);
 }
@@ -65,19 +66,52 @@ FieldBinding* BindingManager::bind(const BindingSpec& spec, QString* reason) {
     if (menu_) menu_->addAction(dock->toggleViewAction());
     bindings_.push_back(binding);
     docks_.push_back(dock);
-    connect(dock, &QObject::destroyed, this, [this, dock, binding] {
-        if (clearing_) return;
-        const auto at = std::find(docks_.begin(), docks_.end(), dock);
-        if (at == docks_.end()) return;
-        bindings_.erase(bindings_.begin() + (at - docks_.begin()));
-        docks_.erase(at);
-        delete binding;
-        saveBindings();
-        if (menu_) menu_->setEnabled(!docks_.empty());
-    });
+    connect(dock, &QObject::destroyed, this, [this, dock] { forget(dock); });
     saveBindings();
     if (menu_) menu_->setEnabled(true);
     return binding;
+}
+
+void BindingManager::forget(QDockWidget* dock) {
+    if (clearing_) return;
+    std::erase_if(kept_, [dock](const Kept& kept) { return kept.dock == dock; });
+    const auto at = std::find(docks_.begin(), docks_.end(), dock);
+    if (at == docks_.end()) return;
+    const auto binding = bindings_.begin() + (at - docks_.begin());
+    delete *binding;
+    bindings_.erase(binding);
+    docks_.erase(at);
+    saveBindings();
+    if (menu_) menu_->setEnabled(!docks_.empty());
+}
+
+void BindingManager::detach() {
+    for (std::size_t i = 0; i < docks_.size(); ++i) {
+        kept_.push_back({docks_[i], bindings_[i]->spec()});
+        delete bindings_[i];  // its widget stays, in its dock
+    }
+    docks_.clear();
+    bindings_.clear();
+    keepOnClose_ = true;
+}
+
+bool BindingManager::rebind() {
+    std::vector<Kept> kept = std::move(kept_);
+    kept_.clear();
+    for (std::size_t i = 0; i < kept.size(); ++i) {
+        QString reason;
+        FieldBinding* binding = FieldBinding::rebind(worker_, steering_, factory_, kept[i].spec,
+                                                     kept[i].dock->widget(), &reason, this);
+        if (!binding) {
+            kept_.assign(kept.begin() + std::ptrdiff_t(i), kept.end());
+            clear();
+            return false;
+        }
+        bindings_.push_back(binding);
+        docks_.push_back(kept[i].dock);
+    }
+    scenario_ = worker_.scenario();
+    return true;
 }
 
 QDockWidget* BindingManager::dockOf(const FieldBinding* binding) const {
@@ -145,13 +179,23 @@ void BindingManager::setMenu(QMenu* menu) {
     menu_->setEnabled(!docks_.empty());
 }
 
+void BindingManager::dropDetached() {
+    clearing_ = true;
+    for (const Kept& kept : kept_) delete kept.dock;
+    kept_.clear();
+    clearing_ = false;
+}
+
 void BindingManager::clear() {
     clearing_ = true;
     for (QDockWidget* dock : docks_) delete dock;  // the widget goes with it, the binding after
     for (FieldBinding* b : bindings_) delete b;
+    for (const Kept& kept : kept_) delete kept.dock;
     docks_.clear();
     bindings_.clear();
+    kept_.clear();
     clearing_ = false;
+    if (menu_) menu_->setEnabled(false);
 }
 
 }  // namespace leme::gui::binding

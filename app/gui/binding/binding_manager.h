@@ -40,6 +40,14 @@ class BindingManager : public QObject {
     // their order), before the window restores its dock state; then that of older layouts.
     void restore();
     void restoreDockState();
+    // The same scenario opens again: the bindings go, their docks and widgets stay (unbound)
+    // for rebind(), which binds each widget again to the new run. False, and every binding
+    // gone, when one no longer binds; restore() then makes them again from the saved layout.
+    // dropDetached(): the load failed, the docks go too. (Another scenario's load clears the
+    // bindings when the open one closes.)
+    void detach();
+    bool rebind();
+    void dropDetached();
 
     // The menu that lists the binding docks (View > Bound widgets).
     void setMenu(QMenu* menu);
@@ -60,6 +68,7 @@ class BindingManager : public QObject {
     void saveBindings(const LayoutStore& store) const;
     void saveState() const;
     void saveState(const LayoutStore& store) const;
+    void forget(QDockWidget* dock);  // the dock was closed: its binding goes
     void clear();
 
     QMainWindow& window_;
@@ -68,6 +77,13 @@ class BindingManager : public QObject {
     widgets::WidgetFactory factory_;
     std::vector<FieldBinding*> bindings_;
     std::vector<QDockWidget*> docks_;
+    // Between detach() and rebind(): each dock with what its widget was bound to.
+    struct Kept {
+        QDockWidget* dock;
+        BindingSpec spec;
+    };
+    std::vector<Kept> kept_;
+    bool keepOnClose_ = false;  // detach() came first: the scenario's closing keeps the docks
     QString scenario_;
     QMenu* menu_ = nullptr;
     bool clearing_ = false;

@@ -24,7 +24,17 @@ QList<QAction*> BindingsFeature::viewActions() const { return {menu_->menuAction
 
 void BindingsFeature::opened() { bind_->setEnabled(true); }
 
-void BindingsFeature::closing() { bind_->setEnabled(false); }
+void BindingsFeature::closing() {
+    bind_->setEnabled(false);
+    manager_->dropDetached();  // after reopening(): the load failed
+}
+
+void BindingsFeature::reopening() {
+    bind_->setEnabled(false);
+    manager_->detach();
+}
+
+bool BindingsFeature::reopened() { return manager_->rebind(); }
 
 // The manager keeps its own keys of the same store (bindings/list, bindings/state).
 void BindingsFeature::saveLayout(const LayoutStore& store) const { manager_->save(store); }

@@ -22,6 +22,8 @@ class BindingsFeature : public WorkbenchFeature {
     QList<QAction*> viewActions() const override;
     void opened() override;
     void closing() override;
+    void reopening() override;
+    bool reopened() override;
     void saveLayout(const LayoutStore& store) const override;
     void restoreLayout(const LayoutStore& store) override;
     void layoutRestored() override;

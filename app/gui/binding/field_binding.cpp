@@ -301,6 +301,19 @@ QStringList FieldBinding::adapterNames() const {
 FieldBinding* FieldBinding::create(SimulationWorker& worker, SteeringController& steering,
                                    const widgets::WidgetFactory& factory, const BindingSpec& spec,
                                    QWidget* parent, QString* reason, QObject* owner) {
+    return make(worker, steering, factory, spec, nullptr, parent, reason, owner);
+}
+
+FieldBinding* FieldBinding::rebind(SimulationWorker& worker, SteeringController& steering,
+                                   const widgets::WidgetFactory& factory, const BindingSpec& spec,
+                                   QWidget* widget, QString* reason, QObject* owner) {
+    return make(worker, steering, factory, spec, widget, nullptr, reason, owner);
+}
+
+FieldBinding* FieldBinding::make(SimulationWorker& worker, SteeringController& steering,
+                                 const widgets::WidgetFactory& factory, const BindingSpec& spec,
+                                 QWidget* existing, QWidget* parent, QString* reason,
+                                 QObject* owner) {
     auto refuse = [reason](const QString& why) -> FieldBinding* {
         if (reason) *reason = why;
         return nullptr;
@@ -373,13 +386,13 @@ FieldBinding* FieldBinding::create(SimulationWorker& worker, SteeringController&
     binding->parts_ = std::move(parts);
     binding->elementCount_ = elements;
     binding->model_ = model != nullptr;
-    QWidget* widget = factory.create(spec.widgetType, parent);
+    QWidget* widget = existing ? existing : factory.create(spec.widgetType, parent);
     if (!widget) {
         delete binding;
         return refuse(tr("no widget type '%1'").arg(spec.widgetType));
     }
     if (!binding->wire(widget, reason)) {
-        delete widget;
+        if (!existing) delete widget;
         delete binding;
         return nullptr;
     }

@@ -103,6 +103,12 @@ class FieldBinding : public QObject {
     static FieldBinding* create(SimulationWorker& worker, SteeringController& steering,
                                 const widgets::WidgetFactory& factory, const BindingSpec& spec,
                                 QWidget* parent, QString* reason, QObject* owner = nullptr);
+    // Binds `widget`, made by create() for `spec` and whose binding is gone, to the scenario
+    // open now: the same scenario opened again keeps its widgets where the user put them.
+    // nullptr (the widget left as it is) for whatever create() refuses.
+    static FieldBinding* rebind(SimulationWorker& worker, SteeringController& steering,
+                                const widgets::WidgetFactory& factory, const BindingSpec& spec,
+                                QWidget* widget, QString* reason, QObject* owner = nullptr);
     ~FieldBinding() override;
 
     const BindingSpec& spec() const { return spec_; }
@@ -151,6 +157,10 @@ class FieldBinding : public QObject {
 
     FieldBinding(SimulationWorker& worker, SteeringController& steering, BindingSpec spec,
                  QObject* owner);
+    // create() when `existing` is null (the widget made with `parent`), else rebind().
+    static FieldBinding* make(SimulationWorker& worker, SteeringController& steering,
+                              const widgets::WidgetFactory& factory, const BindingSpec& spec,
+                              QWidget* existing, QWidget* parent, QString* reason, QObject* owner);
     bool wire(QWidget* widget, QString* reason);
     void configureWidget(const Field& field);
     std::vector<double> widgetValue() const;

@@ -2,6 +2,7 @@
 
 #include <QDockWidget>
 #include <QMainWindow>
+#include <utility>
 
 #include "app/gui/layout_store.h"
 #include "app/gui/plots/plot_docks.h"
@@ -36,6 +37,17 @@ QList<QAction*> PlotsFeature::viewActions() const { return {docks_->newPlotActio
 void PlotsFeature::opened() { docks_->setFrameLayout(&worker()->layout()); }
 
 void PlotsFeature::closing() { docks_->setFrameLayout(nullptr); }
+
+void PlotsFeature::reopening() {
+    reopenFields_ = docks_->fieldLists();
+    closing();
+}
+
+bool PlotsFeature::reopened() {
+    // The same docks, the same fields, the new run's values (from its time on).
+    const QVariantList fields = std::exchange(reopenFields_, {});
+    return docks_->restoreFieldLists(fields).isEmpty();
+}
 
 void PlotsFeature::frame(const views::SimulationFrame& frame) { docks_->showFrame(frame); }
 

@@ -4,6 +4,8 @@
 // strip) goes to the plot the user worked with last. Which fields each plot shows is part of the
 // scenario's layout.
 
+#include <QVariantList>
+
 #include "app/gui/workbench_feature.h"
 
 namespace leme::gui::plots {
@@ -22,12 +24,15 @@ class PlotsFeature : public WorkbenchFeature {
     QList<QAction*> viewActions() const override;
     void opened() override;
     void closing() override;
+    void reopening() override;
+    bool reopened() override;
     void frame(const views::SimulationFrame& frame) override;
     void saveLayout(const LayoutStore& store) const override;
     void restoreLayout(const LayoutStore& store) override;
 
   private:
     PlotDocks* docks_;
+    QVariantList reopenFields_;  // each plot's fields, from reopening() to reopened()
 };
 
 }  // namespace leme::gui::plots

@@ -16,4 +16,6 @@ void SchedulerFeature::opened() { panel_->setActive(true); }
 
 void SchedulerFeature::closing() { panel_->setActive(false); }
 
+void SchedulerFeature::reopening() { panel_->pause(); }
+
 }  // namespace leme::gui::scheduler

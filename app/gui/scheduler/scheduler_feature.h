@@ -18,6 +18,7 @@ class SchedulerFeature : public WorkbenchFeature {
 
     void opened() override;
     void closing() override;
+    void reopening() override;
 
   private:
     SchedulerPanel* panel_;

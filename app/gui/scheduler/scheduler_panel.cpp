@@ -110,21 +110,27 @@ void SchedulerPanel::showMessage(const QString& text) {
 }
 
 void SchedulerPanel::setActive(bool active) {
-    active_ = active;
-    readPending_ = false;
-    rereadWanted_ = false;
-    plotted_.invalidate();
-    reading_ = {};
-    lanes_->clear();
-    plot_->clear();
-    table_->setRowCount(0);
-    showMessage({});
+    pause();
     if (!active) {
-        timer_->stop();
+        reading_ = {};
+        lanes_->clear();
+        table_->setRowCount(0);
         return;
     }
+    // After pause() the lanes and rows shown are kept until the first reading replaces them.
+    active_ = true;
     timer_->start();
     refresh();
+}
+
+void SchedulerPanel::pause() {
+    active_ = false;
+    readPending_ = false;
+    rereadWanted_ = false;
+    timer_->stop();
+    plotted_.invalidate();
+    plot_->clear();  // the run it showed is gone
+    showMessage({});
 }
 
 void SchedulerPanel::refresh() {

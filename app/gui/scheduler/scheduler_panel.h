@@ -47,6 +47,10 @@ class SchedulerPanel : public QWidget {
     SchedulerPanel(Poster poster, SteeringController* steering, QWidget* parent = nullptr);
 
     void setActive(bool active);  // a scenario is loaded
+    // The same scenario opens again: no reading until setActive(true), and the lanes and the
+    // task table stay (its threads and tasks are the same): making them again was 3 ms of
+    // each branch.
+    void pause();
     // Reads the scheduler now (refreshed() when the reading is shown).
     void refresh();
     // `assign TASK THREAD`, as a drop on a lane sends it.
