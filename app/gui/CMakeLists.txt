@@ -8,6 +8,7 @@ add_library(leme_gui_core STATIC
   layout_store.cpp
   series_pen.cpp
   simulation_status.cpp
+  scrolling_dock_content.cpp
   simulation_worker.cpp
   steering/steering_controller.cpp
   steering/steering_undo_command.cpp

@@ -89,6 +89,13 @@ QStringList DockArrangement::apply(QMainWindow& window) const {
         if (area.share > 0) {
             window.resizeDocks({placed.front()}, {int(area.share * extent)}, area.sized);
         }
+        // A column: each dock as high as what it shows asks, as far as there is room (a dock's
+        // contents scroll, so without this one was squeezed under its widget's minimum).
+        if (area.along == Qt::Vertical && placed.size() > 1) {
+            QList<int> heights;
+            for (const QDockWidget* dock : placed) heights << dock->sizeHint().height();
+            window.resizeDocks(placed, heights, Qt::Vertical);
+        }
         // A row along the bottom or the top: equal widths.
         if (area.along == Qt::Horizontal && placed.size() > 1 && area.sized == Qt::Vertical) {
             window.resizeDocks(placed,

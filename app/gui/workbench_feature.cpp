@@ -2,7 +2,9 @@
 
 #include <QDockWidget>
 #include <QMainWindow>
+#include <QScrollArea>
 
+#include "app/gui/scrolling_dock_content.h"
 #include "app/gui/simulation_worker.h"
 
 namespace leme::gui {
@@ -23,7 +25,7 @@ QDockWidget* WorkbenchFeature::addDock(QWidget* panel, const QString& title,
                                        const QString& besideObjectName) {
     auto* dock = new QDockWidget(title, context_.window);
     dock->setObjectName(objectName);
-    dock->setWidget(panel);
+    dock->setWidget(scrollingDockContent(panel));
     context_.window->addDockWidget(area, dock);
     if (!besideObjectName.isEmpty()) {
         if (auto* beside = context_.window->findChild<QDockWidget*>(besideObjectName)) {

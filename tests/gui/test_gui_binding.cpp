@@ -16,6 +16,7 @@
 #include <QListWidget>
 #include <QMouseEvent>
 #include <QPointer>
+#include <QScreen>
 #include <QStringList>
 #include <QTimer>
 #include <QUndoStack>
@@ -442,6 +443,34 @@ class BindingTest : public QObject {
         // Closing the kept dock unbinds it, as any binding's.
         dock->close();
         QTRY_VERIFY(window_->bindings()->bindings().empty());
+    }
+
+    void everyDockOpenKeepsTheWindowOnTheScreen() {
+        // A dock's contents scroll when it is smaller than they are (scrolling_dock_content.h):
+        // with every dock open and five widgets bound, eleven docks in the right-hand column,
+        // the window's minimum still fits the screen, so the window does not grow past it.
+        const std::vector<std::pair<const char*, const char*>> widgets = {
+            {"Vector3D", "Sun.Sun_Y_Position_J"},
+            {"Quaternion", "SCDynamics.SCDyn_Y_Attitude_J"},
+            {"OrbitalElements", "SCDynamics"},
+            {"Knob", "BaptaController.Bapta_Y_CommandedAngle"},
+            {"TorquePad", "SCDynamics.SCDyn_U_PerturbationTorque_B"},
+        };
+        for (const auto& [type, path] : widgets) {
+            BindingSpec spec;
+            spec.widgetType = QLatin1String(type);
+            spec.fieldPath = QLatin1String(path);
+            QString reason;
+            QVERIFY2(window_->bindings()->bind(spec, &reason), qPrintable(reason));
+        }
+        for (QDockWidget* dock : window_->findChildren<QDockWidget*>()) dock->show();
+        const int screen = window_->screen()->availableGeometry().height();
+        QTest::qWait(200);  // the layout requests are handled
+        QVERIFY2(window_->minimumSizeHint().height() <= screen,
+                 qPrintable(QStringLiteral("the window needs %1 px of %2")
+                                .arg(window_->minimumSizeHint().height())
+                                .arg(screen)));
+        QVERIFY2(window_->height() <= screen, qPrintable(QString::number(window_->height())));
     }
 
     // Issue 14: one row per factory type, a compatible field of the baseline and a user change.

@@ -5,12 +5,14 @@
 #include <QMainWindow>
 #include <QMenu>
 #include <QMessageBox>
+#include <QScrollArea>
 #include <QSettings>
 #include <algorithm>
 #include <utility>
 
 #include "app/gui/binding/linkage_dialog.h"
 #include "app/gui/layout_store.h"
+#include "app/gui/scrolling_dock_content.h"
 #include "app/gui/simulation_worker.h"
 
 namespace leme::gui::binding {
@@ -60,7 +62,7 @@ FieldBinding* BindingManager::bind(const BindingSpec& spec, QString* reason) {
         tr("%1 — %2%3")
             .arg(spec.fieldPath, spec.widgetType, spec.force ? tr(" (force)") : QString()));
     dock->setObjectName(QStringLiteral("BindingDock%1").arg(nextDock_++));
-    dock->setWidget(binding->widget());
+    dock->setWidget(scrollingDockContent(binding->widget()));
     dock->setAttribute(Qt::WA_DeleteOnClose);
     window_.addDockWidget(Qt::RightDockWidgetArea, dock);
     if (menu_) menu_->addAction(dock->toggleViewAction());
@@ -87,7 +89,7 @@ void BindingManager::forget(QDockWidget* dock) {
 
 void BindingManager::detach() {
     for (std::size_t i = 0; i < docks_.size(); ++i) {
-        kept_.push_back({docks_[i], bindings_[i]->spec()});
+        kept_.push_back({docks_[i], bindings_[i]->widget(), bindings_[i]->spec()});
         delete bindings_[i];  // its widget stays, in its dock
     }
     docks_.clear();
@@ -101,7 +103,7 @@ bool BindingManager::rebind() {
     for (std::size_t i = 0; i < kept.size(); ++i) {
         QString reason;
         FieldBinding* binding = FieldBinding::rebind(worker_, steering_, factory_, kept[i].spec,
-                                                     kept[i].dock->widget(), &reason, this);
+                                                     kept[i].widget, &reason, this);
         if (!binding) {
             kept_.assign(kept.begin() + std::ptrdiff_t(i), kept.end());
             clear();

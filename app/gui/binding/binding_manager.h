@@ -80,6 +80,7 @@ class BindingManager : public QObject {
     // Between detach() and rebind(): each dock with what its widget was bound to.
     struct Kept {
         QDockWidget* dock;
+        QWidget* widget;  // in the dock
         BindingSpec spec;
     };
     std::vector<Kept> kept_;
