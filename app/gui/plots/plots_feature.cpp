@@ -36,11 +36,15 @@ QList<QAction*> PlotsFeature::viewActions() const { return {docks_->newPlotActio
 
 void PlotsFeature::opened() { docks_->setFrameLayout(&worker()->layout()); }
 
-void PlotsFeature::closing() { docks_->setFrameLayout(nullptr); }
+void PlotsFeature::closing() {
+    reopenFields_.clear();
+    docks_->setFrameLayout(nullptr);
+}
 
 void PlotsFeature::reopening() {
-    reopenFields_ = docks_->fieldLists();
-    closing();
+    // A reopen begun before the last one's reopened(): its plots are empty, the fields kept.
+    if (reopenFields_.isEmpty()) reopenFields_ = docks_->fieldLists();
+    docks_->setFrameLayout(nullptr);
 }
 
 bool PlotsFeature::reopened() {
@@ -60,6 +64,7 @@ void PlotsFeature::saveLayout(const LayoutStore& store) const {
 }
 
 void PlotsFeature::restoreLayout(const LayoutStore& store) {
+    reopenFields_.clear();  // not reopened in place: the layout says which fields
     const QList<QVariantMap> records = store.records(kPlotsKey);
     QVariantList lists;
     for (const QVariantMap& record : records) {
