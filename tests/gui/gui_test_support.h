@@ -149,6 +149,20 @@ inline void pinGlDriverForLeakReport() {
     if (context.create()) leme::test::pinGlDriverLibraries();
 }
 
+// Opens `path` and waits as openAndWait; *heldTurns counts the event-loop turns meanwhile
+// in which the window's painting was held (MainWindow::holdPainting).
+inline bool openCountingHeldTurns(MainWindow& window, const QString& path, int* heldTurns) {
+    *heldTurns = 0;
+    QTimer watch;
+    QObject::connect(&watch, &QTimer::timeout, &window,
+                     [&window, heldTurns] { *heldTurns += !window.updatesEnabled(); });
+    watch.start(0);
+    window.setReportErrorsToStderr(true);
+    QSignalSpy loaded(&window, &MainWindow::scenarioLoaded);
+    window.openScenario(path);
+    return loaded.wait(60000) && loaded.front().front().toBool();
+}
+
 inline bool openAndWait(MainWindow& window, const QString& path, int timeoutMs = 60000) {
     window.setReportErrorsToStderr(true);  // a message box would wait for a click forever
     QSignalSpy loaded(&window, &MainWindow::scenarioLoaded);

@@ -18,7 +18,6 @@
 #include <QPointer>
 #include <QScreen>
 #include <QStringList>
-#include <QTimer>
 #include <QUndoStack>
 #include <algorithm>
 #include <cmath>
@@ -418,11 +417,8 @@ class BindingTest : public QObject {
         const QString oldAdapter = binding->adapterName();
 
         int heldTurns = 0;
-        QTimer watch;
-        connect(&watch, &QTimer::timeout, this, [&] { heldTurns += !window_->updatesEnabled(); });
-        watch.start(0);
-        QVERIFY(testing::openAndWait(*window_, testing::scenarioPath("baseline")));
-        watch.stop();
+        QVERIFY(testing::openCountingHeldTurns(*window_, testing::scenarioPath("baseline"),
+                                               &heldTurns));
         QCOMPARE(heldTurns, 0);
 
         QCOMPARE(window_->bindings()->bindings().size(), std::size_t{1});

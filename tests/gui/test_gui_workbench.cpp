@@ -15,7 +15,6 @@
 #include <QPlainTextEdit>
 #include <QPointer>
 #include <QTemporaryDir>
-#include <QTimer>
 #include <QTreeView>
 #include <QUndoStack>
 #include <QValueAxis>
@@ -512,11 +511,8 @@ class WorkbenchTest : public QObject {
         QVERIFY(plot->points(0).size() >= 31);  // the run's past, from the field history
 
         int heldTurns = 0;
-        QTimer watch;
-        connect(&watch, &QTimer::timeout, this, [&] { heldTurns += !window_->updatesEnabled(); });
-        watch.start(0);
-        QVERIFY(testing::openAndWait(*window_, testing::scenarioPath("testing")));
-        watch.stop();
+        QVERIFY(
+            testing::openCountingHeldTurns(*window_, testing::scenarioPath("testing"), &heldTurns));
         QCOMPARE(heldTurns, 0);
         QVERIFY(tree->view()->isExpanded(tree->viewIndexOfPath(QStringLiteral("Spring"))));
         QCOMPARE(plots->first(), plot);
@@ -538,18 +534,12 @@ class WorkbenchTest : public QObject {
         const QString scenario = copyOfTesting(copy);
         QVERIFY(!scenario.isEmpty());
         QVERIFY(testing::openAndWait(*window_, scenario));
-        binding::BindingSpec spec;
-        spec.fieldPath = QStringLiteral("Sensor.Gain_P_Gain");
-        spec.widgetType = QStringLiteral("Slider");
+        const binding::BindingSpec spec = gainSlider();
         const QPointer<QWidget> widget = window_->bindings()->bind(spec)->widget();
         QVERIFY(widget);
         QVERIFY(appendToScenario(scenario, "model Extra : Counter\n"));
         int heldTurns = 0;
-        QTimer watch;
-        connect(&watch, &QTimer::timeout, this, [&] { heldTurns += !window_->updatesEnabled(); });
-        watch.start(0);
-        QVERIFY(testing::openAndWait(*window_, scenario));
-        watch.stop();
+        QVERIFY(testing::openCountingHeldTurns(*window_, scenario, &heldTurns));
         QVERIFY(heldTurns > 0);
         QVERIFY(window_->treeModel()->indexOfPath(QStringLiteral("Extra")).isValid());
         QVERIFY(!widget);  // made again, from the layout saved at the reopen
@@ -563,9 +553,7 @@ class WorkbenchTest : public QObject {
         const QString scenario = copyOfTesting(copy);
         QVERIFY(!scenario.isEmpty());
         QVERIFY(testing::openAndWait(*window_, scenario));
-        binding::BindingSpec spec;
-        spec.fieldPath = QStringLiteral("Sensor.Gain_P_Gain");
-        spec.widgetType = QStringLiteral("Slider");
+        const binding::BindingSpec spec = gainSlider();
         const QPointer<QWidget> widget = window_->bindings()->bind(spec)->widget();
         QVERIFY(widget);
         QVERIFY(appendToScenario(scenario, "model Extra : NoSuchModelType\n"));
@@ -593,6 +581,13 @@ class WorkbenchTest : public QObject {
             }
         }
         return QDir(dir.path()).filePath(QStringLiteral("testing"));
+    }
+
+    static binding::BindingSpec gainSlider() {
+        binding::BindingSpec spec;
+        spec.fieldPath = QStringLiteral("Sensor.Gain_P_Gain");
+        spec.widgetType = QStringLiteral("Slider");
+        return spec;
     }
 
     static bool appendToScenario(const QString& scenario, const char* text) {
