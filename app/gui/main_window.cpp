@@ -7,7 +7,6 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QHeaderView>
 #include <QInputDialog>
@@ -423,8 +422,8 @@ void MainWindow::createToolBar() {
 
 void MainWindow::chooseScenario() {
     const QString start = QSettings().value(QStringLiteral("lastDirectory")).toString();
-    const QString file = QFileDialog::getOpenFileName(this, tr("Open scenario"), start,
-                                                      tr("Leme scenarios (*.leme)"));
+    const QString file =
+        files_.fileToOpen(tr("Open scenario"), start, tr("Leme scenarios (*.leme)"));
     if (file.isEmpty()) return;
     QSettings().setValue(QStringLiteral("lastDirectory"), QFileInfo(file).absolutePath());
     openScenario(file);
@@ -445,8 +444,7 @@ void MainWindow::openPath(const QString& path) {
 
 void MainWindow::chooseSession() {
     const QString start = QSettings().value(QStringLiteral("lastDirectory")).toString();
-    const QString folder =
-        QFileDialog::getExistingDirectory(this, tr("Open session folder"), start);
+    const QString folder = files_.existingFolder(tr("Open session folder"), start);
     if (folder.isEmpty()) return;
     if (!isSessionFolder(folder)) {
         QMessageBox::warning(this, tr("Open session"),
@@ -457,9 +455,8 @@ void MainWindow::chooseSession() {
 }
 
 void MainWindow::recordSession() {
-    const QString folder = QFileDialog::getSaveFileName(
-        this, tr("Record session into a new folder"), QStringLiteral("session"), QString(), nullptr,
-        QFileDialog::ShowDirsOnly);
+    const QString folder =
+        files_.newFolder(tr("Record session into a new folder"), QStringLiteral("session"));
     if (folder.isEmpty()) return;
     bool ok = false;
     const QString title =
@@ -721,9 +718,8 @@ void MainWindow::applySpeed() {
 // ------------------------------------------------------------------------------- snapshots
 
 void MainWindow::storeSnapshot() {
-    const QString file =
-        QFileDialog::getSaveFileName(this, tr("Store snapshot"), QStringLiteral("snapshot.lsnap"),
-                                     tr("Leme snapshots (*.lsnap)"));
+    const QString file = files_.fileToSave(tr("Store snapshot"), QStringLiteral("snapshot.lsnap"),
+                                           tr("Leme snapshots (*.lsnap)"));
     if (file.isEmpty()) return;
     const std::string path = file.toStdString();
     runWithProgress(
@@ -732,8 +728,8 @@ void MainWindow::storeSnapshot() {
 }
 
 void MainWindow::chooseSnapshot() {
-    const QString file = QFileDialog::getOpenFileName(
-        this, tr("Restore snapshot"), QString(), tr("Leme snapshots (*.lsnap);;All files (*)"));
+    const QString file = files_.fileToOpen(tr("Restore snapshot"), QString(),
+                                           tr("Leme snapshots (*.lsnap);;All files (*)"));
     if (!file.isEmpty()) restoreSnapshot(file);
 }
 
@@ -764,9 +760,9 @@ void MainWindow::restoreSnapshot(const QString& file) {
 }
 
 void MainWindow::chooseJournal() {
-    const QString file = QFileDialog::getOpenFileName(
-        this, tr("Replay journal"), QFileInfo(worker_->scenario()).absolutePath(),
-        tr("Leme journals (*.journal);;All files (*)"));
+    const QString file =
+        files_.fileToOpen(tr("Replay journal"), QFileInfo(worker_->scenario()).absolutePath(),
+                          tr("Leme journals (*.journal);;All files (*)"));
     if (!file.isEmpty()) replayJournal(file);
 }
 

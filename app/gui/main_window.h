@@ -13,6 +13,7 @@
 #include <functional>
 #include <vector>
 
+#include "app/gui/file_chooser.h"
 #include "app/gui/workbench_feature.h"
 #include "kernel/result.h"
 #include "kernel/steering_command.h"
@@ -171,6 +172,7 @@ class MainWindow : public QMainWindow {
     QUndoStack* undo_;
     SteeringController* steering_ = nullptr;
     QPointer<QMessageBox> branchOffer_;  // one at a time: a drag in playback is many refusals
+    FileChooser files_{this};            // every File menu choice, through one kept dialog
     QMenu* viewMenu_ = nullptr;
     QAction* lastDockAction_ = nullptr;  // where View lists the next dock made later
     QMenu* recentMenu_ = nullptr;

@@ -4,10 +4,13 @@
 // default layout (workbench.ini); plots that show the past from the field history, several
 // plots, drops from the tree, zoom.
 
+#include <QAction>
 #include <QCompleter>
 #include <QDir>
 #include <QDockWidget>
 #include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QHeaderView>
 #include <QLineEdit>
 #include <QMimeData>
@@ -15,6 +18,7 @@
 #include <QPlainTextEdit>
 #include <QPointer>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QTreeView>
 #include <QUndoStack>
 #include <QValueAxis>
@@ -566,6 +570,48 @@ class WorkbenchTest : public QObject {
         }
     }
 
+    // File > Store snapshot, Restore snapshot, Record session and Open session: each shows a
+    // dialog kept for it (a new one at each store was the soak's worst stall after a store),
+    // set up for its choice, and each opens where the last choice of any went, as Qt's static
+    // dialogs did.
+    void eachFileChoiceKeepsItsOwnDialog() {
+        QTemporaryDir dir;
+        const QString snapshot = QDir(dir.path()).filePath(QStringLiteral("kept.lsnap"));
+
+        const ShownDialog store = answerFileDialog(QStringLiteral("&Store snapshot…"), snapshot);
+        QVERIFY(store.dialog);
+        QCOMPARE(store.acceptMode, QFileDialog::AcceptSave);
+        QCOMPARE(store.fileMode, QFileDialog::AnyFile);
+        QVERIFY(!store.foldersOnly);
+        QCOMPARE(store.filters, QStringList{QStringLiteral("Leme snapshots (*.lsnap)")});
+        QCOMPARE(store.typedName, QStringLiteral("snapshot.lsnap"));
+        QTRY_VERIFY(QFileInfo(snapshot).size() > 0);  // the worker stored it
+
+        const ShownDialog restore = answerFileDialog(QStringLiteral("&Restore snapshot…"), {});
+        QVERIFY(restore.dialog && restore.dialog != store.dialog);
+        QCOMPARE(restore.acceptMode, QFileDialog::AcceptOpen);
+        QCOMPARE(restore.fileMode, QFileDialog::ExistingFile);
+        QCOMPARE(restore.folder, dir.path());    // where the store went
+        QCOMPARE(restore.typedName, QString());  // nothing proposed to open
+
+        const ShownDialog record = answerFileDialog(QStringLiteral("Record s&ession…"), {});
+        QCOMPARE(record.acceptMode, QFileDialog::AcceptSave);
+        QVERIFY(record.foldersOnly);
+        QCOMPARE(record.typedName, QStringLiteral("session"));
+        QCOMPARE(record.folder, dir.path());
+
+        const ShownDialog session = answerFileDialog(QStringLiteral("Open &session…"), {});
+        QCOMPARE(session.fileMode, QFileDialog::Directory);
+        QVERIFY(session.foldersOnly);
+
+        // The second store: the same dialog, the name proposed again over the one typed.
+        const ShownDialog again = answerFileDialog(QStringLiteral("&Store snapshot…"), {});
+        QCOMPARE(again.dialog, store.dialog);
+        QCOMPARE(again.typedName, QStringLiteral("snapshot.lsnap"));
+        QCOMPARE(again.folder, dir.path());
+        QCOMPARE(answerFileDialog(QStringLiteral("&Restore snapshot…"), {}).dialog, restore.dialog);
+    }
+
   private:
     // The "testing" scenario (and the common files it includes) copied into `dir`; its path.
     static QString copyOfTesting(const QTemporaryDir& dir) {
@@ -581,6 +627,56 @@ class WorkbenchTest : public QObject {
             }
         }
         return QDir(dir.path()).filePath(QStringLiteral("testing"));
+    }
+
+    // What a file dialog showed when it came up.
+    struct ShownDialog {
+        QFileDialog* dialog = nullptr;
+        QFileDialog::AcceptMode acceptMode = QFileDialog::AcceptOpen;
+        QFileDialog::FileMode fileMode = QFileDialog::AnyFile;
+        bool foldersOnly = false;
+        QStringList filters;
+        QString folder;
+        QString typedName;  // the name box's text: the proposed name
+    };
+
+    // Triggers the window's action `text` and answers the file dialog it shows: `path` typed in
+    // its name box and accepted once the dialog takes it as its choice, or, `path` empty, rejected.
+    ShownDialog answerFileDialog(const QString& text, const QString& path) {
+        QAction* action = nullptr;
+        for (QAction* a : window_->findChildren<QAction*>()) {
+            if (a->text() == text) action = a;
+        }
+        if (!action) return {};
+        ShownDialog shown;
+        QTimer answer;
+        answer.setInterval(20);
+        connect(&answer, &QTimer::timeout, [&] {
+            auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
+            if (!dialog || !dialog->isVisible()) return;
+            auto* name = dialog->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"));
+            if (!shown.dialog) {
+                shown = {dialog,
+                         dialog->acceptMode(),
+                         dialog->fileMode(),
+                         dialog->testOption(QFileDialog::ShowDirsOnly),
+                         dialog->nameFilters(),
+                         dialog->directory().absolutePath(),
+                         name ? name->text() : QString()};
+            }
+            if (path.isEmpty()) {
+                answer.stop();
+                dialog->reject();
+            } else if (dialog->selectedFiles().value(0) != path) {
+                if (name) name->setText(path);
+            } else {
+                answer.stop();
+                static_cast<QDialog*>(dialog)->accept();  // QFileDialog's accept is protected
+            }
+        });
+        answer.start();
+        action->trigger();  // the dialog's own loop runs here, and the timer in it
+        return shown;
     }
 
     static binding::BindingSpec gainSlider() {

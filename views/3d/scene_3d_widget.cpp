@@ -1,6 +1,7 @@
 #include "views/3d/scene_3d_widget.h"
 
 #include <QAction>
+#include <QCoreApplication>
 #include <QEventLoop>
 #include <QFileDialog>
 #include <QLabel>
@@ -31,6 +32,8 @@
 #include <Qt3DRender/QViewport>
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <set>
 #include <utility>
 
 #include "views/3d/camera_controller.h"
@@ -58,6 +61,33 @@ QSurfaceFormat sceneFormat() {
     // Qt 3D's context takes the default format, as a Qt3DWindow sets it.
     QSurfaceFormat::setDefaultFormat(format);
     return format;
+}
+
+// The render threads whose view went before the GUI thread caught up with them (see
+// ~Scene3DWidget). Each ends once the GUI thread has, or else as the application ends, before its
+// display connection goes (QGuiApplication's destructor runs the post routines first): a frame
+// still drawing then crashed in Mesa's doneCurrent at the exit of test_gui_binding under ASan,
+// where a view's first frame takes more than a second.
+std::set<SceneRenderThread*>& orphanedRenderThreads() {
+    static std::set<SceneRenderThread*> threads;
+    return threads;
+}
+
+void endOrphanedRenderThreads() {
+    while (!orphanedRenderThreads().empty()) {
+        SceneRenderThread* thread = *orphanedRenderThreads().begin();
+        if (std::function<void()> end = thread->takeWhenGuiCaughtUp()) {
+            end();  // stops and deletes the thread, and takes it from the set
+        } else {
+            orphanedRenderThreads().erase(thread);
+        }
+    }
+}
+
+void orphanRenderThread(SceneRenderThread* thread) {
+    static const bool endsWithTheApplication = (qAddPostRoutine(endOrphanedRenderThreads), true);
+    (void)endsWithTheApplication;
+    orphanedRenderThreads().insert(thread);
 }
 
 Qt3DRender::QTechniqueFilter* makeForwardFilter(Qt3DRender::QFrameGraphNode* parent) {
@@ -195,9 +225,11 @@ Scene3DWidget::~Scene3DWidget() {
     // their surface end once it has.
     SceneRenderThread* thread = renderThread_.get();
     thread->setCaptureInFlight(false);
+    orphanRenderThread(thread);
     thread->whenGuiCaughtUp(
         [thread = std::shared_ptr<SceneRenderThread>(std::move(renderThread_)),
          surface = std::shared_ptr<QOffscreenSurface>(std::move(offscreen_))]() mutable {
+            orphanedRenderThreads().erase(thread.get());
             thread->stop();
             thread.reset();
             surface.reset();

@@ -63,6 +63,10 @@ void SceneRenderThread::whenGuiCaughtUp(std::function<void()> end) {
     guiQueue_->whenCaughtUp = std::move(end);
 }
 
+std::function<void()> SceneRenderThread::takeWhenGuiCaughtUp() {
+    return std::exchange(guiQueue_->whenCaughtUp, {});
+}
+
 void SceneRenderThread::stop() {
     if (!isRunning()) return;
     {

@@ -54,6 +54,8 @@ class SceneRenderThread : public QThread {
     // its own end instead of stop().
     bool guiCaughtUp() const;
     void whenGuiCaughtUp(std::function<void()> end);
+    // The end given to whenGuiCaughtUp(), taken to be run now: the application ends first.
+    std::function<void()> takeWhenGuiCaughtUp();
 
   protected:
     void run() override;

@@ -5,7 +5,6 @@
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFile>
-#include <QFileDialog>
 #include <QLineSeries>
 #include <QMimeData>
 #include <QSaveFile>
@@ -309,14 +308,14 @@ bool PlotPanel::exportCsv(const QString& file) const {
 }
 
 void PlotPanel::exportPngWithDialog() {
-    const QString file = QFileDialog::getSaveFileName(
-        this, tr("Export plot"), QStringLiteral("plot.png"), tr("PNG images (*.png)"));
+    const QString file =
+        files_.fileToSave(tr("Export plot"), QStringLiteral("plot.png"), tr("PNG images (*.png)"));
     if (!file.isEmpty()) exportPng(file);
 }
 
 void PlotPanel::exportCsvWithDialog() {
-    const QString file = QFileDialog::getSaveFileName(
-        this, tr("Export plot data"), QStringLiteral("plot.csv"), tr("CSV files (*.csv)"));
+    const QString file = files_.fileToSave(tr("Export plot data"), QStringLiteral("plot.csv"),
+                                           tr("CSV files (*.csv)"));
     if (!file.isEmpty()) exportCsv(file);
 }
 

@@ -15,6 +15,7 @@
 #include <QWidget>
 #include <vector>
 
+#include "app/gui/file_chooser.h"
 #include "views/simulation_frame.h"
 
 class QAction;
@@ -107,7 +108,8 @@ class PlotPanel : public QWidget {
     double lastTime_ = 0.0;
     bool paused_ = false;
     QElapsedTimer flushed_;
-    QTimer trailing_;  // the last points of a burst are flushed too
+    QTimer trailing_;          // the last points of a burst are flushed too
+    FileChooser files_{this};  // the exports' choices
     bool following_ = true;
     bool axesFitted_ = false;  // false: the next fit sets both axes to the data
 };
