@@ -14,6 +14,7 @@ add_library(leme_gui_core STATIC
   steering/steering_controller.cpp
   steering/steering_undo_command.cpp
   translations.cpp
+  user_layouts.cpp
   workbench_feature.cpp
 )
 target_link_libraries(leme_gui_core PUBLIC leme_views leme_widgets leme_kernel leme_models Qt6::Widgets

@@ -6,16 +6,17 @@
 #include <QFileInfo>
 #include <QSettings>
 
+#include "app/gui/user_layouts.h"
+
 namespace leme::gui {
 
 LayoutStore::LayoutStore(const QString& scenarioPath) : scenario_(scenarioPath) {}
 
 LayoutStore::~LayoutStore() = default;
 
-QSettings& LayoutStore::user() const {
-    if (!user_) user_ = std::make_unique<QSettings>();
-    return *user_;
-}
+UserLayouts& LayoutStore::user() { return UserLayouts::instance(); }
+
+void LayoutStore::waitForWrites() { user().waitForWrites(); }
 
 QSettings* LayoutStore::scenarioDefault() const {
     if (!defaultLookedFor_) {
@@ -48,15 +49,12 @@ QVariant LayoutStore::value(const QString& key) const {
 }
 
 void LayoutStore::setValue(const QString& key, const QVariant& value) const {
-    if (!isOpen()) return;
-    // An unchanged value is not set: a set one writes the file again (a few ms), and most saves
-    // (each branch's reload saves the layout) change nothing.
-    const QString userKey = userGroup() + key;
-    if (user().contains(userKey) && user().value(userKey) == value) return;
-    user().setValue(userKey, value);
+    if (isOpen()) user().setValue(userGroup() + key, value);  // an unchanged value writes nothing
 }
 
 namespace {
+
+// An INI array as QSettings writes one: key/size, then key/1/name=value, key/2/..., 1-based.
 QList<QVariantMap> readRecords(QSettings& settings, const QString& key) {
     QList<QVariantMap> list;
     const int size = settings.beginReadArray(key);
@@ -69,6 +67,21 @@ QList<QVariantMap> readRecords(QSettings& settings, const QString& key) {
     settings.endArray();
     return list;
 }
+
+QList<QVariantMap> readRecords(const UserLayouts& layouts, const QString& key) {
+    QList<QVariantMap> list;
+    const int size = layouts.value(key + QStringLiteral("/size")).toInt();
+    for (int i = 1; i <= size; ++i) {
+        const QString item = key + QLatin1Char('/') + QString::number(i);
+        QVariantMap record;
+        for (const QString& name : layouts.keysUnder(item)) {
+            record[name] = layouts.value(item + QLatin1Char('/') + name);
+        }
+        list << record;
+    }
+    return list;
+}
+
 }  // namespace
 
 QList<QVariantMap> LayoutStore::records(const QString& key) const {
@@ -82,29 +95,27 @@ QList<QVariantMap> LayoutStore::records(const QString& key) const {
 
 void LayoutStore::setRecords(const QString& key, const QList<QVariantMap>& records) const {
     if (!isOpen()) return;
-    QSettings& settings = user();
-    if (settings.contains(userGroup() + key + QStringLiteral("/size")) &&
-        readRecords(settings, userGroup() + key) == records)
+    UserLayouts& layouts = user();
+    const QString array = userGroup() + key;
+    if (layouts.contains(array + QStringLiteral("/size")) && readRecords(layouts, array) == records)
         return;  // unchanged, as in setValue
-    settings.remove(userGroup() + key);
-    settings.beginWriteArray(userGroup() + key, int(records.size()));
+    layouts.remove(array);
+    layouts.setValue(array + QStringLiteral("/size"), int(records.size()));
     for (int i = 0; i < records.size(); ++i) {
-        settings.setArrayIndex(i);
+        const QString item = array + QLatin1Char('/') + QString::number(i + 1) + QLatin1Char('/');
         for (auto it = records[i].begin(); it != records[i].end(); ++it) {
-            settings.setValue(it.key(), it.value());
+            layouts.setValue(item + it.key(), it.value());
         }
     }
-    settings.endArray();
 }
 
 bool LayoutStore::saveAsScenarioDefault(QString* error) const {
-    QSettings& settings = user();
-    settings.beginGroup(userGroup());
-    const QStringList keys = settings.allKeys();
+    const UserLayouts& layouts = user();
+    const QString group = userGroup().chopped(1);
     QSettings file(defaultFile(), QSettings::IniFormat);
     file.clear();
-    for (const QString& key : keys) file.setValue(key, settings.value(key));
-    settings.endGroup();
+    for (const QString& key : layouts.keysUnder(group))
+        file.setValue(key, layouts.value(group + QLatin1Char('/') + key));
     file.sync();
     if (file.status() != QSettings::NoError) {
         if (error)

@@ -1,8 +1,8 @@
 #pragma once
 // Where a scenario's workbench layout lives (docks, splitters, the tree's columns, plots, bound
 // widgets). Two places, read in this order, key by key:
-//   1. the user's own, in QSettings under "layouts/<hash of the scenario path>/": what the user
-//      left it as last time;
+//   1. the user's own, under "layouts/<hash of the scenario path>/" in layouts.ini beside the
+//      user's settings file (user_layouts.h): what the user left it as last time;
 //   2. the scenario's default, `workbench.ini` beside the scenario file (an INI file, so bindings
 //      read as text), written by View > Save layout as scenario default and shipped with the
 //      scenario, so a colleague opening it sees the panels and widgets its author set up.
@@ -18,13 +18,13 @@ class QSettings;
 
 namespace leme::gui {
 
+class UserLayouts;
+
 class LayoutStore {
   public:
     static constexpr const char* kDefaultFileName = "workbench.ini";
 
     explicit LayoutStore(const QString& scenarioPath = QString());
-    // What was set is written to the user's settings file here, once: a QSettings a value
-    // wrote the whole file again, several times a save (7 ms of each branch's reload).
     ~LayoutStore();
     LayoutStore(const LayoutStore&) = delete;
     LayoutStore& operator=(const LayoutStore&) = delete;
@@ -44,13 +44,15 @@ class LayoutStore {
     bool saveAsScenarioDefault(QString* error) const;
     // Forgets the user's layout, so the scenario's default applies again.
     void forgetUserLayout() const;
+    // What the user's layouts were set to is written on a thread of its own (user_layouts.h):
+    // this waits until all of it is in the file.
+    static void waitForWrites();
 
   private:
     QString userGroup() const;
-    QSettings& user() const;
+    static UserLayouts& user();
     QSettings* scenarioDefault() const;  // null when the scenario has no default file
     QString scenario_;
-    mutable std::unique_ptr<QSettings> user_;
     mutable std::unique_ptr<QSettings> default_;
     mutable bool defaultLookedFor_ = false;
 };

@@ -44,6 +44,7 @@
 #include "app/gui/share/share_panel.h"
 #include "app/gui/thermal/thermal_feature.h"
 #include "app/gui/thermal/thermal_panel.h"
+#include "app/gui/user_layouts.h"
 #include "app/gui/views3d/views3d_feature.h"
 #include "gui_test_support.h"
 #include "kernel/breakpoint.h"
@@ -508,7 +509,7 @@ class BadInputTest : public QObject {
               "list/2/scale=abc\nlist/3/field=Spring.Osc_P_Mass\nlist/3/widget=Toaster\n"
               "[plots]\nlist/size=1\nlist/1/fields=Nope.X, Spring.Osc_Y_Position, Spring[\n"
               "[junk\nthis line is no setting\n\x01\x02\n");
-        QSettings().remove(QStringLiteral("layouts"));
+        gui::UserLayouts::instance().remove(QStringLiteral("layouts"));
         MainWindow window;
         window.show();
         QVERIFY(testing::openAndWait(window, dir("testing")));

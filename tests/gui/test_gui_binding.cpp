@@ -28,6 +28,7 @@
 #include "app/gui/binding/field_binding.h"
 #include "app/gui/binding/linkage_dialog.h"
 #include "app/gui/steering/steering_controller.h"
+#include "app/gui/user_layouts.h"
 #include "gui_test_support.h"
 #include "widgets/knob_widget.h"
 #include "widgets/orbital_elements_widget.h"
@@ -132,7 +133,8 @@ class BindingTest : public QObject {
     }
 
     void init() {
-        QSettings().remove(QStringLiteral("layouts"));  // each test starts with no bindings saved
+        gui::UserLayouts::instance().remove(
+            QStringLiteral("layouts"));  // each test starts with no bindings saved
         window_ = std::make_unique<MainWindow>();
         window_->show();
         QVERIFY(testing::openAndWait(*window_, testing::scenarioPath("baseline")));

@@ -23,6 +23,7 @@
 #include "app/gui/scheduler/thread_lane.h"
 #include "app/gui/scheduler/thread_lanes.h"
 #include "app/gui/steering/steering_controller.h"
+#include "app/gui/user_layouts.h"
 #include "gui_test_support.h"
 
 using namespace leme;
@@ -112,7 +113,7 @@ class SchedulerPanelTest : public QObject {
     }
 
     void init() {
-        QSettings().remove(QStringLiteral("layouts"));
+        gui::UserLayouts::instance().remove(QStringLiteral("layouts"));
         window_ = std::make_unique<MainWindow>();
         window_->resize(1600, 1000);
         window_->show();

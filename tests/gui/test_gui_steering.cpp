@@ -11,6 +11,7 @@
 #include "app/gui/binding/field_binding.h"
 #include "app/gui/history/session_controller.h"
 #include "app/gui/steering/steering_controller.h"
+#include "app/gui/user_layouts.h"
 #include "gui_test_support.h"
 #include "views/console_panel.h"
 #include "views/model_tree_model.h"
@@ -40,7 +41,7 @@ class SteeringTest : public QObject {
     }
 
     void init() {
-        QSettings().remove(QStringLiteral("layouts"));
+        gui::UserLayouts::instance().remove(QStringLiteral("layouts"));
         window_ = std::make_unique<MainWindow>();
         window_->show();
         QVERIFY(testing::openAndWait(*window_, testing::scenarioPath("baseline")));

@@ -1,8 +1,9 @@
 // Power-cut safety of the workbench's settings (issue 21): a scenario's layout and bindings in the
-// user's QSettings file, and the scenario's workbench.ini, written through LayoutStore as the
-// workbench writes them (bindings go in as "bindings/state", plots as a record list). Qt writes a
-// settings file to a temporary and renames it (QSaveFile); these tests hold it to that. Each
-// survivor is read in a fresh process, as the next start of the workbench would read it.
+// user's layouts.ini (written whole on a thread of its own, user_layouts.h), and the scenario's
+// workbench.ini, written through LayoutStore as the workbench writes them (bindings go in as
+// "bindings/state", plots as a record list). Qt writes a settings file to a temporary and renames
+// it (QSaveFile); these tests hold it to that. Each survivor is read in a fresh process, as the
+// next start of the workbench would read it.
 
 #include <gtest/gtest.h>
 
@@ -12,6 +13,7 @@
 #include <iostream>
 
 #include "app/gui/layout_store.h"
+#include "app/gui/user_layouts.h"
 #include "tests/reliability/kill_at_random.h"
 #include "tests/reliability/power_cut_support.h"
 
@@ -101,7 +103,9 @@ TEST(PowerCut, LayoutAndBindingsAreThePreviousOrANewVersion) {
                   const LayoutStore store(scenario);
                   writeVersion(store, 0);
                   QString error;
-                  return store.saveAsScenarioDefault(&error) ? "" : error.toStdString();
+                  const bool saved = store.saveAsScenarioDefault(&error);
+                  LayoutStore::waitForWrites();  // the process ends with _Exit
+                  return saved ? "" : error.toStdString();
               }),
               "");
 
@@ -110,7 +114,7 @@ TEST(PowerCut, LayoutAndBindingsAreThePreviousOrANewVersion) {
     for (int kill = 0; kill < kKills; ++kill) {
         std::string error;
         ASSERT_TRUE(killer.killForked(
-            std::chrono::milliseconds(150),  // a version is two synced writes: about 30 ms
+            std::chrono::milliseconds(150),  // a synced write of each file: about 30 ms
             [&](const std::function<void()>& ready) {
                 useSettingsIn(user);
                 ready();
@@ -138,6 +142,53 @@ TEST(PowerCut, LayoutAndBindingsAreThePreviousOrANewVersion) {
     EXPECT_GE(killer.killed(), kKills / 2);
     EXPECT_GT(lastUser, 0);
     EXPECT_GT(lastDefault, 0);
+}
+
+// The layouts have a file of their own, written on a thread of its own (user_layouts.h): what a
+// user's settings file held under "layouts/" from before is read from there once, and each
+// process after reads it from layouts.ini; a value set is read back at once in the process.
+TEST(UserLayouts, TheOldSettingsFilesLayoutsMoveToLayoutsIniWhole) {
+    const ScratchFolder dir("layouts");
+    const fs::path user = dir / "user";
+    QCoreApplication::setOrganizationName(QStringLiteral("leme-power-cut"));
+    QCoreApplication::setApplicationName(QStringLiteral("leme"));
+    ASSERT_EQ(checkInChild([&] {
+                  useSettingsIn(user);
+                  QSettings old;
+                  old.setValue(QStringLiteral("layouts/abc/window/state"), QByteArray("\x01\x02"));
+                  old.setValue(QStringLiteral("layouts/abc/plots/size"), 1);
+                  old.setValue(QStringLiteral("layouts/abc/plots/1/series"), QStringLiteral("x"));
+                  old.setValue(QStringLiteral("recentFiles"), QStringList{QStringLiteral("a")});
+                  old.sync();
+                  return old.status() == QSettings::NoError ? "" : "not written";
+              }),
+              "");
+    ASSERT_EQ(checkInChild([&] {
+                  useSettingsIn(user);
+                  gui::UserLayouts& layouts = gui::UserLayouts::instance();
+                  if (layouts.value(QStringLiteral("layouts/abc/window/state")).toByteArray() !=
+                      QByteArray("\x01\x02"))
+                      return std::string("the old state is not read");
+                  if (layouts.keysUnder(QStringLiteral("layouts/abc/plots")) !=
+                      QStringList{QStringLiteral("1/series"), QStringLiteral("size")})
+                      return std::string("the old plots are not read");
+                  if (layouts.contains(QStringLiteral("recentFiles")))
+                      return std::string("not a layout, read as one");
+                  layouts.setValue(QStringLiteral("layouts/abc/added"), 7);
+                  if (layouts.value(QStringLiteral("layouts/abc/added")).toInt() != 7)
+                      return std::string("a value set is not read back");
+                  layouts.remove(QStringLiteral("layouts/abc/plots"));
+                  layouts.waitForWrites();
+                  return QFileInfo(layouts.fileName()).fileName().toStdString();
+              }),
+              "layouts.ini");
+    ASSERT_EQ(checkInChild([&] {
+                  useSettingsIn(user);
+                  QSettings file(gui::UserLayouts::instance().fileName(), QSettings::IniFormat);
+                  return file.allKeys().join(QLatin1Char(' ')).toStdString() + " = " +
+                         file.value(QStringLiteral("layouts/abc/added")).toString().toStdString();
+              }),
+              "layouts/abc/added layouts/abc/window/state = 7");
 }
 
 }  // namespace leme::testing
