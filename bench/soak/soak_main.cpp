@@ -21,6 +21,7 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QTest>
 #include <QThreadPool>
 #include <cstdio>
 #include <cstdlib>
@@ -36,6 +37,8 @@ using namespace leme::gui;
 using namespace leme::soak;
 
 namespace {
+
+constexpr int kSettleMs = 1000;
 
 int usage() {
     std::fprintf(
@@ -126,6 +129,9 @@ int main(int argc, char** argv) {
     }
     window.worker()->setSpeed(Speed{});
     if (window.worker()->state() != SimulatorState::Executing) window.runHoldAction()->trigger();
+    // The measurement starts once the window has laid itself out without the 3D docks (a first
+    // layout of the whole window, 50 ms of the GUI thread): the soak's setup, not a user's action.
+    QTest::qWait(kSettleMs);
 
     Soak soak(window, options, work, scenario);
     soak.start();
