@@ -49,7 +49,9 @@ QVariant LayoutStore::value(const QString& key) const {
 }
 
 void LayoutStore::setValue(const QString& key, const QVariant& value) const {
-    if (isOpen()) user().setValue(userGroup() + key, value);  // an unchanged value writes nothing
+    if (!isOpen()) return;
+    user().setValue(userGroup() + key, value);  // an unchanged value writes nothing
+    user().changesComplete();
 }
 
 namespace {
@@ -107,6 +109,7 @@ void LayoutStore::setRecords(const QString& key, const QList<QVariantMap>& recor
             layouts.setValue(item + it.key(), it.value());
         }
     }
+    layouts.changesComplete();
 }
 
 bool LayoutStore::saveAsScenarioDefault(QString* error) const {
@@ -127,7 +130,9 @@ bool LayoutStore::saveAsScenarioDefault(QString* error) const {
 }
 
 void LayoutStore::forgetUserLayout() const {
-    if (isOpen()) user().remove(userGroup().chopped(1));
+    if (!isOpen()) return;
+    user().remove(userGroup().chopped(1));
+    user().changesComplete();
 }
 
 QStringList LayoutStore::textList(const QVariant& value) {

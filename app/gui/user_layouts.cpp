@@ -42,14 +42,15 @@ void UserLayouts::read() {
         values_.insert(QString::fromLatin1(kGroup) + QLatin1Char('/') + key, user.value(key));
     }
     user.endGroup();
-    if (!keys.isEmpty()) changed();
+    dirty_ = !keys.isEmpty();
+    changesComplete();
 }
 
 void UserLayouts::setValue(const QString& key, const QVariant& value) {
     const auto at = values_.constFind(key);
     if (at != values_.constEnd() && at.value() == value) return;
     values_.insert(key, value);
-    changed();
+    dirty_ = true;
 }
 
 void UserLayouts::remove(const QString& key) {
@@ -59,7 +60,7 @@ void UserLayouts::remove(const QString& key) {
         it = values_.erase(it);
         removed = true;
     }
-    if (removed) changed();
+    if (removed) dirty_ = true;
 }
 
 QStringList UserLayouts::keysUnder(const QString& group) const {
@@ -72,10 +73,11 @@ QStringList UserLayouts::keysUnder(const QString& group) const {
     return keys;
 }
 
-void UserLayouts::changed() {
+void UserLayouts::changesComplete() {
     // Handed over once for all the changes of one turn of the event loop: a handed-over set is
-    // shared with the writer, so the next change copies it.
-    dirty_ = true;
+    // shared with the writer, so the next change copies it. Never in the middle of a change of
+    // several keys (a record list), or the file could hold half of it.
+    if (!dirty_) return;
     QCoreApplication* application = QCoreApplication::instance();
     if (!application) return handOver();
     if (handOverQueued_) return;

@@ -30,9 +30,14 @@ class UserLayouts {
     // Keys as QSettings names them ("layouts/<scenario>/plots/1/series").
     bool contains(const QString& key) const { return values_.contains(key); }
     QVariant value(const QString& key) const { return values_.value(key); }
+    // A change is written only after changesComplete(), so a change of several keys that
+    // belong together is never written half done.
     void setValue(const QString& key, const QVariant& value);
     // `key` and every key under it.
     void remove(const QString& key);
+    // What was changed is whole: it is written at the end of this turn of the event loop (at
+    // once in a process without one).
+    void changesComplete();
     // The keys under `group`, without it.
     QStringList keysUnder(const QString& group) const;
 
@@ -43,7 +48,6 @@ class UserLayouts {
   private:
     UserLayouts();
     void read();
-    void changed();
     void handOver();  // the whole set, to the writer
     void writeLoop();
     void stop();
