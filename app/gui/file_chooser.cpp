@@ -5,10 +5,17 @@
 
 namespace leme::gui {
 
-QFileDialog& FileChooser::dialog(const QString& title, bool& made) {
+QFileDialog& FileChooser::dialog(const QString& title, QFileDialog::AcceptMode accept,
+                                 QFileDialog::FileMode mode, QFileDialog::Options options,
+                                 const QString& filter) {
     QPointer<QFileDialog>& kept = dialogs_[title];
-    made = !kept;
-    if (made) kept = new QFileDialog(parent_, title);
+    if (!kept) {
+        kept = new QFileDialog(parent_, title);
+        kept->setAcceptMode(accept);
+        kept->setFileMode(mode);
+        kept->setOptions(options);
+        if (!filter.isEmpty()) kept->setNameFilter(filter);
+    }
     return *kept;
 }
 
@@ -27,48 +34,26 @@ QString FileChooser::run(QFileDialog& dialog, const QString& folder) {
 
 QString FileChooser::fileToSave(const QString& title, const QString& suggestedName,
                                 const QString& filter) {
-    bool made = false;
-    QFileDialog& d = dialog(title, made);
-    if (made) {
-        d.setAcceptMode(QFileDialog::AcceptSave);
-        d.setFileMode(QFileDialog::AnyFile);
-        d.setNameFilter(filter);
-    }
+    QFileDialog& d = dialog(title, QFileDialog::AcceptSave, QFileDialog::AnyFile, {}, filter);
     d.selectFile(suggestedName);
     return run(d, {});
 }
 
 QString FileChooser::fileToOpen(const QString& title, const QString& folder,
                                 const QString& filter) {
-    bool made = false;
-    QFileDialog& d = dialog(title, made);
-    if (made) {
-        d.setAcceptMode(QFileDialog::AcceptOpen);
-        d.setFileMode(QFileDialog::ExistingFile);
-        d.setNameFilter(filter);
-    }
-    return run(d, folder);
+    return run(dialog(title, QFileDialog::AcceptOpen, QFileDialog::ExistingFile, {}, filter),
+               folder);
 }
 
 QString FileChooser::existingFolder(const QString& title, const QString& folder) {
-    bool made = false;
-    QFileDialog& d = dialog(title, made);
-    if (made) {
-        d.setAcceptMode(QFileDialog::AcceptOpen);
-        d.setFileMode(QFileDialog::Directory);
-        d.setOption(QFileDialog::ShowDirsOnly);
-    }
-    return run(d, folder);
+    return run(dialog(title, QFileDialog::AcceptOpen, QFileDialog::Directory,
+                      QFileDialog::ShowDirsOnly, {}),
+               folder);
 }
 
 QString FileChooser::newFolder(const QString& title, const QString& suggestedName) {
-    bool made = false;
-    QFileDialog& d = dialog(title, made);
-    if (made) {
-        d.setAcceptMode(QFileDialog::AcceptSave);
-        d.setFileMode(QFileDialog::AnyFile);
-        d.setOption(QFileDialog::ShowDirsOnly);
-    }
+    QFileDialog& d =
+        dialog(title, QFileDialog::AcceptSave, QFileDialog::AnyFile, QFileDialog::ShowDirsOnly, {});
     d.selectFile(suggestedName);
     return run(d, {});
 }

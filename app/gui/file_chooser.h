@@ -6,11 +6,11 @@
 // File > Store snapshot. One dialog per choice, not one for all: a dialog's name box cannot be
 // emptied through its API, so a shared one would offer a stored snapshot's name to an open.
 
+#include <QFileDialog>
 #include <QPointer>
 #include <QString>
 #include <map>
 
-class QFileDialog;
 class QWidget;
 
 namespace leme::gui {
@@ -30,8 +30,10 @@ class FileChooser {
     QString newFolder(const QString& title, const QString& suggestedName);
 
   private:
-    // The dialog of `title`; `made` true when it was made by this call, to be set up.
-    QFileDialog& dialog(const QString& title, bool& made);
+    // The dialog of `title`, made and set up at its first call.
+    QFileDialog& dialog(const QString& title, QFileDialog::AcceptMode accept,
+                        QFileDialog::FileMode mode, QFileDialog::Options options,
+                        const QString& filter);
     // Shows the dialog in `folder`, or in the folder of the last choice of any of them (as Qt's
     // static dialogs did), or where it is; the path chosen, or empty.
     QString run(QFileDialog& dialog, const QString& folder);

@@ -172,7 +172,7 @@ class MainWindow : public QMainWindow {
     QUndoStack* undo_;
     SteeringController* steering_ = nullptr;
     QPointer<QMessageBox> branchOffer_;  // one at a time: a drag in playback is many refusals
-    FileChooser files_{this};            // every File menu choice, through one kept dialog
+    FileChooser files_{this};            // the File menu's choices, each with its kept dialog
     QMenu* viewMenu_ = nullptr;
     QAction* lastDockAction_ = nullptr;  // where View lists the next dock made later
     QMenu* recentMenu_ = nullptr;
