@@ -10,6 +10,7 @@
 #include <QCoreApplication>
 #include <QFileInfo>
 #include <QSettings>
+#include <algorithm>
 #include <iostream>
 
 #include "app/gui/layout_store.h"
@@ -118,7 +119,9 @@ TEST(PowerCut, LayoutAndBindingsAreThePreviousOrANewVersion) {
             [&](const std::function<void()>& ready) {
                 useSettingsIn(user);
                 ready();
-                for (int k = lastUser + 1;; ++k) {
+                // Past both files' versions: the user's layouts are written on their own thread,
+                // so they may be older than the scenario's default saved after them.
+                for (int k = std::max(lastUser, lastDefault) + 1;; ++k) {
                     // A store a save, as the workbench does: what it set is written as it goes.
                     const LayoutStore store(scenario);
                     writeVersion(store, k);
