@@ -8,6 +8,7 @@
 #include <QFile>
 #include <QObject>
 #include <QString>
+#include <QThreadPool>
 #include <QTimer>
 #include <map>
 #include <optional>
@@ -49,7 +50,9 @@ class Soak : public QObject {
           options_(options),
           work_(workDir),
           scenario_(scenario),
-          rng_(options.seed) {}
+          rng_(options.seed) {
+        housekeeping_.setMaxThreadCount(1);  // one folder at a time, as a user's file manager
+    }
 
     void start();
     bool finished() const { return finished_; }
@@ -128,6 +131,10 @@ class Soak : public QObject {
     std::set<QString> forced_;
     std::vector<QString> snapshots_;
     std::vector<QString> sessions_;
+    // Deletes the sessions no longer open; waits for them as the soak goes. Never Qt's global
+    // pool: Qt's painting puts a large image conversion or scaling there and waits for it, and
+    // with that pool's threads deleting folders, paints of the widgets took 80-100 ms.
+    QThreadPool housekeeping_;
     int snapshotSerial_ = 0;
     int sessionSerial_ = 0;
 

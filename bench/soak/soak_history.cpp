@@ -14,7 +14,6 @@
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QSlider>
-#include <QThreadPool>
 #include <QTreeWidget>
 #include <cstdio>
 
@@ -139,14 +138,13 @@ void Soak::restoreSnapshot() {
 void Soak::recordSession() {
     QAction* record = actionByText(QStringLiteral("Record s&ession…"));
     if (!record || !record->isEnabled()) return count("record", "disabled");
-    // The sessions that are no longer open go (a soak at AFAP records a lot), on a pool
+    // The sessions that are no longer open go (a soak at AFAP records a lot), on the soak's own
     // thread: deleting a folder of frame chunks is the soak's housekeeping, and it took tens of
     // milliseconds of the GUI thread that the lateness then blamed on "record".
     const QString open = window_.sessions()->directory();
     for (auto it = sessions_.begin(); it != sessions_.end();) {
         if (QDir(*it).absolutePath() != open) {
-            QThreadPool::globalInstance()->start(
-                [folder = *it] { QDir(folder).removeRecursively(); });
+            housekeeping_.start([folder = *it] { QDir(folder).removeRecursively(); });
             it = sessions_.erase(it);
         } else {
             ++it;

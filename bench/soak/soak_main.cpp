@@ -22,7 +22,6 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
-#include <QThreadPool>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -136,7 +135,6 @@ int main(int argc, char** argv) {
     Soak soak(window, options, work, scenario);
     soak.start();
     const int code = app.exec();
-    QThreadPool::globalInstance()->waitForDone();  // the session folders being deleted
     if (!options.keep.isEmpty())
         std::printf("soak: the work folder %s is kept\n", qPrintable(work));
     return soak.finished() ? code : 1;

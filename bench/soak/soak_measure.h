@@ -61,9 +61,10 @@ class SoakApplication : public QApplication {
             // The GUI thread's own CPU time in it: the rest it waited (for a CPU, or a lock).
             const qint64 cpuMs = (threadCpuUs() - cpuBefore) / 1000;
             std::fprintf(stderr,
-                         "soak: %.1f s: slow event %lld ms (%lld on the CPU) at depth %d: %s%s%s "
-                         "event %d\n",
-                         double(sinceStart_.elapsed()) / 1000.0, static_cast<long long>(ms),
+                         "soak: %.1f s (monotonic %.3f s at its start): slow event %lld ms (%lld "
+                         "on the CPU) at depth %d: %s%s%s event %d\n",
+                         double(sinceStart_.elapsed()) / 1000.0,
+                         double(clock.msecsSinceReference()) / 1000.0, static_cast<long long>(ms),
                          static_cast<long long>(cpuMs), depth_, cls,
                          name.isEmpty() ? "" : qPrintable(QStringLiteral(" \"%1\"").arg(name)),
                          qPrintable(within), type);

@@ -8,6 +8,7 @@
 #include <QMouseEvent>
 #include <QSignalSpy>
 #include <QTest>
+#include <QThreadPool>
 #include <QWheelEvent>
 #include <Qt3DRender/QCamera>
 #include <cmath>
@@ -207,6 +208,8 @@ class AttitudeViewTest : public QObject {
         QSignalSpy loaded(&view, &AttitudeView::bodyMeshLoaded);
         view.loadBodyMesh(QStringLiteral(LEME_RESOURCE_DIR "/meshes/spacecraft_bus.obj"), 1.0f,
                           QVector3D());
+        // Not on Qt's global pool, where Qt's own painting waits for its image work.
+        QCOMPARE(QThreadPool::globalInstance()->activeThreadCount(), 0);
         QVERIFY(loaded.wait(10000));
         QVERIFY(loaded.front().front().toBool());
         QVERIFY(view.showsBodyMesh());

@@ -11,6 +11,7 @@
 #include <QLineEdit>
 #include <QMouseEvent>
 #include <QPushButton>
+#include <QThreadPool>
 #include <QToolBar>
 #include <Qt3DCore/QTransform>
 #include <Qt3DExtras/QCuboidMesh>
@@ -33,6 +34,16 @@ const QColor AttitudeView::kSimulatedSunColour(255, 140, 0);
 const QColor AttitudeView::kDeterminedSunColour(255, 105, 180);
 
 namespace {
+
+// Meshes load on a thread of their own, never on QThreadPool::globalInstance(): Qt's painting
+// splits a large image conversion or scaling into tasks on that pool and waits for them, so a
+// paint would wait behind a load (leme-soak: 80-100 ms paints while the global pool's two
+// threads deleted folders).
+QThreadPool& meshLoading() {
+    static QThreadPool pool;
+    pool.setMaxThreadCount(1);
+    return pool;
+}
 
 constexpr float kReferenceAxisLength = 2.6f;  // m
 constexpr float kBodyAxisLength = 1.5f;       // m
@@ -232,8 +243,8 @@ void AttitudeView::loadBodyMesh(const QString& path, float scale, const QVector3
         setBodyMesh(MeshData{});
         return;
     }
-    meshWatcher_.setFuture(
-        QtConcurrent::run([path, scale, offset] { return MeshLoader::load(path, scale, offset); }));
+    meshWatcher_.setFuture(QtConcurrent::run(
+        &meshLoading(), [path, scale, offset] { return MeshLoader::load(path, scale, offset); }));
 }
 
 bool AttitudeView::setBodyMesh(const MeshData& mesh) {
