@@ -103,6 +103,13 @@
     </message>
 </context>
 <context>
+    <name>leme::gui::DelayedProgress</name>
+    <message>
+        <source>Leme</source>
+        <translation>Leme</translation>
+    </message>
+</context>
+<context>
     <name>leme::gui::HistoryFeature</name>
     <message>
         <source>History</source>

@@ -4,6 +4,7 @@
 # them, a library so the GUI tests drive the same window the executable shows.
 add_library(leme_gui_core STATIC
   field_history.cpp
+  delayed_progress.cpp
   file_chooser.cpp
   frame_fields.cpp
   layout_store.cpp

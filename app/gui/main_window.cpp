@@ -15,7 +15,6 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPointer>
-#include <QProgressDialog>
 #include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
@@ -59,7 +58,6 @@ namespace leme::gui {
 
 namespace {
 constexpr int kMaxRecentFiles = 8;
-constexpr int kProgressAfterMs = 1000;  // progress is shown for anything taking over a second
 constexpr int kStatusMessageMs = 6000;
 // Undo entries kept: a drag or a multi-field change is one entry, so 1000 are hours of hands-on
 // steering; an entry is a few hundred bytes, so a long session cannot grow the stack for ever.
@@ -532,25 +530,12 @@ void MainWindow::load(const QString& path) {
     worker_->open(QFileInfo(path).absoluteFilePath());
     setWindowTitle(tr("%1 — Leme").arg(QFileInfo(path).fileName()));
     statusBar()->showMessage(tr("Loading %1…").arg(path));
-    delete loadProgress_;
-    loadProgress_ = nullptr;
-    // The dialog is made only for a load still going after a second: made at once, it was 3 to
-    // 4 ms of every branch's reload, which takes a few ms in all.
-    const QString text = tr("Loading %1…").arg(QFileInfo(path).fileName());
-    QTimer::singleShot(kProgressAfterMs, this, [this, text, generation = loadGeneration_] {
-        if (generation != loadGeneration_ || !worker_->isLoading() || loadProgress_) return;
-        loadProgress_ = new QProgressDialog(text, QString(), 0, 0, this);
-        loadProgress_->setWindowTitle(tr("Leme"));
-        loadProgress_->setMinimumDuration(0);
-        loadProgress_->setWindowModality(Qt::WindowModal);
-        loadProgress_->setValue(0);
-    });
+    loadProgress_->start(tr("Loading %1…").arg(QFileInfo(path).fileName()));
     refreshState();
 }
 
 void MainWindow::onLoaded(bool ok, const QStringList& errors) {
-    delete loadProgress_;
-    loadProgress_ = nullptr;
+    loadProgress_->finish();
     const QString path = worker_->scenario();
     const bool reopened = std::exchange(reopening_, false);
     if (!ok) {
@@ -814,11 +799,9 @@ void MainWindow::replayJournal(const QString& path) {
 
 void MainWindow::runWithProgress(const QString& label, std::function<Result(Simulator&)> task,
                                  const QString& doneMessage) {
-    auto* progress = new QProgressDialog(label, QString(), 0, 0, this);
-    progress->setMinimumDuration(kProgressAfterMs);
-    progress->setWindowModality(Qt::WindowModal);
-    progress->setValue(0);
-    QPointer<QProgressDialog> guard(progress);
+    auto* progress = new DelayedProgress(this);
+    progress->start(label);
+    QPointer<DelayedProgress> guard(progress);
     worker_->runTask(std::move(task), [this, guard, doneMessage, label](const Result& result) {
         delete guard.data();
         if (result.ok) {

@@ -13,6 +13,7 @@
 #include <functional>
 #include <vector>
 
+#include "app/gui/delayed_progress.h"
 #include "app/gui/file_chooser.h"
 #include "app/gui/workbench_feature.h"
 #include "kernel/result.h"
@@ -24,7 +25,6 @@ class QActionGroup;
 class QDockWidget;
 class QDoubleSpinBox;
 class QMenu;
-class QProgressDialog;
 class QUndoStack;
 
 namespace leme {
@@ -176,7 +176,7 @@ class MainWindow : public QMainWindow {
     QMenu* viewMenu_ = nullptr;
     QAction* lastDockAction_ = nullptr;  // where View lists the next dock made later
     QMenu* recentMenu_ = nullptr;
-    QProgressDialog* loadProgress_ = nullptr;
+    DelayedProgress* loadProgress_ = new DelayedProgress(this);  // a load over a second
     int loadGeneration_ = 0;      // load() counts; a step of an older load is dropped
     bool layoutPending_ = false;  // loaded, its layout not yet restored: nothing to save
     bool reopening_ = false;      // the load in progress opens the open scenario again

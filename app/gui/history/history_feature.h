@@ -2,11 +2,7 @@
 // The history tree as a workbench feature (issue 5): the session controller (record, open, play
 // back, branch) and its dock tabbed with the plots. The window drives it from the File menu.
 
-#include <QPointer>
-
 #include "app/gui/workbench_feature.h"
-
-class QProgressDialog;
 
 namespace leme::gui {
 
@@ -26,8 +22,6 @@ class HistoryFeature : public WorkbenchFeature {
     SessionController* sessions_;
     HistoryPanel* panel_;
     QDockWidget* dock_;
-    QPointer<QProgressDialog> progress_;
-    static constexpr int kProgressAfterMs = 1000;
 };
 
 }  // namespace leme::gui
