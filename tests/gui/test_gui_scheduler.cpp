@@ -9,8 +9,11 @@
 // LEME_SCHEDULER_GRAB=FILE saves the panel with two threads; LEME_SCHEDULER_PICTURE=FILE takes
 // the guide's picture (docs/guide/images/case-11-scheduler.png, under xvfb-run).
 
+#include <QAbstractSeries>
+#include <QChart>
 #include <QDockWidget>
 #include <QLineEdit>
+#include <QPointer>
 #include <QScrollArea>
 #include <QSignalSpy>
 #include <QTableWidget>
@@ -20,6 +23,7 @@
 #include "app/gui/scheduler/scheduler_feature.h"
 #include "app/gui/scheduler/scheduler_panel.h"
 #include "app/gui/scheduler/scheduler_plot.h"
+#include "app/gui/scheduler/scheduler_reading.h"
 #include "app/gui/scheduler/thread_lane.h"
 #include "app/gui/scheduler/thread_lanes.h"
 #include "app/gui/steering/steering_controller.h"
@@ -287,6 +291,52 @@ class SchedulerPanelTest : public QObject {
         QTest::qWait(200);
         QCOMPARE(kernelTask(worker, "AlbedoMain").thread, 0);
         QCOMPARE(kernelTask(worker, "Monitoring").period, secondsToNanoseconds(0.1));
+    }
+
+    // A branch or a restore rewrites the past: the plot's points go and its series stay, the same
+    // objects (making them again was most of the plot's share of a branch). The first reading
+    // of another scenario removes the series it does not name. A point is the mean since the
+    // previous reading: (total now - total then) / (runs now - runs then).
+    void thePlotKeepsItsSeriesWhenThePastIsRewritten() {
+        scheduler::SchedulerPlot plot;
+        auto reading = [](double t, const QStringList& tasks) {
+            scheduler::SchedulerReading r;
+            r.simulationTime = secondsToNanoseconds(t);
+            const auto runs = static_cast<std::uint64_t>(t * 10.0);  // 10 instants a second
+            r.instant = {runs, 0, 0, static_cast<std::int64_t>(runs) * 1000000};
+            for (const QString& name : tasks) {
+                scheduler::TaskReading task;
+                task.name = name;
+                task.timing = {runs, 0, 0, static_cast<std::int64_t>(runs) * 500000};  // 0.5 ms
+                r.tasks.push_back(task);
+            }
+            return r;
+        };
+        auto series = [&plot](const QString& name) -> QAbstractSeries* {
+            for (QAbstractSeries* s : plot.taskChart()->series())
+                if (s->name() == name) return s;
+            return nullptr;
+        };
+        const QStringList ab{QStringLiteral("A"), QStringLiteral("B")};
+        plot.add(reading(1.0, ab));
+        plot.add(reading(2.0, ab));
+        QCOMPARE(plot.points(QStringLiteral("A")), QList<QPointF>{QPointF(2.0, 0.5)});
+        const QPointer<QAbstractSeries> a = series(QStringLiteral("A"));  // null once deleted
+        QVERIFY(a);
+
+        plot.add(reading(0.5, ab));  // before the last reading: a branch
+        QVERIFY(a);
+        QCOMPARE(series(QStringLiteral("A")), a.data());
+        QVERIFY(plot.points(QStringLiteral("A")).isEmpty());
+        plot.add(reading(1.5, ab));
+        QCOMPARE(plot.points(QStringLiteral("A")), QList<QPointF>{QPointF(1.5, 0.5)});
+        QCOMPARE(plot.points(QStringLiteral("Whole instant")), QList<QPointF>{QPointF(1.5, 1.0)});
+
+        plot.clear();  // another scenario
+        plot.add(reading(1.0, {QStringLiteral("C")}));
+        QVERIFY(!series(QStringLiteral("A")) && !series(QStringLiteral("B")));
+        QVERIFY(series(QStringLiteral("C")));
+        QCOMPARE(plot.taskChart()->series().size(), 1);
     }
 
     // Not a check: with LEME_SCHEDULER_PICTURE=FILE, the picture of the panel in the guide

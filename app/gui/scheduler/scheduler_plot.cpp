@@ -57,7 +57,10 @@ SchedulerPlot::Chart SchedulerPlot::makeChart(const QString& title, QWidget* par
 
 SchedulerPlot::Line& SchedulerPlot::lineOf(Chart& chart, const QString& name) {
     for (Line& line : chart.lines) {
-        if (line.name == name) return line;
+        if (line.name == name) {
+            line.named = true;
+            return line;
+        }
     }
     Line line;
     line.name = name;
@@ -72,9 +75,16 @@ SchedulerPlot::Line& SchedulerPlot::lineOf(Chart& chart, const QString& name) {
 }
 
 void SchedulerPlot::clear() {
+    // The series stay, emptied, for the next reading to name again: a branch has the same tasks,
+    // and making each series again (its chart item and legend marker) took 13 ms of a branch's
+    // GUI thread (leme-soak). A series the next reading does not name goes then.
     for (Chart* c : {&cycle_, &tasks_}) {
-        c->chart->removeAllSeries();
-        c->lines.clear();
+        for (Line& line : c->lines) {
+            line.series->clear();
+            line.runs = 0;
+            line.totalNs = 0;
+            line.named = false;
+        }
         c->maxValue = 0.0;
         c->time->setRange(0.0, kMinTimeSpan);
         c->value->setRange(0.0, 1.0);
@@ -106,6 +116,19 @@ void SchedulerPlot::sample(Chart& chart, Line& line, const TaskTiming& timing, d
     }
 }
 
+void SchedulerPlot::removeUnnamedLines(Chart& chart) {
+    const auto removed = std::erase_if(chart.lines, [&chart](const Line& line) {
+        if (line.named) return false;
+        chart.chart->removeSeries(line.series);
+        delete line.series;
+        return true;
+    });
+    if (removed == 0) return;
+    // Coloured by place, as when made: a series made later would take a colour still in use.
+    for (std::size_t i = 0; i < chart.lines.size(); ++i)
+        chart.lines[i].series->setPen(seriesPen(i));
+}
+
 void SchedulerPlot::fitTime(Chart& chart, double t) {
     if (t <= chart.time->max() && firstTime_ >= chart.time->min()) return;
     const double span = std::max(kMinTimeSpan, (t - firstTime_) * kHeadroom);
@@ -127,7 +150,11 @@ void SchedulerPlot::add(const SchedulerReading& reading) {
     for (const TaskReading& task : reading.tasks) {
         sample(tasks_, lineOf(tasks_, task.name), task.timing, t, draw);
     }
-    if (!draw) return;
+    if (!draw) {  // the first reading of a run names its series: the others go
+        removeUnnamedLines(cycle_);
+        removeUnnamedLines(tasks_);
+        return;
+    }
     fitTime(cycle_, t);
     fitTime(tasks_, t);
 }

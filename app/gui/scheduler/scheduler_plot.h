@@ -37,7 +37,9 @@ class SchedulerPlot : public QWidget {
     explicit SchedulerPlot(QWidget* parent = nullptr);
 
     void add(const SchedulerReading& reading);
-    void clear();  // a new scenario: every series goes
+    // The run shown is gone (another scenario, a branch): the points go, and the series the
+    // next reading does not name.
+    void clear();
 
     QChart* cycleChart() const { return cycle_.chart; }
     QChart* taskChart() const { return tasks_.chart; }
@@ -50,6 +52,7 @@ class SchedulerPlot : public QWidget {
         QLineSeries* series = nullptr;
         std::uint64_t runs = 0;  // the totals at the previous reading
         std::int64_t totalNs = 0;
+        bool named = true;  // by the readings since the last clear()
     };
     struct Chart {
         QChart* chart = nullptr;
@@ -64,6 +67,7 @@ class SchedulerPlot : public QWidget {
     // Appends the mean since the last reading, if the line ran since.
     void sample(Chart& chart, Line& line, const TaskTiming& timing, double t, bool draw);
     void fitTime(Chart& chart, double t);
+    static void removeUnnamedLines(Chart& chart);
 
     Chart cycle_;
     Chart tasks_;
