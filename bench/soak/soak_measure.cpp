@@ -45,6 +45,23 @@ long heapInUseKb() {
 #endif
 }
 
+long allocatorFreeKb() {
+#ifdef LEME_SOAK_ASAN
+    return -1;
+#else
+    return static_cast<long>(mallinfo2().fordblks / 1024);
+#endif
+}
+
+long residentAfterTrimKb() {
+#ifdef LEME_SOAK_ASAN
+    return -1;
+#else
+    malloc_trim(0);
+    return readStatusKb("VmRSS");
+#endif
+}
+
 namespace {
 int qtWarnings = 0;
 std::set<std::string> warningTexts;

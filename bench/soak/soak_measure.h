@@ -20,6 +20,12 @@ long readStatusKb(const char* key);
 // nor what the allocator keeps for reuse, so its growth is memory something still holds.
 long heapInUseKb();
 
+// The free memory glibc's allocator holds for reuse (kB), then VmRSS once it has given it back
+// (malloc_trim): what of VmRSS's growth is the allocator's keeping, not memory in use. At the
+// end of a run only, since it changes what it measures. -1 in an ASan build.
+long allocatorFreeKb();
+long residentAfterTrimKb();
+
 // Every event the GUI thread dispatches is timed; the slowest of each minute is named in the
 // minute's line (bounded: one entry a minute). An exception escaping an event is a failure.
 class SoakApplication : public QApplication {

@@ -141,6 +141,12 @@ void Soak::finish() {
               .arg(heapMinute2_ >= 0 ? QString::number(double(heapMinute2_) / 1024.0, 'f', 1)
                                      : QStringLiteral("-"))
               .arg(double(lastHeap_) / 1024.0, 0, 'f', 1));
+    if (const long free = allocatorFreeKb(); free >= 0) {
+        print(QStringLiteral("summary: the allocator's free memory at the end %1 MB; VmRSS once it "
+                             "gave that back (malloc_trim) %2 MB")
+                  .arg(double(free) / 1024.0, 0, 'f', 1)
+                  .arg(double(residentAfterTrimKb()) / 1024.0, 0, 'f', 1));
+    }
     print(QStringLiteral("summary: worst GUI timer lateness of the workbench's own %1 ms (minute "
                          "%2, after %3); stall goal %4 ms: %5; minutes over the goal %6. On the "
                          "wall clock, with the machine's waits: worst %7 ms, minutes over %8%9")
