@@ -28,8 +28,6 @@ class DelayedProgress : public QObject {
     // The work is over: the dialog, if there is one, goes.
     void finish();
 
-    bool isShown() const { return !dialog_.isNull(); }
-
   private:
     void show();
 

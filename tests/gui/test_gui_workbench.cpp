@@ -4,7 +4,9 @@
 // default layout (workbench.ini); plots that show the past from the field history, several
 // plots, drops from the tree, zoom.
 
+#include <QAbstractSeries>
 #include <QAction>
+#include <QChart>
 #include <QCompleter>
 #include <QDir>
 #include <QDockWidget>
@@ -513,6 +515,7 @@ class WorkbenchTest : public QObject {
         plots::PlotPanel* plot = plots->first();
         const QVariantList fields = plots->fieldLists();
         QVERIFY(plot->points(0).size() >= 31);  // the run's past, from the field history
+        const QPointer<QAbstractSeries> line = plot->chartView()->chart()->series().front();
 
         int heldTurns = 0;
         QVERIFY(
@@ -521,6 +524,8 @@ class WorkbenchTest : public QObject {
         QVERIFY(tree->view()->isExpanded(tree->viewIndexOfPath(QStringLiteral("Spring"))));
         QCOMPARE(plots->first(), plot);
         QCOMPARE(plots->fieldLists(), fields);
+        QVERIFY(line);  // the same series, not made again
+        QCOMPARE(plot->chartView()->chart()->series().front(), line.data());
         QVERIFY(plot->points(0).size() <= 1);  // the old run's points went with it
         QVERIFY(ranTo(3.0));
         QTest::qWait(2 * plots::PlotPanel::kFlushMs);  // the chart has taken the points

@@ -39,9 +39,12 @@ namespace {
 // splits a large image conversion or scaling into tasks on that pool and waits for them, so a
 // paint would wait behind a load (leme-soak: 80-100 ms paints while the global pool's two
 // threads deleted folders).
+struct MeshLoadingPool : QThreadPool {
+    MeshLoadingPool() { setMaxThreadCount(1); }  // one load at a time
+};
+
 QThreadPool& meshLoading() {
-    static QThreadPool pool;
-    pool.setMaxThreadCount(1);
+    static MeshLoadingPool pool;
     return pool;
 }
 

@@ -61,6 +61,19 @@ void PlotDocks::setFrameLayout(const views::FrameLayout* layout) {
     for (PlotPanel* plot : plots_) plot->setFrameLayout(layout);
 }
 
+void PlotDocks::detachForReopen() {
+    layout_ = nullptr;
+    for (PlotPanel* plot : plots_) plot->detachForReopen();
+}
+
+bool PlotDocks::reattach(const views::FrameLayout* layout) {
+    for (PlotPanel* plot : plots_) {
+        if (!plot->reattach(layout)) return false;
+    }
+    layout_ = layout;
+    return true;
+}
+
 void PlotDocks::showFrame(const views::SimulationFrame& frame) {
     if (frozen_) return;
     for (PlotPanel* plot : plots_) {

@@ -39,6 +39,10 @@ class PlotDocks : public QObject {
     bool plotField(const QString& path);
 
     void setFrameLayout(const views::FrameLayout* layout);
+    // The same scenario opened again (a branch): each plot keeps its series for the new run
+    // (PlotPanel::detachForReopen), then takes its layout if it has every field plotted.
+    void detachForReopen();
+    bool reattach(const views::FrameLayout* layout);
     void showFrame(const views::SimulationFrame& frame);
     // While a session plays back, the plots keep the live run instead of the recording's frames.
     void setFrozen(bool frozen) { frozen_ = frozen; }

@@ -82,6 +82,41 @@ void PlotPanel::setFrameLayout(const views::FrameLayout* layout) {
     lastTime_ = 0.0;
 }
 
+void PlotPanel::detachForReopen() {
+    clearSeries();
+    layout_ = nullptr;
+    lastSerial_ = 0;
+}
+
+bool PlotPanel::reattach(const views::FrameLayout* layout) {
+    if (!layout) return false;
+    std::vector<std::size_t> fields;
+    for (const Series& s : series_) {
+        const auto index = findFieldIndex(*layout, s.fieldPath.toStdString());
+        if (!index || s.element >= layout->field(*index).count()) return false;
+        fields.push_back(*index);
+    }
+    for (std::size_t i = 0; i < series_.size(); ++i) series_[i].field = fields[i];
+    layout_ = layout;
+    for (Series& s : series_) showPast(s);
+    fitAxes();
+    return true;
+}
+
+void PlotPanel::showPast(Series& s) {
+    // The past, from the field history, up to the last time this plot has shown.
+    if (!history_) return;
+    QList<QPointF> past = history_->series(s.field, s.element);
+    const bool firstData = empty_;
+    if (!firstData) {
+        while (!past.isEmpty() && past.last().x() > lastTime_) past.removeLast();
+    }
+    if (past.size() > kMaxPoints) past = past.mid(past.size() - kMaxPoints);
+    for (const QPointF& point : past) widenRange(point.x(), point.y());
+    if (!past.isEmpty() && firstData) lastTime_ = past.last().x();
+    s.line->replace(past);
+}
+
 bool PlotPanel::addField(const QString& path) {
     if (!layout_) return false;
     // "Inst.Field" plots every element; "Inst.Field[k]" one, for a field too large to plot whole
@@ -115,20 +150,10 @@ bool PlotPanel::addField(const QString& path) {
         Series s{*index, e,
                  field.count() == 1 ? fieldPath : QStringLiteral("%1[%2]").arg(fieldPath).arg(e),
                  nullptr};
+        s.fieldPath = fieldPath;
         s.line = new QLineSeries;
         s.line->setName(manyElements ? QStringLiteral("[%1]").arg(e) : s.name);
-        // The past, from the field history, up to the last time this plot has shown.
-        if (history_) {
-            QList<QPointF> past = history_->series(*index, e);
-            const bool firstData = empty_;
-            if (!firstData) {
-                while (!past.isEmpty() && past.last().x() > lastTime_) past.removeLast();
-            }
-            if (past.size() > kMaxPoints) past = past.mid(past.size() - kMaxPoints);
-            for (const QPointF& point : past) widenRange(point.x(), point.y());
-            if (!past.isEmpty() && firstData) lastTime_ = past.last().x();
-            s.line->replace(past);
-        }
+        showPast(s);
         chart_->addSeries(s.line);
         s.line->setPen(seriesPen(series_.size()));
         s.line->attachAxis(timeAxis_);

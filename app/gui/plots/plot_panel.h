@@ -44,6 +44,13 @@ class PlotPanel : public QWidget {
 
     // A new scenario (or none): every series goes.
     void setFrameLayout(const views::FrameLayout* layout);
+    // The same scenario opened again (a branch): the points go and the series wait for the new
+    // run, kept (making the chart's series and legend markers again was most of a plot's share
+    // of a branch's GUI time).
+    void detachForReopen();
+    // The new run's layout: true if every field plotted is in it, the series kept; false, with
+    // the plot still detached, if one is not (plot the fields again).
+    bool reattach(const views::FrameLayout* layout);
     // Plots field `path` (every element of a vector); false when the scenario lacks it.
     bool addField(const QString& path);
     void showFrame(const views::SimulationFrame& frame);
@@ -79,8 +86,11 @@ class PlotPanel : public QWidget {
         std::size_t element;
         QString name;
         QLineSeries* line;
+        QString fieldPath;       // the field's, without the element
         QList<QPointF> pending;  // come with frames since the last flush
     };
+    // The series' past from the field history, up to the last time this plot has shown.
+    void showPast(Series& s);
     // The pending points into the chart, one append (or one replace when trimming) per series.
     void flush();
     void exportPngWithDialog();

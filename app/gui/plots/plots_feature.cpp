@@ -34,7 +34,10 @@ PlotPanel* PlotsFeature::first() const { return docks_->first(); }
 
 QList<QAction*> PlotsFeature::viewActions() const { return {docks_->newPlotAction()}; }
 
-void PlotsFeature::opened() { docks_->setFrameLayout(&worker()->layout()); }
+void PlotsFeature::opened() {
+    // A reopen keeps the plots detached: reopened() or restoreLayout() gives them the new layout.
+    if (reopenFields_.isEmpty()) docks_->setFrameLayout(&worker()->layout());
+}
 
 void PlotsFeature::closing() {
     reopenFields_.clear();
@@ -44,12 +47,14 @@ void PlotsFeature::closing() {
 void PlotsFeature::reopening() {
     // A reopen begun before the last one's reopened(): its plots are empty, the fields kept.
     if (reopenFields_.isEmpty()) reopenFields_ = docks_->fieldLists();
-    docks_->setFrameLayout(nullptr);
+    docks_->detachForReopen();
 }
 
 bool PlotsFeature::reopened() {
     // The same docks, the same fields, the new run's values (from its time on).
     const QVariantList fields = std::exchange(reopenFields_, {});
+    if (docks_->reattach(&worker()->layout())) return true;
+    docks_->setFrameLayout(&worker()->layout());
     return docks_->restoreFieldLists(fields).isEmpty();
 }
 
@@ -64,7 +69,9 @@ void PlotsFeature::saveLayout(const LayoutStore& store) const {
 }
 
 void PlotsFeature::restoreLayout(const LayoutStore& store) {
-    reopenFields_.clear();  // not reopened in place: the layout says which fields
+    // Not reopened in place: the layout says which fields.
+    if (!reopenFields_.isEmpty()) docks_->setFrameLayout(&worker()->layout());
+    reopenFields_.clear();
     const QList<QVariantMap> records = store.records(kPlotsKey);
     QVariantList lists;
     for (const QVariantMap& record : records) {
