@@ -131,9 +131,9 @@ class Soak : public QObject {
     std::set<QString> forced_;
     std::vector<QString> snapshots_;
     std::vector<QString> sessions_;
-    // Deletes the sessions no longer open; waits for them as the soak goes. Never Qt's global
-    // pool: Qt's painting puts a large image conversion or scaling there and waits for it, and
-    // with that pool's threads deleting folders, paints of the widgets took 80-100 ms.
+    // Deletes the sessions no longer open; its destructor waits for them at the end. Never Qt's
+    // global pool: Qt's painting puts a large image conversion or scaling there and waits for
+    // it, and with that pool's threads deleting folders, paints of the widgets took 80-100 ms.
     QThreadPool housekeeping_;
     int snapshotSerial_ = 0;
     int sessionSerial_ = 0;

@@ -104,7 +104,6 @@ bool PlotPanel::reattach(const views::FrameLayout* layout) {
 }
 
 void PlotPanel::showPast(Series& s) {
-    // The past, from the field history, up to the last time this plot has shown.
     if (!history_) return;
     QList<QPointF> past = history_->series(s.field, s.element);
     const bool firstData = empty_;
