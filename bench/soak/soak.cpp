@@ -76,10 +76,27 @@ void Soak::start() {
             std::fprintf(stderr, "soak: session refused: %s\n", qPrintable(message));
     });
     connect(window_.worker(), &SimulationWorker::frameReady, this, [this] { ++frames_; });
+    // The kernel's errors (a failing instant, a refused journal entry) are counted, and the
+    // first ones printed: they say why a run held by itself.
+    connect(window_.worker(), &SimulationWorker::logEntries, this,
+            [this](const std::vector<LogEntry>& entries) {
+                for (const LogEntry& entry : entries) {
+                    if (entry.level != LogLevel::Error) continue;
+                    ++kernelErrors_;
+                    lastKernelError_ = QString::fromStdString(formatLogEntry(entry));
+                    if (kernelErrors_ <= 20)
+                        print(QStringLiteral("soak: %1 s: kernel error: %2")
+                                  .arg(double(wall_.elapsed()) / 1000.0, 0, 'f', 1)
+                                  .arg(lastKernelError_));
+                }
+            });
     connect(&window_, &MainWindow::scenarioLoaded, this, [this](bool ok) {
         ++loads_;
         if (ok) collectFields();
         forced_.clear();  // a reload starts from the scenario's values
+        lastSimTime_ = -1;
+        simMovedAtMs_ = wall_.elapsed();
+        runPressed_ = false;
     });
 
     wall_.start();
@@ -135,24 +152,61 @@ void Soak::scheduleNext() {
     QTimer::singleShot(delay, this, &Soak::act);
 }
 
+// File > Open recent, the scenario again: what a user does when the run cannot go on.
+void Soak::reopen(const QString& why) {
+    print(QStringLiteral("soak: %1 s: %2; opening the scenario again")
+              .arg(double(wall_.elapsed()) / 1000.0, 0, 'f', 1)
+              .arg(why));
+    count("reopen");
+    lastAction_ = QStringLiteral("reopen");
+    playbackSinceMs_ = -1;
+    window_.openScenario(scenario_);
+}
+
+// The script wants the run going unless it held it itself. A simulation that stands for 2 s (a
+// load, a restore or a branch leaves it held) gets Run; one that still stands 20 s after that
+// (each Run held again at once by a failing instant) is opened again, as a user would.
+bool Soak::reopenIfStuck(qint64 now) {
+    const Nanoseconds simTime = window_.worker()->frame().simulationTime;
+    if (simTime != lastSimTime_ || resumeAtMs_ >= 0) {  // moved, or held by the script itself
+        lastSimTime_ = simTime;
+        simMovedAtMs_ = now;
+        runPressed_ = false;
+        return false;
+    }
+    if (!runPressed_ && now - simMovedAtMs_ > 2000) {
+        if (window_.worker()->state() != SimulatorState::Executing &&
+            window_.runHoldAction()->isEnabled()) {
+            window_.runHoldAction()->trigger();
+            count("run/hold", "run");
+        }
+        runPressed_ = true;
+        simMovedAtMs_ = now;
+        return false;
+    }
+    if (now - simMovedAtMs_ <= 20000) return false;
+    ++stuckReopens_;
+    reopen(QStringLiteral("the simulation has not moved for 20 s after Run (last kernel error: %1)")
+               .arg(lastKernelError_.isEmpty() ? QStringLiteral("none") : lastKernelError_));
+    return true;
+}
+
 // What the script puts back by itself: a hold or a slower pace lasts a few seconds, a playback
-// ends in a branch (or, when that fails, the scenario opened again).
+// ends in a branch (or, when that fails, the scenario opened again), a run that cannot go on is
+// opened again.
 void Soak::keepRunning() {
     const qint64 now = wall_.elapsed();
     SimulationWorker* worker = window_.worker();
     if (!worker->isReady()) return;
     if (inPlayback()) {
         if (playbackSinceMs_ < 0) playbackSinceMs_ = now;
-        if (now - playbackSinceMs_ > 20000) {
-            // Stuck in playback (every branch refused): File > Open recent, the scenario again.
-            count("reopen");
-            lastAction_ = QStringLiteral("reopen");
-            playbackSinceMs_ = -1;
-            window_.openScenario(scenario_);
-        }
+        // Stuck in playback (every branch refused).
+        if (now - playbackSinceMs_ > 20000)
+            reopen(QStringLiteral("playback for 20 s with every branch refused"));
         return;
     }
     playbackSinceMs_ = -1;
+    if (reopenIfStuck(now)) return;
     if (resumeAtMs_ >= 0 && now >= resumeAtMs_) {
         resumeAtMs_ = -1;
         if (paceChanged_) {

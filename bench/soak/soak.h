@@ -20,6 +20,8 @@
 #include "app/gui/history/session_controller.h"
 #include "app/gui/main_window.h"
 #include "kernel/field.h"
+#include "kernel/logger.h"
+#include "kernel/sim_time.h"
 #include "tests/machine_waits.h"
 
 class QAction;
@@ -87,6 +89,8 @@ class Soak : public QObject {
     void scheduleNext();
     void act();
     void keepRunning();
+    bool reopenIfStuck(qint64 now);
+    void reopen(const QString& why);
     void probe();
     void sampleMemory();
     void minuteLine();
@@ -182,6 +186,13 @@ class Soak : public QObject {
     std::map<std::string, int> totalActions_;
     qint64 resumeAtMs_ = -1;  // held or slowed by the script: back to AFAP then
     qint64 playbackSinceMs_ = -1;
+    // The simulated time the script last saw, and when it moved (Soak::reopenIfStuck).
+    Nanoseconds lastSimTime_ = -1;
+    qint64 simMovedAtMs_ = 0;
+    bool runPressed_ = false;  // Run pressed since the time last moved
+    int kernelErrors_ = 0;
+    int stuckReopens_ = 0;
+    QString lastKernelError_;
     bool paceChanged_ = false;
     bool finished_ = false;
     int exitCode_ = 0;

@@ -119,14 +119,17 @@ void Soak::finish() {
               .arg(QString::fromStdString(formatSeconds(window_.worker()->frame().simulationTime)))
               .arg(actionsText(totalActions_)));
     print(QStringLiteral("summary: steering %1 applied, %2 refused (%3 in playback); session "
-                         "refusals %4; scenario loads %5; unexpected dialogs %6; qt warnings %7")
+                         "refusals %4; scenario loads %5; unexpected dialogs %6; qt warnings %7; "
+                         "kernel errors %8; reopened after the simulation stood for 20 s: %9")
               .arg(appliedSteers_)
               .arg(refusedSteers_)
               .arg(refusedInPlayback_)
               .arg(sessionFailures_)
               .arg(loads_)
               .arg(unexpectedDialogs_)
-              .arg(qtWarningCount()));
+              .arg(qtWarningCount())
+              .arg(kernelErrors_)
+              .arg(stuckReopens_));
     print(QStringLiteral("summary: peak VmRSS %1 MB (VmHWM %2 MB), VmRSS at minute 2 %3 MB, at the "
                          "end %4 MB, growth from minute 2 %5")
               .arg(double(peakRss_) / 1024.0, 0, 'f', 1)
