@@ -42,3 +42,11 @@ if(TARGET leme_remote_serve)
   target_link_libraries(bench_remote PRIVATE leme_remote_serve leme_warnings)
   target_compile_definitions(bench_remote PRIVATE LEME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The model tree's paint (issue 21's stall goal): a whole repaint and the value column's.
+if(TARGET leme_views)
+  add_executable(bench_model_tree bench_model_tree.cpp)
+  target_link_libraries(bench_model_tree PRIVATE leme_views leme_models leme_kernel
+                        benchmark::benchmark leme_warnings)
+  target_compile_definitions(bench_model_tree PRIVATE LEME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -3,6 +3,7 @@
 add_library(leme_views STATIC
   command_sender.h
   console_command.cpp
+  cached_text_delegate.cpp
   console_panel.cpp
   event_log_model.cpp
   event_log_panel.cpp

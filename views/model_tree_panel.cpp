@@ -11,6 +11,7 @@
 #include <QTreeView>
 #include <QVBoxLayout>
 
+#include "views/cached_text_delegate.h"
 #include "views/model_tree_model.h"
 
 namespace leme::views {
@@ -51,6 +52,9 @@ ModelTreePanel::ModelTreePanel(ModelTreeModel* model, QWidget* parent)
     view_->setColumnWidth(ModelTreeModel::UnitColumn, 60);
     view_->setColumnWidth(ModelTreeModel::KindColumn, 160);
     view_->setColumnWidth(ModelTreeModel::ForcedColumn, 60);
+    // Each cell's text laid out once: names, units and kinds never change, and most values
+    // (the parameters) do not from one frame to the next.
+    view_->setItemDelegate(new CachedTextDelegate(view_));
     connect(view_, &QTreeView::customContextMenuRequested, this, &ModelTreePanel::showContextMenu);
     connect(model_, &ModelTreeModel::valuesChanged, this, &ModelTreePanel::repaintValues);
     connect(model_, &QAbstractItemModel::modelReset, view_, [this] {

@@ -6,10 +6,12 @@
 #include <QAction>
 #include <QCoreApplication>
 #include <QGuiApplication>
+#include <QPushButton>
 #include <cstdio>
 
 #include "app/gui/binding/binding_manager.h"
 #include "app/gui/binding/field_binding.h"
+#include "app/gui/history/history_panel.h"
 #include "app/gui/simulation_worker.h"
 #include "app/gui/steering/steering_controller.h"
 #include "bench/soak/soak_measure.h"
@@ -199,10 +201,21 @@ void Soak::keepRunning() {
     SimulationWorker* worker = window_.worker();
     if (!worker->isReady()) return;
     if (inPlayback()) {
-        if (playbackSinceMs_ < 0) playbackSinceMs_ = now;
-        // Stuck in playback (every branch refused).
-        if (now - playbackSinceMs_ > 20000)
-            reopen(QStringLiteral("playback for 20 s with every branch refused"));
+        // A playback ends in a branch: the script's own after 15 s, if no random one came.
+        if (playbackSinceMs_ < 0) {
+            playbackSinceMs_ = now;
+            branchPressed_ = false;
+        }
+        if (!branchPressed_ && now - playbackSinceMs_ > 15000) {
+            branchPressed_ = true;
+            QPushButton* button = window_.historyPanel()->branchButton();
+            if (button->isEnabled()) {
+                button->click();
+                count("branch", "after 15 s");
+            }
+        }
+        if (now - playbackSinceMs_ > 30000)
+            reopen(QStringLiteral("playback for 30 s, its branch refused"));
         return;
     }
     playbackSinceMs_ = -1;

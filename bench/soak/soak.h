@@ -186,6 +186,7 @@ class Soak : public QObject {
     std::map<std::string, int> totalActions_;
     qint64 resumeAtMs_ = -1;  // held or slowed by the script: back to AFAP then
     qint64 playbackSinceMs_ = -1;
+    bool branchPressed_ = false;  // by the script, in this playback
     // The simulated time the script last saw, and when it moved (Soak::reopenIfStuck).
     Nanoseconds lastSimTime_ = -1;
     qint64 simMovedAtMs_ = 0;

@@ -14,6 +14,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHeaderView>
+#include <QImage>
 #include <QLineEdit>
 #include <QMimeData>
 #include <QPaintEvent>
@@ -183,6 +184,28 @@ class WorkbenchTest : public QObject {
             return r.left() == 0 && r.width() == view->viewport()->width();
         }));
         window_->worker()->hold();
+
+        // The tree's delegate draws the text it laid out once (views/cached_text_delegate.h)
+        // in the row's colour: the forced field's name has pixels of the forced orange, the
+        // name of the field above it none.
+        const QModelIndex row =
+            window_->treePanel()->viewIndexOfPath(QStringLiteral("Body.Spin_P_Rate_B"));
+        const QModelIndex above = view->indexAbove(row);
+        const QImage drawn = view->viewport()->grab().toImage();
+        auto hasForcedOrange = [&](const QModelIndex& index) {
+            const QRect cell = view->visualRect(index) & drawn.rect();
+            for (int y = cell.top(); y <= cell.bottom(); ++y) {
+                for (int x = cell.left(); x <= cell.right(); ++x) {
+                    const QColor c = drawn.pixelColor(x, y);
+                    if (std::abs(c.red() - 0xb0) < 16 && std::abs(c.green() - 0x50) < 16 &&
+                        c.blue() < 16)
+                        return true;
+                }
+            }
+            return false;
+        };
+        QVERIFY(hasForcedOrange(row));
+        QVERIFY(!hasForcedOrange(above));
     }
 
     void editsAndForcesInTheTree() {
