@@ -188,7 +188,16 @@ bool Soak::reopenIfStuck(qint64 now) {
     }
     if (now - simMovedAtMs_ <= 20000) return false;
     ++stuckReopens_;
-    reopen(QStringLiteral("the simulation has not moved for 20 s after Run (last kernel error: %1)")
+    // Where it stood, for the report: the simulator's state, whether Run could be pressed, the
+    // pace, and the kernel's last error.
+    SimulationWorker* worker = window_.worker();
+    reopen(QStringLiteral("the simulation has not moved for 20 s after Run (state %1, Run %2, "
+                          "pace %3, last kernel error: %4)")
+               .arg(QLatin1String(simulatorStateName(worker->state())))
+               .arg(window_.runHoldAction()->isEnabled() ? QStringLiteral("enabled")
+                                                         : QStringLiteral("disabled"))
+               .arg(worker->speed().mode == SpeedMode::Afap ? QStringLiteral("AFAP")
+                                                            : QStringLiteral("paced"))
                .arg(lastKernelError_.isEmpty() ? QStringLiteral("none") : lastKernelError_));
     return true;
 }

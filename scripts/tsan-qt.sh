@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# Builds a ThreadSanitizer-instrumented libQt6Core from Debian's own source of the installed Qt
+# (apt-get source qt6-base), for the `tsan` preset's tests: they load it instead of Debian's
+# (LD_LIBRARY_PATH in CMakePresets.json's tsan test preset). Only Core: every hand-over between
+# threads in Qt (posted events, QMutex, QWaitCondition, QSemaphore, the thread pool's queue) is
+# Core's, so with Core instrumented TSan sees the ordering Qt gives Leme's threads, and the rest
+# of Qt (Gui, Widgets, Qt 3D), uninstrumented, makes no accesses TSan checks (docs/design.md).
+# Same source, patches and Core features as Debian's build (debian/rules), so the library is a
+# drop-in for Debian's: the other Qt libraries link against its versioned symbols.
+# Idempotent: does nothing when build/tsan-qt/lib/libQt6Core.so.6 is there. Needs root for the
+# source list and the build dependencies. The first build is long (Core is 316 build steps,
+# instrumented; over an hour on two cores shared with other builds).
+# Status: configures and builds here; not yet called by test.sh nor loaded by the tsan preset,
+# since no GUI test run with it has been seen yet (docs/design.md, "Not yet here").
+source "$(dirname "$0")/common.sh"
+
+TSAN_QT_DIR="$LEME_ROOT/build/tsan-qt"
+TSAN_QT_LIB="$TSAN_QT_DIR/lib/libQt6Core.so.6"
+[[ -f "$TSAN_QT_LIB" ]] && exit 0
+
+QT_VERSION=$(dpkg-query -W -f='${Version}' libqt6core6)
+echo "leme: building a ThreadSanitizer libQt6Core from Debian's qt6-base $QT_VERSION (once)"
+
+# Debian's sources: the same archive as the packages, as deb-src.
+if ! apt-get source --print-uris -qq "qt6-base=$QT_VERSION" >/dev/null 2>&1; then
+  cat >/etc/apt/sources.list.d/leme-deb-src.sources <<'EOF'
+Types: deb-src
+URIs: http://deb.debian.org/debian
+Suites: bookworm bookworm-updates
+Components: main
+Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg
+EOF
+  apt-get update -qq
+fi
+# What Core needs to build: the libraries Debian's libQt6Core.so.6 links, and dpkg-source.
+export DEBIAN_FRONTEND=noninteractive
+apt-get install -y -qq --no-install-recommends dpkg-dev libicu-dev libglib2.0-dev \
+  libdouble-conversion-dev libpcre2-dev zlib1g-dev libzstd-dev libb2-dev >/dev/null
+
+mkdir -p "$TSAN_QT_DIR/src"
+cd "$TSAN_QT_DIR/src"
+SOURCE_DIR=$(find . -maxdepth 1 -type d -name 'qt6-base-*' | head -1)
+if [[ -z "$SOURCE_DIR" ]]; then
+  apt-get source -qq "qt6-base=$QT_VERSION"  # unpacks and applies Debian's patches
+  SOURCE_DIR=$(find . -maxdepth 1 -type d -name 'qt6-base-*' | head -1)
+fi
+SOURCE_DIR=$(cd "$SOURCE_DIR" && pwd)
+
+# Core's features as debian/rules sets them; every other module off (Core does not depend on
+# them). -O1 keeps TSan's stacks readable; -g1 gives them lines.
+cmake -S "$SOURCE_DIR" -B "$TSAN_QT_DIR/build" -G Ninja \
+  -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_C_FLAGS="-fsanitize=thread -O1 -g1" \
+  -DCMAKE_CXX_FLAGS="-fsanitize=thread -O1 -g1" \
+  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=thread" \
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" \
+  -DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
+  -DBUILD_EXAMPLES=OFF -DQT_BUILD_EXAMPLES=OFF -DQT_BUILD_TESTS=OFF \
+  -DFEATURE_gui=OFF -DFEATURE_widgets=OFF -DFEATURE_network=OFF -DFEATURE_sql=OFF \
+  -DFEATURE_dbus=OFF -DFEATURE_testlib=OFF -DFEATURE_xml=OFF -DFEATURE_printsupport=OFF \
+  -DFEATURE_concurrent=OFF \
+  -DFEATURE_mimetype_database=OFF -DFEATURE_doubleconversion=ON -DFEATURE_glib=ON \
+  -DFEATURE_icu=ON -DFEATURE_pcre2=ON -DFEATURE_system_pcre2=ON -DFEATURE_zlib=ON \
+  -DFEATURE_system_libb2=ON -DFEATURE_rpath=OFF -DFEATURE_relocatable=OFF
+cmake --build "$TSAN_QT_DIR/build" --target Core
+
+mkdir -p "$TSAN_QT_DIR/lib"
+cp -L "$TSAN_QT_DIR/build/lib/libQt6Core.so.6" "$TSAN_QT_LIB.tmp"
+mv "$TSAN_QT_LIB.tmp" "$TSAN_QT_LIB"  # whole or absent: the check at the top relies on it
+echo "leme: $TSAN_QT_LIB"
