@@ -10,8 +10,8 @@
 # Idempotent: does nothing when build/tsan-qt/lib/libQt6Core.so.6 is there. Needs root for the
 # source list and the build dependencies. The first build is long (Core is 316 build steps,
 # instrumented; over an hour on two cores shared with other builds).
-# Status: configures and builds here; not yet called by test.sh nor loaded by the tsan preset,
-# since no GUI test run with it has been seen yet (docs/design.md, "Not yet here").
+# scripts/common.sh runs it for LEME_PRESET=tsan; tests/tsan/qt_handover.cpp checks that the
+# library loaded is this one (Debian's makes its "ordered" run fail).
 source "$(dirname "$0")/common.sh"
 
 TSAN_QT_DIR="$LEME_ROOT/build/tsan-qt"
@@ -46,8 +46,10 @@ if [[ -z "$SOURCE_DIR" ]]; then
 fi
 SOURCE_DIR=$(cd "$SOURCE_DIR" && pwd)
 
-# Core's features as debian/rules sets them; every other module off (Core does not depend on
+# Core's features and install paths as debian/rules sets them (QLibraryInfo's paths, where Qt
+# looks for its plugins, are built into Core); every other module off (Core does not depend on
 # them). -O1 keeps TSan's stacks readable; -g1 gives them lines.
+MULTIARCH=$(dpkg-architecture -qDEB_HOST_MULTIARCH)
 cmake -S "$SOURCE_DIR" -B "$TSAN_QT_DIR/build" -G Ninja \
   -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_C_FLAGS="-fsanitize=thread -O1 -g1" \
@@ -56,6 +58,13 @@ cmake -S "$SOURCE_DIR" -B "$TSAN_QT_DIR/build" -G Ninja \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" \
   -DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
   -DBUILD_EXAMPLES=OFF -DQT_BUILD_EXAMPLES=OFF -DQT_BUILD_TESTS=OFF \
+  -DCMAKE_INSTALL_PREFIX=/usr -DINSTALL_BINDIR=lib/qt6/bin -DINSTALL_LIBDIR="lib/$MULTIARCH" \
+  -DINSTALL_LIBEXECDIR=lib/qt6/libexec -DINSTALL_ARCHDATADIR="lib/$MULTIARCH/qt6" \
+  -DINSTALL_DATADIR=share/qt6 -DINSTALL_HOSTDATADIR="lib/$MULTIARCH/qt6" \
+  -DINSTALL_DOCDIR=share/qt6/doc -DINSTALL_SYSCONFDIR=/etc/xdg \
+  -DINSTALL_INCLUDEDIR="include/$MULTIARCH/qt6" -DINSTALL_PLUGINDIR="lib/$MULTIARCH/qt6/plugins" \
+  -DINSTALL_TRANSLATIONDIR=share/qt6/translations -DINSTALL_MKSPECSDIR="lib/$MULTIARCH/qt6/mkspecs" \
+  -DINSTALL_EXAMPLESDIR="lib/$MULTIARCH/qt6/examples" -DINSTALL_PUBLICBINDIR=bin \
   -DFEATURE_gui=OFF -DFEATURE_widgets=OFF -DFEATURE_network=OFF -DFEATURE_sql=OFF \
   -DFEATURE_dbus=OFF -DFEATURE_testlib=OFF -DFEATURE_xml=OFF -DFEATURE_printsupport=OFF \
   -DFEATURE_concurrent=OFF \
@@ -65,6 +74,6 @@ cmake -S "$SOURCE_DIR" -B "$TSAN_QT_DIR/build" -G Ninja \
 cmake --build "$TSAN_QT_DIR/build" --target Core
 
 mkdir -p "$TSAN_QT_DIR/lib"
-cp -L "$TSAN_QT_DIR/build/lib/libQt6Core.so.6" "$TSAN_QT_LIB.tmp"
+cp -L "$TSAN_QT_DIR/build/lib/$MULTIARCH/libQt6Core.so.6" "$TSAN_QT_LIB.tmp"
 mv "$TSAN_QT_LIB.tmp" "$TSAN_QT_LIB"  # whole or absent: the check at the top relies on it
 echo "leme: $TSAN_QT_LIB"

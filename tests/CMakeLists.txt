@@ -69,6 +69,19 @@ if(TARGET leme_hdf5)
 endif()
 include(docs/docs.cmake)  # the examples of README.md and docs/*.md, run as written
 
+# The tsan preset only: does TSan see Qt's hand-overs between threads (scripts/tsan-qt.sh)? Run
+# without tests/tsan.supp, so that nothing of Qt's is hidden; exit code 66 on a report.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=thread")
+  add_executable(qt_handover tsan/qt_handover.cpp)
+  target_link_libraries(qt_handover PRIVATE Qt6::Core leme_warnings)
+  add_test(NAME tsan.qt_handover_is_seen COMMAND qt_handover ordered)
+  add_test(NAME tsan.a_race_beside_qt_is_reported COMMAND qt_handover race)
+  set_tests_properties(tsan.qt_handover_is_seen tsan.a_race_beside_qt_is_reported PROPERTIES
+    LABELS tsan ENVIRONMENT "TSAN_OPTIONS=halt_on_error=1 exitcode=66")
+  set_tests_properties(tsan.a_race_beside_qt_is_reported PROPERTIES
+    PASS_REGULAR_EXPRESSION "ThreadSanitizer: data race")
+endif()
+
 # Scale the timeouts (see LEME_TEST_TIMEOUT_FACTOR above): every test added in this directory,
 # including those of the files it includes.
 if(NOT LEME_TEST_TIMEOUT_FACTOR EQUAL 1)
@@ -81,3 +94,4 @@ if(NOT LEME_TEST_TIMEOUT_FACTOR EQUAL 1)
     endif()
   endforeach()
 endif()
+

@@ -1,0 +1,41 @@
+// Does ThreadSanitizer see the order Qt gives two threads (the tsan preset, scripts/tsan-qt.sh)?
+//   qt_handover ordered: a value written on a QThread is read on the main thread in a slot the
+//     thread queued after the write (a posted event), then the thread is waited for. Qt orders
+//     both; with Debian's uninstrumented libQt6Core TSan reports Qt's own QWaitCondition and
+//     posted-event hand-overs, with the instrumented one nothing.
+//   qt_handover race: the same value read with nothing in between: TSan must report it.
+
+#include <QCoreApplication>
+#include <QThread>
+#include <QTimer>
+#include <cstdio>
+#include <cstring>
+
+namespace {
+int shared = 0;
+}
+
+int main(int argc, char** argv) {
+    if (argc != 2 || (std::strcmp(argv[1], "ordered") != 0 && std::strcmp(argv[1], "race") != 0)) {
+        std::fprintf(stderr, "usage: qt_handover ordered|race\n");
+        return 2;
+    }
+    const bool ordered = std::strcmp(argv[1], "ordered") == 0;
+    QCoreApplication app(argc, argv);
+    QThread* thread = QThread::create([&] {
+        for (int i = 1; i <= 100000; ++i) shared = i;
+        if (ordered) {
+            QMetaObject::invokeMethod(
+                &app, [&] { app.exit(shared == 100000 ? 0 : 1); }, Qt::QueuedConnection);
+        }
+    });
+    thread->start();
+    if (!ordered) {
+        QTimer::singleShot(0, &app, [&] { app.exit(shared >= 0 ? 0 : 1); });  // unordered read
+    }
+    const int status = app.exec();
+    thread->wait();
+    delete thread;
+    std::printf("qt_handover %s: read %d\n", argv[1], shared);
+    return status;
+}
