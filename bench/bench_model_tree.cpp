@@ -1,7 +1,7 @@
 // The model tree's paint (issue 21's stall goal): one whole repaint of the tree's viewport, as a
 // reload, a layout change or a forcing change asks for, and the value column's alone, as every
-// frame does. The tree is the baseline's, opened one level deep, in a 900 x 1000 panel (about
-// 40 rows on screen: the tree dock of a 1920 x 1080 window with the other docks hidden).
+// frame does. The tree is the baseline's, opened one level deep, in a 900 x 1000 panel (68 rows
+// on screen: about the tree dock of a 1920 x 1080 window with the other docks hidden).
 //   QT_QPA_PLATFORM=offscreen build/release/bench/bench_model_tree
 
 #include <benchmark/benchmark.h>

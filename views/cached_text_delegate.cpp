@@ -5,15 +5,13 @@
 
 namespace leme::views {
 
-const QStaticText& CachedTextDelegate::laidOut(const QString& text, const QFont& font,
-                                               int width) const {
-    Key key{text, font, width};
+const QStaticText& CachedTextDelegate::laidOut(const Key& key) const {
     if (auto found = cache_.constFind(key); found != cache_.constEnd()) return *found;
     if (cache_.size() >= kMaxCached) cache_.clear();
-    QStaticText laid(QFontMetrics(font).elidedText(text, Qt::ElideRight, width));
+    QStaticText laid(QFontMetrics(key.font).elidedText(key.text, key.elide, key.width));
     laid.setTextFormat(Qt::PlainText);
-    laid.prepare(QTransform(), font);
-    return *cache_.insert(std::move(key), std::move(laid));
+    laid.prepare(QTransform(), key.font);
+    return *cache_.insert(key, std::move(laid));
 }
 
 void CachedTextDelegate::paint(QPainter* painter, const QStyleOptionViewItem& option,
@@ -34,7 +32,7 @@ void CachedTextDelegate::paint(QPainter* painter, const QStyleOptionViewItem& op
         opt.state & QStyle::State_Enabled ? QPalette::Normal : QPalette::Disabled;
     if (group == QPalette::Normal && !(opt.state & QStyle::State_Active))
         group = QPalette::Inactive;
-    const QStaticText& laid = laidOut(text, opt.font, rect.width());
+    const QStaticText& laid = laidOut({text, opt.font, rect.width(), opt.textElideMode});
     painter->save();
     painter->setFont(opt.font);
     painter->setPen(opt.palette.color(
