@@ -96,7 +96,12 @@ void UserLayouts::handOver() {
     dirty_ = false;
     {
         const std::lock_guard lock(mutex_);
-        pending_ = values_;  // shared, not copied, until the GUI thread changes it again
+        // The writer gets a map of its own (its keys and values still shared, with their
+        // counts): a map shared with it is changed in place here once Qt sees the writer's
+        // reference gone, a count Qt reads without ordering it after the writer's last read of
+        // the keys (ThreadSanitizer, tsan preset: a key freed here while the writer copied it).
+        pending_ = values_;
+        pending_->detach();
     }
     wake_.notify_all();
 }

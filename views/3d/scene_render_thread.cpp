@@ -8,6 +8,9 @@
 #include <Qt3DCore/QAspectEngine>
 #include <Qt3DCore/QEntity>
 #include <Qt3DRender/QRenderAspect>
+#include <atomic>
+#include <cstdio>
+#include <mutex>
 #include <utility>
 
 namespace leme::views {
@@ -16,25 +19,30 @@ namespace {
 
 // QAspectEngine::setRootEntity() parents the root to the engine, which cannot be done across
 // threads: Qt warns and the root stays unparented, held by the engine's shared pointer as it
-// should be. Only that warning, from a render thread, is dropped.
+// should be. Only that warning, from a render thread, is dropped, by a filter installed once on
+// the GUI thread before the first render thread starts: swapping the handler around each
+// setRootEntity() raced with the GUI thread's own messages (ThreadSanitizer, tsan preset).
 constexpr char kCrossThreadParent[] =
     "QObject::setParent: Cannot set parent, new parent is in a different thread";
-QtMessageHandler handlerBeforeStart = nullptr;
+std::atomic<QtMessageHandler> handlerBeforeFilter{nullptr};
 
 void dropCrossThreadParentWarning(QtMsgType type, const QMessageLogContext& context,
                                   const QString& message) {
     if (type == QtWarningMsg && qobject_cast<SceneRenderThread*>(QThread::currentThread()) &&
         message == QLatin1String(kCrossThreadParent))
         return;
-    if (handlerBeforeStart) handlerBeforeStart(type, context, message);
+    if (const QtMessageHandler before = handlerBeforeFilter.load()) {
+        before(type, context, message);
+    } else {  // a message from another thread while the filter was being installed
+        std::fprintf(stderr, "%s\n", qPrintable(qFormatLogMessage(type, context, message)));
+    }
 }
 
-void setRootQuietly(Qt3DCore::QAspectEngine& engine, const Qt3DCore::QEntityPtr& root) {
-    static std::mutex starting;  // one view at a time swaps the handler
-    const std::lock_guard lock(starting);
-    handlerBeforeStart = qInstallMessageHandler(dropCrossThreadParentWarning);
-    engine.setRootEntity(root);
-    qInstallMessageHandler(handlerBeforeStart);
+void installCrossThreadParentFilter() {
+    static std::once_flag installed;
+    std::call_once(installed, [] {
+        handlerBeforeFilter = qInstallMessageHandler(dropCrossThreadParentWarning);
+    });
 }
 
 }  // namespace
@@ -44,6 +52,7 @@ SceneRenderThread::SceneRenderThread(QSharedPointer<Qt3DCore::QEntity> root,
                                      QObject* parent)
     : QThread(parent), root_(std::move(root)), frontendMutex_(std::move(frontend)) {
     setObjectName(QStringLiteral("leme-3d"));
+    installCrossThreadParentFilter();  // here, on the GUI thread, before run()
 }
 
 SceneRenderThread::~SceneRenderThread() { stop(); }
@@ -87,7 +96,7 @@ void SceneRenderThread::run() {
     engine.setRunMode(Qt3DCore::QAspectEngine::Manual);
     {
         const std::lock_guard frontend(*frontendMutex_);
-        setRootQuietly(engine, root_);
+        engine.setRootEntity(root_);
     }
     // Posted after the render aspect's own call to the GUI thread, so it runs after it.
     QMetaObject::invokeMethod(
