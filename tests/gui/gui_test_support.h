@@ -12,6 +12,7 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
+#include <QThread>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -203,6 +204,9 @@ class TimedApplication : public QApplication {
   public:
     TimedApplication(int& argc, char** argv) : QApplication(argc, argv) { guiBusyMs = 0.0; }
     bool notify(QObject* receiver, QEvent* event) override {
+        // Qt calls notify() on every thread that sends an event (the 3D views' render threads
+        // too); only the GUI thread's are timed, as the records below are the GUI thread's.
+        if (QThread::currentThread() != thread()) return QApplication::notify(receiver, event);
         // Taken before: the receiver may be gone after (a deferred delete).
         const QMetaObject* meta = receiver->metaObject();
         const QMetaObject* parentMeta =
