@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds a ThreadSanitizer-instrumented libQt6Core from Debian's own source of the installed Qt
 # (apt-get source qt6-base), for the `tsan` preset's tests: they load it instead of Debian's
-# (LD_LIBRARY_PATH in CMakePresets.json's tsan test preset). Only Core: every hand-over between
+# (the preset's CMAKE_BUILD_RPATH). Only Core: every hand-over between
 # threads in Qt (posted events, QMutex, QWaitCondition, QSemaphore, the thread pool's queue) is
 # Core's, so with Core instrumented TSan sees the ordering Qt gives Leme's threads, and the rest
 # of Qt (Gui, Widgets, Qt 3D), uninstrumented, makes no accesses TSan checks (docs/design.md).
