@@ -6,6 +6,7 @@
 #include <QLineEdit>
 #include <QSpinBox>
 #include <QtTest>
+#include <atomic>
 
 #include "app/gui/share/qr_code.h"
 #include "app/gui/share/share_feature.h"
@@ -72,14 +73,17 @@ void TestGuiShare::aClientSteersTheWorkbenchSimulation() {
     QCOMPARE(gui::testing::kernelValue(*window_->worker(), "SunIrradiance.SunIrr_P_SolarConstant"),
              QStringLiteral("1111"));
     // Journaled with its sender, beside whatever the workbench itself sent.
-    bool found = false;
+    // Written on the simulation thread, where the task runs, and read here: atomic (TSan).
+    std::atomic<bool> found{false};
     window_->worker()->runTask(
         [&found](Simulator& sim) {
-            for (const JournalEntry& e : sim.journal()) found |= e.command.origin == "remote:phone";
+            bool any = false;
+            for (const JournalEntry& e : sim.journal()) any |= e.command.origin == "remote:phone";
+            found = any;
             return Result::success();
         },
         {});
-    QVERIFY(QTest::qWaitFor([&] { return found; }, 3000));
+    QVERIFY(QTest::qWaitFor([&] { return found.load(); }, 3000));
     // The watch-only address lets a client watch and not steer.
     const QString watch = window_->findChild<QLineEdit*>("shareWatchAddress")->text();
     QVERIFY(watch.contains("/?token="));
