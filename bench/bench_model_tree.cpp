@@ -10,9 +10,8 @@
 #include <QHeaderView>
 #include <QTreeView>
 
-#include "kernel/model_registry.h"
 #include "kernel/scenario_loader.h"
-#include "models/register_models.h"
+#include "tests/test_support.h"
 #include "views/model_tree_model.h"
 #include "views/model_tree_panel.h"
 #include "views/model_tree_structure.h"
@@ -30,12 +29,8 @@ struct Tree {
     views::ModelTreePanel panel{&model};
 
     Tree() {
-        static ModelRegistry registry = [] {
-            ModelRegistry r;
-            models::registerAllModels(r);
-            return r;
-        }();
-        LoadedScenario loaded = loadScenario(LEME_SOURCE_DIR "/scenarios/baseline", registry);
+        LoadedScenario loaded =
+            loadScenario(LEME_SOURCE_DIR "/scenarios/baseline", testing::allModels());
         if (!loaded.simulator) throw std::runtime_error(loaded.errors.front());
         simulator = std::move(loaded.simulator);
         simulator->run(1'000'000'000);
