@@ -26,8 +26,9 @@ void ScriptsFeature::opened() {
         QStringList files;
     };
     auto found = std::make_shared<Found>();
-    QPointer<ScriptsPanel> panel = panel_;
-    QPointer<QDockWidget> dock = dock_;
+    scriptsFound_ = false;
+    layoutRestored_ = false;
+    QPointer<ScriptsFeature> self = this;
     poster()(
         [found](Simulator& sim) {
             for (const auto& model : sim.models()) {
@@ -41,11 +42,25 @@ void ScriptsFeature::opened() {
             }
             return Result::success();
         },
-        [found, panel, dock](const Result&) {
-            if (panel) panel->setScripts(found->instances, found->files);
-            // A scenario with scripts opens on them, as it opened to be edited.
-            if (dock && !found->instances.isEmpty()) dock->show();
+        [found, self](const Result&) {
+            if (!self) return;
+            self->panel_->setScripts(found->instances, found->files);
+            self->scriptsFound_ = !found->instances.isEmpty();
+            self->showIfBoth();
         });
+}
+
+void ScriptsFeature::layoutRestored() {
+    layoutRestored_ = true;
+    showIfBoth();
+}
+
+void ScriptsFeature::showIfBoth() {
+    // A scenario with scripts opens on them, as it opened to be edited. The answer from the
+    // simulation thread and the window's layout (whose restoreState hides the docks its state
+    // had hidden) come in either order: the dock is shown after both. The same scenario opened
+    // again in place (a branch) restores no layout: the dock stays as the user left it.
+    if (scriptsFound_ && layoutRestored_) dock_->show();
 }
 
 void ScriptsFeature::closing() { panel_->setScripts({}, {}); }

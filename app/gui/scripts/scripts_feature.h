@@ -20,11 +20,15 @@ class ScriptsFeature : public WorkbenchFeature {
 
     void opened() override;
     void closing() override;
+    void layoutRestored() override;
 
   private:
     void reload(const QString& instance);
+    void showIfBoth();
     ScriptsPanel* panel_;
     QDockWidget* dock_;
+    bool scriptsFound_ = false;    // the open scenario has a model with code to edit
+    bool layoutRestored_ = false;  // the window's layout for it is in place
 };
 
 }  // namespace leme::gui::scripts
