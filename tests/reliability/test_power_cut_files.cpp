@@ -101,6 +101,15 @@ TEST(PowerCut, JournalFileIsThePreviousOrANewOneWhole) {
     auto firstN = [&](std::size_t n) {
         return std::vector<JournalEntry>(all.begin(), all.begin() + static_cast<long>(n));
     };
+    // The kill comes at most 20 ms after the child starts, or three of its longest rounds where
+    // one takes longer (the whole journal: 2.5 ms here, 23 ms under ThreadSanitizer), as for the
+    // snapshot.
+    const auto roundStart = std::chrono::steady_clock::now();
+    ASSERT_TRUE(writeJournalFile(file, all));
+    const auto round = std::chrono::duration_cast<std::chrono::microseconds>(
+        std::chrono::steady_clock::now() - roundStart);
+    const std::chrono::microseconds maxDelay =
+        std::max<std::chrono::microseconds>(milliseconds(20), 3 * round);
     ASSERT_TRUE(writeJournalFile(file, firstN(1)));
 
     KillAtRandom killer(2102);
@@ -109,7 +118,7 @@ TEST(PowerCut, JournalFileIsThePreviousOrANewOneWhole) {
     int replaced = 0;
     for (int kill = 0; kill < kKills; ++kill) {
         ASSERT_TRUE(killer.killForked(
-            milliseconds(20),
+            maxDelay,
             [&](const std::function<void()>& ready) {
                 ready();
                 for (std::size_t n = 1;; n = (n + 397) % all.size() + 1) {

@@ -3,17 +3,22 @@
 //     thread queued after the write (a posted event), then the thread is waited for. Qt orders
 //     both; with Debian's uninstrumented libQt6Core TSan reports Qt's own QWaitCondition and
 //     posted-event hand-overs, with the instrumented one nothing.
-//   qt_handover race: the same value read with nothing in between: TSan must report it.
+//   qt_handover race: the same value read with nothing in between: TSan must report it. The
+//     thread stays alive until the read is done, held by a relaxed atomic (which orders nothing):
+//     a thread that ended first would have ordered its write before the read through Qt's own
+//     locks on its way out (seen under load: no report).
 
 #include <QCoreApplication>
 #include <QThread>
 #include <QTimer>
+#include <atomic>
 #include <cstdio>
 #include <cstring>
 
 namespace {
 int shared = 0;
-}
+std::atomic<bool> readDone{false};
+}  // namespace
 
 int main(int argc, char** argv) {
     if (argc != 2 || (std::strcmp(argv[1], "ordered") != 0 && std::strcmp(argv[1], "race") != 0)) {
@@ -27,11 +32,17 @@ int main(int argc, char** argv) {
         if (ordered) {
             QMetaObject::invokeMethod(
                 &app, [&] { app.exit(shared == 100000 ? 0 : 1); }, Qt::QueuedConnection);
+        } else {
+            while (!readDone.load(std::memory_order_relaxed)) QThread::yieldCurrentThread();
         }
     });
     thread->start();
     if (!ordered) {
-        QTimer::singleShot(0, &app, [&] { app.exit(shared >= 0 ? 0 : 1); });  // unordered read
+        QTimer::singleShot(0, &app, [&] {
+            const int seen = shared;  // unordered read
+            readDone.store(true, std::memory_order_relaxed);
+            app.exit(seen >= 0 ? 0 : 1);
+        });
     }
     const int status = app.exec();
     thread->wait();
