@@ -7,7 +7,9 @@
 # of Qt (Gui, Widgets, Qt 3D), uninstrumented, makes no accesses TSan checks (docs/design.md).
 # Same source, patches and Core features as Debian's build (debian/rules), so the library is a
 # drop-in for Debian's: the other Qt libraries link against its versioned symbols.
-# Idempotent: does nothing when build/tsan-qt/lib/libQt6Core.so.6 is there. Needs root for the
+# Idempotent: does nothing when build/tsan-qt/lib/libQt6Core.so.6 is there, built with this
+# script's patches (the stamp beside it; a library of older patches is rebuilt, a few steps if
+# build/tsan-qt/build is still there). Needs root for the
 # source list and the build dependencies. The first build is long (Core is 316 build steps,
 # instrumented; over an hour on two cores shared with other builds).
 # scripts/common.sh runs it for LEME_PRESET=tsan; tests/tsan/qt_handover.cpp checks that the
@@ -16,7 +18,9 @@ source "$(dirname "$0")/common.sh"
 
 TSAN_QT_DIR="$LEME_ROOT/build/tsan-qt"
 TSAN_QT_LIB="$TSAN_QT_DIR/lib/libQt6Core.so.6"
-[[ -f "$TSAN_QT_LIB" ]] && exit 0
+TSAN_QT_PATCHES=1  # raise when a patch below changes
+TSAN_QT_STAMP="$TSAN_QT_DIR/lib/patches-$TSAN_QT_PATCHES"
+[[ -f "$TSAN_QT_LIB" && -f "$TSAN_QT_STAMP" ]] && exit 0
 
 QT_VERSION=$(dpkg-query -W -f='${Version}' libqt6core6)
 echo "leme: building a ThreadSanitizer libQt6Core from Debian's qt6-base $QT_VERSION (once)"
@@ -45,6 +49,17 @@ if [[ -z "$SOURCE_DIR" ]]; then
   SOURCE_DIR=$(find . -maxdepth 1 -type d -name 'qt6-base-*' | head -1)
 fi
 SOURCE_DIR=$(cd "$SOURCE_DIR" && pwd)
+
+# QProcess starts a child with clone(CLONE_VM | CLONE_VFORK), which TSan does not intercept: the
+# child then runs Core's instrumented code in the parent's memory, TSan's state included, until
+# it execs. TSan's state was corrupted that way (races reported in Leme's locked queue, "starting
+# new threads after multi-threaded fork" in test_remote_server's openssl). Under TSan, QProcess
+# takes the fork() path Qt itself uses where pidfds are missing (QTBUG-86285), which TSan handles.
+QPROCESS_UNIX="$SOURCE_DIR/src/corelib/io/qprocess_unix.cpp"
+if ! grep -q 'leme: fork under TSan' "$QPROCESS_UNIX"; then
+  sed -i 's|^    int ffdflags = FFD_CLOEXEC;$|&\n#if defined(__SANITIZE_THREAD__)  // leme: fork under TSan (scripts/tsan-qt.sh)\n    ffdflags \|= FFD_USE_FORK;\n#endif|' "$QPROCESS_UNIX"
+  grep -q 'leme: fork under TSan' "$QPROCESS_UNIX" || { echo "leme: cannot patch $QPROCESS_UNIX"; exit 1; }
+fi
 
 # Core's features and install paths as debian/rules sets them (QLibraryInfo's paths, where Qt
 # looks for its plugins, are built into Core); every other module off (Core does not depend on
@@ -76,4 +91,6 @@ cmake --build "$TSAN_QT_DIR/build" --target Core
 mkdir -p "$TSAN_QT_DIR/lib"
 cp -L "$TSAN_QT_DIR/build/lib/$MULTIARCH/libQt6Core.so.6" "$TSAN_QT_LIB.tmp"
 mv "$TSAN_QT_LIB.tmp" "$TSAN_QT_LIB"  # whole or absent: the check at the top relies on it
+rm -f "$TSAN_QT_DIR"/lib/patches-*
+touch "$TSAN_QT_STAMP"
 echo "leme: $TSAN_QT_LIB"
