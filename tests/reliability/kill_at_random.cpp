@@ -106,6 +106,20 @@ std::string checkInChild(const std::function<std::string()>& check) {
     return message;
 }
 
+bool timeForked(const std::function<void()>& round, std::chrono::microseconds& took) {
+    const auto start = std::chrono::steady_clock::now();
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        round();
+        std::_Exit(0);
+    }
+    int status = 0;
+    if (pid < 0 || ::waitpid(pid, &status, 0) != pid) return false;
+    took = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() -
+                                                                 start);
+    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
 bool runProgram(const std::vector<std::string>& argv, std::chrono::microseconds& took) {
     const auto start = std::chrono::steady_clock::now();
     const pid_t pid = ::fork();

@@ -42,15 +42,20 @@ TEST(PowerCut, SnapshotIsThePreviousOrANewOneWhole) {
     auto writer = loadScenarioOrNull(kBaselineScenario);
     auto checker = loadScenarioOrNull(kBaselineScenario);
     ASSERT_TRUE(writer && checker);
-    // One round as the child does it, timed: the kill comes at most 20 ms after the child starts,
-    // or three rounds where a round takes longer (Debug with AddressSanitizer: about 20 ms for a
-    // second of the baseline is not enough, and a kill before the first new snapshot is in place
-    // tests nothing).
-    const auto roundStart = std::chrono::steady_clock::now();
+    // One round as the child does it, timed in a child: the kill comes at most 20 ms after the
+    // child starts, or three rounds where a round takes longer (Debug with AddressSanitizer:
+    // about 20 ms for a second of the baseline is not enough; under ThreadSanitizer a round
+    // timed in a child, fork and copy-on-write included, is 53 ms, in the parent 28 ms, and a kill
+    // before the first new snapshot is in place tests nothing).
     writer->run(writer->simulationTime() + kSecond);
     ASSERT_TRUE(storeSnapshotFile(*writer, file));
-    const auto round = std::chrono::duration_cast<std::chrono::microseconds>(
-        std::chrono::steady_clock::now() - roundStart);
+    std::chrono::microseconds round{};
+    ASSERT_TRUE(timeForked(
+        [&] {
+            writer->run(writer->simulationTime() + kSecond);
+            storeSnapshotFile(*writer, (folder / "timed.snap").string());
+        },
+        round));
     const std::chrono::microseconds maxDelay =
         std::max<std::chrono::microseconds>(milliseconds(20), 3 * round);
     std::string previous;
@@ -102,12 +107,11 @@ TEST(PowerCut, JournalFileIsThePreviousOrANewOneWhole) {
         return std::vector<JournalEntry>(all.begin(), all.begin() + static_cast<long>(n));
     };
     // The kill comes at most 20 ms after the child starts, or three of its longest rounds where
-    // one takes longer (the whole journal: 2.5 ms here, 23 ms under ThreadSanitizer), as for the
-    // snapshot.
-    const auto roundStart = std::chrono::steady_clock::now();
-    ASSERT_TRUE(writeJournalFile(file, all));
-    const auto round = std::chrono::duration_cast<std::chrono::microseconds>(
-        std::chrono::steady_clock::now() - roundStart);
+    // one takes longer, timed in a child as for the snapshot (the whole journal: 2.5 ms here in
+    // the parent, 23 ms under ThreadSanitizer).
+    std::chrono::microseconds round{};
+    ASSERT_TRUE(
+        timeForked([&] { writeJournalFile((folder / "timed.journal").string(), all); }, round));
     const std::chrono::microseconds maxDelay =
         std::max<std::chrono::microseconds>(milliseconds(20), 3 * round);
     ASSERT_TRUE(writeJournalFile(file, firstN(1)));
