@@ -3,10 +3,11 @@
 //     thread queued after the write (a posted event), then the thread is waited for. Qt orders
 //     both; with Debian's uninstrumented libQt6Core TSan reports Qt's own QWaitCondition and
 //     posted-event hand-overs, with the instrumented one nothing.
-//   qt_handover race: the same value read with nothing in between: TSan must report it. The
-//     thread stays alive until the read is done, held by a relaxed atomic (which orders nothing):
-//     a thread that ended first would have ordered its write before the read through Qt's own
-//     locks on its way out (seen under load: no report).
+//   qt_handover race: the same value read with nothing in between: TSan must report it. The two
+//     threads meet through relaxed atomics, which order nothing: the read waits until the writes
+//     are done, and the thread stays until the read is done. Without that, a thread that started
+//     late (under load) was ordered after the read by Qt's own locks at its start, or one that
+//     ended first was ordered before it on its way out: no report.
 
 #include <QCoreApplication>
 #include <QThread>
@@ -17,6 +18,7 @@
 
 namespace {
 int shared = 0;
+std::atomic<bool> written{false};
 std::atomic<bool> readDone{false};
 }  // namespace
 
@@ -33,12 +35,14 @@ int main(int argc, char** argv) {
             QMetaObject::invokeMethod(
                 &app, [&] { app.exit(shared == 100000 ? 0 : 1); }, Qt::QueuedConnection);
         } else {
+            written.store(true, std::memory_order_relaxed);
             while (!readDone.load(std::memory_order_relaxed)) QThread::yieldCurrentThread();
         }
     });
     thread->start();
     if (!ordered) {
         QTimer::singleShot(0, &app, [&] {
+            while (!written.load(std::memory_order_relaxed)) QThread::yieldCurrentThread();
             const int seen = shared;  // unordered read
             readDone.store(true, std::memory_order_relaxed);
             app.exit(seen >= 0 ? 0 : 1);
