@@ -18,6 +18,7 @@
 #include "tests/hitl/child_process.h"
 #include "tests/hitl/pty_pair.h"
 #include "tests/hitl/run_output.h"
+#include "tests/sanitizer_build.h"
 
 namespace leme {
 
@@ -209,7 +210,14 @@ TEST(Case06HardwareInTheLoop, LemeObcPointsToTheSunThenNadirWithAStaircaseAndMor
     testing::ChildProcess sim(hitlRun(pty.pathA(), "accelerated:10", csv),
                               tempPath("case06_sim.log"));
     ASSERT_EQ(sim.wait(), 0) << sim.output();
-    expectThesisFindings({readCsv(csv), "ObcIF.ObcIF_Y_Torque_B"}, softwareOnly());
+    // Where the OBC's answer falls in the simulated second depends on the wall clock. In the
+    // ordinary build its Sun-pointing overshoot was 3.5-4.9 deg and it settled 0.2-0.5 s after
+    // the software-only run. In the sanitizer builds, slower, it was 2.12 deg in 5 of 8 runs (ASan
+    // and TSan, at ten and at five times real time), settling from 0.4 s before the software-only
+    // run to 0.1 s after. The overshoot and the staircase hold in both builds; settling later is
+    // held only in the ordinary one.
+    expectThesisFindings({readCsv(csv), "ObcIF.ObcIF_Y_Torque_B"}, softwareOnly(),
+                         !kSanitizerBuild);
 }
 
 #ifdef LEME_FIRMWARE
