@@ -42,8 +42,8 @@ class KillAtRandom {
 std::string checkInChild(const std::function<std::string()>& check);
 
 // How long `round` takes in a forked child, from the fork to its exit: what a killed child's
-// first round costs, copy-on-write of the parent's pages included (under ThreadSanitizer several
-// times the same round in the parent). False if the child failed.
+// first round costs, copy-on-write of the parent's pages included (under ThreadSanitizer about
+// twice the same round in the parent). False if the child failed.
 bool timeForked(const std::function<void()>& round, std::chrono::microseconds& took);
 
 // Runs a program to its end (its output to /dev/null); false if it failed. `took`: how long.
